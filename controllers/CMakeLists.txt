@@ -1,0 +1,1 @@
+# controllers: see the folder's sources.

@@ -1,0 +1,1 @@
+# lcmtypes: see the folder's sources.
