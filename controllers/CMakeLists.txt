@@ -1,1 +1,1 @@
-# controllers: see the folder's sources.
+# controllers: filled in by its issue.

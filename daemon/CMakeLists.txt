@@ -1,1 +1,1 @@
-# daemon: see the folder's sources.
+# daemon: filled in by its issue.

@@ -1,1 +1,1 @@
-# lcmtypes: see the folder's sources.
+# lcmtypes: filled in by its issue.

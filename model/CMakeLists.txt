@@ -1,1 +1,1 @@
-# model: see the folder's sources.
+# model: filled in by its issue.

@@ -1,1 +1,1 @@
-# sim: see the folder's sources.
+# sim: filled in by its issue.
