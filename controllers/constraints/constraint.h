@@ -1,0 +1,43 @@
+#pragma once
+// A constraint on the decision variable x (qd* or qdd, nv):
+//   l <= C x <= u   and/or   lb <= x <= ub.
+// Update() fills both for the current state and time step; a constraint that
+// has no rows of one kind leaves them empty (0 rows) or its bounds infinite.
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "controllers/control_context.h"
+#include "model/robot_model.h"
+
+namespace wbc::controllers {
+
+class Constraint {
+ public:
+  explicit Constraint(std::string name) : name_(std::move(name)) {}
+  virtual ~Constraint() = default;
+
+  virtual void Update(const model::RobotModel& robot, const ControlContext& context) = 0;
+
+  const std::string& name() const { return name_; }
+  bool active() const { return active_; }
+  void set_active(bool active) { active_ = active; }
+  // Rows the stack may turn into a top-priority soft task when a level is
+  // infeasible (the torque rows).
+  virtual bool relaxable() const { return false; }
+
+  const Eigen::MatrixXd& C() const { return C_; }   // (m x nv)
+  const Eigen::VectorXd& l() const { return l_; }   // (m)
+  const Eigen::VectorXd& u() const { return u_; }   // (m)
+  const Eigen::VectorXd& lb() const { return lb_; }  // (nv), -inf when unbounded
+  const Eigen::VectorXd& ub() const { return ub_; }  // (nv), +inf when unbounded
+
+ protected:
+  std::string name_;
+  bool active_ = true;
+  Eigen::MatrixXd C_;
+  Eigen::VectorXd l_, u_, lb_, ub_;
+};
+
+}  // namespace wbc::controllers

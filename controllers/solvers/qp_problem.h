@@ -1,0 +1,51 @@
+#pragma once
+// The plain problem a back-end solves; it knows nothing of tasks or robots.
+//
+//   min_x  1/2 x^T H x + g^T x
+//   s.t.   A_eq x = b_eq
+//          l <= C x <= u        (entries may be -inf / +inf)
+//          lb <= x <= ub        (entries may be -inf / +inf)
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace wbc::controllers {
+
+struct QpProblem {
+  Eigen::MatrixXd H;     // (n x n) symmetric positive semidefinite
+  Eigen::VectorXd g;     // (n)
+  Eigen::MatrixXd A_eq;  // (m_eq x n), full row rank (the stack compresses)
+  Eigen::VectorXd b_eq;  // (m_eq)
+  Eigen::MatrixXd C;     // (m_in x n)
+  Eigen::VectorXd l, u;  // (m_in)
+  Eigen::VectorXd lb, ub;  // (n)
+
+  int num_variables() const { return static_cast<int>(H.rows()); }
+  int num_equalities() const { return static_cast<int>(A_eq.rows()); }
+  int num_inequalities() const { return static_cast<int>(C.rows()); }
+  // Resizes every member for n variables, m_eq equalities and m_in
+  // inequalities, and fills them with the neutral values (zeros, infinite
+  // bounds). Allocates only when a size changes.
+  void Resize(int n, int m_eq, int m_in);
+};
+
+enum class SolverStatus {
+  kSolved,           // optimal within tolerance
+  kInfeasible,       // constraints cannot be met; infeasible_rows says which
+  kMaxIterations,    // iteration limit hit; x is the last iterate
+  kNumericalError,   // the back-end failed; x is not to be used
+};
+const char* ToString(SolverStatus status);
+
+struct QpSolution {
+  Eigen::VectorXd x;  // (n)
+  SolverStatus status = SolverStatus::kNumericalError;
+  int iterations = 0;
+  double objective = 0.0;  // 1/2 x^T H x + g^T x at x
+  // When kInfeasible: the rows of C (0-based) the back-end holds responsible.
+  std::vector<int> infeasible_rows;
+};
+
+}  // namespace wbc::controllers
