@@ -1,0 +1,9 @@
+# controllers/solvers/: the plain per-level QP and its back-ends. Only this
+# library sees Ipopt; everything above it talks to QpSolver.
+add_library(wbc_solvers
+  qp_problem.cc
+  qp_solver.cc
+  ipopt_solver.cc)
+target_link_libraries(wbc_solvers
+  PUBLIC Eigen3::Eigen
+  PRIVATE wbc::ipopt)

@@ -1,0 +1,97 @@
+#pragma once
+// The `ipopt` back-end: each stack level is an Ipopt NLP (interior point,
+// MUMPS linear solver). Ipopt stays an implementation detail: this header
+// does not include it.
+
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "controllers/solvers/qp_problem.h"
+#include "controllers/solvers/qp_solver.h"
+
+namespace wbc::controllers {
+
+// Ipopt-specific switches, kept apart from SolverOptions because the other
+// back-ends have nothing like them. The defaults are the measured best (see
+// controllers/solvers/README.md); the switches exist for that measurement.
+struct IpoptConfig {
+  // Mehrotra's predictor-corrector ("mehrotra_algorithm yes"), which the
+  // Ipopt manual recommends for convex QPs.
+  bool mehrotra = false;
+  // Reuse Ipopt's algorithm objects (ReOptimizeTNLP) when n, m_eq and m_in
+  // are unchanged since the last solve; otherwise rebuild them (OptimizeTNLP).
+  bool reoptimize = true;
+};
+
+// Ipopt's multipliers at the returned point, in Ipopt's sign convention:
+//   H x + g + A_eq^T lambda_eq + C^T lambda_in - z_lower + z_upper = 0,
+//   z_lower, z_upper >= 0;  lambda_in(i) <= 0 when row i sits on l(i),
+//   >= 0 when it sits on u(i).
+// Fixed variables (lb(i) == ub(i)) are removed from the NLP by Ipopt, and
+// their z entries are reported as 0.
+struct IpoptMultipliers {
+  Eigen::VectorXd lambda_eq;  // (m_eq)
+  Eigen::VectorXd lambda_in;  // (m_in)
+  Eigen::VectorXd z_lower;    // (n)
+  Eigen::VectorXd z_upper;    // (n)
+};
+
+// Solves a QpProblem with Ipopt, one instance per stack level, reused every
+// tick.
+//
+// The NLP is   min 1/2 x^T H x + g^T x
+//              s.t. [A_eq; C] x in [[b_eq; l], [b_eq; u]],  lb <= x <= ub,
+// with a dense constraint Jacobian and the dense lower triangle of H as
+// sparsity, all declared constant ("jac_c_constant", "jac_d_constant",
+// "hessian_constant"). Infinite bounds are passed as +-1e20 (Ipopt treats
+// |bound| >= 1e19 as absent). The IpoptApplication is made and initialised
+// once, with a console-less journalist, so Ipopt prints nothing.
+//
+// Warm start (SolverOptions::warm_start): the next solve starts from the last
+// returned x, and, when n, m_eq and m_in are unchanged, from its multipliers
+// too ("warm_start_init_point yes").
+//
+// Status: Solve_Succeeded, Solved_To_Acceptable_Level and Feasible_Point_Found
+// (a square problem, n free variables fixed by n equalities) -> kSolved;
+// Infeasible_Problem_Detected -> kInfeasible; Maximum_Iterations_Exceeded ->
+// kMaxIterations; anything else -> kNumericalError. A returned point with a
+// non-finite entry is kNumericalError too, and every kNumericalError returns
+// x = 0 (finite, defined) and drops the warm start. kMaxIterations returns
+// Ipopt's last iterate.
+//
+// infeasible_rows on kInfeasible: the rows i of C violated at Ipopt's returned
+// point, max(l(i) - C_i x, C_i x - u(i)) > 1e-6 * max(1, |violated bound|);
+// if no row is violated that way, the rows whose |lambda_in(i)| is at least
+// half the largest |lambda_in| (when that is > 0). Ascending order.
+//
+// Not real-time: Ipopt allocates inside every solve.
+class IpoptSolver final : public QpSolver {
+ public:
+  // Throws std::invalid_argument if options.max_iterations <= 0 or
+  // options.tolerance <= 0, or std::runtime_error if Ipopt cannot be
+  // initialised.
+  explicit IpoptSolver(const SolverOptions& options,
+                       const IpoptConfig& config = IpoptConfig());
+  ~IpoptSolver() override;
+  IpoptSolver(const IpoptSolver&) = delete;
+  IpoptSolver& operator=(const IpoptSolver&) = delete;
+
+  // Preconditions: the sizes of `problem` agree (H n x n, g n, A_eq m_eq x n,
+  // b_eq m_eq, C m_in x n, l and u m_in, lb and ub n) and H is symmetric;
+  // throws std::invalid_argument otherwise. Bounds with lb > ub or l > u give
+  // kNumericalError (Ipopt rejects them).
+  const QpSolution& Solve(const QpProblem& problem) override;
+  const char* name() const override { return "ipopt"; }
+
+  // The multipliers of the last Solve (sizes of that problem).
+  const IpoptMultipliers& multipliers() const;
+  // True if the last Solve reused Ipopt's algorithm objects (ReOptimizeTNLP).
+  bool last_solve_reoptimized() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace wbc::controllers
