@@ -9,3 +9,16 @@ target_link_libraries(wbc_model PUBLIC Eigen3::Eigen wbc::mujoco
 
 add_executable(wbc-urdf2mjcf urdf2mjcf_main.cc)
 target_link_libraries(wbc-urdf2mjcf PRIVATE wbc_model)
+
+# Regenerates COMAN's MJCF into the build tree (<build>/mjcf/); the committed
+# copies in mjcf/ must stay byte-identical (tests/model/mjcf_writer_test checks).
+add_custom_target(wbc_mjcf
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/mjcf
+  COMMAND wbc-urdf2mjcf model/coman/coman.urdf --srdf model/coman/coman.srdf
+          -o ${CMAKE_BINARY_DIR}/mjcf/coman.xml
+  COMMAND wbc-urdf2mjcf model/coman/coman.urdf --srdf model/coman/coman.srdf --scene
+          -o ${CMAKE_BINARY_DIR}/mjcf/coman_scene.xml
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  DEPENDS wbc-urdf2mjcf
+  COMMENT "wbc-urdf2mjcf: COMAN -> ${CMAKE_BINARY_DIR}/mjcf/coman.xml, coman_scene.xml"
+  VERBATIM)
