@@ -15,6 +15,32 @@
 // again from level 0. The result says so (kRelaxed) and names the rows.
 // The output x is always finite: if even the relaxed stack fails, x is the
 // last finite solution of the highest levels that did solve, or zero.
+//
+// How the pieces are computed (stack.cc):
+// - Level k's problem handed to its back-end is
+//     H = sum_t A_t^T A_t + eps I,  g = -sum_t A_t^T b_t
+//   (A_t, b_t already carry sqrt(w_t), see task_rows.h), i.e. half the cost
+//   above. The optimality rows [A_0; ...; A_{k-1}] (nv x m, transposed) go
+//   through a column-pivoting Householder QR (threshold rank_tolerance,
+//   relative to the largest pivot); the first r columns Q_1 of Q span their
+//   row space, and the equalities are Q_1^T x = Q_1^T x_{k-1}*. This equals
+//   A_j x = A_j x_j* for all j < k, because x_{k-1}* already satisfies
+//   the rows of every level above it, and it is consistent by construction.
+//   When r = nv the level is fully determined: x_k* = x_{k-1}*, no solve.
+// - The constraints of a level are the rows C, l, u of every active
+//   constraint stacked in the order they were added, and the intersection of
+//   their bounds (lb = max, ub = min). A row with l > u or a variable with
+//   lb > ub makes the level infeasible without calling the back-end.
+// - The relaxation: the relaxable constraints' rows (their C rows, and one
+//   identity row per variable when they have a finite bound) R, rl, ru
+//   become the soft task of a relaxation level solved first, over (x, s):
+//     min 1/2 ||s||^2 + eps/2 ||x||^2
+//     s.t. rl <= R x - s <= ru,  the non-relaxable constraints.
+//   Keeping its optimality is exact and simple: the levels below then see
+//   the rows R with bounds widened just enough to hold y = R x_relax*,
+//   rl' = min(rl, y), ru' = max(ru, y) (plus a margin of
+//   10 * solver tolerance * max(1, |y|) on widened rows only), so no lower
+//   level can increase any violation.
 
 #include <memory>
 #include <string>
@@ -46,11 +72,19 @@ enum class StackStatus {
 const char* ToString(StackStatus status);
 
 struct LevelResult {
-  SolverStatus status = SolverStatus::kNumericalError;
+  SolverStatus status = SolverStatus::kNumericalError;  // meaningless if skipped
   int iterations = 0;
-  double time_us = 0.0;
+  double time_us = 0.0;   // wall time of building and solving this level
   double residual = 0.0;  // sum_t w_t ||A_t x - b_t||^2 at the final x
-  std::vector<int> infeasible_rows;  // rows of the stacked constraint matrix
+  // Rows of the stacked constraint matrix C of this level (0-based, as
+  // stacked: active constraints in the order added; in a relaxed solve the
+  // non-relaxable rows first, then the relaxed rows R). An entry m_in + i
+  // means the bounds of variable i disagree (lb(i) > ub(i)).
+  std::vector<int> infeasible_rows;
+  // Added by the stack implementation:
+  bool skipped = false;  // a higher level failed, this one was not solved
+  Eigen::VectorXd x;     // (nv) x_k*, this level's own solution (if solved)
+  int equality_rank = 0;  // rank r of the higher levels' optimality rows
 };
 
 struct StackResult {
@@ -59,14 +93,22 @@ struct StackResult {
   std::vector<LevelResult> levels;
   // Names of the constraints whose rows were relaxed this tick (empty if none).
   std::vector<std::string> relaxed_constraints;
+  // Added by the stack implementation: the relaxation level (meaningful when
+  // relaxation_tried; its x is (nv + m_r): x then the slacks s).
+  bool relaxation_tried = false;
+  LevelResult relaxation;
 };
 
 class Stack {
  public:
+  // nv > 0 variables. Throws std::invalid_argument if nv <= 0,
+  // regularisation < 0 or rank_tolerance <= 0.
   Stack(StackOptions options, int nv);
   ~Stack();
 
-  // Appends a level below the existing ones. Throws if `tasks` is empty.
+  // Appends a level below the existing ones and makes its back-end with
+  // MakeQpSolver(options.solver). Throws std::invalid_argument if `tasks` is
+  // empty or holds a nullptr, or for an unknown back-end.
   void AddLevel(std::vector<std::unique_ptr<Task>> tasks);
   void AddConstraint(std::unique_ptr<Constraint> constraint);
 
@@ -79,7 +121,18 @@ class Stack {
 
   // Updates every task and active constraint for the robot's current state,
   // then solves level by level.
+  // Throws std::invalid_argument (a broken invariant, see task_rows.h) if a
+  // task's or constraint's matrices have the wrong size.
   const StackResult& Solve(const model::RobotModel& robot, const ControlContext& context);
+
+  // Solves with the tasks and constraints as they are (no Update calls), for
+  // callers that update them themselves (tests, tools). v (nv) is the
+  // generalised velocity (read at acceleration level only). disabled_joints
+  // use the dofs mapped by the last Solve(robot, ...); throws
+  // std::logic_error if an active task has disabled joints that were never
+  // mapped.
+  const StackResult& SolveUpdated(const Eigen::Ref<const Eigen::VectorXd>& v,
+                                  const ControlContext& context);
 
  private:
   struct Impl;
