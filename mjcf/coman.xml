@@ -520,6 +520,23 @@
     <exclude body1="RThighUpLeg" body2="RWrMot2"/>
     <exclude body1="RThighUpLeg" body2="Waist"/>
     <exclude body1="RWrMot2" body2="RWrMot3"/>
+    <!-- Not in the SRDF filter, but overlapping at the zero or home pose: -->
+    <exclude body1="DWYTorso" body2="LShy"/>
+    <exclude body1="DWYTorso" body2="RShy"/>
+    <exclude body1="DWYTorso" body2="Waist"/>
+    <exclude body1="LForearm" body2="LShy"/>
+    <exclude body1="LForearm" body2="LSoftHand"/>
+    <exclude body1="LLowLeg" body2="LSoftHand"/>
+    <exclude body1="LSoftHand" body2="LThighLowLeg"/>
+    <exclude body1="LSoftHand" body2="LThighUpLeg"/>
+    <exclude body1="LThighUpLeg" body2="LWrMot2"/>
+    <exclude body1="LThighUpLeg" body2="LWrMot3"/>
+    <exclude body1="RForearm" body2="RShy"/>
+    <exclude body1="RForearm" body2="RSoftHand"/>
+    <exclude body1="RLowLeg" body2="RSoftHand"/>
+    <exclude body1="RSoftHand" body2="RThighLowLeg"/>
+    <exclude body1="RSoftHand" body2="RThighUpLeg"/>
+    <exclude body1="RThighUpLeg" body2="RWrMot3"/>
   </contact>
   <actuator>
     <motor name="WaistLat" joint="WaistLat" gear="1" ctrllimited="true" ctrlrange="-50 50" forcelimited="true" forcerange="-50 50"/>

@@ -136,9 +136,15 @@ class Writer {
     }
     WriteBody(x, d_.root_link, 2);
     x << "  </worldbody>\n";
-    if (!excludes_.empty()) {
+    if (!excludes_.empty() || !default_excludes_.empty()) {
       x << "  <contact>\n";
       for (const auto& e : excludes_) {
+        x << "    <exclude body1=\"" << XmlEscape(e.first) << "\" body2=\"" << XmlEscape(e.second) << "\"/>\n";
+      }
+      if (!default_excludes_.empty()) {
+        x << "    <!-- Not in the SRDF filter, but overlapping at the zero or home pose: -->\n";
+      }
+      for (const auto& e : default_excludes_) {
         x << "    <exclude body1=\"" << XmlEscape(e.first) << "\" body2=\"" << XmlEscape(e.second) << "\"/>\n";
       }
       x << "  </contact>\n";
@@ -186,7 +192,10 @@ class Writer {
     return x.str();
   }
 
-  const RobotDescription& description() const { return d_; }
+  // Adds exclusions (body name pairs) for bodies found overlapping.
+  void AddDefaultExcludes(const std::vector<std::pair<std::string, std::string>>& pairs) {
+    default_excludes_.insert(default_excludes_.end(), pairs.begin(), pairs.end());
+  }
   std::string free_joint_name() const { return free_joint_; }
   Eigen::Vector3d root_position() const { return X_W_root_.translation(); }
 
@@ -382,6 +391,7 @@ class Writer {
   std::map<std::string, std::string> geom_owner_;                 // body -> F/T body carrying its geoms
   std::map<std::string, std::vector<std::string>> geoms_, sites_;  // body -> elements
   std::vector<std::pair<std::string, std::string>> excludes_;
+  std::vector<std::pair<std::string, std::string>> default_excludes_;
 };
 
 // Lowest z of a geom (box, sphere, cylinder, capsule) at its current pose.
@@ -421,49 +431,75 @@ std::string WriteMjcf(const RobotDescription& description, const MjcfOptions& op
                       std::vector<std::string>* warnings) {
   if (!(options.timestep_s > 0.0)) throw std::runtime_error("timestep must be > 0 s");
   if (!(options.floor_friction > 0.0)) throw std::runtime_error("floor friction must be > 0");
-  Writer w(description, options, warnings);
-  std::string xml = w.Write({}, 0);
-  mjModel* m = LoadMjcfString(xml);  // throws if MuJoCo rejects it
-  if (!options.scene) {
-    mj_deleteModel(m);
-    return xml;
-  }
-
   auto state = description.group_states.find(options.home_state);
-  if (state == description.group_states.end()) {
-    mj_deleteModel(m);
+  if (options.scene && state == description.group_states.end()) {
     throw std::runtime_error("SRDF '" + description.srdf_path + "' has no group_state '" + options.home_state +
                              "' for the scene keyframe: add it or choose another with --home");
   }
+  Writer w(description, options, warnings);
+  mjModel* m = LoadMjcfString(w.Write({}, 0));  // throws if MuJoCo rejects it
   mjData* d = mj_makeData(m);
-  std::vector<double> qpos(m->qpos0, m->qpos0 + m->nq);
-  for (const auto& j : description.joints) {
-    const int id = mj_name2id(m, mjOBJ_JOINT, j.name.c_str());
-    auto v = state->second.find(j.name);
-    double q = v == state->second.end() ? 0.0 : v->second;
-    q = std::min(std::max(q, j.limits.lower), j.limits.upper);
-    qpos[m->jnt_qposadr[id]] = q;
-  }
+
+  // The home pose: joints from the SRDF state, base at identity, z = 0 for now.
+  std::vector<double> home(m->qpos0, m->qpos0 + m->nq);
   int free_adr = -1;
   if (description.floating_base) {
-    const int id = mj_name2id(m, mjOBJ_JOINT, w.free_joint_name().c_str());
-    free_adr = m->jnt_qposadr[id];
+    free_adr = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, w.free_joint_name().c_str())];
     const Eigen::Vector3d p = w.root_position();
     const double pose[7] = {p.x(), p.y(), 0.0, 1.0, 0.0, 0.0, 0.0};
-    std::copy(pose, pose + 7, qpos.begin() + free_adr);
+    std::copy(pose, pose + 7, home.begin() + free_adr);
   }
-  std::copy(qpos.begin(), qpos.end(), d->qpos);
-  mj_kinematics(m, d);
-  double lowest = INFINITY;
-  for (int g = 0; g < m->ngeom; ++g) {
-    if (m->geom_bodyid[g] != 0) lowest = std::min(lowest, LowestPoint(m, d, g));
+  if (state != description.group_states.end()) {
+    for (const auto& j : description.joints) {
+      auto v = state->second.find(j.name);
+      const double q = v == state->second.end() ? 0.0 : v->second;
+      home[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, j.name.c_str())]] =
+          std::min(std::max(q, j.limits.lower), j.limits.upper);
+    }
   }
-  if (free_adr >= 0 && std::isfinite(lowest)) qpos[free_adr + 2] = -lowest;
+
+  // Robot bodies that overlap at the zero pose or at home are excluded from
+  // self-collision, like MoveIt's "Default" reason (the SRDF filter may have
+  // been made for other collision shapes than the primitives used here).
+  std::vector<std::vector<double>> reference_poses = {std::vector<double>(m->qpos0, m->qpos0 + m->nq)};
+  if (state != description.group_states.end()) reference_poses.push_back(home);
+  std::set<std::pair<std::string, std::string>> overlapping;
+  for (const auto& q : reference_poses) {
+    std::copy(q.begin(), q.end(), d->qpos);
+    mj_fwdPosition(m, d);
+    for (int c = 0; c < d->ncon; ++c) {
+      const int b1 = m->geom_bodyid[d->contact[c].geom1];
+      const int b2 = m->geom_bodyid[d->contact[c].geom2];
+      if (b1 == 0 || b2 == 0) continue;
+      std::string n1 = mj_id2name(m, mjOBJ_BODY, b1), n2 = mj_id2name(m, mjOBJ_BODY, b2);
+      if (n2 < n1) std::swap(n1, n2);
+      overlapping.insert({n1, n2});
+    }
+  }
+  for (const auto& p : overlapping) {
+    if (warnings != nullptr) {
+      warnings->push_back("bodies '" + p.first + "' and '" + p.second +
+                          "' overlap at the zero or home pose: their contact is excluded");
+    }
+  }
+  w.AddDefaultExcludes({overlapping.begin(), overlapping.end()});
+
+  std::vector<double> key;
+  if (options.scene) {
+    std::copy(home.begin(), home.end(), d->qpos);
+    mj_kinematics(m, d);
+    double lowest = INFINITY;
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_bodyid[g] != 0) lowest = std::min(lowest, LowestPoint(m, d, g));
+    }
+    if (free_adr >= 0 && std::isfinite(lowest)) home[free_adr + 2] = -lowest;
+    key = home;
+  }
   const int nu = m->nu;
   mj_deleteData(d);
   mj_deleteModel(m);
 
-  xml = w.Write(qpos, nu);
+  const std::string xml = w.Write(key, nu);
   mj_deleteModel(LoadMjcfString(xml));
   return xml;
 }
