@@ -5,7 +5,7 @@
   <option timestep="0.001"/>
   <default>
     <default class="robot">
-      <geom condim="3" friction="1 0.005 0.0001" contype="1" conaffinity="1" rgba="0.6 0.6 0.65 1"/>
+      <geom condim="3" friction="1 0.005 0.0001" solref="0.005 1" contype="1" conaffinity="1" rgba="0.6 0.6 0.65 1"/>
       <site size="0.005" group="3" rgba="1 0.3 0.3 1"/>
     </default>
   </default>

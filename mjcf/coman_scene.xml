@@ -5,13 +5,13 @@
   <option timestep="0.001"/>
   <default>
     <default class="robot">
-      <geom condim="3" friction="1 0.005 0.0001" contype="1" conaffinity="1" rgba="0.6 0.6 0.65 1"/>
+      <geom condim="3" friction="1 0.005 0.0001" solref="0.005 1" contype="1" conaffinity="1" rgba="0.6 0.6 0.65 1"/>
       <site size="0.005" group="3" rgba="1 0.3 0.3 1"/>
     </default>
   </default>
   <worldbody>
     <light name="sun" pos="0 0 3" dir="0 0 -1" directional="true"/>
-    <geom name="floor" type="plane" size="10 10 0.1" condim="3" friction="1 0.005 0.0001" rgba="0.8 0.8 0.8 1"/>
+    <geom name="floor" type="plane" size="10 10 0.1" condim="3" friction="1 0.005 0.0001" solref="0.005 1" rgba="0.8 0.8 0.8 1"/>
     <body name="Waist" pos="0 0 0.5168" childclass="robot">
       <freejoint name="reference"/>
       <inertial pos="-0.026391145 -0.00058216364 0.052632312" mass="1.8008695" fullinertia="0.0051032982 0.006241636 0.0024517762 -5.7170981e-05 0.0016920543 1.7225949e-05"/>

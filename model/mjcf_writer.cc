@@ -124,7 +124,8 @@ class Writer {
     x << "  <option timestep=\"" << Num(o_.timestep_s) << "\"/>\n";
     x << "  <default>\n"
       << "    <default class=\"robot\">\n"
-      << "      <geom condim=\"3\" friction=\"1 0.005 0.0001\" contype=\"1\" conaffinity=\"1\" rgba=\"0.6 0.6 0.65 1\"/>\n"
+      << "      <geom condim=\"3\" friction=\"1 0.005 0.0001\" solref=\"" << Num(o_.contact_timeconst_s)
+      << " 1\" contype=\"1\" conaffinity=\"1\" rgba=\"0.6 0.6 0.65 1\"/>\n"
       << "      <site size=\"0.005\" group=\"3\" rgba=\"1 0.3 0.3 1\"/>\n"
       << "    </default>\n"
       << "  </default>\n";
@@ -132,7 +133,7 @@ class Writer {
     if (o_.scene) {
       x << "    <light name=\"sun\" pos=\"0 0 3\" dir=\"0 0 -1\" directional=\"true\"/>\n";
       x << "    <geom name=\"floor\" type=\"plane\" size=\"10 10 0.1\" condim=\"3\" friction=\""
-        << Num(o_.floor_friction) << " 0.005 0.0001\" rgba=\"0.8 0.8 0.8 1\"/>\n";
+        << Num(o_.floor_friction) << " 0.005 0.0001\" solref=\"" << Num(o_.contact_timeconst_s) << " 1\" rgba=\"0.8 0.8 0.8 1\"/>\n";
     }
     WriteBody(x, d_.root_link, 2);
     x << "  </worldbody>\n";
@@ -431,6 +432,9 @@ std::string WriteMjcf(const RobotDescription& description, const MjcfOptions& op
                       std::vector<std::string>* warnings) {
   if (!(options.timestep_s > 0.0)) throw std::runtime_error("timestep must be > 0 s");
   if (!(options.floor_friction > 0.0)) throw std::runtime_error("floor friction must be > 0");
+  if (!(options.contact_timeconst_s >= 2.0 * options.timestep_s)) {
+    throw std::runtime_error("contact time constant must be at least 2 timesteps (MuJoCo's stability limit)");
+  }
   auto state = description.group_states.find(options.home_state);
   if (options.scene && state == description.group_states.end()) {
     throw std::runtime_error("SRDF '" + description.srdf_path + "' has no group_state '" + options.home_state +

@@ -14,9 +14,13 @@
 // - A <site> at every link (at the body origin for body links, at X_BF on the
 //   nearest body ancestor for massless fixed links), named after the link.
 // - Collision geoms from URDF box / sphere / cylinder, in default class
-//   "robot" (condim 3, friction 1); meshes are skipped with a warning.
+//   "robot" (condim 3, friction 1, solref options.contact_timeconst_s);
+//   meshes are skipped with a warning.
 //   Self-collision filter: <exclude> for every SRDF disable_collisions pair and
-//   every URDF parent-child pair (mapped to the bodies holding their geoms).
+//   every URDF parent-child pair (mapped to the bodies holding their geoms),
+//   and for every pair of bodies that overlap at the zero pose or at the home
+//   state (MoveIt's "Default" reason; the SRDF filter may have been computed
+//   for other shapes), each reported as a warning.
 // - Force/torque sensors "<frame>_force" / "<frame>_torque" for each SRDF
 //   force_torque_frames entry. MuJoCo force/torque sensors measure the
 //   interaction between the site's body and its parent body (cfrc_int: the
@@ -56,6 +60,10 @@ struct MjcfOptions {
   std::string imu_frame = "imu_link";  // link that carries the IMU, if present
   double timestep_s = 0.001;           // <option timestep>, > 0
   double floor_friction = 1.0;         // sliding friction of the floor, > 0
+  // Contact time constant (solref "t 1") of robot geoms and floor, >= 2 timesteps.
+  // MuJoCo's default 0.02 s lets a loaded COMAN foot tilt 0.02 rad into the
+  // floor; 0.005 s keeps it under 0.002 rad.
+  double contact_timeconst_s = 0.005;
   // Paths written in the header comment (as the user typed them); empty means
   // description.urdf_path / srdf_path.
   std::string urdf_display;

@@ -15,7 +15,8 @@ namespace {
 
 const char* kUsage =
     "usage: wbc-urdf2mjcf URDF [--srdf SRDF] [--scene] [--home STATE] [--imu LINK]\n"
-    "                     [--timestep S] [--floor-friction MU] -o OUT.xml\n"
+    "                     [--timestep S] [--floor-friction MU] [--contact-timeconst S]\n"
+    "                     -o OUT.xml\n"
     "\n"
     "Writes the MuJoCo MJCF of a URDF robot: bodies, joints (range, damping),\n"
     "inertials, primitive collision geoms (meshes are skipped), a site at every\n"
@@ -30,6 +31,7 @@ const char* kUsage =
     "  --imu LINK           link that carries the IMU (default: imu_link)\n"
     "  --timestep S         simulation time step in s (default: 0.001)\n"
     "  --floor-friction MU  floor sliding friction (default: 1)\n"
+    "  --contact-timeconst S  contact solref time constant in s (default: 0.005)\n"
     "  -o OUT.xml           output file (required)\n"
     "  -h, --help           this text\n"
     "\n"
@@ -72,6 +74,8 @@ int main(int argc, char** argv) {
         options.timestep_s = ParseNumber(a, value());
       } else if (a == "--floor-friction") {
         options.floor_friction = ParseNumber(a, value());
+      } else if (a == "--contact-timeconst") {
+        options.contact_timeconst_s = ParseNumber(a, value());
       } else if (a == "-o" || a == "--output") {
         out = value();
       } else if (!a.empty() && a[0] == '-') {
