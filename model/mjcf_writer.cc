@@ -437,6 +437,10 @@ std::string WriteMjcf(const RobotDescription& description, const MjcfOptions& op
   }
   auto state = description.group_states.find(options.home_state);
   if (options.scene && state == description.group_states.end()) {
+    if (description.srdf_path.empty()) {
+      throw std::runtime_error("a scene needs the SRDF group_state '" + options.home_state +
+                               "' for its keyframe, and no SRDF was given (--srdf)");
+    }
     throw std::runtime_error("SRDF '" + description.srdf_path + "' has no group_state '" + options.home_state +
                              "' for the scene keyframe: add it or choose another with --home");
   }

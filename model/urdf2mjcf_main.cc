@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
     if (urdf.empty()) throw std::invalid_argument("no URDF given");
     if (out.empty()) throw std::invalid_argument("no output file given (-o OUT.xml)");
   } catch (const std::exception& e) {
-    std::cerr << "wbc-urdf2mjcf: " << e.what() << "\n\n" << kUsage;
+    std::cerr << "wbc-urdf2mjcf: " << e.what() << " (run wbc-urdf2mjcf --help)\n";
     return 2;
   }
 
