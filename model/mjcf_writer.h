@@ -35,6 +35,12 @@
 //       sole): a massless body welded to B at the sensor pose is created, named
 //       after the frame; it carries B's collision geoms (same world pose), so
 //       the sensors see the contact wrench only and B's mass stays above.
+//       (So COMAN's sole geoms belong to bodies l_leg_ft / r_leg_ft, not to
+//       LFoot / RFoot.)
+//   Sign: the reading is the wrench the parent applies to the site's body.
+//   For a contact sensor (ankle) the wrench the environment applies to the
+//   robot is minus the reading (+z up when standing); an arm sensor reads
+//   +(distal weight) up.
 // - An IMU (gyro "<imu>_gyro", accelerometer "<imu>_accelerometer", framequat
 //   "<imu>_quat") at the site of options.imu_frame when that link exists.
 // - One <motor> per actuated joint, URDF order, name = joint name, gear 1,
