@@ -1,1 +1,18 @@
-# sim: filled in by its issue.
+# sim/: wbc-sim, the MuJoCo process speaking the wbc LCM protocol.
+# wbc_sim holds the network-free parts (scene, PD law, state building,
+# command checking, watchdog); wbc-sim adds the LCM loop.
+add_library(wbc_sim
+  command_check.cc
+  command_inbox.cc
+  command_supervisor.cc
+  pd_law.cc
+  sim_options.cc
+  sim_scene.cc
+  state_builder.cc
+)
+target_link_libraries(wbc_sim PUBLIC wbc_model wbc_lcmtypes wbc::lcm wbc::mujoco)
+# Default --model / --urdf paths are relative to the source tree.
+target_compile_definitions(wbc_sim PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(wbc-sim wbc_sim_main.cc)
+target_link_libraries(wbc-sim PRIVATE wbc_sim)

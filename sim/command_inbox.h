@@ -1,0 +1,64 @@
+#pragma once
+// The receiving end of <prefix>COMMAND, without the network: decodes a raw
+// LCM payload, checks it (CheckCommand) and hands accepted commands to the
+// CommandSupervisor. A rejected payload changes nothing that is applied.
+
+#include <cstdint>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "sim/command_supervisor.h"
+#include "wbc/joint_command_t.hpp"
+
+namespace wbc::sim {
+
+class CommandInbox {
+ public:
+  // joint_names: the bus order; both arguments must outlive the inbox.
+  CommandInbox(const std::vector<std::string>& joint_names,
+               CommandSupervisor* supervisor);
+
+  // Context of the payloads handled next: the sim time (us) and the measured
+  // joint positions q (n x 1, rad), which must stay valid until the next call.
+  void SetNow(int64_t now_us, const double* q) {
+    now_us_ = now_us;
+    q_ = q;
+  }
+  // Lockstep: answered() becomes true when a decodable command with
+  // state_seq == state_seq arrives (accepted or not: the sender answered).
+  void ExpectAnswerTo(int64_t state_seq) {
+    expected_state_seq_ = state_seq;
+    answered_ = false;
+  }
+  bool answered() const { return answered_; }
+
+  struct Result {
+    bool accepted = false;
+    // The rejection reason when this problem was not seen before (report it
+    // once), else nullptr. Points into the inbox; valid until destroyed.
+    const std::string* new_problem = nullptr;
+  };
+  // Handles one payload of `size` bytes. Allocates only for a problem not
+  // seen before. Throws nothing but std::bad_alloc.
+  Result HandlePayload(const void* data, int size);
+
+  int64_t received() const { return received_; }
+  int64_t rejected() const { return rejected_; }
+  // The last decoded command (valid or not).
+  const wbc::joint_command_t& last_command() const { return cmd_; }
+
+ private:
+  const std::vector<std::string>& joint_names_;
+  CommandSupervisor* supervisor_;
+  wbc::joint_command_t cmd_;
+  std::set<std::string> reported_;
+  int64_t now_us_ = 0;
+  const double* q_ = nullptr;
+  int64_t expected_state_seq_ = -1;
+  bool answered_ = false;
+  int64_t received_ = 0;
+  int64_t rejected_ = 0;
+};
+
+}  // namespace wbc::sim

@@ -1,0 +1,118 @@
+#include "sim/command_supervisor.h"
+
+#include <stdexcept>
+#include <utility>
+
+namespace wbc::sim {
+
+const char* SupervisorModeName(SupervisorMode mode) noexcept {
+  switch (mode) {
+    case SupervisorMode::kStartup: return "startup";
+    case SupervisorMode::kTrack: return "track";
+    case SupervisorMode::kHold: return "hold";
+    case SupervisorMode::kDamp: return "damp";
+    case SupervisorMode::kExpiredHold: return "expired-hold";
+    case SupervisorMode::kExpiredDamp: return "expired-damp";
+  }
+  return "unknown";
+}
+
+CommandSupervisor::CommandSupervisor(SupervisorConfig config)
+    : config_(std::move(config)) {
+  const std::size_t n = config_.home_q.size();
+  if (config_.default_kp.size() != n || config_.default_kd.size() != n)
+    throw std::invalid_argument(
+        "CommandSupervisor: home_q, default_kp, default_kd must have one entry "
+        "per joint");
+  if (config_.expiry_us <= 0 || config_.damp_after_us < 0)
+    throw std::invalid_argument(
+        "CommandSupervisor: command expiry must be > 0 and damp-after >= 0");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(config_.default_kp[i] >= 0.0) || !(config_.default_kd[i] >= 0.0))
+      throw std::invalid_argument("CommandSupervisor: default gains must be >= 0");
+  }
+  reference_.Resize(static_cast<int>(n));
+  reference_.q_ref = config_.home_q;
+  reference_.kp = config_.default_kp;
+  reference_.kd = config_.default_kd;
+  have_position_ref_ = true;
+}
+
+void CommandSupervisor::SetPositionReference(const double* q) noexcept {
+  for (int i = 0; i < reference_.size(); ++i) reference_.q_ref[i] = q[i];
+  have_position_ref_ = true;
+}
+
+void CommandSupervisor::Accept(const wbc::joint_command_t& cmd, int64_t now_us,
+                               const double* q_measured) noexcept {
+  const int n = reference_.size();
+  last_accept_us_ = now_us;
+  if (mode_ == SupervisorMode::kStartup) have_position_ref_ = false;
+  switch (cmd.mode) {
+    case wbc::joint_command_t::MODE_TRACK:
+      mode_ = SupervisorMode::kTrack;
+      for (int i = 0; i < n; ++i) {
+        reference_.q_ref[i] = cmd.q_ref[i];
+        reference_.qd_ref[i] = cmd.qd_ref[i];
+        reference_.tau_ff[i] = cmd.tau_ff[i];
+        reference_.kp[i] = cmd.kp[i];
+        reference_.kd[i] = cmd.kd[i];
+      }
+      have_position_ref_ = true;
+      break;
+    case wbc::joint_command_t::MODE_HOLD:
+      mode_ = SupervisorMode::kHold;
+      if (!have_position_ref_) SetPositionReference(q_measured);
+      for (int i = 0; i < n; ++i) {
+        reference_.qd_ref[i] = 0.0;
+        reference_.tau_ff[i] = 0.0;
+        reference_.kp[i] = cmd.kp[i];
+        reference_.kd[i] = cmd.kd[i];
+      }
+      break;
+    default:  // MODE_DAMP; CheckCommand() rejected every other mode
+      mode_ = SupervisorMode::kDamp;
+      have_position_ref_ = false;
+      for (int i = 0; i < n; ++i) {
+        reference_.q_ref[i] = q_measured[i];
+        reference_.qd_ref[i] = 0.0;
+        reference_.tau_ff[i] = 0.0;
+        reference_.kp[i] = 0.0;
+        reference_.kd[i] = cmd.kd[i];
+      }
+      break;
+  }
+}
+
+const JointReference& CommandSupervisor::Update(int64_t now_us,
+                                                const double* q_measured) noexcept {
+  if (mode_ == SupervisorMode::kStartup) return reference_;
+  const int n = reference_.size();
+  const int64_t age_us = now_us - last_accept_us_;
+  if (age_us <= config_.expiry_us) return reference_;
+
+  if (mode_ == SupervisorMode::kTrack || mode_ == SupervisorMode::kHold ||
+      mode_ == SupervisorMode::kDamp) {
+    ++expired_periods_;
+    const bool was_damping = mode_ == SupervisorMode::kDamp;
+    if (!have_position_ref_) SetPositionReference(q_measured);
+    for (int i = 0; i < n; ++i) {
+      reference_.qd_ref[i] = 0.0;
+      reference_.tau_ff[i] = 0.0;
+      if (reference_.kd[i] == 0.0) reference_.kd[i] = config_.default_kd[i];
+      if (!was_damping && reference_.kp[i] == 0.0) reference_.kp[i] = config_.default_kp[i];
+    }
+    mode_ = was_damping ? SupervisorMode::kExpiredDamp : SupervisorMode::kExpiredHold;
+    if (was_damping) {
+      for (int i = 0; i < n; ++i) reference_.kp[i] = 0.0;
+    }
+  }
+  if (mode_ == SupervisorMode::kExpiredHold &&
+      age_us > config_.expiry_us + config_.damp_after_us) {
+    mode_ = SupervisorMode::kExpiredDamp;
+    for (int i = 0; i < n; ++i) reference_.kp[i] = 0.0;
+  }
+  return reference_;
+}
+
+}  // namespace wbc::sim

@@ -1,0 +1,79 @@
+#pragma once
+// The sim's command watchdog: which joint reference the PD law tracks, given
+// the accepted commands and their age in simulated time.
+//
+//   no command yet ........ kStartup: hold the home pose, default gains
+//   MODE_TRACK ............ kTrack: the command's q_ref, qd_ref, tau_ff, kp, kd
+//   MODE_HOLD ............. kHold: the last accepted position reference (the
+//                           measured position when there is none), qd_ref 0,
+//                           tau_ff 0, the command's kp, kd
+//   MODE_DAMP ............. kDamp: kp 0, qd_ref 0, tau_ff 0, the command's kd
+//   age > expiry .......... kExpiredHold: PD to the position reference in
+//                           force (measured position if none), qd_ref 0,
+//                           tau_ff 0, the last gains (default gains for a
+//                           joint whose last kp, kd was 0)
+//   age > expiry + damp ... kExpiredDamp: kp 0, kd as in kExpiredHold
+// A command that expires while in kDamp stays damping (it never re-stiffens).
+// A new accepted command ends an expired period. Age = now - the sim time at
+// which the last command was accepted.
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/pd_law.h"
+#include "wbc/joint_command_t.hpp"
+
+namespace wbc::sim {
+
+struct SupervisorConfig {
+  int64_t expiry_us = 50000;       // command expiry, simulated us, > 0
+  int64_t damp_after_us = 500000;  // hold time after expiry before damping, us, >= 0
+  std::vector<double> home_q;      // startup position reference, rad (n x 1)
+  std::vector<double> default_kp;  // startup / fallback gains, N m/rad (n x 1)
+  std::vector<double> default_kd;  // N m s/rad (n x 1)
+};
+
+enum class SupervisorMode {
+  kStartup,
+  kTrack,
+  kHold,
+  kDamp,
+  kExpiredHold,
+  kExpiredDamp,
+};
+
+const char* SupervisorModeName(SupervisorMode mode) noexcept;
+
+class CommandSupervisor {
+ public:
+  // Throws std::invalid_argument when the arrays differ in size or a time or
+  // gain is out of range.
+  explicit CommandSupervisor(SupervisorConfig config);
+
+  // Takes a command that CheckCommand() accepted, received at now_us.
+  // q_measured (n x 1): the current joint positions, rad.
+  // No allocation.
+  void Accept(const wbc::joint_command_t& cmd, int64_t now_us,
+              const double* q_measured) noexcept;
+
+  // Advances the watchdog to now_us (non-decreasing) and returns the
+  // reference to apply this step. No allocation.
+  const JointReference& Update(int64_t now_us, const double* q_measured) noexcept;
+
+  SupervisorMode mode() const { return mode_; }
+  const JointReference& reference() const { return reference_; }
+  // Number of times a command expired (entries into kExpiredHold/Damp).
+  int64_t expired_periods() const { return expired_periods_; }
+
+ private:
+  void SetPositionReference(const double* q) noexcept;
+
+  SupervisorConfig config_;
+  JointReference reference_;
+  SupervisorMode mode_ = SupervisorMode::kStartup;
+  bool have_position_ref_ = false;  // reference_.q_ref is a position to hold
+  int64_t last_accept_us_ = 0;
+  int64_t expired_periods_ = 0;
+};
+
+}  // namespace wbc::sim

@@ -1,0 +1,128 @@
+#include "sim/sim_options.h"
+
+#include <cmath>
+#include <cstdlib>
+
+#ifndef WBC_SOURCE_DIR
+#error "WBC_SOURCE_DIR must be defined (the repository root)"
+#endif
+
+namespace wbc::sim {
+namespace {
+
+double ParseNumber(const std::string& option, const std::string& text, double min,
+                   bool min_inclusive) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value))
+    throw UsageError(option + ": expected a number, got '" + text + "'");
+  if (min_inclusive ? value < min : value <= min)
+    throw UsageError(option + ": expected a number " + (min_inclusive ? ">= " : "> ") +
+                     std::to_string(min) + ", got " + text);
+  return value;
+}
+
+}  // namespace
+
+SimOptions ParseSimOptions(const std::vector<std::string>& args) {
+  SimOptions o;
+  o.model_path = std::string(WBC_SOURCE_DIR) + "/mjcf/coman_scene.xml";
+  o.urdf_path = std::string(WBC_SOURCE_DIR) + "/model/coman/coman.urdf";
+  int modes = 0;
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    std::string option = args[k];
+    std::string value;
+    bool has_inline_value = false;
+    const auto eq = option.find('=');
+    if (option.rfind("--", 0) == 0 && eq != std::string::npos) {
+      value = option.substr(eq + 1);
+      option = option.substr(0, eq);
+      has_inline_value = true;
+    }
+    const auto next = [&]() -> std::string {
+      if (has_inline_value) return value;
+      if (k + 1 >= args.size()) throw UsageError(option + ": expects a value");
+      return args[++k];
+    };
+    const auto flag = [&]() {
+      if (has_inline_value) throw UsageError(option + ": takes no value");
+    };
+    if (option == "--help" || option == "-h") {
+      flag();
+      o.help = true;
+    } else if (option == "--realtime") {
+      flag();
+      o.mode = StepMode::kRealtime;
+      ++modes;
+    } else if (option == "--fast") {
+      flag();
+      o.mode = StepMode::kFast;
+      ++modes;
+    } else if (option == "--lockstep") {
+      flag();
+      o.mode = StepMode::kLockstep;
+      ++modes;
+    } else if (option == "--model") {
+      o.model_path = next();
+    } else if (option == "--urdf") {
+      o.urdf_path = next();
+    } else if (option == "--lcm-url") {
+      o.lcm_url = next();
+    } else if (option == "--channel-prefix") {
+      o.channel_prefix = next();
+    } else if (option == "--duration") {
+      o.duration_s = ParseNumber(option, next(), 0.0, true);
+    } else if (option == "--lockstep-timeout-ms") {
+      o.lockstep_timeout_ms = ParseNumber(option, next(), 0.0, false);
+    } else if (option == "--command-expiry-ms") {
+      o.command_expiry_ms = ParseNumber(option, next(), 0.0, false);
+    } else if (option == "--damp-after-ms") {
+      o.damp_after_ms = ParseNumber(option, next(), 0.0, true);
+    } else if (option == "--hold-kp") {
+      o.hold_kp_large = ParseNumber(option, next(), 0.0, true);
+    } else if (option == "--hold-kd") {
+      o.hold_kd_large = ParseNumber(option, next(), 0.0, true);
+    } else if (option == "--hold-kp-small") {
+      o.hold_kp_small = ParseNumber(option, next(), 0.0, true);
+    } else if (option == "--hold-kd-small") {
+      o.hold_kd_small = ParseNumber(option, next(), 0.0, true);
+    } else {
+      throw UsageError("unknown option '" + args[k] + "'");
+    }
+  }
+  if (modes > 1)
+    throw UsageError("choose one of --realtime, --fast, --lockstep");
+  return o;
+}
+
+std::string SimUsage() {
+  return
+      "usage: wbc-sim [options]\n"
+      "MuJoCo simulation of COMAN speaking the wbc LCM protocol: publishes\n"
+      "<prefix>STATE (wbc.robot_state_t) every step, applies <prefix>COMMAND\n"
+      "(wbc.joint_command_t) with a saturated joint PD + feed-forward law.\n"
+      "\n"
+      "  --model PATH              MJCF scene (default: <source>/mjcf/coman_scene.xml)\n"
+      "  --urdf PATH               URDF giving the bus joint order\n"
+      "                            (default: <source>/model/coman/coman.urdf)\n"
+      "  --realtime                step at the wall-clock rate (default)\n"
+      "  --fast                    step as fast as possible\n"
+      "  --lockstep                publish state, wait for the command answering it\n"
+      "                            (joint_command_t.state_seq), then step\n"
+      "  --lockstep-timeout-ms MS  wall time to wait per state before stepping on\n"
+      "                            the last reference (default 100)\n"
+      "  --command-expiry-ms MS    a command older than this (sim time) is\n"
+      "                            replaced by a position hold (default 50)\n"
+      "  --damp-after-ms MS        hold this long after expiry, then damp (kp = 0)\n"
+      "                            (default 500)\n"
+      "  --hold-kp, --hold-kd      default gains of joints above 10 N m (300, 5)\n"
+      "  --hold-kp-small, --hold-kd-small\n"
+      "                            default gains of the other joints (20, 0.5)\n"
+      "  --lcm-url URL             (default udpm://239.255.76.67:7667?ttl=0)\n"
+      "  --channel-prefix PREFIX   channel name prefix (default WBC_)\n"
+      "  --duration SECONDS        simulated time to run; 0 = until SIGINT/SIGTERM\n"
+      "                            (default 0)\n"
+      "  --help                    this text\n";
+}
+
+}  // namespace wbc::sim

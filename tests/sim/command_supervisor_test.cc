@@ -1,0 +1,180 @@
+#include "sim/command_supervisor.h"
+
+#include <catch2/catch.hpp>
+
+#include <limits>
+#include <vector>
+
+#include "lcmtypes/lcm_codec.h"
+#include "sim/command_inbox.h"
+#include "tests/sim/sim_test_util.h"
+
+namespace wbc::sim {
+namespace {
+
+const std::vector<std::string> kNames = {"a", "b", "c"};
+
+SupervisorConfig Config() {
+  SupervisorConfig c;
+  c.expiry_us = 50000;
+  c.damp_after_us = 500000;
+  c.home_q = {0.1, 0.2, 0.3};
+  c.default_kp = {300.0, 300.0, 20.0};
+  c.default_kd = {5.0, 5.0, 0.5};
+  return c;
+}
+
+TEST_CASE("Supervisor holds home with default gains before any command", "[sim][watchdog]") {
+  CommandSupervisor s(Config());
+  const std::vector<double> q = {0.0, 0.0, 0.0};
+  for (int64_t t : {int64_t{0}, int64_t{1000000}, int64_t{100000000}}) {
+    const JointReference& r = s.Update(t, q.data());
+    CHECK(s.mode() == SupervisorMode::kStartup);
+    CHECK(r.q_ref == Config().home_q);
+    CHECK(r.kp == Config().default_kp);
+    CHECK(r.kd == Config().default_kd);
+  }
+  CHECK(s.expired_periods() == 0);
+}
+
+TEST_CASE("Supervisor: track, then expiry -> hold -> damp in sim time", "[sim][watchdog]") {
+  CommandSupervisor s(Config());
+  const std::vector<double> q = {0.05, 0.06, 0.07};
+  auto cmd = test::MakeCommand(kNames, 0.5, 100.0, 2.0);
+  cmd.tau_ff = {1.0, 2.0, 3.0};
+  cmd.qd_ref = {0.1, 0.1, 0.1};
+  s.Accept(cmd, 1000000, q.data());
+
+  // Fresh: the command as sent, up to and including the expiry age.
+  for (int64_t t : {int64_t{1000000}, int64_t{1050000}}) {
+    const JointReference& r = s.Update(t, q.data());
+    CHECK(s.mode() == SupervisorMode::kTrack);
+    CHECK(r.q_ref == cmd.q_ref);
+    CHECK(r.tau_ff == cmd.tau_ff);
+    CHECK(r.kp == cmd.kp);
+  }
+  // Just older than the expiry: hold the last commanded position, gains kept.
+  const JointReference& hold = s.Update(1050001, q.data());
+  CHECK(s.mode() == SupervisorMode::kExpiredHold);
+  CHECK(hold.q_ref == cmd.q_ref);
+  CHECK(hold.qd_ref == std::vector<double>(3, 0.0));
+  CHECK(hold.tau_ff == std::vector<double>(3, 0.0));
+  CHECK(hold.kp == cmd.kp);
+  CHECK(hold.kd == cmd.kd);
+  CHECK(s.expired_periods() == 1);
+  // Still holding until expiry + damp_after.
+  s.Update(1550000, q.data());
+  CHECK(s.mode() == SupervisorMode::kExpiredHold);
+  // Then damping only.
+  const JointReference& damp = s.Update(1550001, q.data());
+  CHECK(s.mode() == SupervisorMode::kExpiredDamp);
+  CHECK(damp.kp == std::vector<double>(3, 0.0));
+  CHECK(damp.kd == cmd.kd);
+  CHECK(damp.tau_ff == std::vector<double>(3, 0.0));
+  s.Update(9000000, q.data());
+  CHECK(s.mode() == SupervisorMode::kExpiredDamp);
+  CHECK(s.expired_periods() == 1);
+
+  // A new command ends the expired period; a second expiry counts again.
+  s.Accept(cmd, 9000000, q.data());
+  CHECK(s.Update(9000000, q.data()).kp == cmd.kp);
+  CHECK(s.mode() == SupervisorMode::kTrack);
+  s.Update(9060000, q.data());
+  CHECK(s.mode() == SupervisorMode::kExpiredHold);
+  CHECK(s.expired_periods() == 2);
+}
+
+TEST_CASE("Supervisor: expired hold falls back to default gains where kp was 0",
+          "[sim][watchdog]") {
+  CommandSupervisor s(Config());
+  const std::vector<double> q = {0.0, 0.0, 0.0};
+  auto cmd = test::MakeCommand(kNames, 0.4, 0.0, 0.0);  // pure torque command
+  cmd.tau_ff = {5.0, 5.0, 1.0};
+  s.Accept(cmd, 0, q.data());
+  const JointReference& r = s.Update(60000, q.data());
+  CHECK(s.mode() == SupervisorMode::kExpiredHold);
+  CHECK(r.kp == Config().default_kp);
+  CHECK(r.kd == Config().default_kd);
+  CHECK(r.q_ref == cmd.q_ref);
+  CHECK(r.tau_ff == std::vector<double>(3, 0.0));
+}
+
+TEST_CASE("Supervisor: MODE_HOLD keeps the last position, MODE_DAMP zeroes kp",
+          "[sim][watchdog]") {
+  CommandSupervisor s(Config());
+  const std::vector<double> q = {0.01, 0.02, 0.03};
+  SECTION("hold as the first command holds the measured position") {
+    auto hold = test::MakeCommand(kNames, 9.0, 80.0, 1.0);
+    hold.mode = wbc::joint_command_t::MODE_HOLD;
+    s.Accept(hold, 0, q.data());
+    const JointReference& r = s.Update(0, q.data());
+    CHECK(s.mode() == SupervisorMode::kHold);
+    CHECK(r.q_ref == q);
+    CHECK(r.kp == hold.kp);
+  }
+  SECTION("hold after track keeps the tracked position, ignores its own q_ref") {
+    s.Accept(test::MakeCommand(kNames, 0.5), 0, q.data());
+    auto hold = test::MakeCommand(kNames, 9.0, 80.0, 1.0);
+    hold.mode = wbc::joint_command_t::MODE_HOLD;
+    hold.tau_ff = {3.0, 3.0, 3.0};
+    s.Accept(hold, 1000, q.data());
+    const JointReference& r = s.Update(1000, q.data());
+    CHECK(r.q_ref == std::vector<double>(3, 0.5));
+    CHECK(r.tau_ff == std::vector<double>(3, 0.0));
+    CHECK(r.kp == hold.kp);
+  }
+  SECTION("damp, and its expiry keeps damping") {
+    auto damp = test::MakeCommand(kNames, 0.5, 80.0, 3.0);
+    damp.mode = wbc::joint_command_t::MODE_DAMP;
+    s.Accept(damp, 0, q.data());
+    CHECK(s.Update(0, q.data()).kp == std::vector<double>(3, 0.0));
+    CHECK(s.reference().kd == damp.kd);
+    s.Update(100000, q.data());
+    CHECK(s.mode() == SupervisorMode::kExpiredDamp);
+    CHECK(s.reference().kp == std::vector<double>(3, 0.0));
+    CHECK(s.expired_periods() == 1);
+  }
+}
+
+TEST_CASE("Inbox: rejected payloads change nothing that is applied", "[sim][watchdog]") {
+  CommandSupervisor s(Config());
+  CommandInbox inbox(kNames, &s);
+  const std::vector<double> q = {0.0, 0.0, 0.0};
+  inbox.SetNow(0, q.data());
+  std::vector<uint8_t> bytes;
+
+  auto good = test::MakeCommand(kNames, 0.5, 100.0, 2.0);
+  REQUIRE(wbc::lcmtypes::EncodeMessage(good, &bytes) > 0);
+  REQUIRE(inbox.HandlePayload(bytes.data(), static_cast<int>(bytes.size())).accepted);
+  const JointReference before = s.Update(0, q.data());
+
+  inbox.SetNow(10000, q.data());
+  auto nan = test::MakeCommand(kNames, 0.9, 10.0, 1.0);
+  nan.tau_ff[1] = std::numeric_limits<double>::quiet_NaN();
+  REQUIRE(wbc::lcmtypes::EncodeMessage(nan, &bytes) > 0);
+  auto first = inbox.HandlePayload(bytes.data(), static_cast<int>(bytes.size()));
+  CHECK_FALSE(first.accepted);
+  REQUIRE(first.new_problem != nullptr);
+  // The same problem again is not reported a second time.
+  CHECK(inbox.HandlePayload(bytes.data(), static_cast<int>(bytes.size())).new_problem == nullptr);
+
+  auto reordered = test::MakeCommand({"b", "a", "c"}, 0.9, 10.0, 1.0);
+  REQUIRE(wbc::lcmtypes::EncodeMessage(reordered, &bytes) > 0);
+  CHECK(inbox.HandlePayload(bytes.data(), static_cast<int>(bytes.size())).new_problem != nullptr);
+  const uint8_t garbage[] = {1, 2, 3, 4, 5, 6, 7, 8, 9};
+  CHECK_FALSE(inbox.HandlePayload(garbage, sizeof(garbage)).accepted);
+
+  const JointReference& after = s.Update(10000, q.data());
+  CHECK(s.mode() == SupervisorMode::kTrack);
+  CHECK(after.q_ref == before.q_ref);
+  CHECK(after.tau_ff == before.tau_ff);
+  CHECK(after.kp == before.kp);
+  CHECK(inbox.received() == 5);
+  CHECK(inbox.rejected() == 4);
+  // Rejected commands do not refresh the watchdog: the good one expires.
+  s.Update(50001, q.data());
+  CHECK(s.mode() == SupervisorMode::kExpiredHold);
+}
+
+}  // namespace
+}  // namespace wbc::sim

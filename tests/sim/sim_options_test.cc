@@ -1,0 +1,55 @@
+#include "sim/sim_options.h"
+
+#include <catch2/catch.hpp>
+
+namespace wbc::sim {
+namespace {
+
+TEST_CASE("Options: defaults", "[sim][options]") {
+  const SimOptions o = ParseSimOptions({});
+  CHECK(o.mode == StepMode::kRealtime);
+  CHECK(o.lcm_url == "udpm://239.255.76.67:7667?ttl=0");
+  CHECK(o.channel_prefix == "WBC_");
+  CHECK(o.duration_s == 0.0);
+  CHECK(o.lockstep_timeout_ms == 100.0);
+  CHECK(o.command_expiry_ms == 50.0);
+  CHECK(o.damp_after_ms == 500.0);
+  CHECK(o.hold_kp_large == 300.0);
+  CHECK(o.hold_kd_small == 0.5);
+  CHECK(o.model_path.find("mjcf/coman_scene.xml") != std::string::npos);
+  CHECK_FALSE(o.help);
+}
+
+TEST_CASE("Options: values, both spellings", "[sim][options]") {
+  const SimOptions o = ParseSimOptions(
+      {"--lockstep", "--duration", "0.2", "--lcm-url=memq://", "--channel-prefix", "X_",
+       "--lockstep-timeout-ms", "30", "--command-expiry-ms=20", "--damp-after-ms", "0",
+       "--hold-kp", "100", "--hold-kd-small", "0.1", "--model", "/tmp/a.xml"});
+  CHECK(o.mode == StepMode::kLockstep);
+  CHECK(o.duration_s == 0.2);
+  CHECK(o.lcm_url == "memq://");
+  CHECK(o.channel_prefix == "X_");
+  CHECK(o.lockstep_timeout_ms == 30.0);
+  CHECK(o.command_expiry_ms == 20.0);
+  CHECK(o.damp_after_ms == 0.0);
+  CHECK(o.hold_kp_large == 100.0);
+  CHECK(o.hold_kd_small == 0.1);
+  CHECK(o.model_path == "/tmp/a.xml");
+  CHECK(ParseSimOptions({"--fast"}).mode == StepMode::kFast);
+  CHECK(ParseSimOptions({"--help"}).help);
+}
+
+TEST_CASE("Options: bad command lines throw UsageError", "[sim][options]") {
+  CHECK_THROWS_AS(ParseSimOptions({"--bogus"}), UsageError);
+  CHECK_THROWS_AS(ParseSimOptions({"--fast", "--lockstep"}), UsageError);
+  CHECK_THROWS_AS(ParseSimOptions({"--duration"}), UsageError);
+  CHECK_THROWS_AS(ParseSimOptions({"--duration", "-1"}), UsageError);
+  CHECK_THROWS_AS(ParseSimOptions({"--duration", "1s"}), UsageError);
+  CHECK_THROWS_AS(ParseSimOptions({"--command-expiry-ms", "0"}), UsageError);
+  CHECK_THROWS_AS(ParseSimOptions({"--hold-kp", "nan"}), UsageError);
+  CHECK_THROWS_AS(ParseSimOptions({"--fast=1"}), UsageError);
+  CHECK_THROWS_WITH(ParseSimOptions({"--bogus"}), Catch::Contains("--bogus"));
+}
+
+}  // namespace
+}  // namespace wbc::sim

@@ -1,0 +1,174 @@
+// Process-level tests of the wbc-sim executable: --help and a bad option,
+// and a lockstep run answered over LCM by a tiny client in this test.
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "lcmtypes/lcm_codec.h"
+#include "tests/sim/sim_test_util.h"
+
+extern char** environ;
+
+namespace {
+
+#ifndef WBC_SIM_EXE
+#error "WBC_SIM_EXE must be the path of the wbc-sim executable"
+#endif
+
+// A child process whose stdout and stderr go to files; killed when the
+// object goes away while it still runs.
+class Child {
+ public:
+  explicit Child(const std::vector<std::string>& args, const std::string& log) : log_(log) {
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, (log + ".out").c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 2, (log + ".err").c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int rc = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (rc != 0) pid_ = -1;
+  }
+  ~Child() {
+    if (running()) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  bool started() const { return pid_ > 0; }
+  bool running() const { return pid_ > 0 && !exited_; }
+  // Non-blocking; true once the child has exited (status in exit_code()).
+  bool Poll() {
+    if (!running()) return exited_;
+    int status = 0;
+    if (waitpid(pid_, &status, WNOHANG) == pid_) {
+      exited_ = true;
+      exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    }
+    return exited_;
+  }
+  bool WaitFor(double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (!Poll() && std::chrono::steady_clock::now() < end) usleep(2000);
+    return exited_;
+  }
+  int exit_code() const { return exit_code_; }
+  std::string Out() const { return Read(log_ + ".out"); }
+  std::string Err() const { return Read(log_ + ".err"); }
+
+ private:
+  static std::string Read(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  std::string log_;
+  pid_t pid_ = -1;
+  bool exited_ = false;
+  int exit_code_ = -1;
+};
+
+std::string LogBase(const std::string& name) {
+  return std::string(WBC_BINARY_DIR) + "/tests/sim/" + name;
+}
+
+TEST_CASE("wbc-sim --help exits 0 and prints the usage", "[sim][process]") {
+  Child child({WBC_SIM_EXE, "--help"}, LogBase("help"));
+  REQUIRE(child.started());
+  REQUIRE(child.WaitFor(20.0));
+  CHECK(child.exit_code() == 0);
+  CHECK(child.Out().find("--lockstep") != std::string::npos);
+}
+
+TEST_CASE("wbc-sim with a bad option exits 2 with an error and the usage", "[sim][process]") {
+  Child child({WBC_SIM_EXE, "--no-such-option"}, LogBase("bad_option"));
+  REQUIRE(child.started());
+  REQUIRE(child.WaitFor(20.0));
+  CHECK(child.exit_code() == 2);
+  CHECK(child.Err().find("--no-such-option") != std::string::npos);
+  CHECK(child.Err().find("usage") != std::string::npos);
+}
+
+// Answers every state with a MODE_TRACK command holding the measured pose.
+struct Answerer {
+  lcm::LCM* lcm = nullptr;
+  int64_t states = 0;
+  int64_t next_seq = 0;  // the seq the next state must carry
+  bool in_order = true;
+  bool names_ok = true;
+  int64_t last_utime = -1;
+  wbc::joint_command_t cmd;
+  std::vector<std::string> names;
+
+  void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    wbc::robot_state_t state;
+    if (wbc::lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), &state) !=
+        wbc::lcmtypes::DecodeStatus::kOk)
+      return;
+    ++states;
+    if (state.seq != next_seq) in_order = false;
+    next_seq = state.seq + 1;
+    if (state.joint_name != names) names_ok = false;
+    last_utime = state.utime;
+    cmd = wbc::sim::test::MakeCommand(names, 0.0, 300.0, 5.0);
+    cmd.q_ref = state.q;
+    cmd.seq = states;
+    cmd.state_seq = state.seq;
+    cmd.utime = state.utime;
+    lcm->publish("WBC_COMMAND", &cmd);
+  }
+};
+
+TEST_CASE("wbc-sim --lockstep runs the right number of steps, answered over LCM",
+          "[sim][process]") {
+  const std::string url = "udpm://239.255.76.67:7701?ttl=0";
+  lcm::LCM lcm(url);
+  REQUIRE(lcm.good());
+  Answerer answerer;
+  answerer.lcm = &lcm;
+  answerer.names = wbc::sim::test::UrdfJointNames();
+  lcm.subscribe("WBC_STATE", &Answerer::OnState, &answerer);
+
+  Child child({WBC_SIM_EXE, "--lockstep", "--duration", "0.2", "--lcm-url", url,
+               "--model", wbc::sim::test::ScenePath()},
+              LogBase("lockstep"));
+  REQUIRE(child.started());
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (!child.Poll() && std::chrono::steady_clock::now() < end) lcm.handleTimeout(10);
+  // Drain what is still queued.
+  while (lcm.handleTimeout(0) > 0) {
+  }
+  INFO("stdout: " << child.Out() << "\nstderr: " << child.Err());
+  REQUIRE(child.Poll());  // else it ran past the 20 s bound (killed by ~Child)
+  CHECK(child.exit_code() == 0);
+  CHECK(answerer.states == 200);
+  CHECK(answerer.in_order);
+  CHECK(answerer.names_ok);
+  CHECK(answerer.last_utime == 199000);
+  const std::string out = child.Out();
+  CHECK(out.find("steps=200 ") != std::string::npos);
+  CHECK(out.find("commands=200 ") != std::string::npos);
+  CHECK(out.find("rejected=0 ") != std::string::npos);
+  CHECK(out.find("lockstep_timeouts=0 ") != std::string::npos);
+  CHECK(out.find("expired_periods=0 ") != std::string::npos);
+}
+
+}  // namespace
