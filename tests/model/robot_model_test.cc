@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 #include <mujoco/mujoco.h>
 
