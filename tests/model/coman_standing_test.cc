@@ -2,10 +2,10 @@
 // joint PD towards home for 5 s, the waist barely drifts, the feet do not
 // slide and MuJoCo raises no warning.
 //
-// Pure PD (kp 300 Nm/rad) has a static error under gravity (knee ~0.04 rad),
-// so the waist first sags about 1 cm (backwards and down) into the PD
-// equilibrium; the sag is bounded over the first second, the drift (creep,
-// sway, falling) is measured from there on.
+// The gains are those of COMAN's XBot configuration (kp 1000 Nm/rad); the
+// 5 Nm forearm/wrist motors get softer ones. PD alone has a static error
+// under gravity, so the waist settles a few millimetres into the PD
+// equilibrium; the drift is measured from the keyframe over all 5 s.
 
 #include <algorithm>
 #include <cmath>
@@ -58,33 +58,24 @@ TEST_CASE("COMAN stands 5 s at home under joint PD on the committed scene") {
 
   // PD gains by motor size: the 5 Nm forearm/wrist motors get the soft ones.
   const int steps = static_cast<int>(std::lround(5.0 / m->opt.timestep));
-  const int settle_steps = static_cast<int>(std::lround(1.0 / m->opt.timestep));
-  double max_sag = 0.0, max_waist_drift = 0.0, max_foot_slide = 0.0;
-  double waist1[3] = {0, 0, 0};
+  double max_waist_drift = 0.0, max_foot_slide = 0.0;
   for (int i = 0; i < steps; ++i) {
     for (int a = 0; a < m->nu; ++a) {
       const int j = m->actuator_trnid[2 * a];
       const bool small = m->actuator_ctrlrange[2 * a + 1] <= 5.0;
-      const double kp = small ? 20.0 : 300.0, kd = small ? 0.5 : 5.0;
+      const double kp = small ? 20.0 : 1000.0, kd = small ? 0.5 : 10.0;
       const double u = kp * (home[m->jnt_qposadr[j]] - d->qpos[m->jnt_qposadr[j]]) - kd * d->qvel[m->jnt_dofadr[j]];
       d->ctrl[a] = std::min(std::max(u, m->actuator_ctrlrange[2 * a]), m->actuator_ctrlrange[2 * a + 1]);
     }
     mj_step(m.get(), d.get());
     const double* p = d->xpos + 3 * waist;
-    if (i < settle_steps) {
-      max_sag = std::max(max_sag, std::hypot(p[0] - waist0[0], p[1] - waist0[1], p[2] - waist0[2]));
-      if (i == settle_steps - 1) std::copy(p, p + 3, waist1);
-    } else {
-      max_waist_drift = std::max(max_waist_drift, std::hypot(p[0] - waist1[0], p[1] - waist1[1], p[2] - waist1[2]));
-    }
+    max_waist_drift = std::max(max_waist_drift, std::hypot(p[0] - waist0[0], p[1] - waist0[1], p[2] - waist0[2]));
     for (int f = 0; f < 2; ++f) {
       max_foot_slide = std::max(max_foot_slide, std::hypot(d->site_xpos[3 * feet[f]] - feet0[f][0],
                                                            d->site_xpos[3 * feet[f] + 1] - feet0[f][1]));
     }
   }
-  INFO("waist: max sag in the first second " << max_sag << " m, max drift after it " << max_waist_drift
-                                              << " m; max foot slide " << max_foot_slide << " m");
-  CHECK(max_sag < 0.025);
+  INFO("waist: max drift " << max_waist_drift << " m; max foot slide " << max_foot_slide << " m");
   CHECK(max_waist_drift < 0.01);
   CHECK(max_foot_slide < 0.001);
   for (int w = 0; w < mjNWARNING; ++w) {
