@@ -116,6 +116,10 @@ TEST_CASE("State: standing at home, the F/T wrenches balance the robot's weight"
   const double home_z = m->key_qpos[mj_name2id(m, mjOBJ_KEY, "home") * m->nq + 2];
   CHECK(state.base_position[2] == Approx(home_z).margin(0.03));
   CHECK(std::abs(state.base_orientation[0]) > 0.99);
+  for (int w = 0; w < mjNWARNING; ++w) {
+    INFO("MuJoCo warning " << w);
+    CHECK(d->warning[w].number == 0);
+  }
 
   // Mass above all four sensors ("middle" part) and its centre of mass.
   const double total = scene.total_mass();
