@@ -22,3 +22,7 @@ add_custom_target(wbc_mjcf
   DEPENDS wbc-urdf2mjcf
   COMMENT "wbc-urdf2mjcf: COMAN -> ${CMAKE_BINARY_DIR}/mjcf/coman.xml, coman_scene.xml"
   VERBATIM)
+
+add_executable(wbc-model-info model_info_main.cc)
+target_link_libraries(wbc-model-info PRIVATE wbc_model)
+target_compile_definitions(wbc-model-info PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

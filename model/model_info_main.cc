@@ -1,0 +1,106 @@
+// wbc-model-info: a one-screen summary of the robot model and its dynamics,
+// and a short stand in the simulator under joint PD to show it is sound.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+#include <mujoco/mujoco.h>
+
+#include "model/robot_model.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: wbc-model-info [--urdf PATH] [--srdf PATH] [--scene PATH] [--stand-s S]
+
+Loads the robot (default: the project's COMAN), prints its joints, mass,
+frames and dynamics at the `home` keyframe, then stands it in the scene for
+S seconds (default 3) under joint PD and reports how far the waist drifted.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string urdf = WBC_SOURCE_DIR "/model/coman/coman.urdf";
+  std::string srdf = WBC_SOURCE_DIR "/model/coman/coman.srdf";
+  std::string scene = WBC_SOURCE_DIR "/mjcf/coman_scene.xml";
+  double stand_s = 3.0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (i + 1 >= argc) {
+      std::cerr << "wbc-model-info: unknown option or missing value: " << arg << "\n" << kUsage;
+      return 2;
+    }
+    if (arg == "--urdf") urdf = argv[++i];
+    else if (arg == "--srdf") srdf = argv[++i];
+    else if (arg == "--scene") scene = argv[++i];
+    else if (arg == "--stand-s") stand_s = std::atof(argv[++i]);
+    else {
+      std::cerr << "wbc-model-info: unknown option " << arg << "\n" << kUsage;
+      return 2;
+    }
+  }
+  try {
+    wbc::model::RobotModel robot(wbc::model::LoadRobotDescription(urdf, srdf), scene);
+    const auto& d = robot.description();
+    std::printf("robot %s: %d actuated joints, nq %d, nv %d, mass %.3f kg, base '%s'\n",
+                d.name.c_str(), robot.num_joints(), robot.nq(), robot.nv(), robot.total_mass(),
+                d.root_link.c_str());
+    std::printf("%-14s %8s %8s %6s %6s\n", "joint", "lower", "upper", "Nm", "rad/s");
+    for (const auto& j : d.joints) {
+      std::printf("%-14s %8.3f %8.3f %6.1f %6.1f\n", j.name.c_str(), j.limits.lower,
+                  j.limits.upper, j.limits.effort, j.limits.velocity);
+    }
+    const Eigen::VectorXd home = robot.Keyframe("home");
+    robot.Update(home, Eigen::VectorXd::Zero(robot.nv()));
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(robot.mass_matrix());
+    const Eigen::Vector3d com = robot.CenterOfMass();
+    std::printf("at home: waist z %.4f m, CoM (%.4f, %.4f, %.4f) m, M eigenvalues [%.2e, %.2e]\n",
+                home[2], com.x(), com.y(), com.z(), eig.eigenvalues().minCoeff(),
+                eig.eigenvalues().maxCoeff());
+
+    // Stand: PD to home, kp 20 and kd 0.2 per Nm of effort (COMAN's XBot
+    // gains, 1000 / 10 on the 50 Nm joints), clamped at the limit.
+    const mjModel* m = robot.mj_model();
+    mjData* data = mj_makeData(m);
+    mj_resetDataKeyframe(m, data, mj_name2id(m, mjOBJ_KEY, "home"));
+    mj_forward(m, data);
+    const Eigen::Vector3d waist0(data->qpos[0], data->qpos[1], data->qpos[2]);
+    const int steps = static_cast<int>(stand_s / m->opt.timestep);
+    double peak_tau = 0.0;
+    for (int s = 0; s < steps; ++s) {
+      for (int a = 0; a < m->nu; ++a) {
+        const int jnt = m->actuator_trnid[2 * a];
+        const int qa = m->jnt_qposadr[jnt], va = m->jnt_dofadr[jnt];
+        const double effort = m->actuator_ctrlrange[2 * a + 1];
+        const double tau = 20.0 * effort * (home[qa] - data->qpos[qa]) - 0.2 * effort * data->qvel[va];
+        data->ctrl[a] = std::clamp(tau, -effort, effort);
+        if (s > steps / 2) peak_tau = std::max(peak_tau, std::abs(data->actuator_force[a]));
+      }
+      mj_step(m, data);
+    }
+    const Eigen::Vector3d waist1(data->qpos[0], data->qpos[1], data->qpos[2]);
+    std::printf("stood %.1f s under joint PD: waist drift %.2f mm, %d contacts, peak |tau| %.2f Nm\n",
+                stand_s, 1e3 * (waist1 - waist0).norm(), data->ncon, peak_tau);
+    std::printf("standing torques (Nm):");
+    for (int a = 0; a < m->nu; ++a) {
+      if (std::abs(data->actuator_force[a]) > 0.5) {
+        std::printf(" %s %.2f", mj_id2name(m, mjOBJ_ACTUATOR, a), data->actuator_force[a]);
+      }
+    }
+    std::printf("\n");
+    mj_deleteData(data);
+  } catch (const std::exception& e) {
+    std::cerr << "wbc-model-info: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
