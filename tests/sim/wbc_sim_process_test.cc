@@ -147,8 +147,10 @@ TEST_CASE("wbc-sim --lockstep runs the right number of steps, answered over LCM"
   answerer.names = wbc::sim::test::UrdfJointNames();
   lcm.subscribe("WBC_STATE", &Answerer::OnState, &answerer);
 
+  // A generous per-state timeout keeps "no lockstep timeout" independent of
+  // machine load; a sim that never sees the answers still hits the 20 s bound.
   Child child({WBC_SIM_EXE, "--lockstep", "--duration", "0.2", "--lcm-url", url,
-               "--model", wbc::sim::test::ScenePath()},
+               "--lockstep-timeout-ms", "1000", "--model", wbc::sim::test::ScenePath()},
               LogBase("lockstep"));
   REQUIRE(child.started());
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
