@@ -1,3 +1,5 @@
 # Tests of controllers/stack/: BuildTaskRows and the strict-priority Stack.
 wbc_add_test(task_rows_test SOURCES task_rows_test.cc LIBS wbc_stack LABELS stack)
 wbc_add_test(stack_test SOURCES stack_test.cc LIBS wbc_stack LABELS stack)
+wbc_add_test(task_rows_allocation_test SOURCES task_rows_allocation_test.cc LIBS wbc_stack
+  LABELS stack)
