@@ -1,0 +1,7 @@
+# Constraint tests. torque_limits_test also solves QPs with wbc_solvers.
+wbc_add_test(joint_limits_test SOURCES joint_limits_test.cc
+  LIBS wbc_constraints wbc_model LABELS controllers)
+wbc_add_test(torque_limits_test SOURCES torque_limits_test.cc
+  LIBS wbc_constraints wbc_solvers wbc_model LABELS controllers)
+wbc_add_test(torque_limits_standing_test SOURCES torque_limits_standing_test.cc
+  LIBS wbc_constraints wbc_model LABELS controllers)
