@@ -414,6 +414,7 @@ Constraint* Stack::FindConstraint(const std::string& name) {
 }
 
 const StackResult& Stack::Solve(const model::RobotModel& robot, const ControlContext& context) {
+  const Clock::time_point t0 = Clock::now();
   for (int k = 0; k < num_levels(); ++k) {
     Impl::Level& lv = impl_->levels[k];
     for (int t = 0; t < static_cast<int>(levels_[k].size()); ++t) {
@@ -427,11 +428,14 @@ const StackResult& Stack::Solve(const model::RobotModel& robot, const ControlCon
   for (auto& c : constraints_) {
     if (c->active()) c->Update(robot, context);
   }
-  return SolveUpdated(robot.v(), context);
+  SolveUpdated(robot.v(), context);
+  result_.time_us = MicrosecondsSince(t0);
+  return result_;
 }
 
 const StackResult& Stack::SolveUpdated(const Eigen::Ref<const Eigen::VectorXd>& v,
                                        const ControlContext& context) {
+  const Clock::time_point t0 = Clock::now();
   Impl& im = *impl_;
   // Rows of every task, the same for every pass.
   for (int k = 0; k < num_levels(); ++k) {
@@ -521,6 +525,7 @@ const StackResult& Stack::SolveUpdated(const Eigen::Ref<const Eigen::VectorXd>& 
     for (const TaskRows& rows : im.levels[k].rows) residual += rows.Residual(result_.x);
     result_.levels[k].residual = residual;
   }
+  result_.time_us = MicrosecondsSince(t0);
   return result_;
 }
 

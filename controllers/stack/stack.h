@@ -91,12 +91,17 @@ struct StackResult {
   Eigen::VectorXd x;  // (nv) qd* or qdd
   StackStatus status = StackStatus::kError;
   std::vector<LevelResult> levels;
-  // Names of the constraints whose rows were relaxed this tick (empty if none).
+  // Names of the constraints whose rows were relaxed this tick (empty if none):
+  // every active relaxable constraint, in the order added, once a relaxation
+  // was tried (also when it then failed: status kInfeasible / kError).
   std::vector<std::string> relaxed_constraints;
   // Added by the stack implementation: the relaxation level (meaningful when
-  // relaxation_tried; its x is (nv + m_r): x then the slacks s).
+  // relaxation_tried; its x is (nv + m_r): x then the slacks s; levels[]
+  // then describe the relaxed pass), and the wall time of the whole call,
+  // task and constraint updates included, in microseconds.
   bool relaxation_tried = false;
   LevelResult relaxation;
+  double time_us = 0.0;
 };
 
 class Stack {

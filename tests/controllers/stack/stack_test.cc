@@ -246,6 +246,9 @@ TEST_CASE("one level with one task is the regularised least-squares solution") {
   const Eigen::VectorXd x_ref = N.ldlt().solve(d.weight * d.J.transpose() * d.e);
   CHECK((result.x - x_ref).norm() <= 1e-6 * (1.0 + x_ref.norm()));
   CHECK(result.levels[0].residual == Approx(LevelResidual({d}, x_ref)).epsilon(1e-6));
+  // The timers enclose each other (a consistency check, not a speed limit).
+  CHECK(result.levels[0].time_us > 0.0);
+  CHECK(result.time_us >= result.levels[0].time_us);
 }
 
 TEST_CASE("a relaxable constraint in conflict with the bounds is relaxed") {
