@@ -1,0 +1,141 @@
+#pragma once
+// Pure, network-free encode/decode of the wbc LCM types (no lcm::LCM, no
+// sockets): the one place where a raw payload becomes a message and back.
+// Include as "lcmtypes/lcm_codec.h"; link `wbc_lcmtypes`.
+
+#include <cstdint>
+#include <exception>
+#include <vector>
+
+#include "wbc/controller_status_t.hpp"
+#include "wbc/joint_command_t.hpp"
+#include "wbc/robot_state_t.hpp"
+#include "wbc/task_reference_t.hpp"
+#include "wbc/wrench_t.hpp"
+
+namespace wbc {
+namespace lcmtypes {
+
+// Result of DecodeMessage.
+enum class DecodeStatus {
+  kOk,             // the whole payload was one valid message of the type
+  kMalformed,      // truncated, wrong type (fingerprint), or corrupt counts
+  kTrailingBytes,  // a valid message followed by extra bytes
+};
+
+// Name of a DecodeStatus, for logs and fault strings.
+inline const char* DecodeStatusName(DecodeStatus status) noexcept {
+  switch (status) {
+    case DecodeStatus::kOk: return "ok";
+    case DecodeStatus::kMalformed: return "malformed";
+    case DecodeStatus::kTrailingBytes: return "trailing bytes";
+  }
+  return "unknown";
+}
+
+// Decodes the LCM payload data[0, size) as one message of type Msg (a
+// generated wbc type) into *msg.
+// Accepts the payload only when the generated decoder consumes exactly `size`
+// bytes. The generated decoder throws std::length_error / std::bad_alloc on a
+// negative or absurd count; those become kMalformed here, never an escape.
+// Preconditions: msg != nullptr; data points to `size` readable bytes (data
+// may be nullptr when size == 0). When the result is not kOk, *msg holds a
+// partly decoded value and must not be used.
+// Allocates only when msg's vectors must grow. Throws nothing.
+template <class Msg>
+DecodeStatus DecodeMessage(const void* data, int size, Msg* msg) noexcept {
+  if (size <= 0) return DecodeStatus::kMalformed;
+  int used = -1;
+  try {
+    used = msg->decode(data, 0, size);
+  } catch (const std::exception&) {
+    return DecodeStatus::kMalformed;
+  }
+  if (used < 0) return DecodeStatus::kMalformed;
+  if (used != size) return DecodeStatus::kTrailingBytes;
+  return DecodeStatus::kOk;
+}
+
+namespace internal {
+template <class Vector>
+bool SizeIs(const Vector& v, int32_t count) noexcept {
+  return count >= 0 && static_cast<int64_t>(v.size()) == count;
+}
+}  // namespace internal
+
+// ArraySizeError(msg): nullptr when every variable-length array of msg has
+// exactly the length its count field (num_joints, ...) says and every count is
+// >= 0; otherwise a static, one-line description of the first mismatch.
+// The generated encode() trusts the count fields and reads past a shorter
+// vector, so a sender checks this (EncodeMessage does) before encoding.
+// Throws nothing, allocates nothing.
+inline const char* ArraySizeError(const wbc::wrench_t&) noexcept {
+  return nullptr;  // fixed-size arrays only
+}
+
+inline const char* ArraySizeError(const wbc::robot_state_t& m) noexcept {
+  using internal::SizeIs;
+  const int32_t n = m.num_joints;
+  if (!SizeIs(m.joint_name, n) || !SizeIs(m.q, n) || !SizeIs(m.qd, n) ||
+      !SizeIs(m.tau, n))
+    return "robot_state_t: joint_name, q, qd, tau must each have num_joints "
+           "(>= 0) entries; resize them or set num_joints";
+  if (!SizeIs(m.wrenches, m.num_wrenches))
+    return "robot_state_t: wrenches must have num_wrenches (>= 0) entries";
+  return nullptr;
+}
+
+inline const char* ArraySizeError(const wbc::joint_command_t& m) noexcept {
+  using internal::SizeIs;
+  const int32_t n = m.num_joints;
+  if (!SizeIs(m.joint_name, n) || !SizeIs(m.q_ref, n) || !SizeIs(m.qd_ref, n) ||
+      !SizeIs(m.tau_ff, n) || !SizeIs(m.kp, n) || !SizeIs(m.kd, n))
+    return "joint_command_t: joint_name, q_ref, qd_ref, tau_ff, kp, kd must "
+           "each have num_joints (>= 0) entries; resize them or set num_joints";
+  return nullptr;
+}
+
+inline const char* ArraySizeError(const wbc::task_reference_t& m) noexcept {
+  using internal::SizeIs;
+  if (!SizeIs(m.joint_name, m.num_joints) || !SizeIs(m.value, m.num_joints))
+    return "task_reference_t: joint_name and value must each have num_joints "
+           "(>= 0) entries; resize them or set num_joints";
+  return nullptr;
+}
+
+inline const char* ArraySizeError(const wbc::controller_status_t& m) noexcept {
+  using internal::SizeIs;
+  const int32_t l = m.num_levels;
+  if (!SizeIs(m.level_time_us, l) || !SizeIs(m.level_status, l) ||
+      !SizeIs(m.level_iterations, l))
+    return "controller_status_t: level_time_us, level_status, "
+           "level_iterations must each have num_levels (>= 0) entries";
+  const int32_t n = m.num_joints;
+  if (!SizeIs(m.joint_name, n) || !SizeIs(m.tau_predicted, n) ||
+      !SizeIs(m.tau_min, n) || !SizeIs(m.tau_max, n))
+    return "controller_status_t: joint_name, tau_predicted, tau_min, tau_max "
+           "must each have num_joints (>= 0) entries";
+  if (!SizeIs(m.task_name, m.num_tasks) || !SizeIs(m.task_error, m.num_tasks))
+    return "controller_status_t: task_name and task_error must each have "
+           "num_tasks (>= 0) entries";
+  return nullptr;
+}
+
+// Encodes msg (a generated wbc type) into *buffer, resized to the encoded
+// length: buffer->size() == the returned byte count.
+// Returns the encoded size in bytes (> 0), or -1 without touching *buffer when
+// ArraySizeError(msg) reports a mismatch (the caller can ask it why).
+// Preconditions: buffer != nullptr. Allocates only when buffer must grow;
+// throws only what std::vector::resize throws (std::bad_alloc).
+template <class Msg>
+int EncodeMessage(const Msg& msg, std::vector<uint8_t>* buffer) {
+  if (ArraySizeError(msg) != nullptr) return -1;
+  const int size = msg.getEncodedSize();
+  buffer->resize(static_cast<size_t>(size));
+  const int written = msg.encode(buffer->data(), 0, size);
+  if (written != size) return -1;  // unreachable when the sizes check out
+  return written;
+}
+
+}  // namespace lcmtypes
+}  // namespace wbc
