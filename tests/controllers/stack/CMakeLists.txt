@@ -3,3 +3,5 @@ wbc_add_test(task_rows_test SOURCES task_rows_test.cc LIBS wbc_stack LABELS stac
 wbc_add_test(stack_test SOURCES stack_test.cc LIBS wbc_stack LABELS stack)
 wbc_add_test(task_rows_allocation_test SOURCES task_rows_allocation_test.cc LIBS wbc_stack
   LABELS stack)
+wbc_add_test(coman_stack_test SOURCES coman_stack_test.cc
+  LIBS wbc_tasks wbc_constraints wbc_stack LABELS stack)

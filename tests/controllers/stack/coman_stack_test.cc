@@ -1,0 +1,155 @@
+// The stack on the real COMAN with the project's tasks and constraints:
+// feet held still above a posture, under joint velocity and torque limits.
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "controllers/constraints/joint_velocity_limits.h"
+#include "controllers/constraints/torque_limits.h"
+#include "controllers/stack/stack.h"
+#include "controllers/stack/task_rows.h"
+#include "controllers/tasks/contact_task.h"
+#include "controllers/tasks/postural_task.h"
+#include "tests/controllers/stack/constant_items.h"
+#include "tests/support/coman.h"
+
+namespace wbc::controllers {
+namespace {
+
+struct ComanStack {
+  std::unique_ptr<model::RobotModel> robot = test::LoadComan(true);
+  std::unique_ptr<Stack> stack;
+  TorqueLimits* torque = nullptr;
+  JointVelocityLimits* speed = nullptr;
+  ControlContext context;
+
+  explicit ComanStack(double vmax) {
+    const int nv = robot->nv();
+    robot->Update(robot->Keyframe("home"), Eigen::VectorXd::Zero(nv));
+    context.dt_s = 0.005;
+    context.level = ControlLevel::kVelocity;
+    stack = std::make_unique<Stack>(StackOptions(), nv);
+
+    std::vector<std::unique_ptr<Task>> feet;
+    for (const char* sole : {"l_sole", "r_sole"}) {
+      TaskConfig c;
+      c.name = std::string(sole) + "_contact";
+      ContactTask::Config cc;
+      cc.distal_link = sole;
+      feet.push_back(std::make_unique<ContactTask>(c, cc, *robot));
+    }
+    stack->AddLevel(std::move(feet));
+
+    TaskConfig pc;
+    pc.name = "posture";
+    pc.lambda = 0.1;
+    auto posture = std::make_unique<PosturalTask>(pc, *robot);
+    Eigen::VectorXd q_target(robot->num_joints());
+    for (int j = 0; j < robot->num_joints(); ++j) {
+      q_target(j) = robot->q()(robot->qpos_address(j)) + 0.2;
+    }
+    posture->SetTarget(q_target);
+    std::vector<std::unique_ptr<Task>> level1;
+    level1.push_back(std::move(posture));
+    stack->AddLevel(std::move(level1));
+
+    JointVelocityLimits::Config vc;
+    vc.limit = vmax;
+    auto v = std::make_unique<JointVelocityLimits>("joint_velocity", vc, *robot);
+    speed = v.get();
+    stack->AddConstraint(std::move(v));
+    auto t = std::make_unique<TorqueLimits>("torque", TorqueLimits::Config(), *robot);
+    torque = t.get();
+    stack->AddConstraint(std::move(t));
+  }
+};
+
+// No level's weighted residual is worse at the final x than at its own
+// solution (rows rebuilt from the tasks as updated by the last Solve).
+void CheckHierarchy(const ComanStack& s, const StackResult& result) {
+  for (int k = 0; k < s.stack->num_levels(); ++k) {
+    INFO("level " << k);
+    REQUIRE_FALSE(result.levels[k].skipped);
+    double at_own = 0.0, at_final = 0.0;
+    for (const auto& task : s.stack->levels()[k]) {
+      TaskRows rows;
+      BuildTaskRows(*task, *s.robot, s.context, rows);
+      at_own += rows.Residual(result.levels[k].x);
+      at_final += rows.Residual(result.x);
+    }
+    CHECK(at_final <= at_own + 1e-6 * std::max(1.0, at_own));
+    CHECK(result.levels[k].residual == Approx(at_final).epsilon(1e-9).margin(1e-12));
+  }
+}
+
+TEST_CASE("COMAN: feet above posture under speed and torque limits solves") {
+  ComanStack s(0.6);
+  const StackResult& result = s.stack->Solve(*s.robot, s.context);
+  REQUIRE(result.status == StackStatus::kSolved);
+  REQUIRE(result.x.allFinite());
+  CheckHierarchy(s, result);
+  // The constraints hold at x.
+  const Eigen::VectorXd& x = result.x;
+  for (int i = 0; i < x.size(); ++i) {
+    CHECK(x(i) >= s.speed->lb()(i) - 1e-6);
+    CHECK(x(i) <= s.speed->ub()(i) + 1e-6);
+  }
+  const Eigen::VectorXd Cx = s.torque->C() * x;
+  const double tol = 1e-6 * std::max(1.0, s.torque->u().cwiseAbs().maxCoeff());
+  for (int i = 0; i < Cx.size(); ++i) {
+    CHECK(Cx(i) >= s.torque->l()(i) - tol);
+    CHECK(Cx(i) <= s.torque->u()(i) + tol);
+  }
+  // The predicted torques are within the limits.
+  Eigen::VectorXd tau(s.robot->num_joints());
+  s.torque->PredictedTorques(x, tau);
+  for (int j = 0; j < tau.size(); ++j) {
+    CHECK(tau(j) >= s.torque->tau_min()(j) - 1e-3);
+    CHECK(tau(j) <= s.torque->tau_max()(j) + 1e-3);
+  }
+  // The posture moves towards its target (all joints +0.2 rad).
+  int towards = 0;
+  for (int j = 0; j < s.robot->num_joints(); ++j) towards += x(s.robot->dof_address(j)) > 0.0;
+  CHECK(towards > s.robot->num_joints() / 2);
+}
+
+TEST_CASE("COMAN: torque limits out of reach are relaxed, speed limits still hold") {
+  // Base held (a hard, non-relaxable constraint), joints almost frozen
+  // (1e-4 rad/s) and 0.01 N m on the legs: the legs' gravity torques cannot
+  // be met. (With the base free, the free fall qd* = dT g meets any torque
+  // limit with zero torque.)
+  ComanStack s(1e-4);
+  const int nv = s.robot->nv();
+  auto base = std::make_unique<test::ConstantConstraint>("base_held", false, nv);
+  Eigen::VectorXd lb = Eigen::VectorXd::Constant(nv, -std::numeric_limits<double>::infinity());
+  Eigen::VectorXd ub = -lb;
+  lb.head(6).setZero();
+  ub.head(6).setZero();
+  base->SetBounds(lb, ub);
+  s.stack->AddConstraint(std::move(base));
+  s.torque->SetLimit(*s.robot, "left_leg", 0.01);
+  s.torque->SetLimit(*s.robot, "right_leg", 0.01);
+  const StackResult& result = s.stack->Solve(*s.robot, s.context);
+  REQUIRE(result.status == StackStatus::kRelaxed);
+  REQUIRE(result.relaxed_constraints == std::vector<std::string>{"torque"});
+  REQUIRE(result.x.allFinite());
+  CHECK(result.x.head(6).cwiseAbs().maxCoeff() <= 1e-6);
+  for (int i = 0; i < result.x.size(); ++i) {
+    CHECK(result.x(i) >= s.speed->lb()(i) - 1e-6);
+    CHECK(result.x(i) <= s.speed->ub()(i) + 1e-6);
+  }
+  // The relaxation really was needed: some torque row is violated at x.
+  const Eigen::VectorXd Cx = s.torque->C() * result.x;
+  const double violation = std::max((s.torque->l() - Cx).maxCoeff(), (Cx - s.torque->u()).maxCoeff());
+  CHECK(violation > 1e-6);
+
+  CheckHierarchy(s, result);
+}
+
+}  // namespace
+}  // namespace wbc::controllers
