@@ -1,0 +1,21 @@
+# scenario/: wbc-scenario, the scripted acceptance-test runner (processes,
+# LCM recording, checks, JUnit / CSV / summary / gnuplot output).
+add_library(wbc_scenario STATIC
+  scenario_config.cc
+  csv_writer.cc
+  check_evaluator.cc
+  scenario_report.cc
+  junit_writer.cc
+  summary_writer.cc
+  plot_writer.cc
+  scenario_player.cc
+  state_kinematics.cc
+  child_process.cc
+  scenario_runner.cc
+)
+target_link_libraries(wbc_scenario PUBLIC wbc_model wbc_lcmtypes yaml-cpp Eigen3::Eigen)
+
+add_executable(wbc-scenario wbc_scenario_main.cc)
+target_link_libraries(wbc-scenario PRIVATE wbc_scenario)
+# `wbc-scenario squat` runs <source>/scenarios/squat.yaml.
+target_compile_definitions(wbc-scenario PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

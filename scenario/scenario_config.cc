@@ -1,0 +1,708 @@
+#include "scenario/scenario_config.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "scenario/csv_writer.h"
+
+namespace wbc::scenario {
+namespace {
+
+// A YAML node with where it is (file, line, key path) for error messages.
+class Node {
+ public:
+  Node(YAML::Node node, std::string file, std::string key)
+      : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)) {}
+
+  [[noreturn]] void Fail(const std::string& what) const {
+    std::ostringstream out;
+    out << file_;
+    if (node_.Mark().line >= 0) out << ":" << node_.Mark().line + 1;
+    out << ": " << (key_.empty() ? "(top level)" : key_) << ": " << what;
+    throw std::runtime_error(out.str());
+  }
+
+  const std::string& key() const { return key_; }
+  bool IsMap() const { return node_.IsMap(); }
+  bool IsSequence() const { return node_.IsSequence(); }
+  bool IsScalar() const { return node_.IsScalar(); }
+  bool Has(const std::string& name) const { return node_.IsMap() && node_[name]; }
+
+  std::string Child(const std::string& name) const {
+    return key_.empty() ? name : key_ + "." + name;
+  }
+
+  Node Get(const std::string& name) const {
+    if (!node_.IsMap()) Fail("expected a map");
+    YAML::Node child = node_[name];
+    if (!child) Fail("missing key '" + name + "'");
+    return Node(child, file_, Child(name));
+  }
+
+  Node At(std::size_t i) const {
+    return Node(node_[i], file_, key_ + "[" + std::to_string(i) + "]");
+  }
+  std::size_t size() const { return node_.size(); }
+
+  // Fails when the map has a key outside `allowed`.
+  void AllowKeys(std::initializer_list<const char*> allowed) const {
+    if (!node_.IsMap()) Fail("expected a map");
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      bool ok = false;
+      for (const char* a : allowed) ok = ok || k == a;
+      if (!ok) {
+        std::string list;
+        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+        Node(kv.first, file_, Child(k)).Fail("unknown key; known keys here: " + list);
+      }
+    }
+  }
+
+  std::string String() const {
+    if (!node_.IsScalar()) Fail("expected a string");
+    return node_.as<std::string>();
+  }
+
+  double Number() const {
+    if (!node_.IsScalar()) Fail("expected a number");
+    const std::string s = node_.as<std::string>();
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || *end != '\0' || !std::isfinite(v))
+      Fail("expected a finite number, got '" + s + "'");
+    return v;
+  }
+
+  double Positive() const {
+    const double v = Number();
+    if (!(v > 0)) Fail("expected a number > 0, got " + node_.as<std::string>());
+    return v;
+  }
+
+  double NonNegative() const {
+    const double v = Number();
+    if (!(v >= 0)) Fail("expected a number >= 0, got " + node_.as<std::string>());
+    return v;
+  }
+
+  bool Bool() const {
+    if (!node_.IsScalar()) Fail("expected true or false");
+    const std::string s = node_.as<std::string>();
+    if (s == "true" || s == "True" || s == "yes") return true;
+    if (s == "false" || s == "False" || s == "no") return false;
+    Fail("expected true or false, got '" + s + "'");
+  }
+
+  std::vector<std::string> Strings() const {
+    if (node_.IsScalar()) return {String()};
+    if (!node_.IsSequence()) Fail("expected a list of strings");
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < node_.size(); ++i) out.push_back(At(i).String());
+    return out;
+  }
+
+  void Vector(double* out, int n) const {
+    if (!node_.IsSequence() || static_cast<int>(node_.size()) != n)
+      Fail("expected a list of " + std::to_string(n) + " numbers");
+    for (int i = 0; i < n; ++i) out[i] = At(static_cast<std::size_t>(i)).Number();
+  }
+
+  YAML::const_iterator begin() const { return node_.begin(); }
+  YAML::const_iterator end() const { return node_.end(); }
+  const std::string& file() const { return file_; }
+
+ private:
+  YAML::Node node_;
+  std::string file_;
+  std::string key_;
+};
+
+bool ValidName(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  return true;
+}
+
+bool ValidMark(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.')) return false;
+  return true;
+}
+
+std::string Directory(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : path.substr(0, slash);
+}
+
+std::string Resolve(const std::string& dir, const std::string& path) {
+  if (path.empty() || path[0] == '/') return path;
+  return dir + "/" + path;
+}
+
+TimeRef GetTimeRef(const Node& n) {
+  try {
+    return ParseTimeRef(n.String());
+  } catch (const std::invalid_argument& e) {
+    n.Fail(e.what());
+  }
+}
+
+void ParseQuaternion(const Node& n, double* q) {
+  n.Vector(q, 4);
+  const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (std::abs(norm - 1.0) > 1e-6)
+    n.Fail("expected a unit quaternion w x y z, its norm is " + std::to_string(norm));
+}
+
+Step ParseStep(const Node& n) {
+  Step s;
+  s.key = n.key();
+  if (!n.IsMap()) n.Fail("expected a map with one step kind (wait, settle, move, move_to, "
+                         "set_pose, activate, torque_limit, posture, gains) and an optional mark");
+  std::string kind;
+  for (const auto& kv : n) {
+    const std::string k = kv.first.as<std::string>();
+    if (k == "mark") continue;
+    if (!kind.empty()) n.Fail("one step kind per step, got '" + kind + "' and '" + k + "'");
+    kind = k;
+  }
+  if (kind.empty()) n.Fail("missing the step kind (wait, settle, move, ...)");
+  if (n.Has("mark")) {
+    s.mark = n.Get("mark").String();
+    if (!ValidMark(s.mark) || s.mark == "start" || s.mark == "end")
+      n.Get("mark").Fail("expected a name of letters, digits, '_' and '.', other than "
+                         "'start' and 'end', got '" + s.mark + "'");
+  }
+  const Node b = n.Get(kind);
+  if (kind == "wait") {
+    s.kind = StepKind::kWait;
+    s.duration_s = b.Positive();
+  } else if (kind == "settle") {
+    s.kind = StepKind::kSettle;
+    b.AllowKeys({"max_s", "min_s", "speed_tol"});
+    s.duration_s = b.Get("max_s").Positive();
+    s.min_s = b.Has("min_s") ? b.Get("min_s").NonNegative() : 0.0;
+    s.speed_tol = b.Has("speed_tol") ? b.Get("speed_tol").Positive() : 0.01;
+    if (s.min_s > s.duration_s) b.Get("min_s").Fail("must be <= max_s");
+  } else if (kind == "move") {
+    s.kind = StepKind::kMove;
+    b.AllowKeys({"tasks", "offset", "duration_s", "wait"});
+    s.tasks = b.Get("tasks").Strings();
+    if (s.tasks.empty()) b.Get("tasks").Fail("expected at least one task");
+    b.Get("offset").Vector(s.offset, 3);
+    s.duration_s = b.Get("duration_s").Positive();
+    if (b.Has("wait")) s.wait = b.Get("wait").Bool();
+  } else if (kind == "move_to" || kind == "set_pose") {
+    s.kind = kind == "move_to" ? StepKind::kMoveTo : StepKind::kSetPose;
+    if (s.kind == StepKind::kMoveTo)
+      b.AllowKeys({"task", "position", "orientation", "duration_s", "wait"});
+    else
+      b.AllowKeys({"task", "position", "orientation"});
+    s.tasks = {b.Get("task").String()};
+    b.Get("position").Vector(s.position, 3);
+    if (b.Has("orientation")) {
+      ParseQuaternion(b.Get("orientation"), s.orientation);
+      s.has_orientation = true;
+    }
+    if (s.kind == StepKind::kMoveTo) {
+      s.duration_s = b.Get("duration_s").Positive();
+      if (b.Has("wait")) s.wait = b.Get("wait").Bool();
+    }
+  } else if (kind == "activate") {
+    s.kind = StepKind::kActivate;
+    b.AllowKeys({"name", "active"});
+    s.tasks = {b.Get("name").String()};
+    s.active = b.Get("active").Bool();
+  } else if (kind == "torque_limit") {
+    s.kind = StepKind::kTorqueLimit;
+    b.AllowKeys({"constraint", "joints", "value"});
+    s.tasks = {b.Get("constraint").String()};
+    s.joints = b.Get("joints").Strings();
+    if (s.joints.empty()) b.Get("joints").Fail("expected at least one joint or group");
+    s.values = {b.Get("value").Positive()};
+  } else if (kind == "posture") {
+    s.kind = StepKind::kPosture;
+    b.AllowKeys({"task", "joints"});
+    s.tasks = {b.Get("task").String()};
+    const Node j = b.Get("joints");
+    if (!j.IsMap() || j.size() == 0) j.Fail("expected a map joint name -> rad");
+    for (const auto& kv : j) {
+      const std::string name = kv.first.as<std::string>();
+      s.joints.push_back(name);
+      s.values.push_back(j.Get(name).Number());
+    }
+  } else if (kind == "gains") {
+    s.kind = StepKind::kGains;
+    b.AllowKeys({"task", "lambda", "weight"});
+    s.tasks = {b.Get("task").String()};
+    s.lambda = b.Get("lambda").Positive();
+    if (s.lambda > 1.0) b.Get("lambda").Fail("expected a number in (0, 1]");
+    s.weight = b.Get("weight").Positive();
+  } else {
+    n.Fail("unknown step kind '" + kind + "'; kinds are: wait, settle, move, move_to, "
+           "set_pose, activate, torque_limit, posture, gains");
+  }
+  return s;
+}
+
+std::vector<Step> ParseSteps(const Node& n) {
+  if (!n.IsSequence()) n.Fail("expected a list of steps");
+  std::vector<Step> steps;
+  for (std::size_t i = 0; i < n.size(); ++i) steps.push_back(ParseStep(n.At(i)));
+  return steps;
+}
+
+Metric ParseMetric(const Node& n) {
+  const std::string m = n.String();
+  for (Metric k : {Metric::kPeakAbsTau, Metric::kPeakAbsTaskZError, Metric::kMinBaseHeight,
+                   Metric::kMaxFootSlip, Metric::kSolverFailures})
+    if (m == MetricName(k)) return k;
+  n.Fail("unknown metric '" + m + "'; metrics are: peak_abs_tau, peak_abs_task_z_error, "
+         "min_base_height, max_foot_slip, solver_failures");
+}
+
+// Reads the metric fields of a check or comparison map.
+MetricSpec ParseMetricSpec(const Node& n) {
+  MetricSpec spec;
+  spec.metric = ParseMetric(n.Get("metric"));
+  switch (spec.metric) {
+    case Metric::kPeakAbsTau:
+      spec.joints = n.Get("joints").Strings();
+      if (spec.joints.empty()) n.Get("joints").Fail("expected at least one joint or group");
+      break;
+    case Metric::kPeakAbsTaskZError:
+      spec.task = n.Get("task").String();
+      break;
+    case Metric::kMaxFootSlip:
+      if (n.Has("frames")) spec.frames = n.Get("frames").Strings();
+      break;
+    case Metric::kSolverFailures:
+      if (n.Has("allow_relaxed")) spec.allow_relaxed = n.Get("allow_relaxed").Bool();
+      break;
+    case Metric::kMinBaseHeight:
+      break;
+  }
+  if (spec.metric != Metric::kPeakAbsTau && n.Has("joints"))
+    n.Get("joints").Fail("only metric peak_abs_tau reads 'joints'");
+  if (spec.metric != Metric::kPeakAbsTaskZError && n.Has("task"))
+    n.Get("task").Fail("only metric peak_abs_task_z_error reads 'task'");
+  if (spec.metric != Metric::kMaxFootSlip && n.Has("frames"))
+    n.Get("frames").Fail("only metric max_foot_slip reads 'frames'");
+  if (spec.metric != Metric::kSolverFailures && n.Has("allow_relaxed"))
+    n.Get("allow_relaxed").Fail("only metric solver_failures reads 'allow_relaxed'");
+  if (n.Has("from")) spec.from = GetTimeRef(n.Get("from"));
+  if (n.Has("to")) spec.to = GetTimeRef(n.Get("to"));
+  return spec;
+}
+
+CheckConfig ParseCheck(const Node& n) {
+  n.AllowKeys({"name", "runs", "metric", "joints", "task", "frames", "allow_relaxed", "from",
+               "to", "max", "min", "above", "below"});
+  CheckConfig c;
+  c.key = n.key();
+  c.name = n.Get("name").String();
+  if (!ValidName(c.name)) n.Get("name").Fail("expected letters, digits, '_' or '-'");
+  if (n.Has("runs")) c.runs = n.Get("runs").Strings();
+  c.spec = ParseMetricSpec(n);
+  int bounds = 0;
+  const std::pair<const char*, BoundKind> kinds[] = {{"max", BoundKind::kMax},
+                                                     {"min", BoundKind::kMin},
+                                                     {"above", BoundKind::kAbove},
+                                                     {"below", BoundKind::kBelow}};
+  for (const auto& [word, kind] : kinds) {
+    if (!n.Has(word)) continue;
+    ++bounds;
+    c.bound.kind = kind;
+    c.bound.value = n.Get(word).Number();
+  }
+  if (bounds != 1) n.Fail("expected exactly one of max, min, above, below");
+  return c;
+}
+
+ComparisonConfig ParseComparison(const Node& n) {
+  n.AllowKeys({"name", "metric", "joints", "task", "frames", "allow_relaxed", "from", "to",
+               "greater", "than", "margin"});
+  ComparisonConfig c;
+  c.key = n.key();
+  c.name = n.Get("name").String();
+  if (!ValidName(c.name)) n.Get("name").Fail("expected letters, digits, '_' or '-'");
+  c.spec = ParseMetricSpec(n);
+  c.greater_run = n.Get("greater").String();
+  c.lesser_run = n.Get("than").String();
+  if (c.greater_run == c.lesser_run) n.Get("than").Fail("expected a run other than 'greater'");
+  if (n.Has("margin")) c.margin = n.Get("margin").NonNegative();
+  return c;
+}
+
+PlotConfig ParsePlot(const Node& n) {
+  n.AllowKeys({"file", "title", "ylabel", "solid", "dashed", "limit", "panels"});
+  PlotConfig p;
+  p.key = n.key();
+  p.file = n.Get("file").String();
+  if (p.file.size() < 5 || p.file.substr(p.file.size() - 4) != ".png" ||
+      p.file.find('/') != std::string::npos)
+    n.Get("file").Fail("expected a file name ending in .png (no directory)");
+  if (n.Has("title")) p.title = n.Get("title").String();
+  if (n.Has("ylabel")) p.ylabel = n.Get("ylabel").String();
+  p.solid = n.Get("solid").String();
+  if (n.Has("dashed")) p.dashed = n.Get("dashed").String();
+  if (n.Has("limit")) p.limit = n.Get("limit").NonNegative();
+  const Node panels = n.Get("panels");
+  if (!panels.IsSequence() || panels.size() == 0) panels.Fail("expected a list of panels");
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    const Node pn = panels.At(i);
+    pn.AllowKeys({"title", "columns"});
+    PlotPanel panel;
+    if (pn.Has("title")) panel.title = pn.Get("title").String();
+    panel.columns = pn.Get("columns").Strings();
+    if (panel.columns.empty()) pn.Get("columns").Fail("expected at least one CSV column");
+    p.panels.push_back(panel);
+  }
+  return p;
+}
+
+}  // namespace
+
+TimeRef ParseTimeRef(const std::string& text) {
+  const std::string forms =
+      "expected a time: a number of seconds, a mark (start, end, NAME, NAME.end) or a mark "
+      "plus or minus seconds (\"bottom+0.1\"), got '" + text + "'";
+  if (text.empty()) throw std::invalid_argument(forms);
+  char* end = nullptr;
+  const double absolute = std::strtod(text.c_str(), &end);
+  if (*end == '\0') {
+    if (!std::isfinite(absolute)) throw std::invalid_argument(forms);
+    return TimeRef{"", absolute};
+  }
+  TimeRef ref;
+  const auto sign = text.find_first_of("+-");
+  ref.mark = text.substr(0, sign);
+  if (!ValidMark(ref.mark)) throw std::invalid_argument(forms);
+  if (sign != std::string::npos) {
+    const std::string number = text.substr(sign + 1);
+    const double offset = std::strtod(number.c_str(), &end);
+    if (number.empty() || *end != '\0' || !std::isfinite(offset) || number[0] == '+' ||
+        number[0] == '-')
+      throw std::invalid_argument(forms);
+    ref.offset_s = text[sign] == '-' ? -offset : offset;
+  }
+  return ref;
+}
+
+std::string FormatTimeRef(const TimeRef& ref) {
+  std::ostringstream out;
+  if (ref.mark.empty()) {
+    out << ref.offset_s << " s";
+    return out.str();
+  }
+  out << ref.mark;
+  if (ref.offset_s > 0) out << "+" << ref.offset_s;
+  if (ref.offset_s < 0) out << "-" << -ref.offset_s;
+  return out.str();
+}
+
+const char* StepKindName(StepKind kind) {
+  switch (kind) {
+    case StepKind::kWait: return "wait";
+    case StepKind::kSettle: return "settle";
+    case StepKind::kMove: return "move";
+    case StepKind::kMoveTo: return "move_to";
+    case StepKind::kSetPose: return "set_pose";
+    case StepKind::kActivate: return "activate";
+    case StepKind::kTorqueLimit: return "torque_limit";
+    case StepKind::kPosture: return "posture";
+    case StepKind::kGains: return "gains";
+  }
+  return "unknown";
+}
+
+const char* MetricName(Metric metric) {
+  switch (metric) {
+    case Metric::kPeakAbsTau: return "peak_abs_tau";
+    case Metric::kPeakAbsTaskZError: return "peak_abs_task_z_error";
+    case Metric::kMinBaseHeight: return "min_base_height";
+    case Metric::kMaxFootSlip: return "max_foot_slip";
+    case Metric::kSolverFailures: return "solver_failures";
+  }
+  return "unknown";
+}
+
+ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(file + ":" + std::to_string(e.mark.line + 1) +
+                             ": not valid YAML: " + e.msg);
+  }
+  const Node top(root, file, "");
+  if (!top.IsMap()) top.Fail("expected a map with keys name, stack, runs, checks, ...");
+  top.AllowKeys({"name", "stack", "model", "channel_prefix", "sim", "daemon", "attach",
+                 "timeout_s", "startup_timeout_s", "stop_grace_s", "foot_frames",
+                 "tracked_tasks", "summary_joints", "parameters", "setup", "motion", "runs", "checks", "comparisons",
+                 "plots"});
+  const std::string dir = Directory(file);
+  ScenarioConfig c;
+  c.file = file;
+  c.name = top.Get("name").String();
+  if (!ValidName(c.name)) top.Get("name").Fail("expected letters, digits, '_' or '-'");
+  c.stack = Resolve(dir, top.Get("stack").String());
+  const Node model = top.Get("model");
+  model.AllowKeys({"urdf", "srdf", "mjcf"});
+  c.urdf = Resolve(dir, model.Get("urdf").String());
+  if (model.Has("srdf")) c.srdf = Resolve(dir, model.Get("srdf").String());
+  c.mjcf = Resolve(dir, model.Get("mjcf").String());
+  if (top.Has("channel_prefix")) c.channel_prefix = top.Get("channel_prefix").String();
+  if (top.Has("sim")) {
+    const Node sim = top.Get("sim");
+    sim.AllowKeys({"mode", "args"});
+    if (sim.Has("mode")) {
+      c.sim_mode = sim.Get("mode").String();
+      if (c.sim_mode != "lockstep" && c.sim_mode != "realtime" && c.sim_mode != "fast")
+        sim.Get("mode").Fail("expected lockstep, realtime or fast, got '" + c.sim_mode + "'");
+    }
+    if (sim.Has("args")) c.sim_args = sim.Get("args").Strings();
+  }
+  if (top.Has("daemon")) {
+    const Node daemon = top.Get("daemon");
+    daemon.AllowKeys({"rate_hz", "args"});
+    if (daemon.Has("rate_hz")) c.daemon_rate_hz = daemon.Get("rate_hz").Positive();
+    if (daemon.Has("args")) c.daemon_args = daemon.Get("args").Strings();
+  }
+  if (top.Has("attach")) c.attach = top.Get("attach").Bool();
+  if (top.Has("timeout_s")) c.timeout_s = top.Get("timeout_s").Positive();
+  if (top.Has("startup_timeout_s"))
+    c.startup_timeout_s = top.Get("startup_timeout_s").Positive();
+  if (top.Has("stop_grace_s")) c.stop_grace_s = top.Get("stop_grace_s").Positive();
+  if (top.Has("foot_frames")) c.foot_frames = top.Get("foot_frames").Strings();
+  if (top.Has("tracked_tasks")) {
+    const Node tasks = top.Get("tracked_tasks");
+    if (!tasks.IsSequence()) tasks.Fail("expected a list of {task, distal, base}");
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      const Node t = tasks.At(i);
+      t.AllowKeys({"task", "distal", "base"});
+      TrackedTask tt;
+      tt.task = t.Get("task").String();
+      tt.distal_frame = t.Get("distal").String();
+      tt.base_frame = t.Has("base") ? t.Get("base").String() : "world";
+      for (const auto& other : c.tracked_tasks)
+        if (other.task == tt.task) t.Get("task").Fail("task '" + tt.task + "' tracked twice");
+      c.tracked_tasks.push_back(tt);
+    }
+  }
+  if (top.Has("summary_joints")) c.summary_joints = top.Get("summary_joints").Strings();
+  if (top.Has("setup")) c.setup = ParseSteps(top.Get("setup"));
+  if (top.Has("motion")) c.motion = ParseSteps(top.Get("motion"));
+  const Node runs = top.Get("runs");
+  if (!runs.IsSequence() || runs.size() == 0) runs.Fail("expected a list of runs");
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const Node r = runs.At(i);
+    r.AllowKeys({"name", "steps"});
+    RunConfig run;
+    run.key = r.key();
+    run.name = r.Get("name").String();
+    if (!ValidName(run.name)) r.Get("name").Fail("expected letters, digits, '_' or '-'");
+    for (const auto& other : c.runs)
+      if (other.name == run.name) r.Get("name").Fail("two runs named '" + run.name + "'");
+    run.steps = ParseSteps(r.Get("steps"));
+    c.runs.push_back(run);
+  }
+  if (top.Has("checks")) {
+    const Node checks = top.Get("checks");
+    if (!checks.IsSequence()) checks.Fail("expected a list of checks");
+    for (std::size_t i = 0; i < checks.size(); ++i) c.checks.push_back(ParseCheck(checks.At(i)));
+  }
+  if (top.Has("comparisons")) {
+    const Node cmp = top.Get("comparisons");
+    if (!cmp.IsSequence()) cmp.Fail("expected a list of comparisons");
+    for (std::size_t i = 0; i < cmp.size(); ++i)
+      c.comparisons.push_back(ParseComparison(cmp.At(i)));
+  }
+  if (top.Has("plots")) {
+    const Node plots = top.Get("plots");
+    if (!plots.IsSequence()) plots.Fail("expected a list of plots");
+    for (std::size_t i = 0; i < plots.size(); ++i) c.plots.push_back(ParsePlot(plots.At(i)));
+  }
+  // Marks must be unique across setup + each run's steps.
+  for (const auto& run : c.runs) {
+    std::set<std::string> marks;
+    for (const auto& s : RunSteps(c, run))
+        if (!s.mark.empty() && !marks.insert(s.mark).second)
+          throw std::runtime_error(file + ": " + s.key + ".mark: mark '" + s.mark +
+                                   "' is used twice in run '" + run.name + "'");
+  }
+  return c;
+}
+
+std::vector<Step> RunSteps(const ScenarioConfig& config, const RunConfig& run) {
+  std::vector<Step> steps = config.setup;
+  steps.insert(steps.end(), run.steps.begin(), run.steps.end());
+  steps.insert(steps.end(), config.motion.begin(), config.motion.end());
+  return steps;
+}
+
+ScenarioConfig LoadScenarioFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read the scenario file; check the path");
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseScenario(text.str(), path);
+}
+
+namespace {
+
+std::string Join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+// Expands joint and group names in place; fails naming the key.
+void ExpandJoints(const model::RobotDescription& robot, const std::string& file,
+                  const std::string& key, std::vector<std::string>* names,
+                  std::vector<double>* values = nullptr) {
+  std::vector<std::string> out;
+  std::vector<double> out_values;
+  for (std::size_t i = 0; i < names->size(); ++i) {
+    const std::string& n = (*names)[i];
+    const double value = values && !values->empty() ? (*values)[std::min(i, values->size() - 1)] : 0;
+    const auto group = robot.groups.find(n);
+    if (group != robot.groups.end()) {
+      for (const auto& j : group->second) {
+        out.push_back(j);
+        out_values.push_back(value);
+      }
+      continue;
+    }
+    bool found = false;
+    for (const auto& j : robot.joints) found = found || j.name == n;
+    if (!found) {
+      std::vector<std::string> joints, groups;
+      for (const auto& j : robot.joints) joints.push_back(j.name);
+      for (const auto& g : robot.groups) groups.push_back(g.first);
+      throw std::runtime_error(file + ": " + key + ": unknown joint or group '" + n +
+                               "'; joints are: " + Join(joints) + "; groups are: " +
+                               Join(groups));
+    }
+    out.push_back(n);
+    out_values.push_back(value);
+  }
+  *names = out;
+  if (values) *values = out_values;
+}
+
+void CheckFrame(const model::RobotDescription& robot, const std::string& file,
+                const std::string& key, const std::string& frame) {
+  for (const auto& f : robot.frames)
+    if (f.name == frame) return;
+  std::vector<std::string> names;
+  for (const auto& f : robot.frames) names.push_back(f.name);
+  throw std::runtime_error(file + ": " + key + ": unknown frame '" + frame +
+                           "'; frames are: " + Join(names));
+}
+
+void CheckRun(const ScenarioConfig& c, const std::string& key, const std::string& run) {
+  for (const auto& r : c.runs)
+    if (r.name == run) return;
+  std::vector<std::string> names;
+  for (const auto& r : c.runs) names.push_back(r.name);
+  throw std::runtime_error(c.file + ": " + key + ": unknown run '" + run + "'; runs are: " +
+                           Join(names));
+}
+
+void CheckTrackedTask(const ScenarioConfig& c, const std::string& key, const std::string& task) {
+  for (const auto& t : c.tracked_tasks)
+    if (t.task == task) return;
+  std::vector<std::string> names;
+  for (const auto& t : c.tracked_tasks) names.push_back(t.task);
+  throw std::runtime_error(c.file + ": " + key + ": task '" + task +
+                           "' is not in tracked_tasks (" + Join(names) +
+                           "); add it there with its distal frame");
+}
+
+void ValidateSpec(const model::RobotDescription& robot, ScenarioConfig* c, const std::string& key,
+                  MetricSpec* spec) {
+  if (spec->metric == Metric::kPeakAbsTau) ExpandJoints(robot, c->file, key + ".joints", &spec->joints);
+  if (spec->metric == Metric::kPeakAbsTaskZError) CheckTrackedTask(*c, key + ".task", spec->task);
+  if (spec->metric == Metric::kMaxFootSlip) {
+    if (spec->frames.empty()) spec->frames = c->foot_frames;
+    for (const auto& f : spec->frames) {
+      if (std::find(c->foot_frames.begin(), c->foot_frames.end(), f) == c->foot_frames.end())
+        throw std::runtime_error(c->file + ": " + key + ".frames: frame '" + f +
+                                 "' is not in foot_frames (" + Join(c->foot_frames) + ")");
+    }
+  }
+}
+
+void ValidateSteps(const model::RobotDescription& robot, ScenarioConfig* c,
+                   std::vector<Step>* steps) {
+  for (auto& s : *steps) {
+    if (s.kind == StepKind::kMove || s.kind == StepKind::kMoveTo ||
+        s.kind == StepKind::kSetPose) {
+      for (const auto& t : s.tasks) CheckTrackedTask(*c, s.key + "." + StepKindName(s.kind), t);
+    }
+    if (s.kind == StepKind::kTorqueLimit)
+      ExpandJoints(robot, c->file, s.key + ".torque_limit.joints", &s.joints, &s.values);
+    if (s.kind == StepKind::kPosture) {
+      std::vector<std::string> names = s.joints;
+      ExpandJoints(robot, c->file, s.key + ".posture.joints", &names);
+      if (names.size() != s.joints.size())
+        throw std::runtime_error(c->file + ": " + s.key +
+                                 ".posture.joints: expected joint names, not groups");
+    }
+  }
+}
+
+}  // namespace
+
+void ValidateScenario(const model::RobotDescription& robot, ScenarioConfig* c) {
+  for (std::size_t i = 0; i < c->foot_frames.size(); ++i)
+    CheckFrame(robot, c->file, "foot_frames[" + std::to_string(i) + "]", c->foot_frames[i]);
+  for (std::size_t i = 0; i < c->tracked_tasks.size(); ++i) {
+    const std::string key = "tracked_tasks[" + std::to_string(i) + "]";
+    CheckFrame(robot, c->file, key + ".distal", c->tracked_tasks[i].distal_frame);
+    if (c->tracked_tasks[i].base_frame != "world")
+      CheckFrame(robot, c->file, key + ".base", c->tracked_tasks[i].base_frame);
+  }
+  ExpandJoints(robot, c->file, "summary_joints", &c->summary_joints);
+  ValidateSteps(robot, c, &c->setup);
+  ValidateSteps(robot, c, &c->motion);
+  for (auto& run : c->runs) ValidateSteps(robot, c, &run.steps);
+  for (auto& check : c->checks) {
+    for (std::size_t i = 0; i < check.runs.size(); ++i)
+      CheckRun(*c, check.key + ".runs[" + std::to_string(i) + "]", check.runs[i]);
+    ValidateSpec(robot, c, check.key, &check.spec);
+  }
+  for (auto& cmp : c->comparisons) {
+    CheckRun(*c, cmp.key + ".greater", cmp.greater_run);
+    CheckRun(*c, cmp.key + ".than", cmp.lesser_run);
+    ValidateSpec(robot, c, cmp.key, &cmp.spec);
+  }
+  std::vector<std::string> joint_names;
+  for (const auto& j : robot.joints) joint_names.push_back(j.name);
+  std::vector<std::string> tasks;
+  for (const auto& t : c->tracked_tasks) tasks.push_back(t.task);
+  const std::vector<std::string> columns = CsvColumns(joint_names, tasks, c->foot_frames, 0);
+  for (const auto& plot : c->plots) {
+    CheckRun(*c, plot.key + ".solid", plot.solid);
+    if (!plot.dashed.empty()) CheckRun(*c, plot.key + ".dashed", plot.dashed);
+    for (std::size_t p = 0; p < plot.panels.size(); ++p)
+      for (const auto& col : plot.panels[p].columns)
+        if (std::find(columns.begin(), columns.end(), col) == columns.end())
+          throw std::runtime_error(c->file + ": " + plot.key + ".panels[" + std::to_string(p) +
+                                   "].columns: unknown CSV column '" + col + "'; columns are: " +
+                                   Join(columns));
+  }
+}
+
+}  // namespace wbc::scenario

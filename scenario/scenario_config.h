@@ -1,0 +1,205 @@
+#pragma once
+// A scripted acceptance-test scenario, as read from a scenario YAML file
+// (scenarios/*.yaml): which processes to run, the timed steps each run plays,
+// and the checks evaluated over the recorded ticks. Plain data; filled by
+// ParseScenario() and validated against the robot by ValidateScenario().
+//
+// Times are simulated time in seconds, t = 0 at the first WBC_STATE that
+// arrives after the daemon's first WBC_STATUS (see scenario_runner.h).
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "model/robot_description.h"
+
+namespace wbc::scenario {
+
+// A point in time of a run: the time of a mark plus an offset, s.
+// mark "" means absolute time (t = offset_s). Marks: "start" (t = 0), "end"
+// (the last recorded tick), and for every step with `mark: NAME`, NAME (the
+// step's start) and NAME.end (the step's completion).
+// Written in YAML as a number ("1.5") or "NAME", "NAME+0.1", "NAME.end-0.05".
+struct TimeRef {
+  std::string mark;
+  double offset_s = 0.0;
+};
+
+// Parses the YAML spelling of a TimeRef; throws std::invalid_argument
+// describing the accepted forms when `text` is none of them.
+TimeRef ParseTimeRef(const std::string& text);
+std::string FormatTimeRef(const TimeRef& ref);
+
+enum class StepKind {
+  kWait,         // wait duration_s
+  kSettle,       // wait until joint and base speeds < speed_tol (at least
+                 // min_s, at most duration_s)
+  kMove,         // KIND_TRAJECTORY of each task: current reference + offset
+  kMoveTo,       // KIND_TRAJECTORY of one task to an absolute pose
+  kSetPose,      // KIND_POSE of one task (absolute)
+  kActivate,     // KIND_ACTIVATION of a task or constraint
+  kTorqueLimit,  // KIND_TORQUE_LIMIT of a torque constraint
+  kPosture,      // KIND_POSTURE of a postural task
+  kGains,        // KIND_GAINS of a task
+};
+
+// Name of a step kind as written in YAML ("wait", "move", ...).
+const char* StepKindName(StepKind kind);
+
+// One step of a run's script. Which fields are read depends on `kind`.
+struct Step {
+  StepKind kind = StepKind::kWait;
+  std::string key;   // where it was written: "runs[0].steps[2]" (for errors)
+  std::string mark;  // optional name of the step's start time
+  double duration_s = 0.0;  // wait, move, move_to: > 0; settle: max time
+  double min_s = 0.0;       // settle: minimum time, >= 0
+  double speed_tol = 0.0;   // settle: rad/s (joints) and m/s (base), > 0
+  bool wait = true;         // move, move_to: block until the move is over
+  // move: the tasks that move by `offset`; others: tasks[0] is the task or
+  // constraint named by the step.
+  std::vector<std::string> tasks;
+  double offset[3] = {0, 0, 0};     // move: m, in the task's base frame
+  double position[3] = {0, 0, 0};   // move_to, set_pose: m, base frame
+  double orientation[4] = {1, 0, 0, 0};  // w x y z (unit)
+  bool has_orientation = false;  // false: keep the current reference's
+  bool active = true;            // activate
+  // torque_limit: joint or SRDF group names (groups expanded by
+  // ValidateScenario); posture: joint names (values in `values`).
+  std::vector<std::string> joints;
+  std::vector<double> values;  // torque_limit: N m (> 0) per joint
+  double lambda = 0.0;         // gains: (0, 1]
+  double weight = 0.0;         // gains: > 0
+};
+
+// A Cartesian task whose reference the runner knows and whose measured pose
+// it computes from the measured state (for task errors).
+struct TrackedTask {
+  std::string task;          // task name in the daemon's stack file
+  std::string distal_frame;  // e.g. "l_wrist"
+  std::string base_frame;    // "world" or a frame name
+};
+
+enum class Metric {
+  kPeakAbsTau,        // max over window and joints of |tau| measured, N m
+  kPeakAbsTaskZError, // max over window of |z_ref - z| of `task`, m
+  kMinBaseHeight,     // min over window of base_position z, m
+  kMaxFootSlip,       // max over window and frames of the horizontal
+                      // displacement of the frame from t = 0, m
+  kSolverFailures,    // ticks in the window whose status is missing or has
+                      // a level not SOLVED (RELAXED allowed if allow_relaxed)
+};
+const char* MetricName(Metric metric);
+
+// What a metric is computed over.
+struct MetricSpec {
+  Metric metric = Metric::kPeakAbsTau;
+  std::vector<std::string> joints;  // kPeakAbsTau (groups expanded)
+  std::string task;                 // kPeakAbsTaskZError
+  std::vector<std::string> frames;  // kMaxFootSlip (default: foot_frames)
+  bool allow_relaxed = false;       // kSolverFailures
+  TimeRef from{"start", 0.0};
+  TimeRef to{"end", 0.0};
+};
+
+// Pass condition of a check: value <= max, >= min, > above, < below.
+enum class BoundKind { kMax, kMin, kAbove, kBelow };
+struct Bound {
+  BoundKind kind = BoundKind::kMax;
+  double value = 0.0;
+};
+
+// A check evaluated on each of `runs` (all runs when empty).
+struct CheckConfig {
+  std::string name;
+  std::string key;
+  std::vector<std::string> runs;
+  MetricSpec spec;
+  Bound bound;
+};
+
+// A cross-run check: metric(greater) > metric(lesser) + margin.
+struct ComparisonConfig {
+  std::string name;
+  std::string key;
+  MetricSpec spec;
+  std::string greater_run;
+  std::string lesser_run;
+  double margin = 0.0;  // in the metric's unit, >= 0
+};
+
+struct RunConfig {
+  std::string name;  // [A-Za-z0-9_-]+, used in file names
+  std::string key;
+  std::vector<Step> steps;
+};
+
+// A gnuplot figure made from the runs' CSV files: one panel per entry of
+// `panels`, every CSV column of a panel drawn solid for run `solid` and
+// dashed for run `dashed`, and horizontal lines at +-limit when limit > 0.
+struct PlotPanel {
+  std::string title;
+  std::vector<std::string> columns;  // CSV column names
+};
+struct PlotConfig {
+  std::string file;  // output PNG, relative to the output directory
+  std::string key;
+  std::string title;
+  std::string ylabel;
+  std::string solid;
+  std::string dashed;
+  double limit = 0.0;
+  std::vector<PlotPanel> panels;
+};
+
+struct ScenarioConfig {
+  std::string name;  // the scenario's name (JUnit testsuite prefix)
+  std::string file;  // path it was read from
+  // Paths, resolved against the scenario file's directory.
+  std::string stack;  // the daemon's stack file
+  std::string urdf;
+  std::string srdf;
+  std::string mjcf;  // scene the sim runs and the runner's kinematics use
+  std::string channel_prefix = "WBC_";
+  std::string sim_mode = "lockstep";  // lockstep | realtime | fast
+  double daemon_rate_hz = 0.0;        // > 0: passed as --rate; 0: not passed
+  std::vector<std::string> sim_args;     // extra arguments
+  std::vector<std::string> daemon_args;  // extra arguments
+  bool attach = false;  // use already running processes
+  double timeout_s = 300.0;         // wall clock per run
+  double startup_timeout_s = 60.0;  // wall clock until t = 0
+  double stop_grace_s = 3.0;        // SIGTERM -> SIGKILL
+  std::vector<std::string> foot_frames{"l_sole", "r_sole"};
+  std::vector<TrackedTask> tracked_tasks;
+  std::vector<std::string> summary_joints;  // per-joint peaks (groups expanded)
+  // Every run plays setup, then its own steps, then motion.
+  std::vector<Step> setup;
+  std::vector<Step> motion;
+  std::vector<RunConfig> runs;
+  std::vector<CheckConfig> checks;
+  std::vector<ComparisonConfig> comparisons;
+  std::vector<PlotConfig> plots;
+};
+
+// The steps a run plays: config.setup + run.steps + config.motion.
+std::vector<Step> RunSteps(const ScenarioConfig& config, const RunConfig& run);
+
+// Parses scenario YAML text. A top-level `parameters` map is not read: it
+// holds YAML anchors (&name) that steps refer to (*name). `file` names it in error messages and anchors
+// relative paths (its directory). Throws std::runtime_error
+// "FILE:LINE: KEY: what is wrong, what is expected" for any unknown key,
+// missing field, wrong type or out-of-range value.
+ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& file);
+
+// Reads and parses a scenario file; throws std::runtime_error when it cannot
+// be read or is invalid (see ParseScenario).
+ScenarioConfig LoadScenarioFile(const std::string& path);
+
+// Checks every joint, group and frame name of `config` against the robot and
+// expands SRDF group names into joint names (URDF order within a group).
+// Also checks that runs named by checks, comparisons and plots exist, that
+// comparison and check tasks are tracked tasks and that plot columns are CSV
+// columns. Throws std::runtime_error "FILE: KEY: unknown joint 'X'; joints
+// are: ...; groups are: ...".
+void ValidateScenario(const model::RobotDescription& robot, ScenarioConfig* config);
+
+}  // namespace wbc::scenario

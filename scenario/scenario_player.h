@@ -1,0 +1,89 @@
+#pragma once
+// Plays a run's steps against simulated time: at each tick it starts the
+// steps that are due, turns them into task_reference_t messages for the
+// daemon, records marks, and keeps the runner's own copy of each tracked
+// task's reference (the straight line the daemon is asked to follow), from
+// which the task errors are computed. Pure: no LCM, no clock; the runner
+// publishes what Advance() returns.
+//
+// Reference of a tracked task after a move started at t0 from p0 to p1 over
+// T seconds: p(t) = p0 + clamp((t - t0) / T, 0, 1) (p1 - p0). A move starts
+// from the current reference, or from the measured pose when the task has
+// had none (the daemon starts "from the current target"; before the first
+// reference that is the pose it holds, which the measured pose
+// approximates). Orientation: the step's, or the current reference's, or
+// the measured one.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "scenario/scenario_config.h"
+#include "wbc/task_reference_t.hpp"
+
+namespace wbc::scenario {
+
+// What the player reads at a tick.
+struct Observation {
+  double t_s = 0.0;  // simulated time since t = 0, s
+  // Measured X_BD of each tracked task (distal frame in the task's base
+  // frame), TrackedTask order.
+  std::vector<Eigen::Isometry3d> task_pose;
+  double max_joint_speed = 0.0;  // max_j |qd_j|, rad/s
+  double base_speed = 0.0;       // |base linear velocity|, m/s
+};
+
+class ScenarioPlayer {
+ public:
+  // steps: the setup steps followed by the run's steps. Precondition: the
+  // steps were validated (ValidateScenario), so moved tasks are tracked.
+  ScenarioPlayer(std::vector<TrackedTask> tasks, std::vector<Step> steps);
+
+  // Starts and completes the steps due at obs.t_s (several immediate steps
+  // can run in one tick) and appends the references to publish to *out
+  // (utime left 0 for the caller to stamp). Call once per tick with
+  // non-decreasing t_s. Returns true when every step has completed.
+  // Throws std::invalid_argument when obs.task_pose has the wrong size.
+  bool Advance(const Observation& obs, std::vector<wbc::task_reference_t>* out);
+
+  bool done() const { return next_ >= static_cast<int>(steps_.size()); }
+  // Marks set so far: NAME at a step's start, NAME.end at its completion.
+  const std::map<std::string, double>& marks() const { return marks_; }
+  // Index of the step being played (== number of steps when done).
+  int current_step() const { return next_; }
+
+  // The runner's reference position of tracked task `task` at t_s (m, task
+  // base frame), along the task's latest move (so t_s at or after that
+  // move's start: the current tick); NaN components when no reference was
+  // set yet.
+  Eigen::Vector3d ReferencePosition(int task, double t_s) const;
+
+ private:
+  struct TaskReference {
+    bool valid = false;
+    Eigen::Vector3d start = Eigen::Vector3d::Zero();
+    Eigen::Vector3d target = Eigen::Vector3d::Zero();
+    Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+    double t0_s = 0.0;
+    double duration_s = 0.0;
+  };
+  void Start(const Step& step, const Observation& obs, std::vector<wbc::task_reference_t>* out);
+  bool Completed(const Step& step, const Observation& obs) const;
+  int TaskIndex(const std::string& name) const;
+  void SetTarget(int task, const Observation& obs, const Eigen::Vector3d* absolute,
+                 const Eigen::Vector3d* offset, const Step& step, double duration_s,
+                 std::vector<wbc::task_reference_t>* out, int8_t kind);
+
+  std::vector<TrackedTask> tasks_;
+  std::vector<Step> steps_;
+  std::vector<TaskReference> refs_;
+  std::map<std::string, double> marks_;
+  int next_ = 0;
+  bool started_ = false;  // steps_[next_] has started
+  double step_t0_s_ = 0.0;
+};
+
+}  // namespace wbc::scenario

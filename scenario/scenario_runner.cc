@@ -1,0 +1,318 @@
+#include "scenario/scenario_runner.h"
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <memory>
+#include <ostream>
+#include <unordered_map>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "lcmtypes/lcm_codec.h"
+#include "scenario/child_process.h"
+#include "scenario/scenario_player.h"
+#include "scenario/state_kinematics.h"
+
+namespace wbc::scenario {
+
+static_assert(kStatusSolved == wbc::controller_status_t::STATUS_SOLVED, "status constants");
+static_assert(kStatusRelaxed == wbc::controller_status_t::STATUS_RELAXED, "status constants");
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void OnStopSignal(int) { g_stop = 1; }
+
+using Clock = std::chrono::steady_clock;
+
+int64_t WallMicros() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+struct StatusInfo {
+  std::vector<int8_t> level_status;
+  bool relaxed = false;
+  int8_t mode = 0;
+};
+
+// Receives the four channels, logs them, and builds the samples.
+class Recorder {
+ public:
+  Recorder(const ScenarioConfig& config, const RunConfig& run, model::RobotModel* robot,
+           lcm::LCM* lcm, lcm::LogFile* log)
+      : config_(config),
+        lcm_(lcm),
+        log_(log),
+        kinematics_(robot, config.tracked_tasks, config.foot_frames),
+        player_(config.tracked_tasks, RunSteps(config, run)) {
+    record_.name = run.name;
+    record_.joint_names = robot->joint_names();
+    for (const auto& t : config.tracked_tasks) record_.task_names.push_back(t.task);
+    record_.foot_frames = config.foot_frames;
+    state_channel_ = config.channel_prefix + "STATE";
+    status_channel_ = config.channel_prefix + "STATUS";
+    reference_channel_ = config.channel_prefix + "REFERENCE";
+  }
+
+  void OnMessage(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+    lcm::LogEvent event;
+    event.eventnum = 0;
+    event.timestamp = rbuf->recv_utime;
+    event.channel = channel;
+    event.datalen = static_cast<int32_t>(rbuf->data_size);
+    event.data = rbuf->data;
+    if (log_->writeEvent(&event) != 0 && error_.empty()) error_ = "writing the LCM log failed";
+    if (!error_.empty()) return;
+    try {
+      if (channel == status_channel_) OnStatus(rbuf);
+      else if (channel == state_channel_) OnState(rbuf);
+    } catch (const std::exception& e) {
+      error_ = e.what();
+    }
+  }
+
+  bool started() const { return started_; }
+  bool seen_status() const { return seen_status_; }
+  bool seen_state() const { return seen_state_; }
+  bool finished() const { return finished_; }
+  const std::string& error() const { return error_; }
+  int bad_messages() const { return bad_messages_; }
+  int current_step() const { return player_.current_step(); }
+  bool last_status_arrived() const {
+    return record_.samples.empty() || statuses_.count(record_.samples.back().seq) > 0;
+  }
+
+  RunRecord Finish() {
+    for (auto& s : record_.samples) {
+      const auto it = statuses_.find(s.seq);
+      if (it == statuses_.end()) continue;
+      s.has_status = true;
+      s.level_status = it->second.level_status;
+      s.relaxed = it->second.relaxed;
+      s.mode = it->second.mode;
+    }
+    record_.marks = player_.marks();
+    return std::move(record_);
+  }
+
+ private:
+  void OnStatus(const lcm::ReceiveBuffer* rbuf) {
+    if (lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), &status_) !=
+        lcmtypes::DecodeStatus::kOk) {
+      ++bad_messages_;
+      return;
+    }
+    seen_status_ = true;
+    if (!started_) return;
+    StatusInfo info;
+    info.level_status = status_.level_status;
+    info.relaxed = status_.relaxed;
+    info.mode = status_.mode;
+    statuses_[status_.state_seq] = std::move(info);
+  }
+
+  void OnState(const lcm::ReceiveBuffer* rbuf) {
+    if (lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), &state_) !=
+        lcmtypes::DecodeStatus::kOk) {
+      ++bad_messages_;
+      return;
+    }
+    seen_state_ = true;
+    if (finished_) return;
+    if (!started_) {
+      if (!seen_status_) {
+        ++record_.num_states_before_start;
+        return;
+      }
+      kinematics_.CheckJointNames(state_);
+      started_ = true;
+      utime0_ = state_.utime;
+    } else if (state_.num_joints != static_cast<int32_t>(record_.joint_names.size())) {
+      kinematics_.CheckJointNames(state_);  // throws with the reason
+    }
+    kinematics_.Update(state_);
+    const int n_tasks = static_cast<int>(config_.tracked_tasks.size());
+    obs_.t_s = 1e-6 * static_cast<double>(state_.utime - utime0_);
+    obs_.task_pose.resize(static_cast<std::size_t>(n_tasks));
+    for (int i = 0; i < n_tasks; ++i) obs_.task_pose[static_cast<std::size_t>(i)] = kinematics_.TaskPose(i);
+    obs_.max_joint_speed = 0.0;
+    for (double qd : state_.qd) obs_.max_joint_speed = std::max(obs_.max_joint_speed, std::abs(qd));
+    obs_.base_speed = std::sqrt(state_.base_linear_velocity[0] * state_.base_linear_velocity[0] +
+                                state_.base_linear_velocity[1] * state_.base_linear_velocity[1] +
+                                state_.base_linear_velocity[2] * state_.base_linear_velocity[2]);
+    refs_.clear();
+    finished_ = player_.Advance(obs_, &refs_);
+    for (auto& ref : refs_) {
+      ref.utime = WallMicros();
+      if (lcmtypes::EncodeMessage(ref, &buffer_) < 0)
+        throw std::runtime_error(std::string("cannot encode a reference: ") +
+                                 lcmtypes::ArraySizeError(ref));
+      lcm_->publish(reference_channel_, buffer_.data(), static_cast<unsigned int>(buffer_.size()));
+    }
+    Sample s;
+    s.t_s = obs_.t_s;
+    s.utime = state_.utime;
+    s.seq = state_.seq;
+    s.q = state_.q;
+    s.qd = state_.qd;
+    s.tau = state_.tau;
+    for (int i = 0; i < 3; ++i) s.base_position[i] = state_.base_position[i];
+    for (int i = 0; i < n_tasks; ++i) {
+      s.task_z_ref.push_back(player_.ReferencePosition(i, obs_.t_s).z());
+      s.task_z.push_back(obs_.task_pose[static_cast<std::size_t>(i)].translation().z());
+    }
+    const int n_feet = static_cast<int>(config_.foot_frames.size());
+    if (feet0_.empty())
+      for (int f = 0; f < n_feet; ++f) feet0_.push_back(kinematics_.FootPosition(f));
+    for (int f = 0; f < n_feet; ++f) {
+      const Eigen::Vector3d d = kinematics_.FootPosition(f) - feet0_[static_cast<std::size_t>(f)];
+      s.foot_slip.push_back(std::hypot(d.x(), d.y()));
+    }
+    record_.samples.push_back(std::move(s));
+  }
+
+  const ScenarioConfig& config_;
+  lcm::LCM* lcm_;
+  lcm::LogFile* log_;
+  StateKinematics kinematics_;
+  ScenarioPlayer player_;
+  RunRecord record_;
+  std::string state_channel_, status_channel_, reference_channel_;
+  wbc::robot_state_t state_{};
+  wbc::controller_status_t status_{};
+  Observation obs_;
+  std::vector<wbc::task_reference_t> refs_;
+  std::vector<uint8_t> buffer_;
+  std::vector<Eigen::Vector3d> feet0_;
+  std::unordered_map<int64_t, StatusInfo> statuses_;
+  bool seen_status_ = false, seen_state_ = false, started_ = false, finished_ = false;
+  int64_t utime0_ = 0;
+  int bad_messages_ = 0;
+  std::string error_;
+};
+
+void Say(const RunnerOptions& o, const std::string& line) {
+  if (o.progress) *o.progress << line << std::endl;
+}
+
+}  // namespace
+
+void InstallStopHandlers() {
+  struct sigaction sa {};
+  sa.sa_handler = OnStopSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+bool StopRequested() { return g_stop != 0; }
+
+RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::RobotModel* robot,
+                     const RunnerOptions& options) {
+  const auto wall0 = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - wall0).count(); };
+  lcm::LCM lcm(options.lcm_url);
+  if (!lcm.good())
+    throw std::runtime_error("cannot open LCM at '" + options.lcm_url +
+                             "' (for udpm:// the host needs a multicast route, e.g. "
+                             "`ip route add 224.0.0.0/4 dev lo`)");
+  const std::string log_path = options.out_dir + "/" + run.name + ".lcmlog";
+  lcm::LogFile log(log_path, "w");
+  if (!log.good()) throw std::runtime_error(log_path + ": cannot open the LCM log for writing");
+
+  Recorder recorder(config, run, robot, &lcm, &log);
+  for (const char* suffix : {"STATE", "COMMAND", "REFERENCE", "STATUS"})
+    lcm.subscribe(config.channel_prefix + suffix, &Recorder::OnMessage, &recorder);
+
+  std::string abort_reason;
+  std::unique_ptr<ChildProcess> daemon, sim;
+  const bool attach = options.attach || config.attach;
+  if (!attach) {
+    try {
+      std::vector<std::string> dargs{options.daemon_bin, "--config", config.stack, "--lcm-url",
+                                     options.lcm_url, "--channel-prefix", config.channel_prefix};
+      if (config.daemon_rate_hz > 0) {
+        dargs.push_back("--rate");
+        dargs.push_back(std::to_string(config.daemon_rate_hz));
+      }
+      dargs.insert(dargs.end(), config.daemon_args.begin(), config.daemon_args.end());
+      daemon = std::make_unique<ChildProcess>(dargs, options.out_dir + "/" + run.name + ".daemon.log");
+      Say(options, "  started " + daemon->CommandLine());
+      std::vector<std::string> sargs{options.sim_bin, "--" + config.sim_mode, "--lcm-url",
+                                     options.lcm_url, "--channel-prefix", config.channel_prefix,
+                                     "--model", config.mjcf};
+      sargs.insert(sargs.end(), config.sim_args.begin(), config.sim_args.end());
+      sim = std::make_unique<ChildProcess>(sargs, options.out_dir + "/" + run.name + ".sim.log");
+      Say(options, "  started " + sim->CommandLine());
+    } catch (const std::exception& e) {
+      abort_reason = e.what();
+    }
+  } else {
+    Say(options, "  attaching to running wbc-sim and wbcd on " + options.lcm_url);
+  }
+
+  bool finishing = false;
+  double finish_wall = 0.0;
+  while (abort_reason.empty()) {
+    if (StopRequested()) {
+      abort_reason = "stopped by a signal (SIGINT / SIGTERM)";
+      break;
+    }
+    if (!recorder.error().empty()) {
+      abort_reason = recorder.error();
+      break;
+    }
+    for (ChildProcess* child : {daemon.get(), sim.get()}) {
+      if (child && !child->Running() && abort_reason.empty())
+        abort_reason = child->name() + " " + child->ExitDescription() + " during the run; see " +
+                       options.out_dir + "/" + run.name +
+                       (child == sim.get() ? ".sim.log" : ".daemon.log");
+    }
+    if (!abort_reason.empty()) break;
+    const double t = elapsed();
+    if (t > config.timeout_s) {
+      abort_reason = "wall-clock timeout of " + std::to_string(config.timeout_s) +
+                     " s (timeout_s) at step " + std::to_string(recorder.current_step());
+      break;
+    }
+    if (!recorder.started() && t > config.startup_timeout_s) {
+      abort_reason = std::string("no start within startup_timeout_s = ") +
+                     std::to_string(config.startup_timeout_s) + " s: " +
+                     (recorder.seen_state() ? "WBC_STATE seen" : "no WBC_STATE") + ", " +
+                     (recorder.seen_status() ? "WBC_STATUS seen" : "no WBC_STATUS") +
+                     " on " + config.channel_prefix + "* at " + options.lcm_url;
+      break;
+    }
+    if (recorder.finished() && !finishing) {
+      finishing = true;
+      finish_wall = t;
+    }
+    if (finishing && (recorder.last_status_arrived() || t - finish_wall > 1.0)) break;
+    const int rc = lcm.handleTimeout(50);
+    if (rc < 0) {
+      abort_reason = "LCM receive failed";
+      break;
+    }
+  }
+  // Stop the sim first so that the daemon sees no more states.
+  for (ChildProcess* child : {sim.get(), daemon.get()}) {
+    if (!child) continue;
+    if (!child->Stop(config.stop_grace_s))
+      Say(options, "  " + child->name() + " ignored SIGTERM for " +
+                       std::to_string(config.stop_grace_s) + " s; killed");
+  }
+  RunRecord record = recorder.Finish();
+  record.wall_time_s = elapsed();
+  if (!abort_reason.empty()) {
+    record.aborted = true;
+    record.abort_reason = abort_reason;
+  }
+  if (recorder.bad_messages() > 0)
+    Say(options, "  " + std::to_string(recorder.bad_messages()) + " malformed messages ignored");
+  return record;
+}
+
+}  // namespace wbc::scenario

@@ -1,0 +1,48 @@
+#pragma once
+// Runs a scenario's runs over LCM: for each run it starts wbcd and wbc-sim
+// as child processes (or attaches to running ones), records every message of
+// the four channels to an lcm-logger file, plays the run's steps against
+// simulated time and turns every WBC_STATE tick into a Sample.
+//
+// Time: t = 0 is the utime of the first WBC_STATE that arrives after the
+// daemon's first WBC_STATUS (so the daemon is up and answering); samples
+// are recorded from t = 0 on; t = (utime - utime_0) / 1e6. A run ends when
+// its last step has completed (then it waits up to 1 s for the status of the
+// last recorded state), when a child exits, at the wall-clock timeout, or on
+// SIGINT / SIGTERM; the children are then stopped (SIGTERM, SIGKILL after
+// stop_grace_s).
+//
+// Files per run in out_dir: RUN.lcmlog (channels PREFIX{STATE, COMMAND,
+// REFERENCE, STATUS}, receive timestamps; lcm-logplayer / lcm-spy read it),
+// RUN.sim.log, RUN.daemon.log (the children's stdout and stderr).
+
+#include <iosfwd>
+#include <string>
+
+#include "model/robot_model.h"
+#include "scenario/run_record.h"
+#include "scenario/scenario_config.h"
+
+namespace wbc::scenario {
+
+struct RunnerOptions {
+  std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  std::string out_dir = ".";
+  std::string sim_bin;     // path of wbc-sim
+  std::string daemon_bin;  // path of wbcd
+  bool attach = false;     // attach to running processes (or config.attach)
+  std::ostream* progress = nullptr;  // one line per phase; nullptr: quiet
+};
+
+// Runs one run. Never throws for a failed run: the record says aborted and
+// why (no state, a child exited, timeout, bad joint names). Throws
+// std::runtime_error only when LCM or the log file cannot be opened.
+RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run,
+                     model::RobotModel* robot, const RunnerOptions& options);
+
+// Installs SIGINT / SIGTERM handlers that make ExecuteRun stop its run
+// (children stopped, the record marked aborted).
+void InstallStopHandlers();
+bool StopRequested();
+
+}  // namespace wbc::scenario

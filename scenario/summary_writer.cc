@@ -1,0 +1,158 @@
+#include "scenario/summary_writer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace wbc::scenario {
+namespace {
+
+std::string Num(double v, const char* fmt = "%.4f") {
+  if (std::isnan(v)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), fmt, v);
+  return buf;
+}
+
+std::string Json(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.9g", v);
+  return buf;
+}
+
+std::string JsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof(buf), "\\u%04x", c);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+void Pairs(std::ostream& out, const std::vector<std::pair<std::string, double>>& v) {
+  out << "{";
+  for (std::size_t i = 0; i < v.size(); ++i)
+    out << (i ? ", " : "") << JsonString(v[i].first) << ": " << Json(v[i].second);
+  out << "}";
+}
+
+void Check(std::ostream& out, const CheckResult& c) {
+  out << "{\"name\": " << JsonString(c.name) << ", \"run\": " << JsonString(c.run)
+      << ", \"passed\": " << (c.passed ? "true" : "false") << ", \"measured\": "
+      << Json(c.measured) << ", \"message\": " << JsonString(c.message) << "}";
+}
+
+}  // namespace
+
+void WriteSummaryTable(const ScenarioReport& report, std::ostream& out) {
+  std::vector<std::string> labels;
+  std::vector<std::vector<std::string>> cells;  // [row][run]
+  auto row = [&](const std::string& label, auto value) {
+    labels.push_back(label);
+    std::vector<std::string> r;
+    for (const auto& s : report.summaries) r.push_back(value(s));
+    cells.push_back(r);
+  };
+  row("ticks", [](const RunSummary& s) { return std::to_string(s.ticks); });
+  row("sim time [s]", [](const RunSummary& s) { return Num(s.duration_s, "%.3f"); });
+  if (!report.summaries.empty()) {
+    const auto& first = report.summaries.front();
+    for (std::size_t j = 0; j < first.peak_abs_tau.size(); ++j)
+      row("peak |tau| " + first.peak_abs_tau[j].first + " [Nm]",
+          [j](const RunSummary& s) { return Num(s.peak_abs_tau[j].second, "%.2f"); });
+    for (std::size_t t = 0; t < first.peak_abs_task_z_error.size(); ++t)
+      row("peak |z err| " + first.peak_abs_task_z_error[t].first + " [m]",
+          [t](const RunSummary& s) { return Num(s.peak_abs_task_z_error[t].second); });
+    row("lowest base z [m]", [](const RunSummary& s) { return Num(s.min_base_height); });
+    for (std::size_t f = 0; f < first.max_foot_slip.size(); ++f)
+      row("slip " + first.max_foot_slip[f].first + " [m]",
+          [f](const RunSummary& s) { return Num(s.max_foot_slip[f].second); });
+  }
+  row("solver failures", [](const RunSummary& s) { return std::to_string(s.solver_failures); });
+  row("relaxed ticks", [](const RunSummary& s) { return std::to_string(s.relaxed_ticks); });
+  row("missing status", [](const RunSummary& s) { return std::to_string(s.missing_status); });
+  std::size_t w0 = 0;
+  for (const auto& l : labels) w0 = std::max(w0, l.size());
+  std::vector<std::size_t> w;
+  for (const auto& s : report.summaries) w.push_back(std::max<std::size_t>(s.name.size(), 8));
+  char buf[256];
+  std::snprintf(buf, sizeof(buf), "%-*s", static_cast<int>(w0), "");
+  out << buf;
+  for (std::size_t r = 0; r < report.summaries.size(); ++r) {
+    std::snprintf(buf, sizeof(buf), "  %*s", static_cast<int>(w[r]), report.summaries[r].name.c_str());
+    out << buf;
+  }
+  out << "\n";
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    std::snprintf(buf, sizeof(buf), "%-*s", static_cast<int>(w0), labels[i].c_str());
+    out << buf;
+    for (std::size_t r = 0; r < cells[i].size(); ++r) {
+      std::snprintf(buf, sizeof(buf), "  %*s", static_cast<int>(w[r]), cells[i][r].c_str());
+      out << buf;
+    }
+    out << "\n";
+  }
+}
+
+void WriteSummaryText(const ScenarioReport& report, std::ostream& out) {
+  out << "scenario " << report.scenario << ": " << (report.Passed() ? "PASSED" : "FAILED") << "\n";
+  for (const auto& s : report.summaries) {
+    out << "run " << s.name << ": " << s.ticks << " ticks, " << Num(s.duration_s, "%.3f")
+        << " s simulated, " << Num(s.wall_time_s, "%.1f") << " s wall";
+    if (s.aborted) out << ", ABORTED: " << s.abort_reason;
+    out << "\n";
+  }
+  for (const auto* list : {&report.checks, &report.comparisons})
+    for (const auto& c : *list)
+      out << (c.passed ? "  PASS " : "  FAIL ") << c.run << " / " << c.name << ": " << c.message
+          << "\n";
+  out << "\n";
+  WriteSummaryTable(report, out);
+}
+
+void WriteSummaryJson(const ScenarioReport& report, std::ostream& out) {
+  out << "{\n  \"scenario\": " << JsonString(report.scenario)
+      << ",\n  \"passed\": " << (report.Passed() ? "true" : "false") << ",\n  \"runs\": {";
+  for (std::size_t r = 0; r < report.summaries.size(); ++r) {
+    const auto& s = report.summaries[r];
+    out << (r ? ",\n" : "\n") << "    " << JsonString(s.name) << ": {\n";
+    out << "      \"ticks\": " << s.ticks << ",\n";
+    out << "      \"duration_s\": " << Json(s.duration_s) << ",\n";
+    out << "      \"wall_time_s\": " << Json(s.wall_time_s) << ",\n";
+    out << "      \"aborted\": " << (s.aborted ? "true" : "false") << ",\n";
+    out << "      \"abort_reason\": " << JsonString(s.abort_reason) << ",\n";
+    out << "      \"peak_abs_tau_nm\": ";
+    Pairs(out, s.peak_abs_tau);
+    out << ",\n      \"peak_abs_task_z_error_m\": ";
+    Pairs(out, s.peak_abs_task_z_error);
+    out << ",\n      \"min_base_height_m\": " << Json(s.min_base_height);
+    out << ",\n      \"max_foot_slip_m\": ";
+    Pairs(out, s.max_foot_slip);
+    out << ",\n      \"solver_failures\": " << s.solver_failures;
+    out << ",\n      \"relaxed_ticks\": " << s.relaxed_ticks;
+    out << ",\n      \"missing_status\": " << s.missing_status << "\n    }";
+  }
+  out << "\n  },\n  \"checks\": [";
+  for (std::size_t i = 0; i < report.checks.size(); ++i) {
+    out << (i ? ",\n    " : "\n    ");
+    Check(out, report.checks[i]);
+  }
+  out << "\n  ],\n  \"comparisons\": [";
+  for (std::size_t i = 0; i < report.comparisons.size(); ++i) {
+    out << (i ? ",\n    " : "\n    ");
+    Check(out, report.comparisons[i]);
+  }
+  out << "\n  ]\n}\n";
+}
+
+}  // namespace wbc::scenario

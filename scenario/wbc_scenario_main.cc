@@ -1,0 +1,197 @@
+// wbc-scenario: runs scripted acceptance scenarios against wbc-sim + wbcd.
+// See `wbc-scenario --help` and scenario/scenario_runner.h.
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/robot_description.h"
+#include "model/robot_model.h"
+#include "scenario/csv_writer.h"
+#include "scenario/junit_writer.h"
+#include "scenario/plot_writer.h"
+#include "scenario/scenario_config.h"
+#include "scenario/scenario_report.h"
+#include "scenario/scenario_runner.h"
+#include "scenario/summary_writer.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage:
+  wbc-scenario run FILE.yaml [options]   run a scenario file
+  wbc-scenario squat [options]           run )" WBC_SOURCE_DIR R"(/scenarios/squat.yaml
+  wbc-scenario --help
+
+Each run of the scenario starts its own wbcd and wbc-sim (lockstep by default)
+on the LCM URL, plays the run's timed steps (simulated time, t = 0 at the
+first WBC_STATE after wbcd's first WBC_STATUS), records every tick and
+evaluates the checks. Writes into DIR: RUN.lcmlog (lcm-logger format), RUN.csv,
+RUN.sim.log, RUN.daemon.log, junit.xml, summary.txt, summary.json and the
+scenario's plots (gnuplot). Exit status: 0 all checks passed, 1 a check failed
+or a run aborted, 2 bad usage or scenario file.
+
+options:
+  --out DIR          output directory (default ./out/<scenario name>)
+  --lcm-url URL      LCM provider (default udpm://239.255.76.67:7667?ttl=0)
+  --sim-bin PATH     wbc-sim to start (default: <build>/sim/wbc-sim)
+  --daemon-bin PATH  wbcd to start (default: <build>/daemon/wbcd)
+  --attach           do not start processes; use a running sim and daemon
+  --runs A,B         run only these runs of the file (checks of others fail)
+)";
+
+std::string ExeDirectory() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  if (n <= 0) return ".";
+  buf[n] = '\0';
+  return std::filesystem::path(buf).parent_path().string();
+}
+
+int Usage(const std::string& error) {
+  std::cerr << "wbc-scenario: " << error << "\n\n" << kUsage;
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace wbc::scenario;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) return Usage("missing command (run or squat)");
+  if (args[0] == "--help" || args[0] == "-h") {
+    std::cout << kUsage;
+    return 0;
+  }
+  std::string file;
+  std::size_t i = 1;
+  if (args[0] == "run") {
+    if (args.size() < 2 || args[1].rfind("--", 0) == 0) return Usage("run: missing FILE.yaml");
+    file = args[1];
+    i = 2;
+  } else if (args[0] == "squat") {
+    file = std::string(WBC_SOURCE_DIR) + "/scenarios/squat.yaml";
+  } else {
+    return Usage("unknown command '" + args[0] + "'");
+  }
+  RunnerOptions options;
+  const std::string bin = ExeDirectory();
+  options.sim_bin = bin + "/../sim/wbc-sim";
+  options.daemon_bin = bin + "/../daemon/wbcd";
+  std::string out_dir;
+  std::vector<std::string> only_runs;
+  for (; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](std::string* out) {
+      if (i + 1 >= args.size()) return false;
+      *out = args[++i];
+      return true;
+    };
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    } else if (a == "--out") {
+      if (!value(&out_dir)) return Usage("--out needs a directory");
+    } else if (a == "--lcm-url") {
+      if (!value(&options.lcm_url)) return Usage("--lcm-url needs a URL");
+    } else if (a == "--sim-bin") {
+      if (!value(&options.sim_bin)) return Usage("--sim-bin needs a path");
+    } else if (a == "--daemon-bin") {
+      if (!value(&options.daemon_bin)) return Usage("--daemon-bin needs a path");
+    } else if (a == "--attach") {
+      options.attach = true;
+    } else if (a == "--runs") {
+      std::string list;
+      if (!value(&list)) return Usage("--runs needs a comma-separated list");
+      std::size_t start = 0;
+      while (start <= list.size()) {
+        const auto comma = list.find(',', start);
+        only_runs.push_back(list.substr(start, comma - start));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+    } else {
+      return Usage("unknown option '" + a + "'");
+    }
+  }
+
+  ScenarioConfig config;
+  std::unique_ptr<wbc::model::RobotModel> robot;
+  try {
+    config = LoadScenarioFile(file);
+    wbc::model::RobotDescription description =
+        wbc::model::LoadRobotDescription(config.urdf, config.srdf);
+    ValidateScenario(description, &config);
+    for (const auto& r : only_runs) {
+      bool found = false;
+      for (const auto& run : config.runs) found = found || run.name == r;
+      if (!found) throw std::runtime_error("--runs: no run named '" + r + "' in " + file);
+    }
+    if (!std::filesystem::exists(config.mjcf))
+      throw std::runtime_error(config.file + ": model.mjcf: " + config.mjcf +
+                               " does not exist; generate it (wbc-urdf2mjcf) or fix the path");
+    robot = std::make_unique<wbc::model::RobotModel>(std::move(description), config.mjcf);
+  } catch (const std::exception& e) {
+    std::cerr << "wbc-scenario: " << e.what() << "\n";
+    return 2;
+  }
+  options.out_dir = out_dir.empty() ? "out/" + config.name : out_dir;
+  options.progress = &std::cout;
+  try {
+    std::filesystem::create_directories(options.out_dir);
+  } catch (const std::exception& e) {
+    std::cerr << "wbc-scenario: cannot create " << options.out_dir << ": " << e.what() << "\n";
+    return 2;
+  }
+  InstallStopHandlers();
+
+  std::vector<RunRecord> records;
+  for (const auto& run : config.runs) {
+    if (!only_runs.empty() && IndexOf(only_runs, run.name) < 0) continue;
+    if (StopRequested()) break;
+    std::cout << "run " << run.name << ":" << std::endl;
+    RunRecord record;
+    try {
+      record = ExecuteRun(config, run, robot.get(), options);
+    } catch (const std::exception& e) {
+      record.name = run.name;
+      record.aborted = true;
+      record.abort_reason = e.what();
+    }
+    std::cout << "  " << record.samples.size() << " ticks"
+              << (record.aborted ? ", aborted: " + record.abort_reason : std::string()) << std::endl;
+    const std::string csv = options.out_dir + "/" + run.name + ".csv";
+    std::ofstream out(csv);
+    try {
+      WriteCsv(record, out);
+    } catch (const std::exception& e) {
+      std::cerr << "wbc-scenario: " << csv << ": " << e.what() << "\n";
+    }
+    records.push_back(std::move(record));
+  }
+
+  const ScenarioReport report = EvaluateScenario(config, std::move(records));
+  {
+    std::ofstream junit(options.out_dir + "/junit.xml");
+    WriteJUnit(report, junit);
+    std::ofstream text(options.out_dir + "/summary.txt");
+    WriteSummaryText(report, text);
+    std::ofstream json(options.out_dir + "/summary.json");
+    WriteSummaryJson(report, json);
+  }
+  std::cout << "\n";
+  WriteSummaryText(report, std::cout);
+  if (!config.plots.empty()) {
+    std::vector<std::string> tasks;
+    for (const auto& t : config.tracked_tasks) tasks.push_back(t.task);
+    const auto columns = CsvColumns(robot->joint_names(), tasks, config.foot_frames, 0);
+    for (const auto& problem : DrawPlots(config, columns, options.out_dir))
+      std::cout << "plot: " << problem << "\n";
+  }
+  std::cout << "\nresults in " << options.out_dir << " (junit.xml, summary.txt, summary.json)\n";
+  return report.Passed() ? 0 : 1;
+}

@@ -1,0 +1,182 @@
+// JUnit XML, CSV and summary writers on synthetic runs: the JUnit file is
+// well-formed XML with one testsuite per run and one testcase per check,
+// the CSV has a header and rows of the same width whose values round-trip.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <tinyxml2.h>
+
+#include "scenario/csv_writer.h"
+#include "scenario/junit_writer.h"
+#include "scenario/scenario_report.h"
+#include "scenario/summary_writer.h"
+#include "tests/scenario/synthetic_record.h"
+
+namespace wbc::scenario {
+namespace {
+
+ScenarioConfig TwoRunConfig() {
+  ScenarioConfig c;
+  c.name = "demo";
+  c.runs.resize(2);
+  c.runs[0].name = "strong";
+  c.runs[1].name = "weak";
+  c.summary_joints = {"A", "B"};
+  CheckConfig torque;
+  torque.name = "torque_below_8";
+  torque.spec.metric = Metric::kPeakAbsTau;
+  torque.spec.joints = {"A"};
+  torque.bound = {BoundKind::kMax, 8.0};
+  c.checks.push_back(torque);
+  CheckConfig height;
+  height.name = "height";
+  height.runs = {"weak"};
+  height.spec.metric = Metric::kMinBaseHeight;
+  height.bound = {BoundKind::kAbove, 0.3};
+  c.checks.push_back(height);
+  ComparisonConfig cmp;
+  cmp.name = "strong_tracks_worse";
+  cmp.spec.metric = Metric::kPeakAbsTaskZError;
+  cmp.spec.task = "T";
+  cmp.greater_run = "strong";
+  cmp.lesser_run = "weak";
+  c.comparisons.push_back(cmp);
+  return c;
+}
+
+std::vector<std::string> Split(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  std::string cell;
+  while (std::getline(in, cell, sep)) out.push_back(cell);
+  if (!line.empty() && line.back() == sep) out.push_back("");
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("JUnit XML: one testsuite per run, one testcase per check, failures with messages") {
+  const ScenarioConfig config = TwoRunConfig();
+  // strong: |tau_A| peaks at 10 (fails <= 8), lag 0.03; weak: peak 6, lag 0.01.
+  std::vector<RunRecord> runs{test::MakeRecord("strong", 101, 0.01, 10.0, 5.0, 0.03),
+                              test::MakeRecord("weak", 101, 0.01, 6.0, 5.0, 0.01)};
+  runs[1].abort_reason = "";
+  const ScenarioReport report = EvaluateScenario(config, runs);
+  REQUIRE(report.checks.size() == 3);  // torque x 2 runs, height x 1
+  CHECK_FALSE(report.Passed());
+  std::ostringstream xml;
+  WriteJUnit(report, xml);
+  tinyxml2::XMLDocument doc;
+  REQUIRE(doc.Parse(xml.str().c_str()) == tinyxml2::XML_SUCCESS);
+  const tinyxml2::XMLElement* root = doc.FirstChildElement("testsuites");
+  REQUIRE(root != nullptr);
+  CHECK(root->IntAttribute("tests") == 4);
+  CHECK(root->IntAttribute("failures") == 1);
+  std::vector<std::string> suites;
+  for (auto* s = root->FirstChildElement("testsuite"); s; s = s->NextSiblingElement("testsuite")) {
+    suites.push_back(s->Attribute("name"));
+    int cases = 0, failures = 0;
+    for (auto* c = s->FirstChildElement("testcase"); c; c = c->NextSiblingElement("testcase")) {
+      ++cases;
+      if (const auto* f = c->FirstChildElement("failure")) {
+        ++failures;
+        const std::string msg = f->Attribute("message");
+        CHECK(std::string(c->Attribute("name")) == "torque_below_8");
+        CHECK_THAT(msg, Catch::Contains("10.000 N m"));  // measured
+        CHECK_THAT(msg, Catch::Contains("expected <= 8"));  // expected
+      }
+    }
+    CHECK(s->IntAttribute("tests") == cases);
+    CHECK(s->IntAttribute("failures") == failures);
+  }
+  CHECK(suites == std::vector<std::string>{"demo.strong", "demo.weak", "demo.comparisons"});
+}
+
+TEST_CASE("JUnit XML escapes markup and reports aborted runs") {
+  ScenarioConfig config = TwoRunConfig();
+  std::vector<RunRecord> runs{test::MakeRecord("strong", 11, 0.1), test::MakeRecord("weak", 11, 0.1)};
+  runs[0].aborted = true;
+  runs[0].abort_reason = "wbcd said <\"bad\" & 'worse'>";
+  const ScenarioReport report = EvaluateScenario(config, runs);
+  std::ostringstream xml;
+  WriteJUnit(report, xml);
+  tinyxml2::XMLDocument doc;
+  REQUIRE(doc.Parse(xml.str().c_str()) == tinyxml2::XML_SUCCESS);
+  const auto* suite = doc.FirstChildElement("testsuites")->FirstChildElement("testsuite");
+  const auto* failure = suite->FirstChildElement("testcase")->FirstChildElement("failure");
+  REQUIRE(failure != nullptr);
+  CHECK_THAT(std::string(failure->Attribute("message")),
+             Catch::Contains("wbcd said <\"bad\" & 'worse'>"));
+  REQUIRE(suite->FirstChildElement("system-err") != nullptr);
+  CHECK(XmlEscape("a<b>&\"'") == "a&lt;b&gt;&amp;&quot;&apos;");
+}
+
+TEST_CASE("CSV: header and rows of equal width, values round-trip, NaN and missing status") {
+  RunRecord r = test::MakeRecord("r", 5, 0.25, 10, 5, 0.01, 0.5);
+  r.samples[4].has_status = false;
+  r.samples[2].level_status = {kStatusSolved, kStatusRelaxed, 2};
+  r.samples[2].relaxed = true;
+  std::ostringstream out;
+  WriteCsv(r, out);
+  std::stringstream in(out.str());
+  std::string line;
+  std::getline(in, line);
+  const auto header = Split(line, ',');
+  CHECK(header == CsvColumns(r.joint_names, r.task_names, r.foot_frames, 3));
+  const int tau_a = IndexOf(header, "tau_A");
+  const int z_ref = IndexOf(header, "T_z_ref");
+  const int z_err = IndexOf(header, "T_z_err");
+  const int ok = IndexOf(header, "status_ok");
+  const int level2 = IndexOf(header, "level2_status");
+  REQUIRE(tau_a > 0);
+  REQUIRE(level2 > 0);
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) rows.push_back(Split(line, ','));
+  REQUIRE(rows.size() == 5);
+  for (const auto& row : rows) CHECK(row.size() == header.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    CHECK(std::stod(rows[i][0]) == Approx(r.samples[i].t_s));
+    CHECK(std::stod(rows[i][static_cast<std::size_t>(tau_a)]) ==
+          Approx(r.samples[i].tau[0]).margin(1e-8));
+  }
+  CHECK(rows[0][static_cast<std::size_t>(z_ref)] == "nan");  // no reference before 0.5 s
+  CHECK(std::stod(rows[4][static_cast<std::size_t>(z_err)]) == Approx(0.01 * 1.0));
+  CHECK(rows[0][static_cast<std::size_t>(ok)] == "1");
+  CHECK(rows[2][static_cast<std::size_t>(ok)] == "0");
+  CHECK(rows[2][static_cast<std::size_t>(level2)] == "2");
+  CHECK(rows[0][static_cast<std::size_t>(level2)] == "");  // that tick had 2 levels
+  CHECK(rows[4][static_cast<std::size_t>(ok)] == "");      // missing status
+}
+
+TEST_CASE("summary: per-run numbers and JSON") {
+  const ScenarioConfig config = TwoRunConfig();
+  std::vector<RunRecord> runs{test::MakeRecord("strong", 101, 0.01, 10.0, 5.0, 0.03),
+                              test::MakeRecord("weak", 101, 0.01, 6.0, 5.0, 0.01)};
+  runs[1].samples[10].level_status[0] = 3;
+  runs[1].samples[20].has_status = false;
+  const ScenarioReport report = EvaluateScenario(config, runs);
+  REQUIRE(report.summaries.size() == 2);
+  const RunSummary& weak = report.summaries[1];
+  CHECK(weak.ticks == 101);
+  CHECK(weak.peak_abs_tau[0].first == "A");
+  CHECK(weak.peak_abs_tau[0].second == Approx(6.0));
+  CHECK(weak.peak_abs_tau[1].second == Approx(5.0));
+  CHECK(weak.min_base_height == Approx(0.4));
+  CHECK(weak.solver_failures == 1);
+  CHECK(weak.missing_status == 1);
+  std::ostringstream json, text;
+  WriteSummaryJson(report, json);
+  WriteSummaryText(report, text);
+  CHECK_THAT(json.str(), Catch::Contains("\"weak\": {"));
+  CHECK_THAT(json.str(), Catch::Contains("\"solver_failures\": 1"));
+  CHECK_THAT(json.str(), Catch::Contains("\"passed\": false"));
+  CHECK_THAT(text.str(), Catch::Contains("FAIL strong / torque_below_8"));
+  CHECK_THAT(text.str(), Catch::Contains("PASS weak / torque_below_8"));
+}
+
+}  // namespace wbc::scenario

@@ -1,0 +1,167 @@
+// The step player: references sent at the right ticks with the right
+// targets, straight-line references, marks, settle and immediate steps.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include "scenario/scenario_player.h"
+
+namespace wbc::scenario {
+namespace {
+
+using Ref = wbc::task_reference_t;
+
+std::vector<TrackedTask> Tasks() {
+  return {{"left", "l_wrist", "world"}, {"right", "r_wrist", "world"}};
+}
+
+Observation Obs(double t, double speed = 0.0) {
+  Observation o;
+  o.t_s = t;
+  Eigen::Isometry3d left = Eigen::Isometry3d::Identity();
+  left.translation() << 0.2, 0.1, 0.8;
+  Eigen::Isometry3d right = Eigen::Isometry3d::Identity();
+  right.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  right.translation() << 0.2, -0.1, 0.7;
+  o.task_pose = {left, right};
+  o.max_joint_speed = speed;
+  o.base_speed = speed;
+  return o;
+}
+
+Step Move(std::vector<std::string> tasks, double dz, double duration, const std::string& mark) {
+  Step s;
+  s.kind = StepKind::kMove;
+  s.tasks = std::move(tasks);
+  s.offset[2] = dz;
+  s.duration_s = duration;
+  s.mark = mark;
+  return s;
+}
+
+// Plays ticks of dt until done or t_end; returns every reference with the
+// tick time it was emitted at.
+std::vector<std::pair<double, Ref>> Play(ScenarioPlayer* p, double dt, double t_end,
+                                         double speed = 0.0) {
+  std::vector<std::pair<double, Ref>> sent;
+  for (int i = 0; i * dt <= t_end + 1e-12; ++i) {
+    std::vector<Ref> out;
+    const bool done = p->Advance(Obs(i * dt, speed), &out);
+    for (const auto& r : out) sent.emplace_back(i * dt, r);
+    if (done) break;
+  }
+  return sent;
+}
+
+}  // namespace
+
+TEST_CASE("moves go down from the measured pose and back up from the reference") {
+  Step activate;
+  activate.kind = StepKind::kActivate;
+  activate.tasks = {"torque_limits"};
+  activate.active = false;
+  Step wait;
+  wait.kind = StepKind::kWait;
+  wait.duration_s = 0.1;
+  ScenarioPlayer p(Tasks(), {activate, wait, Move({"left", "right"}, -0.18, 1.0, "down"),
+                             Move({"left", "right"}, 0.18, 1.0, "up")});
+  const auto sent = Play(&p, 0.001, 5.0);
+  CHECK(p.done());
+  REQUIRE(sent.size() == 5);
+  // The activation at t = 0.
+  CHECK(sent[0].first == 0.0);
+  CHECK(sent[0].second.kind == Ref::KIND_ACTIVATION);
+  CHECK(sent[0].second.task == "torque_limits");
+  CHECK_FALSE(sent[0].second.active);
+  // Down at 0.1 s: measured + offset, the measured orientation.
+  CHECK(sent[1].first == Approx(0.1));
+  CHECK(sent[1].second.kind == Ref::KIND_TRAJECTORY);
+  CHECK(sent[1].second.task == "left");
+  CHECK(sent[1].second.position[0] == Approx(0.2));
+  CHECK(sent[1].second.position[2] == Approx(0.8 - 0.18));
+  CHECK(sent[1].second.duration_s == 1.0);
+  CHECK(sent[2].second.task == "right");
+  CHECK(sent[2].second.position[2] == Approx(0.7 - 0.18));
+  const Eigen::Quaterniond q_right(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  CHECK(std::abs(sent[2].second.orientation[0] * q_right.w() +
+                 sent[2].second.orientation[3] * q_right.z()) == Approx(1.0));
+  // Up at 1.1 s returns exactly to the start.
+  CHECK(sent[3].first == Approx(1.1));
+  CHECK(sent[3].second.position[2] == Approx(0.8));
+  CHECK(sent[4].second.position[2] == Approx(0.7));
+  // Marks at step start and completion.
+  CHECK(p.marks().at("down") == Approx(0.1));
+  CHECK(p.marks().at("down.end") == Approx(1.1));
+  CHECK(p.marks().at("up.end") == Approx(2.1));
+  // The runner's reference is the straight line of the latest move.
+  CHECK(p.ReferencePosition(0, 1.1).z() == Approx(0.8 - 0.18));
+  CHECK(p.ReferencePosition(0, 1.6).z() == Approx(0.8 - 0.09));
+  CHECK(p.ReferencePosition(0, 9.0).z() == Approx(0.8));
+  CHECK(p.ReferencePosition(1, 1.1).x() == Approx(0.2));
+}
+
+TEST_CASE("no reference before the first move") {
+  ScenarioPlayer p(Tasks(), {Move({"left"}, -0.1, 1.0, "")});
+  CHECK(std::isnan(p.ReferencePosition(0, 0.0).z()));
+  std::vector<Ref> out;
+  p.Advance(Obs(0.0), &out);
+  CHECK(out.size() == 1);
+  CHECK(p.ReferencePosition(0, 0.0).z() == Approx(0.8));
+  CHECK(p.ReferencePosition(0, 0.25).z() == Approx(0.8 - 0.025));
+  CHECK(p.ReferencePosition(0, 1.0).z() == Approx(0.7));
+  CHECK(std::isnan(p.ReferencePosition(1, 0.0).z()));  // right never moved
+}
+
+TEST_CASE("settle ends on low speed after min_s, or at max_s") {
+  Step settle;
+  settle.kind = StepKind::kSettle;
+  settle.min_s = 0.2;
+  settle.duration_s = 1.0;
+  settle.speed_tol = 0.01;
+  settle.mark = "settled";
+  {
+    ScenarioPlayer still(Tasks(), {settle});
+    Play(&still, 0.001, 3.0, 0.0);
+    CHECK(still.marks().at("settled.end") == Approx(0.2));
+  }
+  {
+    ScenarioPlayer moving(Tasks(), {settle});
+    Play(&moving, 0.001, 3.0, 0.5);
+    CHECK(moving.marks().at("settled.end") == Approx(1.0));
+  }
+}
+
+TEST_CASE("torque limits, postures and gains become one message each") {
+  Step limit;
+  limit.kind = StepKind::kTorqueLimit;
+  limit.tasks = {"torque_limits"};
+  limit.joints = {"LKneeSag", "RKneeSag"};
+  limit.values = {20.0, 20.0};
+  Step gains;
+  gains.kind = StepKind::kGains;
+  gains.tasks = {"left"};
+  gains.lambda = 0.5;
+  gains.weight = 2.0;
+  Step pose;
+  pose.kind = StepKind::kSetPose;
+  pose.tasks = {"left"};
+  pose.position[2] = 0.5;
+  ScenarioPlayer p(Tasks(), {limit, gains, pose});
+  std::vector<Ref> out;
+  CHECK(p.Advance(Obs(0.0), &out));  // all immediate: done in one tick
+  REQUIRE(out.size() == 3);
+  CHECK(out[0].kind == Ref::KIND_TORQUE_LIMIT);
+  CHECK(out[0].num_joints == 2);
+  CHECK(out[0].joint_name[1] == "RKneeSag");
+  CHECK(out[0].value[1] == 20.0);
+  CHECK(out[1].kind == Ref::KIND_GAINS);
+  CHECK(out[1].lambda == 0.5);
+  CHECK(out[2].kind == Ref::KIND_POSE);
+  CHECK(out[2].position[2] == 0.5);
+  CHECK(p.ReferencePosition(0, 0.0).z() == 0.5);
+  CHECK_THROWS_AS(p.Advance(Observation{}, &out), std::invalid_argument);
+}
+
+}  // namespace wbc::scenario
