@@ -1,0 +1,603 @@
+#include "controllers/config/stack_loader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <utility>
+
+#include <yaml-cpp/yaml.h>
+
+#include "controllers/constraints/cartesian_velocity_limits.h"
+#include "controllers/constraints/joint_position_limits.h"
+#include "controllers/constraints/joint_velocity_limits.h"
+#include "controllers/constraints/torque_limits.h"
+#include "controllers/tasks/cartesian_task.h"
+#include "controllers/tasks/com_task.h"
+#include "controllers/tasks/contact_task.h"
+#include "controllers/tasks/minimum_velocity_task.h"
+#include "controllers/tasks/postural_task.h"
+
+namespace wbc::controllers {
+
+const char* ToString(KinematicState state) {
+  return state == KinematicState::kOpenLoop ? "open_loop" : "closed_loop";
+}
+
+namespace {
+
+const std::vector<std::string> kTaskTypes = {"Cartesian", "Com", "Contact", "MinimumVelocity",
+                                             "Postural"};
+const std::vector<std::string> kConstraintTypes = {"CartesianVelocityLimits", "JointLimits",
+                                                   "JointVelocityLimits", "TorqueLimits"};
+// Constraint names usable without a definition, and their types.
+const std::map<std::string, std::string> kBuiltinConstraints = {
+    {"joint_limits", "JointLimits"}, {"velocity_limits", "JointVelocityLimits"}};
+const std::vector<std::string> kBackEnds = {"ipopt", "active-set"};
+
+std::string Join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+bool Contains(const std::vector<std::string>& items, const std::string& s) {
+  return std::find(items.begin(), items.end(), s) != items.end();
+}
+
+std::string Describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "nothing";
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a map";
+  return "'" + node.Scalar() + "'";
+}
+
+std::string FormatNumber(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+// A numeric range and its wording in messages.
+struct Range {
+  double lo, hi;
+  bool lo_open, hi_open;
+  std::string text;
+  bool Contains(double x) const {
+    return std::isfinite(x) && (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
+  }
+};
+const double kInf = std::numeric_limits<double>::infinity();
+const Range kUnit{0.0, 1.0, true, false, "in (0, 1]"};
+const Range kPositive{0.0, kInf, true, true, "> 0"};
+const Range kNonNegative{0.0, kInf, false, true, ">= 0"};
+
+// A map being read: `where` is its key path for messages ("solver_options",
+// "stack[1][0] 'left_wrist'"). Every accessor records the key as known;
+// CheckUnknown() then refuses the rest.
+class Scope {
+ public:
+  Scope(const std::string& source, std::string where, YAML::Node node)
+      : source_(source), where_(std::move(where)), node_(std::move(node)) {
+    if (!node_.IsMap()) Fail("", "expected a map of settings, got " + Describe(node_), node_);
+  }
+
+  [[noreturn]] void Fail(const std::string& key, const std::string& what,
+                         const YAML::Node& at) const {
+    std::string msg = source_ + ": " + where_;
+    if (!key.empty()) msg += (where_.empty() ? "" : ": ") + key;
+    msg += ": " + what;
+    if (at.IsDefined() && at.Mark().line >= 0) msg += " (line " + std::to_string(at.Mark().line + 1) + ")";
+    throw StackConfigError(msg);
+  }
+  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
+    Fail(key, what, Has(key) ? node_[key] : node_);
+  }
+
+  bool Has(const std::string& key) const {
+    known_.insert(key);
+    return node_[key].IsDefined() && !node_[key].IsNull();
+  }
+  YAML::Node Get(const std::string& key) const {
+    known_.insert(key);
+    return node_[key];
+  }
+
+  double Number(const std::string& key, double fallback, const Range& range) const {
+    if (!Has(key)) return fallback;
+    const YAML::Node n = Get(key);
+    double x = 0.0;
+    bool ok = n.IsScalar();
+    if (ok) {
+      try {
+        x = n.as<double>();
+      } catch (const YAML::Exception&) {
+        ok = false;
+      }
+    }
+    if (!ok || !range.Contains(x)) {
+      Fail(key, "expected a number " + range.text + ", got " +
+                    (ok ? FormatNumber(x) : Describe(n)), n);
+    }
+    return x;
+  }
+
+  int Integer(const std::string& key, int fallback, int lo) const {
+    if (!Has(key)) return fallback;
+    const YAML::Node n = Get(key);
+    try {
+      const int i = n.as<int>();
+      if (i >= lo) return i;
+    } catch (const YAML::Exception&) {
+    }
+    Fail(key, "expected an integer >= " + std::to_string(lo) + ", got " + Describe(n), n);
+  }
+
+  bool Bool(const std::string& key, bool fallback) const {
+    if (!Has(key)) return fallback;
+    const YAML::Node n = Get(key);
+    try {
+      if (n.IsScalar()) return n.as<bool>();
+    } catch (const YAML::Exception&) {
+    }
+    Fail(key, "expected true or false, got " + Describe(n), n);
+  }
+
+  std::string String(const std::string& key) const {
+    if (!Has(key)) Fail(key, "missing; it is required here");
+    const YAML::Node n = Get(key);
+    if (!n.IsScalar()) Fail(key, "expected a name, got " + Describe(n), n);
+    return n.Scalar();
+  }
+  std::string String(const std::string& key, const std::string& fallback) const {
+    return Has(key) ? String(key) : fallback;
+  }
+  std::string Choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& choices) const {
+    const std::string s = String(key, fallback);
+    if (!Contains(choices, s)) {
+      Fail(key, "expected one of " + Join(choices) + ", got '" + s + "'");
+    }
+    return s;
+  }
+
+  std::vector<std::string> StringList(const std::string& key) const {
+    std::vector<std::string> out;
+    if (!Has(key)) return out;
+    const YAML::Node n = Get(key);
+    if (!n.IsSequence()) Fail(key, "expected a list of names, got " + Describe(n), n);
+    for (size_t i = 0; i < n.size(); ++i) {
+      if (!n[i].IsScalar()) {
+        Fail(key + "[" + std::to_string(i) + "]", "expected a name, got " + Describe(n[i]), n[i]);
+      }
+      out.push_back(n[i].Scalar());
+    }
+    return out;
+  }
+
+  // Strictly increasing integers in [0, dim).
+  std::vector<int> Indices(const std::string& key, int dim) const {
+    std::vector<int> out;
+    if (!Has(key)) return out;
+    const YAML::Node n = Get(key);
+    const std::string expected = "expected a list of strictly increasing integers in [0, " +
+                                 std::to_string(dim) + ")";
+    if (!n.IsSequence() || n.size() == 0) Fail(key, expected + ", got " + Describe(n), n);
+    for (size_t i = 0; i < n.size(); ++i) {
+      int v = -1;
+      bool ok = n[i].IsScalar();
+      if (ok) {
+        try {
+          v = n[i].as<int>();
+        } catch (const YAML::Exception&) {
+          ok = false;
+        }
+      }
+      if (!ok || v < 0 || v >= dim || (!out.empty() && v <= out.back())) {
+        Fail(key + "[" + std::to_string(i) + "]", expected + ", got " + Describe(n[i]), n[i]);
+      }
+      out.push_back(v);
+    }
+    return out;
+  }
+
+  void CheckUnknown() const {
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.Scalar();
+      if (!known_.count(key)) {
+        std::vector<std::string> keys(known_.begin(), known_.end());
+        Fail(key, "unknown key; the keys here are: " + Join(keys), kv.first);
+      }
+    }
+  }
+  // Declares keys as known without reading them (read elsewhere).
+  void Allow(const std::vector<std::string>& keys) const {
+    for (const auto& k : keys) known_.insert(k);
+  }
+
+  const std::string& where() const { return where_; }
+  const YAML::Node& node() const { return node_; }
+
+ private:
+  const std::string& source_;
+  std::string where_;
+  YAML::Node node_;
+  mutable std::set<std::string> known_;
+};
+
+// A frame of the robot, or a message listing the frames.
+int ResolveFrame(const Scope& s, const std::string& key, const std::string& frame,
+                 const model::RobotModel& robot) {
+  try {
+    return robot.FrameIndex(frame);
+  } catch (const std::invalid_argument&) {
+    s.Fail(key, "frame '" + frame + "' not found; frames are: " + Join(robot.frame_names()));
+  }
+}
+
+void CheckJoints(const Scope& s, const std::string& key, const std::vector<std::string>& joints,
+                 const model::RobotModel& robot) {
+  for (size_t i = 0; i < joints.size(); ++i) {
+    if (!Contains(robot.joint_names(), joints[i])) {
+      s.Fail(key, "joint '" + joints[i] + "' not found; joints are: " + Join(robot.joint_names()),
+             s.Get(key)[i]);
+    }
+  }
+}
+
+TaskConfig ReadTaskConfig(const Scope& s, const std::string& name, int dim,
+                          const model::RobotModel& robot) {
+  TaskConfig c;
+  c.name = name;
+  c.lambda = s.Number("lambda", c.lambda, kUnit);
+  c.kp = s.Number("kp", c.kp, kNonNegative);
+  c.kd = s.Number("kd", c.kd, kNonNegative);
+  c.weight = s.Number("weight", c.weight, kPositive);
+  c.indices = s.Indices("indices", dim);
+  c.disabled_joints = s.StringList("disabled_joints");
+  CheckJoints(s, "disabled_joints", c.disabled_joints, robot);
+  c.active = s.Bool("active", c.active);
+  return c;
+}
+
+std::unique_ptr<Task> BuildTask(const Scope& s, const std::string& name, const std::string& type,
+                                const model::RobotModel& robot) {
+  std::unique_ptr<Task> task;
+  if (type == "Cartesian") {
+    CartesianTask::Config c;
+    c.distal_link = s.String("distal_link");
+    ResolveFrame(s, "distal_link", c.distal_link, robot);
+    c.base_link = s.String("base_link", "world");
+    if (c.base_link != "world") ResolveFrame(s, "base_link", c.base_link, robot);
+    if (c.base_link == c.distal_link) {
+      s.Fail("base_link", "expected a frame other than distal_link '" + c.distal_link + "'");
+    }
+    task = std::make_unique<CartesianTask>(ReadTaskConfig(s, name, 6, robot), c, robot);
+  } else if (type == "Contact") {
+    ContactTask::Config c;
+    c.distal_link = s.String("distal_link");
+    ResolveFrame(s, "distal_link", c.distal_link, robot);
+    c.drift_correction = s.Bool("drift_correction", c.drift_correction);
+    task = std::make_unique<ContactTask>(ReadTaskConfig(s, name, 6, robot), c, robot);
+  } else if (type == "Com") {
+    task = std::make_unique<ComTask>(ReadTaskConfig(s, name, 3, robot), robot);
+  } else if (type == "MinimumVelocity") {
+    task = std::make_unique<MinimumVelocityTask>(ReadTaskConfig(s, name, robot.nv(), robot), robot);
+  } else if (type == "Postural") {
+    auto postural = std::make_unique<PosturalTask>(
+        ReadTaskConfig(s, name, robot.num_joints(), robot), robot);
+    if (s.Has("target")) {
+      const YAML::Node n = s.Get("target");
+      const int nj = robot.num_joints();
+      Eigen::VectorXd q = Eigen::VectorXd::Zero(nj);
+      if (n.IsScalar()) {
+        const auto& states = robot.description().group_states;
+        const auto it = states.find(n.Scalar());
+        if (it == states.end()) {
+          std::vector<std::string> names;
+          for (const auto& st : states) names.push_back(st.first);
+          s.Fail("target", "expected an SRDF group_state name (" + Join(names) + ") or a list of " +
+                               std::to_string(nj) + " joint angles, got " + Describe(n), n);
+        }
+        std::vector<std::string> missing;
+        for (int j = 0; j < nj; ++j) {
+          const auto v = it->second.find(robot.joint_names()[j]);
+          if (v == it->second.end()) {
+            missing.push_back(robot.joint_names()[j]);
+          } else {
+            q[j] = v->second;
+          }
+        }
+        if (!missing.empty()) {
+          s.Fail("target", "group_state '" + n.Scalar() + "' does not set joints " + Join(missing) +
+                               "; give a group_state covering every joint or a list", n);
+        }
+      } else if (n.IsSequence() && static_cast<int>(n.size()) == nj) {
+        for (int j = 0; j < nj; ++j) {
+          try {
+            q[j] = n[j].as<double>();
+          } catch (const YAML::Exception&) {
+            s.Fail("target[" + std::to_string(j) + "]", "expected an angle in rad, got " +
+                                                          Describe(n[j]), n[j]);
+          }
+        }
+      } else {
+        s.Fail("target", "expected an SRDF group_state name or a list of " + std::to_string(nj) +
+                             " joint angles (URDF order), got " + Describe(n) +
+                             (n.IsSequence() ? " of " + std::to_string(n.size()) : ""), n);
+      }
+      postural->SetTarget(q);
+    }
+    task = std::move(postural);
+  }
+  return task;
+}
+
+std::unique_ptr<Constraint> BuildConstraint(const Scope& s, const std::string& name,
+                                            const std::string& type,
+                                            const model::RobotModel& robot) {
+  std::unique_ptr<Constraint> constraint;
+  if (type == "JointLimits") {
+    JointPositionLimits::Config c;
+    c.gain = s.Number("gain", c.gain, kUnit);
+    c.recovery_velocity = s.Number("recovery_velocity", c.recovery_velocity, kPositive);
+    constraint = std::make_unique<JointPositionLimits>(name, c, robot);
+  } else if (type == "JointVelocityLimits") {
+    JointVelocityLimits::Config c;
+    c.limit = s.Number("limit", c.limit, kPositive);
+    constraint = std::make_unique<JointVelocityLimits>(name, c, robot);
+  } else if (type == "CartesianVelocityLimits") {
+    CartesianVelocityLimits::Config c;
+    c.distal_link = s.String("distal_link");
+    ResolveFrame(s, "distal_link", c.distal_link, robot);
+    c.linear_limit = s.Number("linear_limit", c.linear_limit, kPositive);
+    c.angular_limit = s.Number("angular_limit", c.angular_limit, kPositive);
+    c.indices = s.Indices("indices", 6);
+    constraint = std::make_unique<CartesianVelocityLimits>(name, c, robot);
+  } else if (type == "TorqueLimits") {
+    TorqueLimits::Config c;
+    c.sigma = s.Number("sigma", c.sigma, kUnit);
+    c.alpha = s.Number("alpha", c.alpha, kUnit);
+    c.contacts = s.StringList("contacts");
+    for (size_t i = 0; i < c.contacts.size(); ++i) {
+      ResolveFrame(s, "contacts[" + std::to_string(i) + "]", c.contacts[i], robot);
+    }
+    if (s.Has("limits")) {
+      const YAML::Node n = s.Get("limits");
+      if (!n.IsMap()) {
+        s.Fail("limits", "expected a map {joint or SRDF group: N m}, got " + Describe(n), n);
+      }
+      const auto& groups = robot.description().groups;
+      for (const auto& kv : n) {
+        const std::string key = kv.first.Scalar();
+        const std::string path = "limits: " + key;
+        if (!Contains(robot.joint_names(), key) && !groups.count(key)) {
+          std::vector<std::string> names;
+          for (const auto& g : groups) names.push_back(g.first);
+          s.Fail(path, "'" + key + "' is neither a joint nor an SRDF group; joints are: " +
+                           Join(robot.joint_names()) + "; groups are: " + Join(names), kv.first);
+        }
+        double tau = 0.0;
+        bool ok = kv.second.IsScalar();
+        if (ok) {
+          try {
+            tau = kv.second.as<double>();
+          } catch (const YAML::Exception&) {
+            ok = false;
+          }
+        }
+        if (!ok || !kPositive.Contains(tau)) {
+          s.Fail(path, "expected a torque limit in N m > 0, got " +
+                           (ok ? FormatNumber(tau) : Describe(kv.second)), kv.second);
+        }
+        c.limits.emplace_back(key, tau);
+      }
+    }
+    constraint = std::make_unique<TorqueLimits>(name, c, robot);
+  }
+  constraint->set_active(s.Bool("active", true));
+  return constraint;
+}
+
+// The list `key` of the top-level map as names, with its element paths.
+std::vector<std::string> NameList(const Scope& top, const YAML::Node& n, const std::string& path) {
+  if (!n.IsSequence() || n.size() == 0) {
+    top.Fail(path, "expected a non-empty list of names, got " + Describe(n), n);
+  }
+  std::vector<std::string> out;
+  for (size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsScalar()) {
+      top.Fail(path + "[" + std::to_string(i) + "]", "expected a name, got " + Describe(n[i]), n[i]);
+    }
+    out.push_back(n[i].Scalar());
+  }
+  return out;
+}
+
+LoadedStack Build(const YAML::Node& root, const std::string& source,
+                  const model::RobotModel& robot) {
+  if (!root.IsMap()) {
+    throw StackConfigError(source + ": expected a stack description (a YAML map with `stack`, "
+                           "`constraints`, `solver_options` and the task definitions), got " +
+                           Describe(root));
+  }
+  const Scope top(source, "", root);
+  LoadedStack out;
+  out.source = source;
+
+  // solver_options
+  if (top.Has("solver_options")) {
+    const Scope so(source, "solver_options", top.Get("solver_options"));
+    out.options.solver.back_end = so.Choice("back_end", "ipopt", kBackEnds);
+    out.options.regularisation = so.Number("regularisation", out.options.regularisation, kNonNegative);
+    out.options.rank_tolerance = so.Number("rank_tolerance", out.options.rank_tolerance, kPositive);
+    out.context.dt_s = so.Number("control_dt", out.context.dt_s, kPositive);
+    out.context.level = so.Choice("level", "velocity", {"velocity", "acceleration"}) == "velocity"
+                            ? ControlLevel::kVelocity
+                            : ControlLevel::kAcceleration;
+    out.kinematic_state =
+        so.Choice("kinematic_state", "open_loop", {"open_loop", "closed_loop"}) == "open_loop"
+            ? KinematicState::kOpenLoop
+            : KinematicState::kClosedLoop;
+    out.options.solver.max_iterations = so.Integer("max_iterations", out.options.solver.max_iterations, 1);
+    out.options.solver.tolerance = so.Number("tolerance", out.options.solver.tolerance, kPositive);
+    out.options.solver.warm_start = so.Bool("warm_start", out.options.solver.warm_start);
+    so.CheckUnknown();
+  }
+
+  // stack and constraints: names, and where each is referenced.
+  if (!top.Has("stack")) top.Fail("stack", "missing; expected a list of levels (lists of task names)");
+  const YAML::Node stack_node = top.Get("stack");
+  if (!stack_node.IsSequence() || stack_node.size() == 0) {
+    top.Fail("stack", "expected a non-empty list of levels (lists of task names), got " +
+                          Describe(stack_node), stack_node);
+  }
+  std::map<std::string, std::string> used_at;  // name -> "stack[i][j]" / "constraints[k]"
+  for (size_t i = 0; i < stack_node.size(); ++i) {
+    const std::string path = "stack[" + std::to_string(i) + "]";
+    out.levels.push_back(NameList(top, stack_node[i], path));
+    for (size_t j = 0; j < out.levels.back().size(); ++j) {
+      const std::string& name = out.levels.back()[j];
+      const std::string at = path + "[" + std::to_string(j) + "]";
+      if (used_at.count(name)) top.Fail(at, "'" + name + "' is already used at " + used_at[name], stack_node[i][j]);
+      used_at[name] = at;
+    }
+  }
+  if (top.Has("constraints")) {
+    out.constraint_names = NameList(top, top.Get("constraints"), "constraints");
+    for (size_t k = 0; k < out.constraint_names.size(); ++k) {
+      const std::string& name = out.constraint_names[k];
+      const std::string at = "constraints[" + std::to_string(k) + "]";
+      if (used_at.count(name)) top.Fail(at, "'" + name + "' is already used at " + used_at[name], top.Get("constraints")[k]);
+      used_at[name] = at;
+    }
+  }
+  // Every name used is defined (or a built-in constraint) ...
+  for (size_t i = 0; i < out.levels.size(); ++i) {
+    for (size_t j = 0; j < out.levels[i].size(); ++j) {
+      const std::string& name = out.levels[i][j];
+      if (!root[name].IsDefined()) {
+        top.Fail(used_at[name], "task '" + name + "' is not defined; add a top-level `" + name +
+                                    ": {type: ...}` (types: " + Join(kTaskTypes) + ")",
+                 stack_node[i][j]);
+      }
+    }
+  }
+  for (size_t k = 0; k < out.constraint_names.size(); ++k) {
+    const std::string& name = out.constraint_names[k];
+    if (!root[name].IsDefined() && !kBuiltinConstraints.count(name)) {
+      top.Fail("constraints[" + std::to_string(k) + "] '" + name + "'",
+               "constraint '" + name + "' is not defined; add a top-level `" + name +
+                   ": {type: ...}` (types: " + Join(kConstraintTypes) +
+                   "; built-in without definition: joint_limits, velocity_limits)",
+               top.Get("constraints")[k]);
+    }
+  }
+  // ... and every other top-level key is a definition that is used.
+  for (const auto& kv : root) {
+    const std::string key = kv.first.Scalar();
+    if (key == "solver_options" || key == "stack" || key == "constraints") continue;
+    if (!used_at.count(key)) {
+      top.Fail(key, "defined but used neither in `stack` nor in `constraints` (a typo?); "
+                    "the names used are: " + [&] {
+                      std::vector<std::string> names;
+                      for (const auto& u : used_at) names.push_back(u.first);
+                      return Join(names);
+                    }(), kv.first);
+    }
+    top.Allow({key});
+  }
+  top.CheckUnknown();
+
+  // Tasks, level by level.
+  out.stack = std::make_unique<Stack>(out.options, robot.nv());
+  for (size_t i = 0; i < out.levels.size(); ++i) {
+    std::vector<std::unique_ptr<Task>> level;
+    for (size_t j = 0; j < out.levels[i].size(); ++j) {
+      const std::string& name = out.levels[i][j];
+      const std::string where = "stack[" + std::to_string(i) + "][" + std::to_string(j) + "] '" + name + "'";
+      const Scope s(source, where, root[name]);
+      const std::string type = s.String("type");
+      if (!Contains(kTaskTypes, type)) {
+        s.Fail("type", "unknown task type '" + type + "'; the task types are: " + Join(kTaskTypes) +
+                           (Contains(kConstraintTypes, type) ? " (" + type + " is a constraint: list it under `constraints`)" : ""));
+      }
+      std::unique_ptr<Task> task;
+      try {
+        task = BuildTask(s, name, type, robot);
+      } catch (const std::invalid_argument& e) {
+        s.Fail("", e.what());
+      }
+      s.CheckUnknown();
+      out.tasks[name] = task.get();
+      out.types[name] = type;
+      level.push_back(std::move(task));
+    }
+    try {
+      out.stack->AddLevel(std::move(level));
+    } catch (const std::invalid_argument& e) {
+      throw StackConfigError(source + ": solver_options: back_end: " + e.what());
+    }
+  }
+
+  // Constraints.
+  for (size_t k = 0; k < out.constraint_names.size(); ++k) {
+    const std::string& name = out.constraint_names[k];
+    const std::string where = "constraints[" + std::to_string(k) + "] '" + name + "'";
+    YAML::Node def(YAML::NodeType::Map);
+    if (root[name].IsDefined()) {
+      def = root[name];
+    } else {
+      def["type"] = kBuiltinConstraints.at(name);  // checked above
+    }
+    const Scope s(source, where, def);
+    const std::string type = s.String("type");
+    if (!Contains(kConstraintTypes, type)) {
+      s.Fail("type", "unknown constraint type '" + type + "'; the constraint types are: " +
+                         Join(kConstraintTypes) +
+                         (Contains(kTaskTypes, type) ? " (" + type + " is a task: put it in `stack`)" : ""));
+    }
+    std::unique_ptr<Constraint> constraint;
+    try {
+      constraint = BuildConstraint(s, name, type, robot);
+    } catch (const std::invalid_argument& e) {
+      s.Fail("", e.what());
+    }
+    s.CheckUnknown();
+    out.constraints[name] = constraint.get();
+    out.types[name] = type;
+    out.stack->AddConstraint(std::move(constraint));
+  }
+  return out;
+}
+
+}  // namespace
+
+LoadedStack LoadStackFromString(const std::string& yaml, const std::string& source,
+                                const model::RobotModel& robot) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw StackConfigError(source + ": not a valid YAML file: " + e.msg + " (line " +
+                           std::to_string(e.mark.line + 1) + ")");
+  }
+  try {
+    return Build(root, source, robot);
+  } catch (const YAML::Exception& e) {
+    // Anything yaml-cpp itself rejects while reading (should not happen).
+    throw StackConfigError(source + ": " + e.msg);
+  }
+}
+
+LoadedStack LoadStack(const std::string& path, const model::RobotModel& robot) {
+  std::ifstream file(path);
+  if (!file) throw StackConfigError(path + ": cannot open the stack file");
+  std::stringstream text;
+  text << file.rdbuf();
+  return LoadStackFromString(text.str(), path, robot);
+}
+
+}  // namespace wbc::controllers

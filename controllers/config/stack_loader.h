@@ -1,0 +1,121 @@
+#pragma once
+// Stack files: YAML in the style of CartesI/O problem descriptions, turned
+// into a ready Stack plus the settings of the control loop.
+//
+//   solver_options: {back_end: ipopt, regularisation: 1e-6, control_dt: 0.001,
+//                    level: velocity, kinematic_state: open_loop}
+//   stack:                          # levels, highest priority first
+//     - [left_foot, right_foot]
+//     - [left_wrist, com_xy]
+//   constraints: [joint_limits, velocity_limits, torque_limits]
+//   left_foot:  {type: Contact, distal_link: l_sole}
+//   left_wrist: {type: Cartesian, distal_link: l_wrist, base_link: world,
+//                lambda: 0.1, weight: 1.0, indices: [0, 1, 2]}
+//   com_xy:     {type: Com, indices: [0, 1], lambda: 0.1}
+//   velocity_limits: {type: JointVelocityLimits, limit: 0.6}
+//   torque_limits: {type: TorqueLimits, sigma: 0.85, alpha: 0.9,
+//                   contacts: [l_leg_ft, r_leg_ft], limits: {legs: 20.0}}
+//
+// Keys, types and ranges (everything else is refused, to catch typos):
+//   solver_options (optional map):
+//     back_end         ipopt | active-set                     (ipopt)
+//     regularisation   eps of every level, >= 0               (1e-6)
+//     rank_tolerance   QR threshold of optimality rows, > 0   (1e-9)
+//     control_dt       control period dT, s, > 0              (0.001)
+//     level            velocity | acceleration                (velocity)
+//     kinematic_state  open_loop | closed_loop                (open_loop)
+//     max_iterations   per level and tick, integer > 0        (200)
+//     tolerance        solver tolerance, > 0                  (1e-9)
+//     warm_start       bool                                   (true)
+//   stack (required): a non-empty list of non-empty lists of task names;
+//     each name is defined once at the top level and used once.
+//   constraints (optional): list of constraint names, each defined at the
+//     top level -- except the built-ins `joint_limits` (JointLimits) and
+//     `velocity_limits` (JointVelocityLimits, URDF limits), which may be
+//     used without a definition.
+//   every task:   type, lambda (0, 1] (1), weight > 0 (1), kp >= 0 (100),
+//                 kd >= 0 (20), indices (strictly increasing in [0, dim)),
+//                 disabled_joints (actuated joint names), active (true)
+//     Cartesian        distal_link (required), base_link (world)       dim 6
+//     Contact          distal_link (required), drift_correction (true) dim 6
+//     Com                                                              dim 3
+//     Postural         target: an SRDF group_state name covering every
+//                      joint, or a list of num_joints angles (rad);
+//                      absent: the posture at the first tick            dim 29
+//     MinimumVelocity                                                  dim nv
+//   every constraint: type, active (true)
+//     JointLimits              gain (0, 1] (1), recovery_velocity > 0 rad/s (0.1)
+//     JointVelocityLimits      limit > 0 rad/s (absent: URDF limits)
+//     CartesianVelocityLimits  distal_link (required), linear_limit > 0 m/s (1),
+//                              angular_limit > 0 rad/s (1), indices in [0, 6)
+//     TorqueLimits             sigma (0, 1] (1), alpha (0, 1] (1),
+//                              contacts (F/T frames), limits: {joint or SRDF
+//                              group: N m > 0} (absent: URDF effort)
+//
+// Errors: StackConfigError (a std::runtime_error) whose message names the
+// file, the key path and what was expected, e.g.
+//   coman_squat.yaml: stack[1][0] 'left_wrist': lambda: expected a number
+//   in (0, 1], got -2 (line 12)
+// Unknown task types list the known types, unknown frames the frames,
+// unknown joints or groups the joints and groups.
+
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "controllers/control_context.h"
+#include "controllers/stack/stack.h"
+#include "model/robot_model.h"
+
+namespace wbc::controllers {
+
+class StackConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Whether the daemon integrates its own command (the paper: q_d += qd* dT,
+// measured velocities and wrenches still feed the torque constraint) or
+// uses the measured q each tick.
+enum class KinematicState { kOpenLoop, kClosedLoop };
+const char* ToString(KinematicState state);
+
+struct LoadedStack {
+  std::string source;                // the file (or name) it was read from
+  std::unique_ptr<Stack> stack;      // owns every task and constraint below
+  StackOptions options;              // what the Stack was made with
+  ControlContext context;            // dt_s = control_dt, level
+  KinematicState kinematic_state = KinematicState::kOpenLoop;
+  std::vector<std::vector<std::string>> levels;  // task names per level
+  std::vector<std::string> constraint_names;     // in the file's order
+  // By name; the pointers are owned by `stack` and live as long as it.
+  std::map<std::string, Task*> tasks;
+  std::map<std::string, Constraint*> constraints;
+  std::map<std::string, std::string> types;      // name -> type as in the file
+
+  // The named task / constraint as T (e.g. CartesianTask, TorqueLimits);
+  // nullptr if there is none of that name or it is not a T.
+  template <class T>
+  T* task(const std::string& name) const {
+    const auto it = tasks.find(name);
+    return it == tasks.end() ? nullptr : dynamic_cast<T*>(it->second);
+  }
+  template <class T>
+  T* constraint(const std::string& name) const {
+    const auto it = constraints.find(name);
+    return it == constraints.end() ? nullptr : dynamic_cast<T*>(it->second);
+  }
+};
+
+// Reads, validates and builds the stack file at `path` for `robot`.
+// Throws StackConfigError (file, key path, what was expected) for anything
+// wrong with the file; never returns a partial stack.
+LoadedStack LoadStack(const std::string& path, const model::RobotModel& robot);
+
+// The same from YAML text; `source` names it in error messages.
+LoadedStack LoadStackFromString(const std::string& yaml, const std::string& source,
+                                const model::RobotModel& robot);
+
+}  // namespace wbc::controllers

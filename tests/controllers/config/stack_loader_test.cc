@@ -1,0 +1,246 @@
+// The YAML stack loader: the shipped squat file builds and solves; broken
+// files are refused with a message naming the file, the key and what was
+// expected.
+
+#include "controllers/config/stack_loader.h"
+
+#include <cstdio>
+#include <fstream>
+
+#include <catch2/catch.hpp>
+
+#include "controllers/constraints/joint_position_limits.h"
+#include "controllers/constraints/joint_velocity_limits.h"
+#include "controllers/constraints/torque_limits.h"
+#include "controllers/tasks/cartesian_task.h"
+#include "controllers/tasks/com_task.h"
+#include "controllers/tasks/contact_task.h"
+#include "controllers/tasks/postural_task.h"
+#include "tests/support/coman.h"
+
+namespace wbc::controllers {
+namespace {
+
+const std::string kSquat = test::SourcePath("controllers/config/coman_squat.yaml");
+
+// Standing wrenches: half the weight on each ankle sensor, upwards in the
+// world, as the wrench the foot side applies to the robot (sensor axes).
+void SetStandingWrenches(TorqueLimits& limits, const model::RobotModel& robot) {
+  for (const std::string& frame : limits.contact_names()) {
+    const Eigen::Matrix3d R_WS = robot.FramePose(robot.FrameIndex(frame)).linear();
+    const Eigen::Vector3d f_W(0, 0, 0.5 * robot.total_mass() * 9.81);
+    limits.SetMeasuredWrench(frame, R_WS.transpose() * f_W, Eigen::Vector3d::Zero());
+  }
+}
+
+TEST_CASE("the squat stack file loads as the paper's experiment", "[config]") {
+  auto robot = test::LoadComan();
+  const LoadedStack loaded = LoadStack(kSquat, *robot);
+  CHECK(loaded.context.dt_s == 0.001);
+  CHECK(loaded.context.level == ControlLevel::kVelocity);
+  CHECK(loaded.kinematic_state == KinematicState::kOpenLoop);
+  CHECK(loaded.options.solver.back_end == "ipopt");
+  CHECK(loaded.options.regularisation == 1e-6);
+  REQUIRE(loaded.stack->num_levels() == 3);
+  CHECK(loaded.levels[0] == std::vector<std::string>{"left_foot", "right_foot"});
+  CHECK(loaded.levels[1].size() == 4);
+  CHECK(loaded.task<ContactTask>("left_foot")->contact_config().distal_link == "l_sole");
+  CHECK(loaded.task<CartesianTask>("left_wrist")->config().indices == std::vector<int>{0, 1, 2});
+  CHECK(loaded.task<CartesianTask>("waist_orientation")->config().indices == std::vector<int>{3, 4, 5});
+  CHECK(loaded.task<ComTask>("com_xy")->config().lambda == 0.1);
+  CHECK(loaded.task<ComTask>("left_wrist") == nullptr);  // wrong type
+  // The postural target is the SRDF home posture.
+  const PosturalTask* postural = loaded.task<PosturalTask>("postural");
+  REQUIRE(postural != nullptr);
+  const auto& home = robot->description().group_states.at("home");
+  for (int j = 0; j < robot->num_joints(); ++j) {
+    CHECK(postural->target()[j] == home.at(robot->joint_names()[j]));
+  }
+  CHECK(loaded.constraint_names == std::vector<std::string>{"joint_limits", "velocity_limits", "torque_limits"});
+  REQUIRE(loaded.constraint<JointVelocityLimits>("velocity_limits") != nullptr);
+  CHECK(loaded.constraint<JointVelocityLimits>("velocity_limits")->vmax().maxCoeff() == 0.6);
+  CHECK(loaded.constraint<JointPositionLimits>("joint_limits") != nullptr);
+  const TorqueLimits* torque = loaded.constraint<TorqueLimits>("torque_limits");
+  REQUIRE(torque != nullptr);
+  CHECK(torque->sigma() == 0.85);
+  CHECK(torque->alpha() == 0.9);
+  CHECK(torque->contact_names() == std::vector<std::string>{"l_leg_ft", "r_leg_ft"});
+  CHECK(torque->tau_max()[robot->description().JointIndex("LKneeSag")] == 20.0);
+  CHECK(torque->tau_max()[robot->description().JointIndex("LElbj")] ==
+        robot->description().joints[robot->description().JointIndex("LElbj")].limits.effort);
+}
+
+TEST_CASE("the squat stack solves at home and moves the hands down with every constraint active",
+          "[config]") {
+  auto robot = test::LoadComan();
+  LoadedStack loaded = LoadStack(kSquat, *robot);
+  Eigen::VectorXd q = robot->Keyframe("home");
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot->nv());
+  robot->Update(q, zero);
+  TorqueLimits* torque = loaded.constraint<TorqueLimits>("torque_limits");
+  SetStandingWrenches(*torque, *robot);
+  for (const auto& c : loaded.stack->constraints()) CHECK(c->active());
+
+  // At home every target is met: the solution is (close to) rest.
+  const StackResult& first = loaded.stack->Solve(*robot, loaded.context);
+  REQUIRE(first.status == StackStatus::kSolved);
+  CHECK(first.x.cwiseAbs().maxCoeff() < 1e-6);
+
+  // Hands 2 cm down in the world; a few open-loop ticks.
+  CartesianTask* left = loaded.task<CartesianTask>("left_wrist");
+  CartesianTask* right = loaded.task<CartesianTask>("right_wrist");
+  const double z0 = left->pose().translation().z();
+  for (CartesianTask* hand : {left, right}) {
+    Eigen::Isometry3d X = hand->pose();
+    X.translation().z() -= 0.02;
+    hand->SetTarget(X);
+  }
+  int relaxed = 0;
+  for (int tick = 0; tick < 30; ++tick) {
+    robot->Update(q, zero);
+    SetStandingWrenches(*torque, *robot);
+    const StackResult& result = loaded.stack->Solve(*robot, loaded.context);
+    INFO("tick " << tick << ": " << ToString(result.status));
+    REQUIRE((result.status == StackStatus::kSolved || result.status == StackStatus::kRelaxed));
+    REQUIRE(result.x.allFinite());
+    relaxed += result.status == StackStatus::kRelaxed ? 1 : 0;
+    if (result.status == StackStatus::kSolved) {
+      // Every bound holds: joint speeds, torque rows.
+      for (int j = 0; j < robot->num_joints(); ++j) {
+        CHECK(std::abs(result.x[robot->dof_address(j)]) <= 0.6 + 1e-6);
+      }
+      const Eigen::VectorXd Cx = torque->C() * result.x;
+      CHECK((Cx - torque->l()).minCoeff() >= -1e-6);
+      CHECK((torque->u() - Cx).minCoeff() >= -1e-6);
+    }
+    robot->Integrate(q, result.x, loaded.context.dt_s, q);
+  }
+  robot->Update(q, zero);
+  left->Update(*robot, loaded.context);
+  CHECK(left->pose().translation().z() < z0 - 1e-3);
+  WARN("squat: " << relaxed << " of 30 ticks relaxed the torque rows; hand z " << z0 << " -> "
+                 << left->pose().translation().z());
+}
+
+// ---------------------------------------------------------------- errors
+
+// A small valid file; each broken variant replaces one piece of it.
+const std::string kBase = R"(solver_options: {back_end: ipopt, control_dt: 0.001, level: velocity}
+stack:
+  - [left_foot]
+  - [left_wrist, com_xy]
+constraints: [velocity_limits, torque_limits]
+left_foot: {type: Contact, distal_link: l_sole}
+left_wrist: {type: Cartesian, distal_link: l_wrist, base_link: world, lambda: 0.1, indices: [0, 1, 2]}
+com_xy: {type: Com, indices: [0, 1], lambda: 0.1}
+velocity_limits: {type: JointVelocityLimits, limit: 0.6}
+torque_limits: {type: TorqueLimits, sigma: 0.85, alpha: 0.9, contacts: [l_leg_ft, r_leg_ft], limits: {legs: 20.0}}
+)";
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  const std::string path = std::string(WBC_BINARY_DIR) + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST_CASE("the small base file is valid", "[config]") {
+  auto robot = test::LoadComan();
+  const LoadedStack loaded = LoadStack(WriteTemp("stack_loader_base.yaml", kBase), *robot);
+  CHECK(loaded.stack->num_levels() == 2);
+  CHECK(loaded.constraints.size() == 2);
+}
+
+struct Broken {
+  const char* what;
+  std::string text;
+  std::vector<std::string> message;  // substrings the error must contain
+};
+
+TEST_CASE("broken stack files are refused with the file, the key and what was expected",
+          "[config]") {
+  auto robot = test::LoadComan();
+  const std::vector<Broken> cases = {
+      {"missing key", Replace(kBase, "distal_link: l_wrist, ", ""),
+       {"stack[1][0] 'left_wrist': distal_link: missing"}},
+      {"wrong type", Replace(kBase, "lambda: 0.1, indices: [0, 1, 2]", "lambda: fast, indices: [0, 1, 2]"),
+       {"stack[1][0] 'left_wrist': lambda: expected a number in (0, 1], got 'fast'"}},
+      {"lambda out of range", Replace(kBase, "lambda: 0.1, indices: [0, 1, 2]", "lambda: -2, indices: [0, 1, 2]"),
+       {"stack[1][0] 'left_wrist': lambda: expected a number in (0, 1], got -2", "(line 7)"}},
+      {"unknown task type", Replace(kBase, "type: Com,", "type: CoM,"),
+       {"stack[1][1] 'com_xy': type: unknown task type 'CoM'", "Cartesian, Com, Contact"}},
+      {"unknown frame", Replace(kBase, "distal_link: l_wrist", "distal_link: l_hand"),
+       {"distal_link: frame 'l_hand' not found", "l_wrist"}},
+      {"unknown group in limits", Replace(kBase, "{legs: 20.0}", "{legz: 20.0}"),
+       {"constraints[1] 'torque_limits': limits: legz", "groups are", "legs", "LKneeSag"}},
+      {"unknown joint in disabled_joints",
+       Replace(kBase, "indices: [0, 1], lambda: 0.1}", "indices: [0, 1], lambda: 0.1, disabled_joints: [LKnee]}"),
+       {"'com_xy': disabled_joints: joint 'LKnee' not found", "LKneeSag"}},
+      {"undefined task in the stack", Replace(kBase, "[left_wrist, com_xy]", "[left_wrist, com_xy, ghost]"),
+       {"stack[1][2]", "task 'ghost' is not defined"}},
+      {"undefined constraint", Replace(kBase, "[velocity_limits, torque_limits]", "[velocity_limits, torque_limts]"),
+       {"constraints[1] 'torque_limts'", "not defined"}},
+      {"not a YAML file", "stack: [left_foot\n  - ]]: {\n", {"not a valid YAML file"}},
+      {"not a stack description", "just some words\n", {"expected a stack description"}},
+      {"typo in a key", Replace(kBase, "{type: Com, indices", "{type: Com, lamda: 0.1, indices"),
+       {"'com_xy': lamda: unknown key", "lambda"}},
+      {"unused definition", kBase + "right_wrist: {type: Cartesian, distal_link: r_wrist}\n",
+       {"right_wrist: defined but used neither"}},
+      {"sigma out of range", Replace(kBase, "sigma: 0.85", "sigma: 1.5"),
+       {"'torque_limits': sigma: expected a number in (0, 1], got 1.5"}},
+      {"bad level", Replace(kBase, "level: velocity", "level: torque"),
+       {"solver_options: level: expected one of velocity, acceleration, got 'torque'"}},
+      {"bad back-end", Replace(kBase, "back_end: ipopt", "back_end: qpOASES"),
+       {"solver_options: back_end: expected one of ipopt"}},
+      {"missing stack", Replace(kBase, "stack:\n  - [left_foot]\n  - [left_wrist, com_xy]\n", ""),
+       {"stack: missing"}},
+      {"index out of range", Replace(kBase, "indices: [0, 1], lambda", "indices: [0, 3], lambda"),
+       {"'com_xy': indices[1]: expected a list of strictly increasing integers in [0, 3), got '3'"}},
+      {"task used twice", Replace(kBase, "[left_wrist, com_xy]", "[left_wrist, left_foot]"),
+       {"stack[1][1]: 'left_foot' is already used at stack[0][0]"}},
+      {"constraint type in the stack", Replace(kBase, "{type: Com,", "{type: TorqueLimits,"),
+       {"unknown task type 'TorqueLimits'", "list it under `constraints`"}},
+      {"a level that is not a list", Replace(kBase, "  - [left_foot]", "  - left_foot"),
+       {"stack[0]: expected a non-empty list of names, got 'left_foot'"}},
+      {"bad limit value", Replace(kBase, "{legs: 20.0}", "{legs: -5}"),
+       {"limits: legs: expected a torque limit in N m > 0, got -5"}},
+  };
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const std::string name = "stack_loader_broken_" + std::to_string(i) + ".yaml";
+    const std::string path = WriteTemp(name, cases[i].text);
+    INFO(cases[i].what);
+    std::string message;
+    try {
+      LoadStack(path, *robot);
+    } catch (const StackConfigError& e) {
+      message = e.what();
+    }
+    INFO("message: " << message);
+    REQUIRE(!message.empty());
+    CHECK(message.find(name) != std::string::npos);  // the file
+    for (const std::string& part : cases[i].message) CHECK(message.find(part) != std::string::npos);
+    std::remove(path.c_str());
+  }
+  CHECK_THROWS_WITH(LoadStack("/nonexistent/dir/squat.yaml", *robot),
+                    Catch::Contains("/nonexistent/dir/squat.yaml") && Catch::Contains("cannot open"));
+}
+
+TEST_CASE("built-in constraint names need no definition", "[config]") {
+  auto robot = test::LoadComan();
+  const std::string text = "stack: [[postural]]\nconstraints: [joint_limits, velocity_limits]\n"
+                           "postural: {type: Postural}\n";
+  const LoadedStack loaded = LoadStackFromString(text, "inline.yaml", *robot);
+  CHECK(loaded.constraint<JointPositionLimits>("joint_limits") != nullptr);
+  const auto* v = loaded.constraint<JointVelocityLimits>("velocity_limits");
+  REQUIRE(v != nullptr);
+  CHECK(v->vmax()[0] == robot->description().joints[0].limits.velocity);
+  CHECK(loaded.kinematic_state == KinematicState::kOpenLoop);
+}
+
+}  // namespace
+}  // namespace wbc::controllers
