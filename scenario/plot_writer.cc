@@ -43,6 +43,7 @@ void WriteGnuplotScript(const PlotConfig& plot, const std::vector<std::string>& 
       << "set datafile separator ','\n"
       << "set datafile missing 'nan'\n"
       << "set grid\n"
+      << "set offsets 0, 0, graph 0.05, graph 0.05\n"
       << "set key outside bottom center horizontal\n";
   out << "set multiplot layout 1," << panels;
   if (!plot.title.empty()) out << " title " << GpQuote(plot.title);

@@ -16,3 +16,19 @@ if(TARGET wbc-scenario)
             --lcm-url "udpm://239.255.76.67:7710?ttl=0")
   set_tests_properties(squat_acceptance PROPERTIES TIMEOUT 600 LABELS acceptance)
 endif()
+
+# The runner end to end against the real wbc-sim, with a hold-only stand-in
+# for wbcd (hold_daemon): recording, LCM log, CSV, JUnit, plots, exit status.
+add_executable(scenario_hold_daemon hold_daemon.cc)
+target_link_libraries(scenario_hold_daemon PRIVATE wbc_lcmtypes)
+if(TARGET wbc-sim AND TARGET wbc-scenario)
+  wbc_add_test(scenario_process_test
+    SOURCES scenario_process_test.cc
+    LIBS wbc_scenario tinyxml2::tinyxml2
+    LABELS scenario process)
+  target_compile_definitions(scenario_process_test PRIVATE
+    WBC_SCENARIO_BIN="$<TARGET_FILE:wbc-scenario>"
+    WBC_SIM_BIN="$<TARGET_FILE:wbc-sim>"
+    WBC_HOLD_DAEMON_BIN="$<TARGET_FILE:scenario_hold_daemon>")
+  add_dependencies(scenario_process_test wbc-scenario wbc-sim scenario_hold_daemon)
+endif()

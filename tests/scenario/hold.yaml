@@ -1,0 +1,39 @@
+# Test scenario for wbc-scenario itself (tests/scenario/CMakeLists.txt):
+# the real wbc-sim with tests/scenario/hold_daemon (which only holds) in
+# place of wbcd. The robot stands at `home` under the sim's joint PD; the
+# runner records, sends references (which the hold daemon ignores) and
+# evaluates base height, foot slip and solver status.
+name: hold
+stack: ../../controllers/config/coman_squat.yaml   # passed to the daemon, unread
+model:
+  urdf: ../../model/coman/coman.urdf
+  srdf: ../../model/coman/coman.srdf
+  mjcf: ../../mjcf/coman_scene.xml
+sim: {mode: lockstep}
+timeout_s: 120
+startup_timeout_s: 30
+tracked_tasks:
+  - {task: left_wrist, distal: l_wrist}
+summary_joints: [LKneeSag, RKneeSag]
+runs:
+  - name: stand
+    steps:
+      - settle: {max_s: 0.5, min_s: 0.1, speed_tol: 0.01}
+        mark: settled
+      - move: {tasks: [left_wrist], offset: [0, 0, -0.05], duration_s: 0.5}
+        mark: down
+      - wait: 0.2
+checks:
+  - {name: waist_above_0_3m, metric: min_base_height, above: 0.3}
+  - {name: feet_do_not_slip, metric: max_foot_slip, below: 0.01}
+  - {name: solver_solved_every_tick, metric: solver_failures, max: 0}
+  # The hold daemon ignores the move, so the hand lags its reference by the
+  # whole 0.05 m at the end of it: this check must fail (ctest WILL_FAIL run).
+  - {name: hand_follows, metric: peak_abs_task_z_error, task: left_wrist, from: down, below: 0.01}
+plots:
+  - file: knees.png
+    solid: stand
+    ylabel: "tau [N m]"
+    limit: 20
+    panels:
+      - {title: knees, columns: [tau_LKneeSag, tau_RKneeSag]}

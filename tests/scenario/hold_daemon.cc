@@ -1,0 +1,105 @@
+// Test support: a stand-in for wbcd that only holds. For every WBC_STATE it
+// publishes a MODE_TRACK joint_command_t to the first state's joint
+// positions (the sim's default gains: kp 300, kd 5; 20, 0.5 for the
+// forearm and wrist joints) answering it and a
+// controller_status_t with one SOLVED level, so that wbc-scenario can be
+// tested end to end against the real wbc-sim before (or without) the real
+// daemon. Accepts wbcd's command line (--config, --lcm-url, --rate,
+// --channel-prefix); --config is ignored. Stops on SIGTERM / SIGINT.
+
+#include <csignal>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "lcmtypes/lcm_codec.h"
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void OnSignal(int) { g_stop = 1; }
+
+class Holder {
+ public:
+  Holder(lcm::LCM* lcm, std::string prefix) : lcm_(lcm), prefix_(std::move(prefix)) {}
+
+  void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    if (wbc::lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), &state_) !=
+        wbc::lcmtypes::DecodeStatus::kOk)
+      return;
+    wbc::joint_command_t cmd{};
+    cmd.utime = state_.utime;
+    cmd.seq = ++seq_;
+    cmd.state_seq = state_.seq;
+    cmd.num_joints = state_.num_joints;
+    cmd.joint_name = state_.joint_name;
+    if (q_hold_.empty()) q_hold_ = state_.q;
+    cmd.q_ref = q_hold_;
+    cmd.qd_ref.assign(state_.q.size(), 0.0);
+    cmd.tau_ff.assign(state_.q.size(), 0.0);
+    cmd.kp.assign(state_.q.size(), 300.0);
+    cmd.kd.assign(state_.q.size(), 5.0);
+    for (std::size_t j = 0; j < state_.joint_name.size(); ++j) {
+      const std::string& n = state_.joint_name[j];
+      if (n.find("Wrj") != std::string::npos || n.find("ForearmPlate") != std::string::npos) {
+        cmd.kp[j] = 20.0;
+        cmd.kd[j] = 0.5;
+      }
+    }
+    cmd.mode = wbc::joint_command_t::MODE_TRACK;
+    wbc::controller_status_t st{};
+    st.utime = state_.utime;
+    st.seq = seq_;
+    st.state_seq = state_.seq;
+    st.mode = cmd.mode;
+    st.tick_time_us = 0.0;
+    st.num_levels = 1;
+    st.level_time_us = {0.0};
+    st.level_status = {wbc::controller_status_t::STATUS_SOLVED};
+    st.level_iterations = {0};
+    st.relaxed = false;
+    st.num_joints = 0;
+    st.num_tasks = 0;
+    // Status first, then the command the lockstep sim waits for.
+    if (wbc::lcmtypes::EncodeMessage(st, &buffer_) > 0)
+      lcm_->publish(prefix_ + "STATUS", buffer_.data(), static_cast<unsigned>(buffer_.size()));
+    if (wbc::lcmtypes::EncodeMessage(cmd, &buffer_) > 0)
+      lcm_->publish(prefix_ + "COMMAND", buffer_.data(), static_cast<unsigned>(buffer_.size()));
+  }
+
+ private:
+  lcm::LCM* lcm_;
+  std::string prefix_;
+  wbc::robot_state_t state_{};
+  int64_t seq_ = 0;
+  std::vector<double> q_hold_;
+  std::vector<uint8_t> buffer_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string url = "udpm://239.255.76.67:7667?ttl=0", prefix = "WBC_";
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--lcm-url") url = argv[i + 1];
+    else if (a == "--channel-prefix") prefix = argv[i + 1];
+    else if (a != "--config" && a != "--rate") {
+      std::cerr << "hold_daemon: unknown option " << a << "\n";
+      return 2;
+    }
+  }
+  std::signal(SIGTERM, OnSignal);
+  std::signal(SIGINT, OnSignal);
+  lcm::LCM lcm(url);
+  if (!lcm.good()) {
+    std::cerr << "hold_daemon: cannot open LCM " << url << "\n";
+    return 1;
+  }
+  Holder holder(&lcm, prefix);
+  lcm.subscribe(prefix + "STATE", &Holder::OnState, &holder);
+  while (!g_stop) lcm.handleTimeout(50);
+  return 0;
+}

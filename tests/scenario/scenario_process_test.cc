@@ -1,0 +1,75 @@
+// wbc-scenario end to end: the real wbc-sim (lockstep) and a hold-only
+// stand-in for wbcd, scenario tests/scenario/hold.yaml. Checks the exit
+// status, the JUnit verdicts (three checks pass, the one the hold daemon
+// cannot meet fails), the CSV and the lcm-logger file.
+
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include <lcm/lcm-cpp.hpp>
+#include <tinyxml2.h>
+
+namespace {
+
+std::string Quote(const std::string& s) { return "'" + s + "'"; }
+
+}  // namespace
+
+TEST_CASE("wbc-scenario runs, records and judges a hold scenario with the real sim") {
+  const std::string out = std::string(WBC_BINARY_DIR) + "/scenario-process-test";
+  std::filesystem::remove_all(out);
+  const std::string cmd = Quote(WBC_SCENARIO_BIN) + " run " +
+                          Quote(std::string(WBC_SOURCE_DIR) + "/tests/scenario/hold.yaml") +
+                          " --out " + Quote(out) + " --lcm-url 'udpm://239.255.76.67:7711?ttl=0'" +
+                          " --sim-bin " + Quote(WBC_SIM_BIN) + " --daemon-bin " +
+                          Quote(WBC_HOLD_DAEMON_BIN) + " > " + Quote(out + ".stdout") + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  INFO("output in " << out << ".stdout");
+  REQUIRE(WIFEXITED(rc));
+  CHECK(WEXITSTATUS(rc) == 1);  // hand_follows fails by design
+
+  tinyxml2::XMLDocument doc;
+  REQUIRE(doc.LoadFile((out + "/junit.xml").c_str()) == tinyxml2::XML_SUCCESS);
+  std::map<std::string, bool> passed;
+  const auto* suite = doc.FirstChildElement("testsuites")->FirstChildElement("testsuite");
+  REQUIRE(suite != nullptr);
+  CHECK(std::string(suite->Attribute("name")) == "hold.stand");
+  CHECK(suite->FirstChildElement("system-err") == nullptr);  // not aborted
+  for (auto* c = suite->FirstChildElement("testcase"); c; c = c->NextSiblingElement("testcase"))
+    passed[c->Attribute("name")] = c->FirstChildElement("failure") == nullptr;
+  CHECK(passed.size() == 4);
+  CHECK(passed["waist_above_0_3m"]);
+  CHECK(passed["feet_do_not_slip"]);
+  CHECK(passed["solver_solved_every_tick"]);
+  CHECK_FALSE(passed["hand_follows"]);
+
+  // CSV: a header and one row per 1 ms tick of the >= 0.8 s script.
+  std::ifstream csv(out + "/stand.csv");
+  REQUIRE(csv.good());
+  std::string line;
+  int rows = -1;
+  while (std::getline(csv, line)) ++rows;
+  CHECK(rows >= 800);
+  CHECK(rows < 1500);
+
+  // The lcm-logger file holds all four channels.
+  lcm::LogFile log(out + "/stand.lcmlog", "r");
+  REQUIRE(log.good());
+  std::map<std::string, int> count;
+  while (const lcm::LogEvent* e = log.readNextEvent()) ++count[e->channel];
+  CHECK(count["WBC_STATE"] >= rows);
+  CHECK(count["WBC_COMMAND"] >= rows);
+  CHECK(count["WBC_STATUS"] >= rows);
+  CHECK(count["WBC_REFERENCE"] == 1);  // the one move
+
+  CHECK(std::filesystem::exists(out + "/summary.txt"));
+  CHECK(std::filesystem::exists(out + "/summary.json"));
+  CHECK(std::filesystem::file_size(out + "/knees.png") > 1000);
+}
