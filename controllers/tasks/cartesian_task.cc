@@ -57,8 +57,9 @@ void CartesianTask::Update(const model::RobotModel& robot, const ControlContext&
     J_.bottomRows<3>().noalias() = R_BW.lazyProduct(tmp_);
     if (acceleration) {
       const Eigen::VectorXd& v = robot.v();
-      const model::Vector6d V_D = J_D_ * v;
-      const model::Vector6d V_B = J_B_ * v;
+      model::Vector6d V_D, V_B;
+      V_D.noalias() = J_D_ * v;
+      V_B.noalias() = J_B_ * v;
       const model::Vector6d A_D = robot.FrameBiasAcceleration(distal_);
       const model::Vector6d A_B = robot.FrameBiasAcceleration(base_);
       const Eigen::Vector3d w_B = V_B.tail<3>();

@@ -7,11 +7,15 @@
 //   e = [p_ref - p_WF; log(R_ref R_WF^T)] when drift_correction is on, else 0.
 //
 // Drift correction: the reference pose X_ref is the frame's pose captured at
-// the first Update after construction, after ResetReference(), and after the
-// task was re-activated (config().active going false -> true, as seen by
-// Update). With it, numerical drift of an open-loop integration is pulled
-// back at the task's gain instead of accumulating; without it the task only
-// asks for zero twist.
+// the first Update after construction or after ResetReference(). With it,
+// numerical drift of an open-loop integration is pulled back at the task's
+// gain instead of accumulating; without it the task only asks for zero twist.
+// Re-activation: the Stack does not Update inactive tasks, so whoever sets
+// config().active back to true for a foot that has moved meanwhile (the
+// daemon, on a KIND_ACTIVATION reference) calls ResetReference() too, or the
+// foot is pulled back to where it was. (If a caller does Update the task
+// while inactive, the false -> true edge is seen and the reference is
+// captured anew by itself.)
 
 #include <string>
 

@@ -11,3 +11,5 @@ endif()
 foreach(t task_jacobian cartesian_convergence)
   wbc_add_test(${t}_test SOURCES ${t}_test.cc ${_task_base} LIBS ${_task_libs} LABELS controllers)
 endforeach()
+wbc_add_test(task_allocation_test SOURCES task_allocation_test.cc ${_task_base}
+  LIBS ${_task_libs} LABELS controllers)
