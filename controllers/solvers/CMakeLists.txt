@@ -7,3 +7,7 @@ add_library(wbc_solvers
 target_link_libraries(wbc_solvers
   PUBLIC Eigen3::Eigen
   PRIVATE wbc::ipopt)
+
+# Hand-run timing of the ipopt back-end (README.md); not built by default.
+add_executable(ipopt_solver_bench EXCLUDE_FROM_ALL ipopt_solver_bench.cc)
+target_link_libraries(ipopt_solver_bench PRIVATE wbc_solvers)

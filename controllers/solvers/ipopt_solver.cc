@@ -370,6 +370,20 @@ const QpSolution& IpoptSolver::Solve(const QpProblem& problem) {
   mult.lambda_in = tnlp.lambda().tail(m_in);
   mult.z_lower = tnlp.z_L();
   mult.z_upper = tnlp.z_U();
+  // Ipopt removes fixed variables (lb == ub) and reports z = 0 for them;
+  // recover their bound multiplier from stationarity instead.
+  bool any_fixed = false;
+  for (int i = 0; i < n; ++i) any_fixed |= problem.lb(i) == problem.ub(i);
+  if (any_fixed) {
+    Eigen::VectorXd r = problem.H * sol.x + problem.g;
+    if (m_eq > 0) r.noalias() += problem.A_eq.transpose() * mult.lambda_eq;
+    if (m_in > 0) r.noalias() += problem.C.transpose() * mult.lambda_in;
+    for (int i = 0; i < n; ++i) {
+      if (problem.lb(i) != problem.ub(i)) continue;
+      mult.z_lower(i) = std::max(r(i), 0.0);
+      mult.z_upper(i) = std::max(-r(i), 0.0);
+    }
+  }
   if (sol.status == SolverStatus::kInfeasible) {
     // The point is the restoration phase's, not a solution: do not start the
     // next tick from it.

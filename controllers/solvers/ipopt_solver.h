@@ -28,8 +28,8 @@ struct IpoptConfig {
 //   H x + g + A_eq^T lambda_eq + C^T lambda_in - z_lower + z_upper = 0,
 //   z_lower, z_upper >= 0;  lambda_in(i) <= 0 when row i sits on l(i),
 //   >= 0 when it sits on u(i).
-// Fixed variables (lb(i) == ub(i)) are removed from the NLP by Ipopt, and
-// their z entries are reported as 0.
+// Fixed variables (lb(i) == ub(i)) are removed from the NLP by Ipopt; their
+// z entries are recovered from the stationarity equation above.
 struct IpoptMultipliers {
   Eigen::VectorXd lambda_eq;  // (m_eq)
   Eigen::VectorXd lambda_in;  // (m_in)

@@ -252,7 +252,14 @@ TEST_CASE("ipopt: fixed variables (lb == ub) stay fixed", "[solvers][ipopt]") {
   const QpSolution& s = solver.Solve(p);
   REQUIRE(s.status == SolverStatus::kSolved);
   for (int i : {0, 7, 20}) CHECK(s.x(i) == x0(i));
-  CHECK(testing::PrimalViolation(p, s.x) <= 1e-8);
+  CheckKkt(p, s, solver.multipliers());
+  // The fixed variables' multipliers are not all zero: x0 is not optimal.
+  double fixed_multipliers = 0.0;
+  for (int i : {0, 7, 20}) {
+    fixed_multipliers += solver.multipliers().z_lower(i) +
+                         solver.multipliers().z_upper(i);
+  }
+  CHECK(fixed_multipliers > 1e-3);
 }
 
 TEST_CASE("ipopt: an infeasible row is detected and reported",
