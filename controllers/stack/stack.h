@@ -36,11 +36,15 @@
 //   become the soft task of a relaxation level solved first, over (x, s):
 //     min 1/2 ||s||^2 + eps/2 ||x||^2
 //     s.t. rl <= R x - s <= ru,  the non-relaxable constraints.
-//   Keeping its optimality is exact and simple: the levels below then see
+//   Its optimality is kept (up to the margin) simply: the levels below see
 //   the rows R with bounds widened just enough to hold y = R x_relax*,
 //   rl' = min(rl, y), ru' = max(ru, y) (plus a margin of
 //   10 * solver tolerance * max(1, |y|) on widened rows only), so no lower
 //   level can increase any violation.
+// - Allocation: once task, constraint and level sizes are stable, the
+//   stack's own work (rows, H, g, QR, constraint stacking, residuals)
+//   allocates nothing; the back-end may (Ipopt does), and a relaxation tick
+//   copies the relaxed constraints' names. Not thread-safe.
 
 #include <memory>
 #include <string>
