@@ -1,60 +1,18 @@
-// BuildTaskRows allocates nothing once the sizes are stable. Counts every
-// heap allocation (malloc, which Eigen and operator new both use) in a window
-// around the calls, by interposing glibc's malloc family.
+// BuildTaskRows allocates nothing once the sizes are stable.
 
-#include <atomic>
-#include <cstdlib>
 #include <random>
 
 #include <catch2/catch.hpp>
 
 #include "controllers/stack/task_rows.h"
 #include "tests/controllers/stack/constant_items.h"
+#include "tests/controllers/stack/malloc_counter.h"
 #include "tests/support/coman.h"
-
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t n, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void __libc_free(void* p);
-}
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-void Count() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-}
-}  // namespace
-
-extern "C" {
-void* malloc(std::size_t size) {
-  Count();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) {
-  Count();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) {
-  Count();
-  return __libc_realloc(p, size);
-}
-void free(void* p) { __libc_free(p); }
-}
 
 namespace wbc::controllers {
 namespace {
 
-// Allocations made by f().
-template <typename F>
-long CountAllocations(F&& f) {
-  g_allocations = 0;
-  g_counting = true;
-  f();
-  g_counting = false;
-  return g_allocations.load();
-}
+using test::CountAllocations;
 
 TEST_CASE("the allocation counter sees Eigen allocations") {
   const long n = CountAllocations([] {
