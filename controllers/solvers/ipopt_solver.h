@@ -22,6 +22,11 @@ struct IpoptConfig {
   // Reuse Ipopt's algorithm objects (ReOptimizeTNLP) when n, m_eq and m_in
   // are unchanged since the last solve; otherwise rebuild them (OptimizeTNLP).
   bool reoptimize = true;
+  // Let Ipopt remove linearly dependent equality rows (A_eq rows and C rows
+  // with l == u) before each solve ("dependency_detector mumps"): one extra
+  // factorisation per solve, against slow and inaccurate solves when the
+  // rows are dependent.
+  bool detect_dependent_equalities = true;
 };
 
 // Ipopt's multipliers at the returned point, in Ipopt's sign convention:

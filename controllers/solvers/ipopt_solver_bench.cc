@@ -1,9 +1,11 @@
 // Hand-run benchmark of the ipopt back-end on a squat-stack-sized QP
 // (n = 35, 20 equalities, 35 two-sided inequality rows, bounds): time per
 // solve for the first solve and for a sequence of warm-started "ticks" whose
-// data drift slowly, for each combination of mehrotra_algorithm and
-// ReOptimizeTNLP, with and without warm start. Not a test: it asserts nothing
-// about time. Times are this thread's CPU time (CLOCK_THREAD_CPUTIME_ID). Build: cmake --build <dir> --target ipopt_solver_bench.
+// data drift slowly, for each combination of mehrotra_algorithm,
+// ReOptimizeTNLP and warm start, plus two rows without the dependency
+// detector. Not a test: it asserts nothing about time. Times are this
+// thread's CPU time (CLOCK_THREAD_CPUTIME_ID).
+// Build: cmake --build <dir> --target ipopt_solver_bench.
 
 #include <algorithm>
 #include <ctime>
@@ -98,16 +100,29 @@ int main() {
   QpProblem infeasible = ticks.back();
   infeasible.l(0) = infeasible.C.row(0).cwiseAbs().sum() * 2.5 + 1.0;
   infeasible.u(0) = infeasible.l(0) + 1.0;
-  std::printf("%-9s %-10s %-5s | %10s %5s | %12s %13s %5s | %8s %8s | %s\n",
-              "mehrotra", "reoptimize", "warm", "first[ms]", "iter",
+  std::printf("%-9s %-10s %-5s %-5s | %10s %5s | %12s %13s %5s | %8s %8s | %s\n",
+              "mehrotra", "reoptimize", "warm", "depdet", "first[ms]", "iter",
               "tick med[ms]", "tick mean[ms]", "iter", "solved", "max|dx|",
               "infeasible tick: status (iter)");
-  for (bool mehrotra : {false, true}) {
-    for (bool reoptimize : {false, true}) {
-      for (bool warm : {false, true}) {
+  struct Row {
+    bool mehrotra, reoptimize, warm, detector;
+  };
+  std::vector<Row> rows;
+  for (bool mehrotra : {false, true})
+    for (bool reoptimize : {false, true})
+      for (bool warm : {false, true})
+        rows.push_back({mehrotra, reoptimize, warm, true});
+  rows.push_back({false, true, false, false});
+  rows.push_back({false, true, true, false});
+  for (const Row& row : rows) {
+    const bool mehrotra = row.mehrotra, reoptimize = row.reoptimize,
+               warm = row.warm;
+    {
+      {
         IpoptConfig config;
         config.mehrotra = mehrotra;
         config.reoptimize = reoptimize;
+        config.detect_dependent_equalities = row.detector;
         SolverOptions options;
         options.warm_start = warm;
         std::vector<double> first_ms, tick_ms;
@@ -138,10 +153,11 @@ int main() {
         double mean = 0;
         for (double v : tick_ms) mean += v;
         mean /= tick_ms.size();
-        std::printf("%-9s %-10s %-5s | %10.2f %5.1f | %12.2f %13.2f %5.1f | "
+        std::printf("%-9s %-10s %-5s %-5s | %10.2f %5.1f | %12.2f %13.2f %5.1f | "
                     "%4d/%-4d %8.1e | %s (%d)\n",
                     mehrotra ? "yes" : "no", reoptimize ? "yes" : "no",
-                    warm ? "yes" : "no", Median(first_ms),
+                    warm ? "yes" : "no", row.detector ? "yes" : "no",
+                    Median(first_ms),
                     first_iters / kRuns, Median(tick_ms), mean,
                     tick_iters / tick_ms.size(), solved, total, max_dx,
                     ToString(bad.status), bad.iterations);

@@ -262,6 +262,53 @@ TEST_CASE("ipopt: fixed variables (lb == ub) stay fixed", "[solvers][ipopt]") {
   CHECK(fixed_multipliers > 1e-3);
 }
 
+TEST_CASE("ipopt: C rows with l == u and free rows", "[solvers][ipopt]") {
+  std::mt19937 rng(13);
+  RandomQpSpec spec;
+  spec.m_eq = 4;
+  spec.m_in = 12;
+  Eigen::VectorXd x0;
+  QpProblem p = MakeRandomQp(spec, &rng, &x0);
+  const Eigen::VectorXd cx0 = p.C * x0;
+  p.l(0) = p.u(0) = cx0(0);  // an equality written as an inequality row
+  p.l(1) = -kInf;            // a row with no bounds at all
+  p.u(1) = kInf;
+  IpoptSolver solver{SolverOptions()};
+  const QpSolution& s = solver.Solve(p);
+  REQUIRE(s.status == SolverStatus::kSolved);
+  CheckKkt(p, s, solver.multipliers());
+  CHECK(solver.multipliers().lambda_in(1) == Approx(0.0).margin(1e-9));
+}
+
+TEST_CASE("ipopt: a repeated (rank-deficient) equality row still solves",
+          "[solvers][ipopt]") {
+  // The stack compresses its optimality rows; this checks that a
+  // consistent duplicate that slips through does not break the solve.
+  std::mt19937 rng(14);
+  RandomQpSpec spec;
+  spec.m_eq = 6;
+  spec.m_in = 15;
+  QpProblem p = MakeRandomQp(spec, &rng);
+  QpProblem dup = p;
+  dup.A_eq.conservativeResize(7, Eigen::NoChange);
+  dup.b_eq.conservativeResize(7);
+  dup.A_eq.row(6) = p.A_eq.row(2);
+  dup.b_eq(6) = p.b_eq(2);
+  IpoptSolver solver{SolverOptions()};
+  const QpSolution reference = solver.Solve(p);
+  const QpSolution& s = solver.Solve(dup);
+  REQUIRE(reference.status == SolverStatus::kSolved);
+  INFO("iterations " << s.iterations << " objective " << s.objective
+                     << " reference " << reference.objective);
+  REQUIRE(s.status == SolverStatus::kSolved);
+  CHECK((s.x - reference.x).cwiseAbs().maxCoeff() <= 1e-6);
+  IpoptSolver fresh{SolverOptions()};  // cold, from x = 0
+  const QpSolution& f = fresh.Solve(dup);
+  REQUIRE(f.status == SolverStatus::kSolved);
+  CHECK((f.x - reference.x).cwiseAbs().maxCoeff() <= 1e-6);
+  CHECK(testing::PrimalViolation(dup, s.x) <= 1e-8);
+}
+
 TEST_CASE("ipopt: an infeasible row is detected and reported",
           "[solvers][ipopt]") {
   // 0 <= x <= 1 and row 2 asks x0 + x1 >= 5; rows 0, 1, 3 are satisfiable.
