@@ -419,7 +419,9 @@ const StackResult& Stack::Solve(const model::RobotModel& robot, const ControlCon
     Impl::Level& lv = impl_->levels[k];
     for (int t = 0; t < static_cast<int>(levels_[k].size()); ++t) {
       Task& task = *levels_[k][t];
-      if (!task.config().active) continue;
+      // Inactive tasks are updated too (they contribute no rows): a task may
+      // need to see its deactivation, e.g. ContactTask re-captures its
+      // reference when it is switched on again.
       task.Update(robot, context);
       MapJointsToDofs(task.config().disabled_joints, robot, lv.dofs[t]);
       lv.mapped[t] = 1;

@@ -128,8 +128,9 @@ class Stack {
   const std::vector<std::vector<std::unique_ptr<Task>>>& levels() const { return levels_; }
   const std::vector<std::unique_ptr<Constraint>>& constraints() const { return constraints_; }
 
-  // Updates every task and active constraint for the robot's current state,
-  // then solves level by level.
+  // Updates every task (inactive ones too, so that they can notice being
+  // switched off) and every active constraint for the robot's current state,
+  // maps disabled_joints to dofs, then solves level by level.
   // Throws std::invalid_argument (a broken invariant, see task_rows.h) if a
   // task's or constraint's matrices have the wrong size.
   const StackResult& Solve(const model::RobotModel& robot, const ControlContext& context);

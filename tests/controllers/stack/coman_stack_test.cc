@@ -151,5 +151,26 @@ TEST_CASE("COMAN: torque limits out of reach are relaxed, speed limits still hol
   CheckHierarchy(s, result);
 }
 
+TEST_CASE("COMAN: inactive tasks are updated, so a contact switched back on re-captures") {
+  ComanStack s(0.6);
+  s.stack->Solve(*s.robot, s.context);
+  auto* contact = dynamic_cast<ContactTask*>(s.stack->FindTask("l_sole_contact"));
+  REQUIRE(contact != nullptr);
+  contact->mutable_config().active = false;
+  s.stack->Solve(*s.robot, s.context);
+  // The robot moves 5 cm up while the contact is off ...
+  Eigen::VectorXd q = s.robot->Keyframe("home");
+  q(2) += 0.05;
+  s.robot->Update(q, Eigen::VectorXd::Zero(s.robot->nv()));
+  s.stack->Solve(*s.robot, s.context);
+  // ... and the contact, switched on again, holds the new pose, not the old.
+  contact->mutable_config().active = true;
+  const StackResult& result = s.stack->Solve(*s.robot, s.context);
+  CHECK(result.x.allFinite());
+  CHECK(contact->error().norm() < 1e-9);
+  CHECK((contact->reference().translation() -
+         s.robot->FramePose(contact->frame()).translation()).norm() < 1e-12);
+}
+
 }  // namespace
 }  // namespace wbc::controllers
