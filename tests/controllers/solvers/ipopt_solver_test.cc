@@ -392,7 +392,8 @@ TEST_CASE("ipopt: cold start gives the same answer as warm start",
 TEST_CASE("ipopt: prints nothing", "[solvers][ipopt]") {
   std::mt19937 rng(10);
   RandomQpSpec spec;
-  const QpProblem p = MakeRandomQp(spec, &rng);
+  Eigen::VectorXd x0;
+  const QpProblem p = MakeRandomQp(spec, &rng, &x0);
   QpProblem infeasible;
   infeasible.Resize(2, 0, 1);
   infeasible.H.setIdentity();
@@ -403,12 +404,20 @@ TEST_CASE("ipopt: prints nothing", "[solvers][ipopt]") {
   QpProblem bad = p;
   bad.lb(0) = 1.0;
   bad.ub(0) = -1.0;  // inconsistent bounds: Ipopt rejects the problem
-  SolverStatus statuses[3];
+  QpProblem dependent = p;  // row 1 repeated: the dependency detector acts
+  dependent.Resize(p.num_variables(), 2, 0);
+  dependent.H = p.H;
+  dependent.g = p.g;
+  dependent.A_eq.row(0) = p.C.row(0);
+  dependent.A_eq.row(1) = p.C.row(0);
+  dependent.b_eq.setConstant(p.C.row(0).dot(x0));
+  SolverStatus statuses[4];
   const std::string out = CaptureOutput([&] {
     IpoptSolver solver{SolverOptions()};
     statuses[0] = solver.Solve(p).status;
     statuses[1] = solver.Solve(infeasible).status;
     statuses[2] = solver.Solve(bad).status;
+    statuses[3] = solver.Solve(dependent).status;
     solver.Solve(p);
   });
   CHECK(out.empty());
@@ -416,6 +425,7 @@ TEST_CASE("ipopt: prints nothing", "[solvers][ipopt]") {
   CHECK(statuses[0] == SolverStatus::kSolved);
   CHECK(statuses[1] == SolverStatus::kInfeasible);
   CHECK(statuses[2] == SolverStatus::kNumericalError);
+  CHECK(statuses[3] == SolverStatus::kSolved);
 }
 
 TEST_CASE("ipopt: iteration limit gives kMaxIterations", "[solvers][ipopt]") {
