@@ -1,1 +1,11 @@
-# daemon: filled in by its issue.
+# daemon/: wbcd, the controller daemon (LCM I/O, control loop, status).
+add_library(wbc_daemon
+  controller.cc
+  measured_state.cc
+  pose_trajectory.cc
+)
+target_link_libraries(wbc_daemon PUBLIC wbc_config wbc_lcmtypes wbc_model)
+
+add_executable(wbcd wbcd_main.cc)
+target_link_libraries(wbcd PRIVATE wbc_daemon)
+target_compile_definitions(wbcd PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,285 @@
+#include "daemon/controller.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "controllers/constraints/torque_limits.h"
+#include "controllers/tasks/cartesian_task.h"
+#include "controllers/tasks/postural_task.h"
+
+namespace wbc::daemon {
+namespace {
+
+int8_t ToLcmStatus(controllers::SolverStatus status) {
+  using S = wbc::controller_status_t;
+  switch (status) {
+    case controllers::SolverStatus::kSolved: return S::STATUS_SOLVED;
+    case controllers::SolverStatus::kInfeasible: return S::STATUS_INFEASIBLE;
+    case controllers::SolverStatus::kMaxIterations: return S::STATUS_MAX_ITER;
+    case controllers::SolverStatus::kNumericalError: return S::STATUS_ERROR;
+  }
+  return S::STATUS_ERROR;
+}
+
+bool UsableSolution(controllers::StackStatus status) {
+  return status == controllers::StackStatus::kSolved ||
+         status == controllers::StackStatus::kRelaxed;
+}
+
+}  // namespace
+
+CommandGains DefaultCommandGains(const model::RobotModel& robot) {
+  CommandGains gains{Eigen::VectorXd(robot.num_joints()), Eigen::VectorXd(robot.num_joints())};
+  for (int j = 0; j < robot.num_joints(); ++j) {
+    const double effort = robot.description().joints[j].limits.effort;
+    gains.kp[j] = 6.0 * effort;
+    gains.kd[j] = 0.1 * effort;
+  }
+  return gains;
+}
+
+Controller::Controller(std::unique_ptr<model::RobotModel> robot, controllers::LoadedStack stack,
+                       CommandGains gains)
+    : robot_(std::move(robot)), stack_(std::move(stack)), gains_(std::move(gains)) {
+  for (const auto& constraint : stack_.stack->constraints()) {
+    if (auto* limits = dynamic_cast<controllers::TorqueLimits*>(constraint.get())) {
+      torque_limits_ = limits;
+    }
+  }
+  q_d_ = Eigen::VectorXd::Zero(robot_->nq());
+  q_model_ = q_d_;
+  x_ = Eigen::VectorXd::Zero(robot_->nv());
+  q_ref_ = Eigen::VectorXd::Zero(robot_->num_joints());
+  tau_predicted_ = Eigen::VectorXd::Zero(robot_->num_joints());
+  motions_.reserve(16);
+}
+
+Controller::~Controller() = default;
+
+void Controller::SizeMessages(wbc::joint_command_t& command,
+                              wbc::controller_status_t& status) const {
+  // Generated LCM types leave their scalars uninitialised: size by the
+  // vectors, and start the counters when sizing.
+  const int n = robot_->num_joints();
+  if (static_cast<int>(command.q_ref.size()) != n || command.num_joints != n) {
+    command = wbc::joint_command_t{};
+    command.num_joints = n;
+    command.joint_name = robot_->joint_names();
+    command.q_ref.assign(n, 0.0);
+    command.qd_ref.assign(n, 0.0);
+    command.tau_ff.assign(n, 0.0);
+    command.kp.assign(gains_.kp.data(), gains_.kp.data() + n);
+    command.kd.assign(gains_.kd.data(), gains_.kd.data() + n);
+  }
+  const int levels = stack_.stack->num_levels();
+  if (static_cast<int>(status.level_status.size()) != levels || status.num_levels != levels ||
+      static_cast<int>(status.tau_predicted.size()) != n || status.num_joints != n) {
+    status = wbc::controller_status_t{};
+    status.num_levels = levels;
+    status.level_time_us.assign(levels, 0.0);
+    status.level_status.assign(levels, 0);
+    status.level_iterations.assign(levels, 0);
+    status.num_joints = n;
+    status.joint_name = robot_->joint_names();
+    status.tau_predicted.assign(n, 0.0);
+    status.tau_min.assign(n, 0.0);
+    status.tau_max.assign(n, 0.0);
+    status.task_name.clear();
+    for (const auto& level : stack_.stack->levels()) {
+      for (const auto& task : level) status.task_name.push_back(task->name());
+    }
+    status.num_tasks = static_cast<int>(status.task_name.size());
+    status.task_error.assign(status.num_tasks, 0.0);
+    status.fault.reserve(256);
+  }
+}
+
+void Controller::Tick(const MeasuredState& state, wbc::joint_command_t& command,
+                      wbc::controller_status_t& status) {
+  const auto start = std::chrono::steady_clock::now();
+  SizeMessages(command, status);
+  const double dt = stack_.context.dt_s;
+  const double t = state.utime * 1e-6;
+  if (!synchronised_) {
+    q_d_ = state.q;
+    synchronised_ = true;
+  }
+  q_model_ = stack_.kinematic_state == controllers::KinematicState::kOpenLoop ? q_d_ : state.q;
+  robot_->Update(q_model_, state.v);
+  int wrenches_found = 0;
+  if (torque_limits_ != nullptr) {
+    for (const MeasuredWrench& w : state.wrenches) {
+      const int c = torque_limits_->ContactIndex(w.frame);
+      if (c < 0) continue;
+      torque_limits_->SetMeasuredWrench(c, w.force_S, w.torque_S);
+      ++wrenches_found;
+    }
+  }
+  const bool wrenches_complete =
+      torque_limits_ == nullptr || wrenches_found == torque_limits_->num_contacts();
+  for (Motion& motion : motions_) {
+    motion.task->SetTarget(motion.trajectory.Pose(t), motion.trajectory.Twist(t));
+  }
+  motions_.erase(std::remove_if(motions_.begin(), motions_.end(),
+                                [t](const Motion& m) { return m.trajectory.Finished(t); }),
+                 motions_.end());
+
+  const controllers::StackResult& result = stack_.stack->Solve(*robot_, stack_.context);
+  const bool usable =
+      wrenches_complete && UsableSolution(result.status) && result.x.allFinite();
+
+  command.utime = state.utime;
+  command.seq += 1;
+  command.state_seq = state.seq;
+  if (usable) {
+    x_ = result.x;
+    // q_d <- q (+) qd* dT, from the model's configuration.
+    robot_->Integrate(q_model_, x_, dt, q_d_);
+    for (int j = 0; j < robot_->num_joints(); ++j) {
+      const auto& limits = robot_->description().joints[j].limits;
+      const double q = std::clamp(q_d_[robot_->qpos_address(j)], limits.lower, limits.upper);
+      command.q_ref[j] = q;
+      command.qd_ref[j] = x_[robot_->dof_address(j)];
+      command.tau_ff[j] = 0.0;
+      q_ref_[j] = q;
+    }
+    has_reference_ = true;
+    command.mode = wbc::joint_command_t::MODE_TRACK;
+  } else {
+    FillHold(state, command);
+    // Hold where the command already is: restart q_d there next tick.
+    synchronised_ = false;
+  }
+
+  status.utime = state.utime;
+  status.seq = command.seq;
+  status.state_seq = state.seq;
+  status.mode = command.mode;
+  status.fault.clear();
+  if (!wrenches_complete) {
+    status.fault = "state lacks a force/torque reading the torque limits need: holding";
+  } else if (!usable) {
+    status.fault = std::string("stack ") + controllers::ToString(result.status) + ": holding";
+  }
+  FillStatus(result, status);
+  status.tick_time_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+}
+
+void Controller::FillStatus(const controllers::StackResult& result,
+                            wbc::controller_status_t& status) {
+  for (int k = 0; k < status.num_levels && k < static_cast<int>(result.levels.size()); ++k) {
+    status.level_time_us[k] = result.levels[k].time_us;
+    status.level_status[k] = ToLcmStatus(result.levels[k].status);
+    status.level_iterations[k] = result.levels[k].iterations;
+  }
+  status.relaxed = result.status == controllers::StackStatus::kRelaxed;
+  if (status.relaxed) {
+    for (int8_t& s : status.level_status) {
+      if (s == wbc::controller_status_t::STATUS_SOLVED) s = wbc::controller_status_t::STATUS_RELAXED;
+    }
+  }
+  if (torque_limits_ != nullptr) {
+    if (!torque_limits_->active()) torque_limits_->Update(*robot_, stack_.context);
+    torque_limits_->PredictedTorques(x_, tau_predicted_);
+    for (int j = 0; j < status.num_joints; ++j) {
+      status.tau_predicted[j] = tau_predicted_[j];
+      status.tau_min[j] = torque_limits_->tau_min()[j];
+      status.tau_max[j] = torque_limits_->tau_max()[j];
+    }
+  }
+  int i = 0;
+  for (const auto& level : stack_.stack->levels()) {
+    for (const auto& task : level) status.task_error[i++] = task->error().norm();
+  }
+}
+
+void Controller::FillHold(const MeasuredState& state, wbc::joint_command_t& command) const {
+  for (int j = 0; j < robot_->num_joints(); ++j) {
+    command.q_ref[j] = has_reference_ ? q_ref_[j] : state.q[robot_->qpos_address(j)];
+    command.qd_ref[j] = 0.0;
+    command.tau_ff[j] = 0.0;
+  }
+  command.mode = wbc::joint_command_t::MODE_HOLD;
+}
+
+std::string Controller::ApplyReference(const wbc::task_reference_t& reference, double now_s) {
+  using R = wbc::task_reference_t;
+  controllers::Task* task = stack_.stack->FindTask(reference.task);
+  controllers::Constraint* constraint = stack_.stack->FindConstraint(reference.task);
+  if (task == nullptr && constraint == nullptr) {
+    return "no task or constraint named '" + reference.task + "'";
+  }
+  switch (reference.kind) {
+    case R::KIND_POSE:
+    case R::KIND_TRAJECTORY: {
+      auto* cartesian = dynamic_cast<controllers::CartesianTask*>(task);
+      if (cartesian == nullptr) return "not a Cartesian task";
+      const Eigen::Map<const Eigen::Vector3d> p(reference.position);
+      const Eigen::Map<const Eigen::Vector4d> wxyz(reference.orientation);
+      if (!p.allFinite() || !wxyz.allFinite() || wxyz.norm() < 0.5) {
+        return "position must be finite and orientation a unit quaternion (w x y z)";
+      }
+      if (!std::isfinite(reference.duration_s) || reference.duration_s < 0) {
+        return "duration_s must be finite and >= 0";
+      }
+      Eigen::Isometry3d X_goal = Eigen::Isometry3d::Identity();
+      X_goal.translation() = p;
+      X_goal.linear() = Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized().toRotationMatrix();
+      const Eigen::Isometry3d X_start = cartesian->has_target() ? cartesian->target() : cartesian->pose();
+      const double duration = reference.kind == R::KIND_POSE ? 0.0 : reference.duration_s;
+      motions_.erase(std::remove_if(motions_.begin(), motions_.end(),
+                                    [&](const Motion& m) { return m.task == cartesian; }),
+                     motions_.end());
+      motions_.push_back({cartesian, PoseTrajectory(X_start, X_goal, now_s, duration)});
+      return "";
+    }
+    case R::KIND_POSTURE: {
+      auto* postural = dynamic_cast<controllers::PosturalTask*>(task);
+      if (postural == nullptr) return "not a postural task";
+      for (int k = 0; k < reference.num_joints; ++k) {
+        if (!std::isfinite(reference.value[k])) return "non-finite joint target";
+        try {
+          postural->SetJointTarget(*robot_, reference.joint_name[k], reference.value[k]);
+        } catch (const std::exception& e) {
+          return e.what();
+        }
+      }
+      return "";
+    }
+    case R::KIND_ACTIVATION:
+      if (task != nullptr) task->mutable_config().active = reference.active;
+      if (constraint != nullptr) constraint->set_active(reference.active);
+      return "";
+    case R::KIND_GAINS: {
+      if (task == nullptr) return "gains apply to tasks only";
+      if (!(reference.lambda > 0 && reference.lambda <= 1)) return "lambda must be in (0, 1]";
+      if (!(reference.weight > 0 && std::isfinite(reference.weight))) return "weight must be > 0";
+      task->mutable_config().lambda = reference.lambda;
+      task->mutable_config().weight = reference.weight;
+      return "";
+    }
+    case R::KIND_TORQUE_LIMIT: {
+      auto* limits = dynamic_cast<controllers::TorqueLimits*>(constraint);
+      if (limits == nullptr) return "not a torque-limit constraint";
+      for (int k = 0; k < reference.num_joints; ++k) {
+        if (!(reference.value[k] > 0 && std::isfinite(reference.value[k]))) {
+          return "torque limit of '" + reference.joint_name[k] + "' must be > 0";
+        }
+      }
+      try {
+        for (int k = 0; k < reference.num_joints; ++k) {
+          limits->SetLimit(*robot_, reference.joint_name[k], reference.value[k]);
+        }
+      } catch (const std::exception& e) {
+        return e.what();
+      }
+      return "";
+    }
+    default:
+      return "unknown kind " + std::to_string(reference.kind);
+  }
+}
+
+}  // namespace wbc::daemon

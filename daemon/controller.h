@@ -1,0 +1,98 @@
+#pragma once
+// The daemon's control loop, without any transport: one Tick per measured
+// state turns the stack's solution into a joint command and a status.
+//
+// Kinematic state (the stack file's solver_options.kinematic_state):
+//   open loop (the paper, eq. 10): q_d <- q_d (+) qd* dT, the model is
+//     evaluated at q_d; measured velocities and wrenches feed the torque
+//     constraint;
+//   closed loop: the model is evaluated at the measured q, q_d = q (+) qd* dT.
+// In both, q_d starts at (and, after a stale or faulty period, restarts
+// from) the measured q, so a resumed stream never makes the command jump.
+//
+// Trouble never produces a jump: a solver failure or a non-finite solution
+// gives a hold command (the last reference, zero velocity) and a status that
+// says why.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "controllers/config/stack_loader.h"
+#include "daemon/measured_state.h"
+#include "daemon/pose_trajectory.h"
+#include "model/robot_model.h"
+#include "wbc/controller_status_t.hpp"
+#include "wbc/joint_command_t.hpp"
+#include "wbc/task_reference_t.hpp"
+
+namespace wbc::controllers {
+class CartesianTask;
+class TorqueLimits;
+}  // namespace wbc::controllers
+
+namespace wbc::daemon {
+
+// Gains sent with every command (per joint, URDF order).
+struct CommandGains {
+  Eigen::VectorXd kp;  // Nm/rad
+  Eigen::VectorXd kd;  // Nm s/rad
+};
+
+// kp = 6 Nm/rad and kd = 0.1 Nm s/rad per Nm of the joint's effort limit:
+// 300 / 5 on COMAN's 50 Nm joints, 30 / 0.5 on its 5 Nm wrists.
+CommandGains DefaultCommandGains(const model::RobotModel& robot);
+
+class Controller {
+ public:
+  Controller(std::unique_ptr<model::RobotModel> robot, controllers::LoadedStack stack,
+             CommandGains gains);
+  ~Controller();
+
+  // Solves one tick for `state` and fills `command` and `status` (both sized
+  // by the constructor; the tick allocates nothing).
+  void Tick(const MeasuredState& state, wbc::joint_command_t& command,
+            wbc::controller_status_t& status);
+
+  // Applies a WBC_REFERENCE message at time now_s (s, the state clock).
+  // Returns an empty string, or one line saying why it was refused.
+  std::string ApplyReference(const wbc::task_reference_t& reference, double now_s);
+
+  // Marks the state stream as interrupted: the next Tick restarts q_d from
+  // the measured q.
+  void Resynchronise() { synchronised_ = false; }
+
+  // A hold command at the last reference (or at `state` if none was sent).
+  void FillHold(const MeasuredState& state, wbc::joint_command_t& command) const;
+
+  const model::RobotModel& robot() const { return *robot_; }
+  const controllers::LoadedStack& stack() const { return stack_; }
+  double dt_s() const { return stack_.context.dt_s; }
+
+ private:
+  struct Motion {
+    controllers::CartesianTask* task;
+    PoseTrajectory trajectory;
+  };
+  void SizeMessages(wbc::joint_command_t& command, wbc::controller_status_t& status) const;
+  void FillStatus(const controllers::StackResult& result, wbc::controller_status_t& status);
+
+  std::unique_ptr<model::RobotModel> robot_;
+  controllers::LoadedStack stack_;
+  CommandGains gains_;
+  controllers::TorqueLimits* torque_limits_ = nullptr;  // nullptr if none
+  std::vector<Motion> motions_;
+
+  bool synchronised_ = false;
+  Eigen::VectorXd q_d_;      // (nq) kinematic state
+  Eigen::VectorXd q_model_;  // (nq) where the model was evaluated
+  Eigen::VectorXd x_;        // (nv) last solution
+  Eigen::VectorXd q_ref_;    // (num_joints) last commanded position
+  Eigen::VectorXd tau_predicted_;  // (num_joints) tau(x) of the last solution
+  bool has_reference_ = false;
+};
+
+}  // namespace wbc::daemon

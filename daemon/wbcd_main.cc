@@ -1,0 +1,273 @@
+// wbcd: the whole-body controller daemon. Reads a stack file and the robot,
+// runs one tick per WBC_STATE message (or at a fixed rate), publishes
+// WBC_COMMAND and WBC_STATUS, and takes task references on WBC_REFERENCE.
+// LCM is pumped here and nowhere else.
+
+#include <poll.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "daemon/controller.h"
+#include "daemon/measured_state.h"
+#include "lcmtypes/lcm_codec.h"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void OnSignal(int) { g_stop = true; }
+
+constexpr const char* kUsage = R"(usage: wbcd --config STACK.yaml [options]
+
+Whole-body IK daemon: answers every WBC_STATE with a WBC_COMMAND and a
+WBC_STATUS, solving the stack in STACK.yaml; WBC_REFERENCE sets task targets.
+
+options:
+  --config PATH          stack file (required), e.g. controllers/config/coman_squat.yaml
+  --lcm-url URL          LCM provider (default udpm://239.255.76.67:7667?ttl=0)
+  --channel-prefix P     channel prefix (default WBC_)
+  --rate HZ              tick at a fixed rate on the latest state instead of
+                         once per state message (default 0: per message)
+  --stale-ms MS          state older than this (wall clock) is stale: the
+                         status says so and the next state restarts the
+                         kinematic state from the measured one (default 100)
+  --urdf PATH --srdf PATH --mjcf PATH
+                         robot model (default: the project's COMAN)
+  --help                 this text
+)";
+
+struct Options {
+  std::string config;
+  std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  std::string prefix = "WBC_";
+  double rate_hz = 0.0;
+  double stale_ms = 100.0;
+  std::string urdf = WBC_SOURCE_DIR "/model/coman/coman.urdf";
+  std::string srdf = WBC_SOURCE_DIR "/model/coman/coman.srdf";
+  std::string mjcf = WBC_SOURCE_DIR "/mjcf/coman.xml";
+};
+
+[[noreturn]] void UsageError(const std::string& message) {
+  std::cerr << "wbcd: " << message << "\n" << kUsage;
+  std::exit(2);
+}
+
+double ParseNumber(const std::string& flag, const char* text, double min) {
+  char* end = nullptr;
+  const double value = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !(value >= min)) {
+    UsageError(flag + ": expected a number >= " + std::to_string(min) + ", got '" + text + "'");
+  }
+  return value;
+}
+
+Options ParseOptions(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> const char* {
+      if (i + 1 >= argc) UsageError(arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::cout << kUsage;
+      std::exit(0);
+    } else if (arg == "--config") {
+      o.config = value();
+    } else if (arg == "--lcm-url") {
+      o.lcm_url = value();
+    } else if (arg == "--channel-prefix") {
+      o.prefix = value();
+    } else if (arg == "--rate") {
+      o.rate_hz = ParseNumber(arg, value(), 0.0);
+    } else if (arg == "--stale-ms") {
+      o.stale_ms = ParseNumber(arg, value(), 1.0);
+    } else if (arg == "--urdf") {
+      o.urdf = value();
+    } else if (arg == "--srdf") {
+      o.srdf = value();
+    } else if (arg == "--mjcf") {
+      o.mjcf = value();
+    } else {
+      UsageError("unknown option '" + arg + "'");
+    }
+  }
+  if (o.config.empty()) UsageError("--config is required");
+  return o;
+}
+
+using Clock = std::chrono::steady_clock;
+
+// Everything the LCM handlers touch, preallocated.
+class Daemon {
+ public:
+  Daemon(const Options& options, wbc::daemon::Controller& controller, lcm::LCM& lcm)
+      : options_(options), controller_(controller), lcm_(lcm) {
+    state_.Resize(controller.robot());
+    command_channel_ = options.prefix + "COMMAND";
+    status_channel_ = options.prefix + "STATUS";
+    buffer_.reserve(1 << 16);
+    lcm.subscribe(options.prefix + "STATE", &Daemon::OnState, this);
+    lcm.subscribe(options.prefix + "REFERENCE", &Daemon::OnReference, this);
+  }
+
+  void Run() {
+    const int fd = lcm_.getFileno();
+    const auto period = options_.rate_hz > 0
+                            ? std::chrono::duration<double>(1.0 / options_.rate_hz)
+                            : std::chrono::duration<double>(0);
+    auto next_tick = Clock::now();
+    while (!g_stop) {
+      pollfd pfd{fd, POLLIN, 0};
+      const int ready = poll(&pfd, 1, 5);
+      if (ready > 0) {
+        lcm_.handle();
+        // Per-message mode ticks inside OnState; here only drain.
+      }
+      const auto now = Clock::now();
+      CheckStale(now);
+      if (options_.rate_hz > 0 && now >= next_tick && have_state_ && !stale_) {
+        Tick();
+        next_tick += std::chrono::duration_cast<Clock::duration>(period);
+        if (next_tick < now) next_tick = now;
+      }
+    }
+    PublishHold();
+  }
+
+ private:
+  void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    const auto status = wbc::lcmtypes::DecodeMessage(rbuf->data, rbuf->data_size, &state_msg_);
+    if (status != wbc::lcmtypes::DecodeStatus::kOk) {
+      Fault(std::string("malformed WBC_STATE (") + wbc::lcmtypes::DecodeStatusName(status) + ")");
+      return;
+    }
+    const std::string error = wbc::daemon::DecodeState(state_msg_, controller_.robot(), state_);
+    if (!error.empty()) {
+      Fault(error);
+      return;
+    }
+    last_state_time_ = Clock::now();
+    have_state_ = true;
+    if (stale_) {
+      stale_ = false;
+      controller_.Resynchronise();
+    }
+    if (options_.rate_hz <= 0) Tick();
+  }
+
+  void OnReference(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    wbc::task_reference_t reference{};
+    const auto status = wbc::lcmtypes::DecodeMessage(rbuf->data, rbuf->data_size, &reference);
+    if (status != wbc::lcmtypes::DecodeStatus::kOk) {
+      Fault(std::string("malformed WBC_REFERENCE (") + wbc::lcmtypes::DecodeStatusName(status) + ")");
+      return;
+    }
+    const std::string error = controller_.ApplyReference(reference, state_.utime * 1e-6);
+    if (!error.empty()) Fault("reference for '" + reference.task + "' refused: " + error);
+  }
+
+  void Tick() {
+    controller_.Tick(state_, command_, status_);
+    if (!fault_.empty()) {
+      status_.fault = fault_;
+      fault_.clear();
+    }
+    Publish(command_channel_, command_);
+    Publish(status_channel_, status_);
+  }
+
+  void CheckStale(Clock::time_point now) {
+    if (!have_state_ || stale_) return;
+    const double age_ms = std::chrono::duration<double, std::milli>(now - last_state_time_).count();
+    if (age_ms <= options_.stale_ms) return;
+    stale_ = true;
+    Fault("state stream stale: no WBC_STATE for " + std::to_string(static_cast<int>(age_ms)) + " ms");
+    status_.mode = wbc::joint_command_t::MODE_HOLD;
+    for (int8_t& s : status_.level_status) s = wbc::controller_status_t::STATUS_STALE_STATE;
+    status_.fault = fault_;
+    fault_.clear();
+    Publish(status_channel_, status_);
+  }
+
+  void PublishHold() {
+    if (!have_state_) return;
+    controller_.FillHold(state_, command_);
+    Publish(command_channel_, command_);
+    status_.mode = wbc::joint_command_t::MODE_HOLD;
+    status_.fault = "wbcd stopped: holding";
+    Publish(status_channel_, status_);
+  }
+
+  // Faults are reported in the next status and once on stderr per distinct text.
+  void Fault(const std::string& message) {
+    fault_ = message;
+    if (message != last_logged_fault_) {
+      std::cerr << "wbcd: " << message << "\n";
+      last_logged_fault_ = message;
+    }
+  }
+
+  template <class Msg>
+  void Publish(const std::string& channel, const Msg& msg) {
+    const int size = wbc::lcmtypes::EncodeMessage(msg, &buffer_);
+    if (size < 0) {
+      Fault("internal: could not encode a message for " + channel);
+      return;
+    }
+    lcm_.publish(channel, buffer_.data(), static_cast<unsigned int>(size));
+  }
+
+  const Options& options_;
+  wbc::daemon::Controller& controller_;
+  lcm::LCM& lcm_;
+  wbc::robot_state_t state_msg_{};
+  wbc::daemon::MeasuredState state_;
+  wbc::joint_command_t command_{};
+  wbc::controller_status_t status_{};
+  std::vector<uint8_t> buffer_;
+  std::string command_channel_, status_channel_;
+  std::string fault_, last_logged_fault_;
+  bool have_state_ = false;
+  bool stale_ = false;
+  Clock::time_point last_state_time_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options options = ParseOptions(argc, argv);
+  std::unique_ptr<wbc::daemon::Controller> controller;
+  try {
+    auto robot = std::make_unique<wbc::model::RobotModel>(
+        wbc::model::LoadRobotDescription(options.urdf, options.srdf), options.mjcf);
+    auto stack = wbc::controllers::LoadStack(options.config, *robot);
+    const auto gains = wbc::daemon::DefaultCommandGains(*robot);
+    controller = std::make_unique<wbc::daemon::Controller>(std::move(robot), std::move(stack), gains);
+  } catch (const std::exception& e) {
+    std::cerr << "wbcd: " << e.what() << "\n";
+    return 1;
+  }
+  lcm::LCM lcm(options.lcm_url);
+  if (!lcm.good()) {
+    std::cerr << "wbcd: cannot open LCM at '" << options.lcm_url << "'\n";
+    return 1;
+  }
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  Daemon daemon(options, *controller, lcm);
+  std::cerr << "wbcd: " << options.config << " on " << options.lcm_url << ", "
+            << (options.rate_hz > 0 ? std::to_string(options.rate_hz) + " Hz" : "one tick per state")
+            << "\n";
+  daemon.Run();
+  return 0;
+}

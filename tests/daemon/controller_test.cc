@@ -1,0 +1,116 @@
+// Controller: one tick per measured state, on the shipped squat stack.
+
+#include "daemon/controller.h"
+
+#include <cmath>
+
+#include <catch2/catch.hpp>
+#include <mujoco/mujoco.h>
+
+#include "controllers/constraints/torque_limits.h"
+#include "tests/support/coman.h"
+
+namespace wbc::daemon {
+namespace {
+
+struct Fixture {
+  Fixture() {
+    auto robot = test::LoadComan(false);
+    auto stack = controllers::LoadStack(test::SourcePath("controllers/config/coman_squat.yaml"), *robot);
+    controller = std::make_unique<Controller>(std::move(robot), std::move(stack),
+                                              DefaultCommandGains(*test::LoadComan(false)));
+    const model::RobotModel& r = controller->robot();
+    state.Resize(r);
+    state.q = test::LoadComan(true)->Keyframe("home");
+    state.v.setZero();
+    state.tau.setZero();
+    // Each ankle carries half the weight: +z in the sensor frame.
+    for (const char* frame : {"l_leg_ft", "r_leg_ft"}) {
+      MeasuredWrench w;
+      w.frame = frame;
+      w.force_S.z() = 0.5 * r.total_mass() * 9.81;
+      state.wrenches.push_back(w);
+    }
+  }
+  std::unique_ptr<Controller> controller;
+  MeasuredState state;
+  wbc::joint_command_t command;
+  wbc::controller_status_t status;
+};
+
+TEST_CASE("at home with nothing to do the command holds the measured posture", "[daemon]") {
+  Fixture f;
+  for (int tick = 0; tick < 5; ++tick) {
+    f.state.utime = 1000 * tick;
+    f.state.seq = tick;
+    f.controller->Tick(f.state, f.command, f.status);
+    INFO("fault: " << f.status.fault);
+    REQUIRE(f.command.mode == wbc::joint_command_t::MODE_TRACK);
+  }
+  const model::RobotModel& robot = f.controller->robot();
+  for (int j = 0; j < robot.num_joints(); ++j) {
+    CHECK(std::abs(f.command.q_ref[j] - f.state.q[robot.qpos_address(j)]) < 1e-3);
+    CHECK(std::abs(f.command.qd_ref[j]) < 0.05);
+  }
+  CHECK(f.command.state_seq == 4);
+  CHECK(f.status.num_levels == 3);
+  for (int k = 0; k < f.status.num_levels; ++k) {
+    CHECK(f.status.level_status[k] == wbc::controller_status_t::STATUS_SOLVED);
+  }
+  WARN("tick " << f.status.tick_time_us << " us, levels " << f.status.level_time_us[0] << " "
+               << f.status.level_time_us[1] << " " << f.status.level_time_us[2]);
+}
+
+TEST_CASE("a trajectory reference moves the wrist target and the command follows", "[daemon]") {
+  Fixture f;
+  f.controller->Tick(f.state, f.command, f.status);
+  wbc::task_reference_t ref{};
+  ref.task = "left_wrist";
+  ref.kind = wbc::task_reference_t::KIND_TRAJECTORY;
+  const model::RobotModel& robot = f.controller->robot();
+  const Eigen::Isometry3d X = robot.FramePose(robot.FrameIndex("l_wrist"));
+  ref.position[0] = X.translation().x();
+  ref.position[1] = X.translation().y();
+  ref.position[2] = X.translation().z() - 0.05;
+  ref.orientation[0] = 1.0;
+  ref.duration_s = 0.5;
+  REQUIRE(f.controller->ApplyReference(ref, 0.0).empty());
+  f.state.utime = 100000;
+  f.controller->Tick(f.state, f.command, f.status);
+  CHECK(f.command.mode == wbc::joint_command_t::MODE_TRACK);
+  const int knee = robot.description().JointIndex("LKneeSag");
+  CHECK(f.command.qd_ref[knee] > 0.0);  // bending the knee to lower the hand
+}
+
+TEST_CASE("bad references are refused with a reason", "[daemon]") {
+  Fixture f;
+  wbc::task_reference_t ref{};
+  ref.task = "no_such_task";
+  ref.kind = wbc::task_reference_t::KIND_POSE;
+  ref.orientation[0] = 1.0;
+  CHECK_THAT(f.controller->ApplyReference(ref, 0.0), Catch::Contains("no task or constraint"));
+  ref.task = "postural";
+  CHECK_THAT(f.controller->ApplyReference(ref, 0.0), Catch::Contains("not a Cartesian task"));
+  ref.task = "left_wrist";
+  ref.position[0] = std::nan("");
+  CHECK_THAT(f.controller->ApplyReference(ref, 0.0), Catch::Contains("finite"));
+  ref.task = "torque_limits";
+  ref.kind = wbc::task_reference_t::KIND_TORQUE_LIMIT;
+  ref.num_joints = 1;
+  ref.joint_name = {"LKneeSag"};
+  ref.value = {-3.0};
+  CHECK_THAT(f.controller->ApplyReference(ref, 0.0), Catch::Contains("must be > 0"));
+}
+
+TEST_CASE("a state without the wrenches the torque limits need gives a hold", "[daemon]") {
+  Fixture f;
+  f.controller->Tick(f.state, f.command, f.status);
+  f.state.wrenches.pop_back();
+  f.state.utime = 1000;
+  f.controller->Tick(f.state, f.command, f.status);
+  CHECK(f.command.mode == wbc::joint_command_t::MODE_HOLD);
+  CHECK_THAT(f.status.fault, Catch::Contains("force/torque"));
+}
+
+}  // namespace
+}  // namespace wbc::daemon
