@@ -212,8 +212,9 @@ CheckResult EvaluateComparison(const ComparisonConfig& cmp, const RunRecord& gre
   r.passed = g.value > l.value + cmp.margin;
   r.message = greater.name + ": " + Describe(cmp.spec, g) + "; " + lesser.name + ": " +
               Describe(cmp.spec, l) + "; expected " + greater.name + " > " + lesser.name +
-              (cmp.margin > 0 ? " + " + Format("%g", cmp.margin) : std::string()) + " " +
-              MetricUnit(cmp.spec.metric);
+              (cmp.margin > 0
+                   ? " + " + Format("%g", cmp.margin) + " " + MetricUnit(cmp.spec.metric)
+                   : std::string());
   return r;
 }
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <csignal>
 #include <memory>
 #include <ostream>
@@ -194,6 +195,12 @@ class Recorder {
   std::string error_;
 };
 
+std::string Seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g s", s);
+  return buf;
+}
+
 void Say(const RunnerOptions& o, const std::string& line) {
   if (o.progress) *o.progress << line << std::endl;
 }
@@ -274,13 +281,14 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
     if (!abort_reason.empty()) break;
     const double t = elapsed();
     if (t > config.timeout_s) {
-      abort_reason = "wall-clock timeout of " + std::to_string(config.timeout_s) +
-                     " s (timeout_s) at step " + std::to_string(recorder.current_step());
+      abort_reason = "wall-clock timeout of " + Seconds(config.timeout_s) +
+                     " (timeout_s) at step " + std::to_string(recorder.current_step()) +
+                     " of the run's script";
       break;
     }
     if (!recorder.started() && t > config.startup_timeout_s) {
-      abort_reason = std::string("no start within startup_timeout_s = ") +
-                     std::to_string(config.startup_timeout_s) + " s: " +
+      abort_reason = "no start within startup_timeout_s = " +
+                     Seconds(config.startup_timeout_s) + ": " +
                      (recorder.seen_state() ? "WBC_STATE seen" : "no WBC_STATE") + ", " +
                      (recorder.seen_status() ? "WBC_STATUS seen" : "no WBC_STATUS") +
                      " on " + config.channel_prefix + "* at " + options.lcm_url;
@@ -302,7 +310,7 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
     if (!child) continue;
     if (!child->Stop(config.stop_grace_s))
       Say(options, "  " + child->name() + " ignored SIGTERM for " +
-                       std::to_string(config.stop_grace_s) + " s; killed");
+                       Seconds(config.stop_grace_s) + "; killed");
   }
   RunRecord record = recorder.Finish();
   record.wall_time_s = elapsed();

@@ -20,10 +20,16 @@ model:
   urdf: ../model/coman/coman.urdf
   srdf: ../model/coman/coman.srdf
   mjcf: ../mjcf/coman_scene.xml
+# Lockstep: the sim waits for the command answering each state, so the
+# result does not depend on how fast the daemon solves. The waits are long so
+# that a slow tick never makes the sim step on without a command, nor the
+# daemon call its state stale (both on the wall clock).
 sim:
   mode: lockstep
-daemon: {}
-timeout_s: 600          # wall clock per run
+  args: [--lockstep-timeout-ms, "5000"]
+daemon:
+  args: [--stale-ms, "10000"]
+timeout_s: 900          # wall clock per run (a slow daemon: ~90 ms per tick)
 startup_timeout_s: 60   # wall clock until t = 0
 stop_grace_s: 3
 

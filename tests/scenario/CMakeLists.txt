@@ -14,7 +14,9 @@ if(TARGET wbc-scenario)
     COMMAND $<TARGET_FILE:wbc-scenario> squat
             --out ${PROJECT_BINARY_DIR}/squat-test
             --lcm-url "udpm://239.255.76.67:7710?ttl=0")
-  set_tests_properties(squat_acceptance PROPERTIES TIMEOUT 600 LABELS acceptance)
+  # Two runs of 4.5 s simulated; at the daemon's current ~90 ms per tick (Ipopt,
+  # 2 shared cores) one run takes ~7 min of wall time.
+  set_tests_properties(squat_acceptance PROPERTIES TIMEOUT 1800 LABELS acceptance)
 endif()
 
 # The runner end to end against the real wbc-sim, with a hold-only stand-in
@@ -25,7 +27,7 @@ if(TARGET wbc-sim AND TARGET wbc-scenario)
   wbc_add_test(scenario_process_test
     SOURCES scenario_process_test.cc
     LIBS wbc_scenario tinyxml2::tinyxml2
-    LABELS scenario process)
+    LABELS process)
   target_compile_definitions(scenario_process_test PRIVATE
     WBC_SCENARIO_BIN="$<TARGET_FILE:wbc-scenario>"
     WBC_SIM_BIN="$<TARGET_FILE:wbc-sim>"

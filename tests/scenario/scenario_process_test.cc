@@ -73,3 +73,44 @@ TEST_CASE("wbc-scenario runs, records and judges a hold scenario with the real s
   CHECK(std::filesystem::exists(out + "/summary.json"));
   CHECK(std::filesystem::file_size(out + "/knees.png") > 1000);
 }
+
+TEST_CASE("a daemon that exits aborts the run and every check fails with the reason") {
+  const std::string out = std::string(WBC_BINARY_DIR) + "/scenario-process-test-abort";
+  std::filesystem::remove_all(out);
+  const std::string cmd = Quote(WBC_SCENARIO_BIN) + " run " +
+                          Quote(std::string(WBC_SOURCE_DIR) + "/tests/scenario/hold.yaml") +
+                          " --out " + Quote(out) + " --lcm-url 'udpm://239.255.76.67:7714?ttl=0'" +
+                          " --sim-bin " + Quote(WBC_SIM_BIN) + " --daemon-bin /bin/false > " +
+                          Quote(out + ".stdout") + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  REQUIRE(WIFEXITED(rc));
+  CHECK(WEXITSTATUS(rc) == 1);
+  tinyxml2::XMLDocument doc;
+  REQUIRE(doc.LoadFile((out + "/junit.xml").c_str()) == tinyxml2::XML_SUCCESS);
+  const auto* root = doc.FirstChildElement("testsuites");
+  CHECK(root->IntAttribute("tests") == 4);
+  CHECK(root->IntAttribute("failures") == 4);
+  const auto* suite = root->FirstChildElement("testsuite");
+  REQUIRE(suite->FirstChildElement("system-err") != nullptr);
+  CHECK_THAT(std::string(suite->FirstChildElement("system-err")->GetText()),
+             Catch::Contains("/bin/false exited with status 1"));
+}
+
+TEST_CASE("a bad scenario file exits with status 2 and names the key") {
+  const std::string dir = std::string(WBC_BINARY_DIR) + "/scenario-process-test-bad";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream f(dir + "/bad.yaml");
+    f << "name: bad\nstack: s.yaml\nmodel: {urdf: u, mjcf: m}\nruns:\n  - name: r\n    steps:\n"
+         "      - {wait: soon}\n";
+  }
+  const std::string cmd = Quote(WBC_SCENARIO_BIN) + " run " + Quote(dir + "/bad.yaml") + " > " +
+                          Quote(dir + "/stdout") + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  REQUIRE(WIFEXITED(rc));
+  CHECK(WEXITSTATUS(rc) == 2);
+  std::ifstream in(dir + "/stdout");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK_THAT(text, Catch::Contains("bad.yaml:7: runs[0].steps[0].wait"));
+  CHECK_THAT(text, Catch::Contains("'soon'"));
+}
