@@ -27,13 +27,23 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, const std::string& log
   for (auto& a : argv_) args.push_back(a.data());
   args.push_back(nullptr);
   const pid_t parent = getpid();
+  // Signals stay blocked across fork so that a SIGTERM sent before exec
+  // never runs the parent's handlers in the child; the child resets them to
+  // the default, then unblocks.
+  sigset_t all, old_mask;
+  sigfillset(&all);
+  sigprocmask(SIG_SETMASK, &all, &old_mask);
   pid_ = fork();
   if (pid_ < 0) {
+    const int error = errno;
+    sigprocmask(SIG_SETMASK, &old_mask, nullptr);
     close(log);
-    throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+    throw std::runtime_error(std::string("fork failed: ") + std::strerror(error));
   }
   if (pid_ == 0) {
     // Child: only async-signal-safe calls until exec.
+    for (int sig = 1; sig < NSIG; ++sig) signal(sig, SIG_DFL);
+    sigprocmask(SIG_SETMASK, &old_mask, nullptr);
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() != parent) _exit(127);
     dup2(log, STDOUT_FILENO);
@@ -43,6 +53,7 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, const std::string& log
     execv(args[0], args.data());
     _exit(127);
   }
+  sigprocmask(SIG_SETMASK, &old_mask, nullptr);
   close(log);
 }
 

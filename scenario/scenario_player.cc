@@ -60,8 +60,10 @@ void ScenarioPlayer::SetTarget(int task, const Observation& obs, const Eigen::Ve
                                      step.orientation[2], step.orientation[3]);
   orientation.normalize();
   r.valid = true;
-  r.start = kind == wbc::task_reference_t::KIND_POSE ? (absolute ? *absolute : current) : current;
   r.target = absolute ? *absolute : current + *offset;
+  // A pose is set at once (duration 0); a trajectory starts where the
+  // reference is now.
+  r.start = kind == wbc::task_reference_t::KIND_POSE ? r.target : current;
   r.orientation = orientation;
   r.t0_s = obs.t_s;
   r.duration_s = duration_s;
