@@ -10,6 +10,7 @@ namespace wbc::scenario {
 const char* MetricUnit(Metric metric) {
   switch (metric) {
     case Metric::kPeakAbsTau: return "N m";
+    case Metric::kPeakAbsQd: return "rad/s";
     case Metric::kSolverFailures: return "ticks";
     default: return "m";
   }
@@ -61,6 +62,10 @@ std::string Describe(const MetricSpec& spec, const MetricValue& v) {
   switch (spec.metric) {
     case Metric::kPeakAbsTau:
       out = "peak |tau| " + Format("%.3f", v.value) + " N m (" + v.where + " at " +
+            Format("%.3f", v.t_s) + " s)";
+      break;
+    case Metric::kPeakAbsQd:
+      out = "peak |qd| " + Format("%.3f", v.value) + " rad/s (" + v.where + " at " +
             Format("%.3f", v.t_s) + " s)";
       break;
     case Metric::kPeakAbsTaskZError:
@@ -124,6 +129,9 @@ MetricValue EvaluateMetric(const RunRecord& record, const MetricSpec& spec) {
     switch (spec.metric) {
       case Metric::kPeakAbsTau:
         for (int j : joints) Extreme(&m, std::abs(s.tau[j]), s.t_s, record.joint_names[j], false);
+        break;
+      case Metric::kPeakAbsQd:
+        for (int j : joints) Extreme(&m, std::abs(s.qd[j]), s.t_s, record.joint_names[j], false);
         break;
       case Metric::kPeakAbsTaskZError:
         Extreme(&m, std::abs(s.task_z_ref[task] - s.task_z[task]), s.t_s, spec.task, false);

@@ -264,10 +264,10 @@ std::vector<Step> ParseSteps(const Node& n) {
 
 Metric ParseMetric(const Node& n) {
   const std::string m = n.String();
-  for (Metric k : {Metric::kPeakAbsTau, Metric::kPeakAbsTaskZError, Metric::kMinBaseHeight,
+  for (Metric k : {Metric::kPeakAbsTau, Metric::kPeakAbsQd, Metric::kPeakAbsTaskZError, Metric::kMinBaseHeight,
                    Metric::kMaxFootSlip, Metric::kSolverFailures})
     if (m == MetricName(k)) return k;
-  n.Fail("unknown metric '" + m + "'; metrics are: peak_abs_tau, peak_abs_task_z_error, "
+  n.Fail("unknown metric '" + m + "'; metrics are: peak_abs_tau, peak_abs_qd, peak_abs_task_z_error, "
          "min_base_height, max_foot_slip, solver_failures");
 }
 
@@ -277,6 +277,7 @@ MetricSpec ParseMetricSpec(const Node& n) {
   spec.metric = ParseMetric(n.Get("metric"));
   switch (spec.metric) {
     case Metric::kPeakAbsTau:
+    case Metric::kPeakAbsQd:
       spec.joints = n.Get("joints").Strings();
       if (spec.joints.empty()) n.Get("joints").Fail("expected at least one joint or group");
       break;
@@ -292,8 +293,8 @@ MetricSpec ParseMetricSpec(const Node& n) {
     case Metric::kMinBaseHeight:
       break;
   }
-  if (spec.metric != Metric::kPeakAbsTau && n.Has("joints"))
-    n.Get("joints").Fail("only metric peak_abs_tau reads 'joints'");
+  if (spec.metric != Metric::kPeakAbsTau && spec.metric != Metric::kPeakAbsQd && n.Has("joints"))
+    n.Get("joints").Fail("only metrics peak_abs_tau and peak_abs_qd read 'joints'");
   if (spec.metric != Metric::kPeakAbsTaskZError && n.Has("task"))
     n.Get("task").Fail("only metric peak_abs_task_z_error reads 'task'");
   if (spec.metric != Metric::kMaxFootSlip && n.Has("frames"))
@@ -429,6 +430,7 @@ const char* StepKindName(StepKind kind) {
 const char* MetricName(Metric metric) {
   switch (metric) {
     case Metric::kPeakAbsTau: return "peak_abs_tau";
+    case Metric::kPeakAbsQd: return "peak_abs_qd";
     case Metric::kPeakAbsTaskZError: return "peak_abs_task_z_error";
     case Metric::kMinBaseHeight: return "min_base_height";
     case Metric::kMaxFootSlip: return "max_foot_slip";
@@ -632,7 +634,7 @@ void CheckTrackedTask(const ScenarioConfig& c, const std::string& key, const std
 
 void ValidateSpec(const model::RobotDescription& robot, ScenarioConfig* c, const std::string& key,
                   MetricSpec* spec) {
-  if (spec->metric == Metric::kPeakAbsTau) ExpandJoints(robot, c->file, key + ".joints", &spec->joints);
+  if (spec->metric == Metric::kPeakAbsTau || spec->metric == Metric::kPeakAbsQd) ExpandJoints(robot, c->file, key + ".joints", &spec->joints);
   if (spec->metric == Metric::kPeakAbsTaskZError) CheckTrackedTask(*c, key + ".task", spec->task);
   if (spec->metric == Metric::kMaxFootSlip) {
     if (spec->frames.empty()) spec->frames = c->foot_frames;

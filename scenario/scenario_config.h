@@ -81,6 +81,7 @@ struct TrackedTask {
 
 enum class Metric {
   kPeakAbsTau,        // max over window and joints of |tau| measured, N m
+  kPeakAbsQd,         // max over window and joints of |qd| measured, rad/s
   kPeakAbsTaskZError, // max over window of |z_ref - z| of `task`, m
   kMinBaseHeight,     // min over window of base_position z, m
   kMaxFootSlip,       // max over window and frames of the horizontal
@@ -93,7 +94,7 @@ const char* MetricName(Metric metric);
 // What a metric is computed over.
 struct MetricSpec {
   Metric metric = Metric::kPeakAbsTau;
-  std::vector<std::string> joints;  // kPeakAbsTau (groups expanded)
+  std::vector<std::string> joints;  // kPeakAbsTau, kPeakAbsQd (groups expanded)
   std::string task;                 // kPeakAbsTaskZError
   std::vector<std::string> frames;  // kMaxFootSlip (default: foot_frames)
   bool allow_relaxed = false;       // kSolverFailures

@@ -21,6 +21,10 @@ RunSummary Summarize(const ScenarioConfig& config, const RunRecord& record) {
     for (const auto& x : record.samples)
       if (i >= 0 && !(std::abs(x.tau[i]) <= peak)) peak = std::abs(x.tau[i]);
     s.peak_abs_tau.emplace_back(j, peak);
+    double peak_qd = nan;
+    for (const auto& x : record.samples)
+      if (i >= 0 && !(std::abs(x.qd[i]) <= peak_qd)) peak_qd = std::abs(x.qd[i]);
+    s.peak_abs_qd.emplace_back(j, peak_qd);
   }
   for (std::size_t t = 0; t < record.task_names.size(); ++t) {
     double peak = nan;

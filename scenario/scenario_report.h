@@ -22,6 +22,7 @@ struct RunSummary {
   bool aborted = false;
   std::string abort_reason;
   std::vector<std::pair<std::string, double>> peak_abs_tau;  // summary joints, N m
+  std::vector<std::pair<std::string, double>> peak_abs_qd;   // summary joints, rad/s
   std::vector<std::pair<std::string, double>> peak_abs_task_z_error;  // m (NaN: none)
   double min_base_height = 0.0;  // m (NaN when no tick)
   std::vector<std::pair<std::string, double>> max_foot_slip;  // m

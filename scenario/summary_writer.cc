@@ -70,6 +70,9 @@ void WriteSummaryTable(const ScenarioReport& report, std::ostream& out) {
     for (std::size_t j = 0; j < first.peak_abs_tau.size(); ++j)
       row("peak |tau| " + first.peak_abs_tau[j].first + " [Nm]",
           [j](const RunSummary& s) { return Num(s.peak_abs_tau[j].second, "%.2f"); });
+    for (std::size_t j = 0; j < first.peak_abs_qd.size(); ++j)
+      row("peak |qd| " + first.peak_abs_qd[j].first + " [rad/s]",
+          [j](const RunSummary& s) { return Num(s.peak_abs_qd[j].second, "%.3f"); });
     for (std::size_t t = 0; t < first.peak_abs_task_z_error.size(); ++t)
       row("peak |z err| " + first.peak_abs_task_z_error[t].first + " [m]",
           [t](const RunSummary& s) { return Num(s.peak_abs_task_z_error[t].second); });
@@ -133,6 +136,8 @@ void WriteSummaryJson(const ScenarioReport& report, std::ostream& out) {
     out << "      \"abort_reason\": " << JsonString(s.abort_reason) << ",\n";
     out << "      \"peak_abs_tau_nm\": ";
     Pairs(out, s.peak_abs_tau);
+    out << ",\n      \"peak_abs_qd_rad_s\": ";
+    Pairs(out, s.peak_abs_qd);
     out << ",\n      \"peak_abs_task_z_error_m\": ";
     Pairs(out, s.peak_abs_task_z_error);
     out << ",\n      \"min_base_height_m\": " << Json(s.min_base_height);

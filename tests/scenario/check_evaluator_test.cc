@@ -45,6 +45,21 @@ TEST_CASE("peak |tau| over the whole run and over a window") {
   CHECK(v.to_s == Approx(0.75));
 }
 
+TEST_CASE("peak |qd| of named joints") {
+  RunRecord r = test::MakeRecord("r", 11, 0.1);
+  r.samples[4].qd = {0.1, -0.7};
+  MetricSpec spec;
+  spec.metric = Metric::kPeakAbsQd;
+  spec.joints = {"A", "B"};
+  const MetricValue v = EvaluateMetric(r, spec);
+  REQUIRE(v.valid);
+  CHECK(v.value == Approx(0.7));
+  CHECK(v.where == "B");
+  CHECK(v.t_s == Approx(0.4));
+  spec.joints = {"A"};
+  CHECK(EvaluateMetric(r, spec).value == Approx(0.1));
+}
+
 TEST_CASE("bounds: max, min, above, below pass and fail on the right side") {
   const RunRecord r = test::MakeRecord("r");
   const double peak = 10.0;

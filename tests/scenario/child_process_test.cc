@@ -2,10 +2,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <thread>
 
 #include "scenario/child_process.h"
 
@@ -26,8 +28,7 @@ std::string Read(const std::string& path) {
 TEST_CASE("a child's output goes to its log and its exit status is reported") {
   std::remove(LogPath("echo").c_str());
   ChildProcess p({"/bin/sh", "-c", "echo hello; echo oops >&2; exit 3"}, LogPath("echo"));
-  while (p.Running()) {
-  }
+  while (p.Running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   CHECK(p.ExitDescription() == "exited with status 3");
   const std::string log = Read(LogPath("echo"));
   CHECK_THAT(log, Catch::Contains("hello"));
@@ -46,7 +47,10 @@ TEST_CASE("Stop ends a child with SIGTERM, or SIGKILL when it ignores SIGTERM") 
   std::remove(LogPath("stubborn").c_str());
   ChildProcess stubborn({"/bin/sh", "-c", "trap '' TERM; echo ready; while true; do sleep 1; done"},
                         LogPath("stubborn"));
-  while (Read(LogPath("stubborn")).find("ready") == std::string::npos) REQUIRE(stubborn.Running());
+  while (Read(LogPath("stubborn")).find("ready") == std::string::npos) {
+    REQUIRE(stubborn.Running());
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
   CHECK_FALSE(stubborn.Stop(0.3));  // needed SIGKILL
   CHECK_FALSE(stubborn.Running());
   CHECK(stubborn.ExitDescription() == "killed by signal 9");
