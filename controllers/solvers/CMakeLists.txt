@@ -3,7 +3,8 @@
 add_library(wbc_solvers
   qp_problem.cc
   qp_solver.cc
-  ipopt_solver.cc)
+  ipopt_solver.cc
+  active_set_solver.cc)
 target_link_libraries(wbc_solvers
   PUBLIC Eigen3::Eigen
   PRIVATE wbc::ipopt)

@@ -46,6 +46,11 @@ struct QpSolution {
   double objective = 0.0;  // 1/2 x^T H x + g^T x at x
   // When kInfeasible: the rows of C (0-based) the back-end holds responsible.
   std::vector<int> infeasible_rows;
+  // When kInfeasible, from back-ends that can tell (active-set): the bounds
+  // (variable indices, 0-based) and the rows of A_eq in the certificate.
+  // Empty otherwise.
+  std::vector<int> infeasible_bounds;
+  std::vector<int> infeasible_equalities;
 };
 
 }  // namespace wbc::controllers

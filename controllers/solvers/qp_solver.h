@@ -11,7 +11,7 @@
 namespace wbc::controllers {
 
 struct SolverOptions {
-  std::string back_end = "ipopt";  // "ipopt" (later also "active-set")
+  std::string back_end = "ipopt";  // "ipopt" or "active-set"
   int max_iterations = 200;        // per solve, > 0
   double tolerance = 1e-9;         // optimality / feasibility, > 0
   bool warm_start = true;          // start from the previous tick's solution

@@ -25,7 +25,7 @@ TEST_CASE("MakeQpSolver rejects an unknown back-end with the list",
     FAIL("expected std::invalid_argument");
   } catch (const std::invalid_argument& e) {
     CHECK(std::string(e.what()) ==
-          "unknown back_end 'qpOASES'; back-ends are: ipopt");
+          "unknown back_end 'qpOASES'; back-ends are: ipopt, active-set");
   }
 }
 
