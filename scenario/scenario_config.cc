@@ -450,7 +450,7 @@ ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& fi
   const Node top(root, file, "");
   if (!top.IsMap()) top.Fail("expected a map with keys name, stack, runs, checks, ...");
   top.AllowKeys({"name", "stack", "model", "channel_prefix", "sim", "daemon", "attach",
-                 "timeout_s", "startup_timeout_s", "stop_grace_s", "foot_frames",
+                 "timeout_s", "startup_timeout_s", "stop_grace_s", "daemon_startup_s", "foot_frames",
                  "tracked_tasks", "summary_joints", "parameters", "setup", "motion", "runs", "checks", "comparisons",
                  "plots"});
   const std::string dir = Directory(file);
@@ -486,6 +486,8 @@ ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& fi
   if (top.Has("startup_timeout_s"))
     c.startup_timeout_s = top.Get("startup_timeout_s").Positive();
   if (top.Has("stop_grace_s")) c.stop_grace_s = top.Get("stop_grace_s").Positive();
+  if (top.Has("daemon_startup_s"))
+    c.daemon_startup_s = top.Get("daemon_startup_s").NonNegative();
   if (top.Has("foot_frames")) c.foot_frames = top.Get("foot_frames").Strings();
   if (top.Has("tracked_tasks")) {
     const Node tasks = top.Get("tracked_tasks");

@@ -169,6 +169,11 @@ struct ScenarioConfig {
   double timeout_s = 300.0;         // wall clock per run
   double startup_timeout_s = 60.0;  // wall clock until t = 0
   double stop_grace_s = 3.0;        // SIGTERM -> SIGKILL
+  // Wall time between starting wbcd and starting wbc-sim, so that the
+  // daemon listens before the sim's first state (a lockstep sim whose first
+  // state goes unanswered steps on after its timeout, which shifts t = 0 by
+  // a tick and makes the runs differ). >= 0.
+  double daemon_startup_s = 2.0;
   std::vector<std::string> foot_frames{"l_sole", "r_sole"};
   std::vector<TrackedTask> tracked_tasks;
   std::vector<std::string> summary_joints;  // per-joint peaks (groups expanded)

@@ -248,6 +248,13 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
       dargs.insert(dargs.end(), config.daemon_args.begin(), config.daemon_args.end());
       daemon = std::make_unique<ChildProcess>(dargs, options.out_dir + "/" + run.name + ".daemon.log");
       Say(options, "  started " + daemon->CommandLine());
+      // Let the daemon come up and subscribe before the sim's first state.
+      const auto ready = Clock::now() + std::chrono::duration<double>(config.daemon_startup_s);
+      while (Clock::now() < ready && daemon->Running() && !StopRequested()) lcm.handleTimeout(20);
+      if (!daemon->Running())
+        throw std::runtime_error(daemon->name() + " " + daemon->ExitDescription() +
+                                 " at start-up; see " + options.out_dir + "/" + run.name +
+                                 ".daemon.log");
       std::vector<std::string> sargs{options.sim_bin, "--" + config.sim_mode, "--lcm-url",
                                      options.lcm_url, "--channel-prefix", config.channel_prefix,
                                      "--model", config.mjcf};

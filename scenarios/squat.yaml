@@ -32,6 +32,7 @@ daemon:
 timeout_s: 900          # wall clock per run (a slow daemon: ~90 ms per tick)
 startup_timeout_s: 60   # wall clock until t = 0
 stop_grace_s: 3
+daemon_startup_s: 2     # wbcd listens before the sim publishes its first state
 
 # Tuning knobs (YAML anchors used below). The down and up offsets must be
 # opposite so that the hands return to where they started. The motion has to

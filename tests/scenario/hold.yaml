@@ -12,6 +12,7 @@ model:
 sim: {mode: lockstep}
 timeout_s: 120
 startup_timeout_s: 30
+daemon_startup_s: 0.5
 tracked_tasks:
   - {task: left_wrist, distal: l_wrist}
 summary_joints: [LKneeSag, RKneeSag]

@@ -89,6 +89,8 @@ TEST_CASE("a minimal scenario parses with defaults") {
   ScenarioConfig c = ParseScenario(Minimal(), "/x/dir/t.yaml");
   CHECK(c.stack == "/x/dir/stack.yaml");
   CHECK(c.channel_prefix == "WBC_");
+  CHECK(c.daemon_startup_s == 2.0);
+  CHECK(c.sim_mode == "lockstep");
   CHECK(c.timeout_s > 0);
   CHECK(c.foot_frames == std::vector<std::string>{"l_sole", "r_sole"});
   REQUIRE(c.runs[0].steps.size() == 1);
