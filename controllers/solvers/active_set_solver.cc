@@ -6,10 +6,14 @@
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/Cholesky>
+
 namespace wbc::controllers {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// row_side_ / bound_side_ value of a constraint left out as degenerate.
+constexpr int kLeftOut = 2;
 
 // A Givens rotation (c, s) with [c s; -s c] [a; b] = [h; 0], h = |(a, b)|.
 struct Givens {
@@ -17,7 +21,9 @@ struct Givens {
 };
 Givens MakeGivens(double a, double b) {
   Givens g;
-  g.h = std::hypot(a, b);
+  // Plain sqrt: hypot's overflow guard costs more than the whole rotation,
+  // and the entries here are far from 1e150.
+  g.h = std::sqrt(a * a + b * b);
   if (g.h > 0.0) {
     g.c = a / g.h;
     g.s = b / g.h;
@@ -77,11 +83,12 @@ ActiveSetSolver::ActiveSetSolver(const SolverOptions& options,
   }
   if (!(config.dependency_tolerance > 0.0 &&
         config.dependency_tolerance < 1.0) ||
+      !(config.degenerate_tolerance >= 0.0) ||
       !(config.min_pivot_ratio > 0.0 && config.min_pivot_ratio < 1.0) ||
       !(config.regularisation > 0.0)) {
     throw std::invalid_argument(
         "active-set: dependency_tolerance and min_pivot_ratio must be in "
-        "(0, 1) and regularisation > 0");
+        "(0, 1), degenerate_tolerance >= 0 and regularisation > 0");
   }
 }
 
@@ -115,6 +122,10 @@ void ActiveSetSolver::Resize(int n, int m_eq, int m_in) {
   warm_id_.reserve(n);
   warm_side_.clear();
   warm_side_.reserve(n);
+  left_out_id_.clear();
+  left_out_id_.reserve(n + m_in);
+  left_out_side_.clear();
+  left_out_side_.reserve(n + m_in);
   warm_valid_ = false;
   solution_.x.setZero(n);
   solution_.infeasible_rows.clear();
@@ -134,27 +145,21 @@ void ActiveSetSolver::Resize(int n, int m_eq, int m_in) {
 bool ActiveSetSolver::Factorize(const QpProblem& p) {
   const int n = n_;
   double max_diag = 1.0;
-  for (int i = 0; i < n; ++i) max_diag = std::max(max_diag, std::abs(p.H(i, i)));
+  for (int i = 0; i < n; ++i) {
+    max_diag = std::max(max_diag, std::abs(p.H(i, i)));
+  }
   const double min_pivot = config_.min_pivot_ratio * max_diag;
   regularisation_ = 0.0;
   bool ok = false;
   for (int attempt = 0; attempt <= 9 && !ok; ++attempt) {
-    ok = true;
-    for (int j = 0; j < n && ok; ++j) {
-      double pivot = p.H(j, j) + regularisation_;
-      for (int k = 0; k < j; ++k) pivot -= L_(j, k) * L_(j, k);
-      if (!(pivot > min_pivot)) {  // also catches NaN
-        ok = false;
-        break;
-      }
-      const double ljj = std::sqrt(pivot);
-      L_(j, j) = ljj;
-      for (int i = j + 1; i < n; ++i) {
-        double v = p.H(i, j);
-        for (int k = 0; k < j; ++k) v -= L_(i, k) * L_(j, k);
-        L_(i, j) = v / ljj;
-      }
-    }
+    L_.triangularView<Eigen::Lower>() = p.H;
+    L_.diagonal().array() += regularisation_;
+    // Eigen's in-place LLT on the preallocated L_ (no allocation); it
+    // returns the index of a non-positive pivot, or -1.
+    ok = Eigen::internal::llt_inplace<double, Eigen::Lower>::blocked(L_) < 0;
+    // An ill-conditioned H passes the LLT with tiny pivots: regularise too.
+    if (ok) ok = L_.diagonal().minCoeff() > std::sqrt(min_pivot);
+    if (ok) ok = L_.diagonal().allFinite();
     if (!ok) {
       regularisation_ = regularisation_ == 0.0
                             ? config_.regularisation * max_diag
@@ -162,16 +167,9 @@ bool ActiveSetSolver::Factorize(const QpProblem& p) {
     }
   }
   if (!ok) return false;
-  // J = L^-T: column j of L^-1 by forward substitution, stored as row j of J.
-  J_.setZero();
-  for (int j = 0; j < n; ++j) {
-    J_(j, j) = 1.0 / L_(j, j);
-    for (int i = j + 1; i < n; ++i) {
-      double v = 0.0;
-      for (int k = j; k < i; ++k) v -= L_(i, k) * J_(j, k);
-      J_(j, i) = v / L_(i, i);
-    }
-  }
+  // J = L^-T = (L^T)^-1, upper triangular.
+  J_.setIdentity();
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(J_);
   d_.noalias() = J_.transpose() * p.g;
   x0_.noalias() = -J_ * d_;
   return true;
@@ -215,29 +213,41 @@ void ActiveSetSolver::ComputeStep() {
   } else {
     z_.setZero();
   }
+  // R r = d1 by columns (contiguous).
+  r_.head(q) = d_.head(q);
   for (int i = q - 1; i >= 0; --i) {
-    double v = d_(i);
-    for (int k = i + 1; k < q; ++k) v -= R_(i, k) * r_(k);
-    r_(i) = v / R_(i, i);
+    r_(i) /= R_(i, i);
+    if (i > 0) r_.head(i).noalias() -= r_(i) * R_.col(i).head(i);
   }
 }
 
-// Rotates d = J^T n (already computed) so that only its first q + 1 entries
-// are nonzero, applying the rotations to the columns of J; then appends the
+// Reflects d = J^T n (already computed) so that only its first q + 1
+// entries are nonzero, with one Householder reflection P of d2 applied to the
+// columns q.. of J (J2 <- J2 P keeps them an orthonormal basis, in the metric
+// of H, of the null space of the active normals); then appends the
 // constraint with the given multiplier, unless |d2| is within the
-// dependency tolerance (returns false; J stays a valid basis).
+// dependency tolerance (returns false; J is unchanged).
 bool ActiveSetSolver::AddToFactor(int id, int side, double multiplier) {
   const int q = q_;
-  if (q >= n_) return false;
-  const double d_norm = d_.norm();
-  for (int j = n_ - 1; j > q; --j) {
-    if (d_(j) == 0.0) continue;
-    const Givens g = MakeGivens(d_(j - 1), d_(j));
-    d_(j - 1) = g.h;
-    d_(j) = 0.0;
-    RotateColumns(&J_, j - 1, j, g);
+  const int m = n_ - q;
+  if (m <= 0) return false;
+  const double d2_norm = d_.tail(m).norm();
+  if (!(d2_norm > config_.dependency_tolerance * d_.norm())) return false;
+  if (m > 1) {
+    // v = d2 - alpha e1, alpha = -sign(d2_0) |d2| (no cancellation);
+    // P = I - v v^T / (alpha (alpha - d2_0)), P d2 = alpha e1.
+    const double alpha = d_(q) > 0.0 ? -d2_norm : d2_norm;
+    auto v = d_.tail(m);
+    const double beta = 1.0 / (alpha * (alpha - v(0)));
+    v(0) -= alpha;
+    auto J2 = J_.rightCols(m);
+    auto w = w_.head(n_);
+    w.noalias() = J2 * v;
+    w *= beta;
+    J2.noalias() -= w * v.transpose();
+    v.setZero();
+    d_(q) = alpha;
   }
-  if (!(std::abs(d_(q)) > config_.dependency_tolerance * d_norm)) return false;
   for (int i = 0; i <= q; ++i) R_(i, q) = d_(i);
   active_id_[q] = id;
   active_side_[q] = side;
@@ -451,6 +461,8 @@ const QpSolution& ActiveSetSolver::Solve(const QpProblem& p) {
   std::fill(row_side_.begin(), row_side_.end(), 0);
   std::fill(bound_side_.begin(), bound_side_.end(), 0);
   dependent_eq_.clear();
+  left_out_id_.clear();
+  left_out_side_.clear();
   x_.setZero();
 
   // Contradictory bounds of a single row or variable.
@@ -566,6 +578,23 @@ const QpSolution& ActiveSetSolver::Solve(const QpProblem& p) {
         refined = true;
         continue;
       }
+      // Left-out degenerate constraints must still hold within their
+      // tolerance.
+      for (std::size_t j = 0; j < left_out_id_.size(); ++j) {
+        const int id = left_out_id_[j];
+        const int side = left_out_side_[j];
+        const double b = Rhs(p, id, side);
+        if (NormalDot(id, side, x_) - b <
+            -config_.degenerate_tolerance * std::max(1.0, std::abs(b))) {
+          ComputeD(id, side);
+          ComputeStep();
+          const double r_max =
+              q_ > 0 ? r_.head(q_).cwiseAbs().maxCoeff() : 0.0;
+          ReportCertificate(id, 1e-9 * std::max(1.0, r_max));
+          Finish(p, SolverStatus::kInfeasible);
+          return solution_;
+        }
+      }
       // Dependent equality rows: implied by the active ones if consistent.
       for (const int i : dependent_eq_) {
         const double residual = At_.col(i).dot(x_) - p.b_eq(i);
@@ -605,6 +634,17 @@ const QpSolution& ActiveSetSolver::Solve(const QpProblem& p) {
           d2_norm > config_.dependency_tolerance * d_.norm();
       const double s = NormalDot(p_id, p_side, x_) - Rhs(p, p_id, p_side);
       const double t2 = addable ? -s / (d2_norm * d2_norm) : kInf;
+      if (!addable && k < 0 && u_p == 0.0 &&
+          -s <= config_.degenerate_tolerance *
+                    std::max(1.0, std::abs(Rhs(p, p_id, p_side)))) {
+        // Degenerate: p is implied by the active set up to rounding (a
+        // vertex where one more constraint passes through). Left out;
+        // checked again at the end.
+        SetActiveSide(p_id, kLeftOut);
+        left_out_id_.push_back(p_id);
+        left_out_side_.push_back(p_side);
+        break;
+      }
       if (!addable && k < 0) {
         const double r_max =
             q_ > 0 ? r_.head(q_).cwiseAbs().maxCoeff() : 0.0;

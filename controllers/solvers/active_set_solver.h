@@ -21,6 +21,14 @@ struct ActiveSetConfig {
   // (0, 1); the default is far above the rounding noise of dependent rows
   // (1e-15 .. 1e-13) and far below any real angle between constraints.
   double dependency_tolerance = 1e-10;
+  // A violated constraint that is dependent on the active set, with no
+  // active inequality to give up (the infeasibility case), but violated by
+  // at most degenerate_tolerance * max(1, |b|), is taken as satisfied and
+  // left out (degenerate vertex: the stack's lower levels meet the higher
+  // levels' active constraints again, through rounding), and checked again
+  // at the end: kInfeasible if it is then violated by more. >= 0; 0
+  // reports every such case as kInfeasible.
+  double degenerate_tolerance = 1e-6;
   // H is regularised (H + delta I) when a Cholesky pivot falls below
   // min_pivot_ratio * max(1, max_i H_ii), i.e. when H is singular or its
   // condition number exceeds about 1 / min_pivot_ratio. In (0, 1).
@@ -94,7 +102,8 @@ struct ActiveSetMultipliers {
 // cold start.
 //
 // Status:
-//   kSolved         no constraint violated beyond the tolerance.
+//   kSolved         no constraint violated beyond the tolerance (a
+//                   degenerate one left out: beyond degenerate_tolerance).
 //   kInfeasible     l_i > u_i, lb_i > ub_i, inconsistent dependent equality
 //                   rows, or a violated constraint p that cannot be added:
 //                   n_p is a combination of the active normals in which no
@@ -188,9 +197,12 @@ class ActiveSetSolver final : public QpSolver {
   std::vector<int> active_id_, active_side_;  // (n) the active set, in order
   int q_ = 0;               // active set size
   int q_eq_ = 0;            // how many of them are equalities (the first)
-  std::vector<int> row_side_;    // (m_in) 0 inactive, +1 lower, -1 upper
-  std::vector<int> bound_side_;  // (n) 0 inactive, +1 lower, -1 upper
+  // (m_in) / (n): 0 inactive, +1 lower, -1 upper active, 2 left out.
+  std::vector<int> row_side_;
+  std::vector<int> bound_side_;
   std::vector<int> dependent_eq_;  // equality rows dropped as dependent
+  // Degenerate constraints left out (ActiveSetConfig::degenerate_tolerance).
+  std::vector<int> left_out_id_, left_out_side_;
   // The active inequalities of the last kSolved / kMaxIterations solve.
   std::vector<int> warm_id_, warm_side_;
   bool warm_valid_ = false;

@@ -310,6 +310,34 @@ TEST_CASE("active-set reports two contradicting rows",
   CHECK(s.infeasible_equalities.empty());
 }
 
+TEST_CASE("active-set leaves out a degenerate constraint within its tolerance",
+          "[solvers][active-set]") {
+  // x0 <= 1 (bound) against x0 + 0 x1 >= 1 + gap (row): for a gap at
+  // rounding level (as between stack levels) solved, otherwise infeasible.
+  for (const double gap : {1e-8, 1e-3}) {
+    for (const double tolerance : {0.0, 1e-6}) {
+      QpProblem p = SmallQp(0, 1);
+      p.ub(0) = 1.0;
+      p.C.row(0) << 1.0, 0.0, 0.0, 0.0;
+      p.l(0) = 1.0 + gap;
+      ActiveSetConfig config;
+      config.degenerate_tolerance = tolerance;
+      ActiveSetSolver solver(Options(), config);
+      const QpSolution& s = solver.Solve(p);
+      INFO("gap " << gap << " tolerance " << tolerance);
+      if (gap < tolerance) {
+        REQUIRE(s.status == SolverStatus::kSolved);
+        CHECK(PrimalViolation(p, s.x) <= gap * 1.000001);
+        CHECK(std::abs(s.x(0) - 1.0) <= 2 * gap);
+      } else {
+        REQUIRE(s.status == SolverStatus::kInfeasible);
+        CHECK(s.infeasible_rows == std::vector<int>{0});
+        CHECK(s.infeasible_bounds == std::vector<int>{0});
+      }
+    }
+  }
+}
+
 TEST_CASE("active-set reports l > u and lb > ub directly",
           "[solvers][active-set]") {
   QpProblem p = SmallQp(0, 2);
