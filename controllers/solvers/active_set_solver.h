@@ -128,8 +128,23 @@ struct ActiveSetMultipliers {
 // (or on the first call); then it allocates nothing.
 //
 // Cost per solve (n variables, q active): the Cholesky and J = L^-T, n^3/2
-// flops; each added constraint about 6 n (n - q) for the rotations plus n^2
-// for J^T n; C x once per added constraint (m_in n).
+// flops; each added constraint (the equalities and the warm set too) about
+// 4 n (n - q) for the Householder update of J plus n^2 for J^T n; a dropped
+// one 6 n per rotation; C x once per added constraint (m_in n). A warm start
+// saves the dual iterations but still rebuilds the factors of the whole
+// active set (H and the normals change every tick), so the solve is
+// O(n^3) whatever the start. Measured (development machine, shared, -O3
+// SSE2): n = 35, 12 equalities, 29 two-sided rows, 29 bounds, ~30 active:
+// about 45 us median warm, 70-90 us cold.
+//
+// Numerics: x = x0 + J1 R^-T (b_A - N^T x0) cancels when H is nearly
+// singular (|x0| ~ |g| / lambda_min); the refinement step fixes the active
+// constraints' residuals, but the dual loop's choices are made on the
+// unrefined iterate, so for cond(H) beyond ~1e10 results degrade.
+//
+// The equalities and bounds are given no special structure beyond what is
+// said above: bounds cost like general rows in the factor updates (J^T e_i
+// is free, the Householder update is not).
 class ActiveSetSolver final : public QpSolver {
  public:
   // Throws std::invalid_argument if options.max_iterations <= 0,
