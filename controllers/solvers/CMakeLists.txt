@@ -12,3 +12,7 @@ target_link_libraries(wbc_solvers
 # Hand-run timing of the ipopt back-end (README.md); not built by default.
 add_executable(ipopt_solver_bench EXCLUDE_FROM_ALL ipopt_solver_bench.cc)
 target_link_libraries(ipopt_solver_bench PRIVATE wbc_solvers)
+
+# Hand-run timing of the active-set back-end; not built by default.
+add_executable(active_set_solver_bench EXCLUDE_FROM_ALL active_set_solver_bench.cc)
+target_link_libraries(active_set_solver_bench PRIVATE wbc_solvers)
