@@ -65,8 +65,8 @@ struct ActiveSetMultipliers {
 // Method: H = L L^T (regularised when needed, see ActiveSetConfig), J =
 // L^-T, x = -H^-1 g, no constraint active. The active normals N are kept in
 // the factored form  J^T N = [R; 0]  (R upper triangular, J = L^-T Q with Q
-// orthogonal) and updated with Givens rotations when a constraint is added
-// or dropped. For a constraint p with d = J^T n_p = [d1; d2]:
+// orthogonal) and updated when a constraint is added (one Householder
+// reflection of J2) or dropped (Givens rotations restoring R). For a constraint p with d = J^T n_p = [d1; d2]:
 //   z = J2 d2      the primal step direction (J2: columns q.. of J),
 //   r = R^-1 d1    the change of the active multipliers per unit of u_p.
 // A step of length t moves x += t z, u -= t r, u_p += t; the full step
