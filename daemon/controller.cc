@@ -33,8 +33,8 @@ CommandGains DefaultCommandGains(const model::RobotModel& robot) {
   CommandGains gains{Eigen::VectorXd(robot.num_joints()), Eigen::VectorXd(robot.num_joints())};
   for (int j = 0; j < robot.num_joints(); ++j) {
     const double effort = robot.description().joints[j].limits.effort;
-    gains.kp[j] = 6.0 * effort;
-    gains.kd[j] = 0.1 * effort;
+    gains.kp[j] = 20.0 * effort;
+    gains.kd[j] = 0.2 * effort;
   }
   return gains;
 }
@@ -134,6 +134,7 @@ void Controller::Tick(const MeasuredState& state, wbc::joint_command_t& command,
   command.state_seq = state.seq;
   if (usable) {
     x_ = result.x;
+    PredictTorques();
     // q_d <- q (+) qd* dT, from the model's configuration.
     robot_->Integrate(q_model_, x_, dt, q_d_);
     for (int j = 0; j < robot_->num_joints(); ++j) {
@@ -147,9 +148,9 @@ void Controller::Tick(const MeasuredState& state, wbc::joint_command_t& command,
     has_reference_ = true;
     command.mode = wbc::joint_command_t::MODE_TRACK;
   } else {
+    // Hold the last reference; q_d stays there too, so the next good tick
+    // continues from it instead of jumping.
     FillHold(state, command);
-    // Hold where the command already is: restart q_d there next tick.
-    synchronised_ = false;
   }
 
   status.utime = state.utime;
@@ -167,6 +168,13 @@ void Controller::Tick(const MeasuredState& state, wbc::joint_command_t& command,
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
 }
 
+void Controller::PredictTorques() {
+  if (torque_limits_ == nullptr) return;
+  // The stack updates only active constraints; the torques are wanted anyway.
+  if (!torque_limits_->active()) torque_limits_->Update(*robot_, stack_.context);
+  torque_limits_->PredictedTorques(x_, tau_predicted_);
+}
+
 void Controller::FillStatus(const controllers::StackResult& result,
                             wbc::controller_status_t& status) {
   for (int k = 0; k < status.num_levels && k < static_cast<int>(result.levels.size()); ++k) {
@@ -181,8 +189,6 @@ void Controller::FillStatus(const controllers::StackResult& result,
     }
   }
   if (torque_limits_ != nullptr) {
-    if (!torque_limits_->active()) torque_limits_->Update(*robot_, stack_.context);
-    torque_limits_->PredictedTorques(x_, tau_predicted_);
     for (int j = 0; j < status.num_joints; ++j) {
       status.tau_predicted[j] = tau_predicted_[j];
       status.tau_min[j] = torque_limits_->tau_min()[j];

@@ -36,14 +36,19 @@ class TorqueLimits;
 
 namespace wbc::daemon {
 
-// Gains sent with every command (per joint, URDF order).
+// Gains sent with every command (per joint, URDF order). The command's
+// tau_ff is zero: as in the paper, the joints are position controlled and
+// the torque constraint shapes the motion they track. (A feed-forward of the
+// model torques at the measured velocities and wrenches closes a loop
+// through the contact sensors that made the standing robot shake.)
 struct CommandGains {
   Eigen::VectorXd kp;  // Nm/rad
   Eigen::VectorXd kd;  // Nm s/rad
 };
 
-// kp = 6 Nm/rad and kd = 0.1 Nm s/rad per Nm of the joint's effort limit:
-// 300 / 5 on COMAN's 50 Nm joints, 30 / 0.5 on its 5 Nm wrists.
+// kp = 20 Nm/rad and kd = 0.2 Nm s/rad per Nm of the joint's effort limit:
+// 1000 / 10 on COMAN's 50 Nm joints (its XBot gains), 100 / 1 on its 5 Nm
+// forearm and wrist joints.
 CommandGains DefaultCommandGains(const model::RobotModel& robot);
 
 class Controller {
@@ -79,6 +84,8 @@ class Controller {
   };
   void SizeMessages(wbc::joint_command_t& command, wbc::controller_status_t& status) const;
   void FillStatus(const controllers::StackResult& result, wbc::controller_status_t& status);
+  // tau(x) from the torque constraint's model.
+  void PredictTorques();
 
   std::unique_ptr<model::RobotModel> robot_;
   controllers::LoadedStack stack_;

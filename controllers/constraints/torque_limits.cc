@@ -128,7 +128,7 @@ void TorqueLimits::SetLimit(const model::RobotModel& robot, const std::string& j
 }
 
 void TorqueLimits::Update(const model::RobotModel& robot, const ControlContext& context) {
-  dt_s_ = context.dt_s;
+  dt_s_ = cfg_.horizon_s > 0.0 ? cfg_.horizon_s : context.dt_s;
   level_ = context.level;
   for (size_t c = 0; c < frames_.size(); ++c) {
     const Eigen::Matrix3d R_WS = robot.FramePose(frames_[c]).linear();

@@ -52,6 +52,12 @@ class TorqueLimits : public Constraint {
   struct Config {
     double sigma = 1.0;  // scaling of the velocity-level bounds, in (0, 1]
     double alpha = 1.0;  // wrench filter factor, in (0, 1]; 1 = no filter
+    // dT of eq. (6)-(8), s: the time over which qd is taken to reach qd*.
+    // 0 = the control period. A position-controlled joint does not reach
+    // its velocity reference within one 1 ms tick but within its servo's
+    // time constant (sqrt(M/kp), ~10 ms for COMAN's knee at kp 1000), so a
+    // horizon of that order predicts the torques the servo will apply.
+    double horizon_s = 0.0;
     std::vector<std::string> contacts;  // F/T sensor frames (RobotModel frames)
     // (joint or SRDF group name, symmetric limit in N m > 0), applied in order.
     std::vector<std::pair<std::string, double>> limits;
