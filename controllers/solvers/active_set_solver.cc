@@ -156,7 +156,7 @@ bool ActiveSetSolver::Factorize(const QpProblem& p) {
     L_.diagonal().array() += regularisation_;
     // Eigen's in-place LLT on the preallocated L_ (no allocation); it
     // returns the index of a non-positive pivot, or -1.
-    ok = Eigen::internal::llt_inplace<double, Eigen::Lower>::blocked(L_) < 0;
+    ok = Eigen::internal::llt_inplace<double, Eigen::Lower>::unblocked(L_) < 0;
     // An ill-conditioned H passes the LLT with tiny pivots: regularise too.
     if (ok) ok = L_.diagonal().minCoeff() > std::sqrt(min_pivot);
     if (ok) ok = L_.diagonal().allFinite();
@@ -167,9 +167,19 @@ bool ActiveSetSolver::Factorize(const QpProblem& p) {
     }
   }
   if (!ok) return false;
-  // J = L^-T = (L^T)^-1, upper triangular.
-  J_.setIdentity();
-  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(J_);
+  // J = L^-T: column j of L^-1 by forward substitution with contiguous
+  // column updates (n^3 / 6 flops), stored as row j of J.
+  J_.setZero();
+  for (int j = 0; j < n; ++j) {
+    auto x = w_.head(n);
+    x.setZero();
+    x(j) = 1.0;
+    for (int k = j; k < n; ++k) {
+      x(k) /= L_(k, k);
+      if (k + 1 < n) x.tail(n - k - 1) -= x(k) * L_.col(k).tail(n - k - 1);
+    }
+    for (int k = j; k < n; ++k) J_(j, k) = x(k);
+  }
   d_.noalias() = J_.transpose() * p.g;
   x0_.noalias() = -J_ * d_;
   return true;
