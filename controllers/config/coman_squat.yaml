@@ -5,7 +5,7 @@
 # filtered with alpha = 0.9. Velocity level, dT = 1 ms, open-loop integration.
 # Format: controllers/config/stack_loader.h.
 solver_options:
-  back_end: ipopt
+  back_end: active-set
   regularisation: 1.0e-6
   control_dt: 0.001
   level: velocity
@@ -39,5 +39,9 @@ torque_limits:
   type: TorqueLimits
   sigma: 0.85
   alpha: 0.9
+  # The time the joint servos (kp 1000) take to reach a velocity reference,
+  # and a filter on the measured velocity: see TorqueLimits::Config.
+  horizon: 0.005
+  velocity_alpha: 0.1
   contacts: [l_leg_ft, r_leg_ft]
   limits: {legs: 20.0}

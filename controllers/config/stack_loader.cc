@@ -361,6 +361,7 @@ std::unique_ptr<Constraint> BuildConstraint(const Scope& s, const std::string& n
     c.sigma = s.Number("sigma", c.sigma, kUnit);
     c.alpha = s.Number("alpha", c.alpha, kUnit);
     if (s.Has("horizon")) c.horizon_s = s.Number("horizon", c.horizon_s, kPositive);
+    c.velocity_alpha = s.Number("velocity_alpha", c.velocity_alpha, kUnit);
     c.contacts = s.StringList("contacts");
     for (size_t i = 0; i < c.contacts.size(); ++i) {
       ResolveFrame(s, "contacts[" + std::to_string(i) + "]", c.contacts[i], robot);

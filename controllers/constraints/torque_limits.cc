@@ -22,6 +22,10 @@ TorqueLimits::TorqueLimits(std::string name, Config config, const model::RobotMo
     throw std::invalid_argument("torque limits '" + name_ + "': sigma must be in (0, 1], got " +
                                 std::to_string(cfg_.sigma));
   }
+  if (!(cfg_.velocity_alpha > 0.0 && cfg_.velocity_alpha <= 1.0)) {
+    throw std::invalid_argument("torque limits '" + name_ + "': velocity_alpha must be in (0, 1], got " +
+                                std::to_string(cfg_.velocity_alpha));
+  }
   if (!(cfg_.alpha > 0.0 && cfg_.alpha <= 1.0)) {
     throw std::invalid_argument("torque limits '" + name_ + "': alpha must be in (0, 1], got " +
                                 std::to_string(cfg_.alpha));
@@ -51,6 +55,7 @@ TorqueLimits::TorqueLimits(std::string name, Config config, const model::RobotMo
   has_measurement_.assign(frames_.size(), false);
   tau_c_ = Eigen::VectorXd::Zero(nv);
   D_ = Eigen::VectorXd::Zero(nv);
+  qd_f_ = Eigen::VectorXd::Zero(nv);
   D_a_ = Eigen::VectorXd::Zero(n);
   Mqd_a_ = Eigen::VectorXd::Zero(n);
   J_ = Eigen::MatrixXd::Zero(6, nv);
@@ -96,6 +101,7 @@ void TorqueLimits::ResetFilter() {
     w_S_[c].setZero();
     has_measurement_[c] = false;
   }
+  has_velocity_ = false;
 }
 
 void TorqueLimits::SetLimit(const model::RobotModel& robot, const std::string& joint_or_group,
@@ -138,7 +144,13 @@ void TorqueLimits::Update(const model::RobotModel& robot, const ControlContext& 
   ContactGeneralizedForce(robot, frames_, w_W_, tau_c_, J_);
   D_ = tau_c_ - robot.bias();  // D = -h + sum J^T w
   const Eigen::MatrixXd& M = robot.mass_matrix();
-  const Eigen::VectorXd& qd = robot.v();
+  if (!has_velocity_) {
+    qd_f_ = robot.v();
+    has_velocity_ = true;
+  } else {
+    qd_f_ += cfg_.velocity_alpha * (robot.v() - qd_f_);
+  }
+  const Eigen::VectorXd& qd = qd_f_;
   for (int j = 0; j < static_cast<int>(dof_.size()); ++j) {
     const int i = dof_[j];
     C_.row(j) = M.row(i);

@@ -58,6 +58,11 @@ class TorqueLimits : public Constraint {
     // time constant (sqrt(M/kp), ~10 ms for COMAN's knee at kp 1000), so a
     // horizon of that order predicts the torques the servo will apply.
     double horizon_s = 0.0;
+    // First-order filter factor, in (0, 1], for the measured velocity qd of
+    // eq. (7)-(8), like alpha for the wrenches (1 = no filter). Measured
+    // velocities carry the contact's vibration; through the (1 - sigma) M qd
+    // term of eq. (8) it reaches the bounds amplified by 1/dT.
+    double velocity_alpha = 1.0;
     std::vector<std::string> contacts;  // F/T sensor frames (RobotModel frames)
     // (joint or SRDF group name, symmetric limit in N m > 0), applied in order.
     std::vector<std::pair<std::string, double>> limits;
@@ -114,6 +119,8 @@ class TorqueLimits : public Constraint {
   Eigen::VectorXd tau_min_, tau_max_;  // (num_joints)
   Eigen::VectorXd tau_c_, D_;          // (nv)
   Eigen::VectorXd D_a_, Mqd_a_;        // (num_joints)
+  Eigen::VectorXd qd_f_;               // (nv) filtered measured velocity
+  bool has_velocity_ = false;
   Eigen::MatrixXd J_;                  // (6 x nv) scratch
   double dt_s_ = 0.001;
   ControlLevel level_ = ControlLevel::kVelocity;

@@ -33,13 +33,21 @@ void SetStandingWrenches(TorqueLimits& limits, const model::RobotModel& robot) {
   }
 }
 
+TEST_CASE("the ipopt variant of the squat stack differs only in its back-end", "[config]") {
+  auto robot = test::LoadComan();
+  const LoadedStack loaded =
+      LoadStack(test::SourcePath("controllers/config/coman_squat_ipopt.yaml"), *robot);
+  CHECK(loaded.options.solver.back_end == "ipopt");
+  CHECK(loaded.levels == LoadStack(kSquat, *robot).levels);
+}
+
 TEST_CASE("the squat stack file loads as the paper's experiment", "[config]") {
   auto robot = test::LoadComan();
   const LoadedStack loaded = LoadStack(kSquat, *robot);
   CHECK(loaded.context.dt_s == 0.001);
   CHECK(loaded.context.level == ControlLevel::kVelocity);
   CHECK(loaded.kinematic_state == KinematicState::kOpenLoop);
-  CHECK(loaded.options.solver.back_end == "ipopt");
+  CHECK(loaded.options.solver.back_end == "active-set");
   CHECK(loaded.options.regularisation == 1e-6);
   REQUIRE(loaded.stack->num_levels() == 3);
   CHECK(loaded.levels[0] == std::vector<std::string>{"left_foot", "right_foot"});

@@ -1,0 +1,49 @@
+# The same stack as coman_squat.yaml on the ipopt back-end (about 10-20 ms a
+# tick on this project's 2-core machine: run it in lockstep or at <= 50 Hz).
+# The squat of the reference paper (section 4): both hands move down in the
+# world while the feet stay on the floor, under joint limits, joint velocity
+# limits of 0.6 rad/s and the robot dynamics constraint with the legs' torque
+# limited to 20 N m (from 50), sigma = 0.85, F/T wrenches at the ankles
+# filtered with alpha = 0.9. Velocity level, dT = 1 ms, open-loop integration.
+# Format: controllers/config/stack_loader.h.
+solver_options:
+  back_end: ipopt
+  regularisation: 1.0e-6
+  control_dt: 0.001
+  level: velocity
+  kinematic_state: open_loop
+
+stack:
+  - [left_foot, right_foot]
+  - [left_wrist, right_wrist, waist_orientation, com_xy]
+  - [postural]
+
+constraints: [joint_limits, velocity_limits, torque_limits]
+
+# Level 0: the feet stay where they are (drift pulled back towards the pose
+# captured at start-up).
+left_foot: {type: Contact, distal_link: l_sole, lambda: 0.1}
+right_foot: {type: Contact, distal_link: r_sole, lambda: 0.1}
+
+# Level 1: hand positions in the world (the paper moves them 0.18 m down in
+# world z), the waist kept upright, the CoM kept over the feet.
+left_wrist: {type: Cartesian, distal_link: l_wrist, base_link: world, lambda: 0.1, weight: 1.0, indices: [0, 1, 2]}
+right_wrist: {type: Cartesian, distal_link: r_wrist, base_link: world, lambda: 0.1, weight: 1.0, indices: [0, 1, 2]}
+waist_orientation: {type: Cartesian, distal_link: Waist, base_link: world, lambda: 0.1, weight: 1.0, indices: [3, 4, 5]}
+com_xy: {type: Com, lambda: 0.1, weight: 1.0, indices: [0, 1]}
+
+# Level 2: the rest of the redundancy goes back to the home posture.
+postural: {type: Postural, lambda: 0.05, target: home}
+
+joint_limits: {type: JointLimits, gain: 1.0}
+velocity_limits: {type: JointVelocityLimits, limit: 0.6}
+torque_limits:
+  type: TorqueLimits
+  sigma: 0.85
+  alpha: 0.9
+  # The time the joint servos (kp 1000) take to reach a velocity reference,
+  # and a filter on the measured velocity: see TorqueLimits::Config.
+  horizon: 0.005
+  velocity_alpha: 0.1
+  contacts: [l_leg_ft, r_leg_ft]
+  limits: {legs: 20.0}
