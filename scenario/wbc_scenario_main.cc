@@ -193,5 +193,8 @@ int main(int argc, char** argv) {
       std::cout << "plot: " << problem << "\n";
   }
   std::cout << "\nresults in " << options.out_dir << " (junit.xml, summary.txt, summary.json)\n";
+  for (const auto& plot : config.plots) {
+    std::cout << "plot: " << options.out_dir << "/" << plot.file << "\n";
+  }
   return report.Passed() ? 0 : 1;
 }
