@@ -14,51 +14,7 @@
 #include "controllers/constraints/torque_limits.h"
 #include "tests/support/coman.h"
 
-#include <atomic>
-#include <cstdlib>
-
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t n, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void __libc_free(void* p);
-}
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-void Count() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-}
-}  // namespace
-
-extern "C" {
-void* malloc(std::size_t size) {
-  Count();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) {
-  Count();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) {
-  Count();
-  return __libc_realloc(p, size);
-}
-void free(void* p) { __libc_free(p); }
-}
-
-namespace {
-// Allocations made by f().
-template <typename F>
-long CountAllocations(F&& f) {
-  g_allocations = 0;
-  g_counting = true;
-  f();
-  g_counting = false;
-  return g_allocations.load();
-}
-}  // namespace
+#include "tests/support/malloc_counter.h"
 
 namespace wbc::controllers {
 namespace {
@@ -85,11 +41,11 @@ TEST_CASE("constraint updates allocate nothing", "[constraints]") {
     for (ControlLevel level : {ControlLevel::kVelocity, ControlLevel::kAcceleration}) {
       const ControlContext context{0.001, level};
       for (auto& c : constraints) {
-        const long n = CountAllocations([&] { c->Update(*robot, context); });
+        const long n = test::CountAllocations([&] { c->Update(*robot, context); });
         INFO(c->name());
         CHECK(n == 0);
       }
-      const long n = CountAllocations([&] {
+      const long n = test::CountAllocations([&] {
         torque->SetMeasuredWrench(left, Eigen::Vector3d(1, 2, 150), Eigen::Vector3d(0.1, 0.2, 0.3));
         torque->SetMeasuredWrench(1, Eigen::Vector3d(1, 2, 150), Eigen::Vector3d(0.1, 0.2, 0.3));
         torque->Update(*robot, context);

@@ -15,7 +15,7 @@
 #include "controllers/solvers/ipopt_solver.h"
 #include "tests/controllers/solvers/random_qp.h"
 // Counts malloc (which both operator new and Eigen use) in a window.
-#include "tests/controllers/stack/malloc_counter.h"
+#include "tests/support/malloc_counter.h"
 
 namespace wbc::controllers {
 namespace {

@@ -13,7 +13,7 @@
 
 #include "controllers/stack/stack.h"
 #include "tests/controllers/stack/constant_items.h"
-#include "tests/controllers/stack/malloc_counter.h"
+#include "tests/support/malloc_counter.h"
 #include "tests/support/coman.h"
 
 namespace wbc::controllers {

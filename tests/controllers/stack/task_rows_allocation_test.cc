@@ -6,7 +6,7 @@
 
 #include "controllers/stack/task_rows.h"
 #include "tests/controllers/stack/constant_items.h"
-#include "tests/controllers/stack/malloc_counter.h"
+#include "tests/support/malloc_counter.h"
 #include "tests/support/coman.h"
 
 namespace wbc::controllers {

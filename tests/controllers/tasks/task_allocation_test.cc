@@ -15,51 +15,7 @@
 #include "controllers/tasks/postural_task.h"
 #include "tests/support/coman.h"
 
-#include <atomic>
-#include <cstdlib>
-
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t n, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void __libc_free(void* p);
-}
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-void Count() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-}
-}  // namespace
-
-extern "C" {
-void* malloc(std::size_t size) {
-  Count();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) {
-  Count();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) {
-  Count();
-  return __libc_realloc(p, size);
-}
-void free(void* p) { __libc_free(p); }
-}
-
-namespace {
-// Allocations made by f().
-template <typename F>
-long CountAllocations(F&& f) {
-  g_allocations = 0;
-  g_counting = true;
-  f();
-  g_counting = false;
-  return g_allocations.load();
-}
-}  // namespace
+#include "tests/support/malloc_counter.h"
 
 namespace wbc::controllers {
 namespace {
@@ -71,7 +27,7 @@ TaskConfig Named(std::string name) {
 }
 
 TEST_CASE("the allocation counter sees Eigen allocations", "[tasks]") {
-  const long n = CountAllocations([] {
+  const long n = test::CountAllocations([] {
     Eigen::VectorXd v(100);
     v.setOnes();
     REQUIRE(v.sum() == 100.0);
@@ -94,7 +50,7 @@ TEST_CASE("task updates allocate nothing", "[tasks]") {
     for (ControlLevel level : {ControlLevel::kVelocity, ControlLevel::kAcceleration}) {
       const ControlContext context{0.001, level};
       for (auto& task : tasks) {
-        const long n = CountAllocations([&] { task->Update(*robot, context); });
+        const long n = test::CountAllocations([&] { task->Update(*robot, context); });
         INFO(task->name() << " at level " << static_cast<int>(level));
         CHECK(n == 0);
       }
