@@ -17,6 +17,8 @@
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "model/urdf_pose.h"
+
 namespace wbc::model {
 namespace {
 
@@ -47,15 +49,6 @@ std::string PoseAttrs(const Eigen::Isometry3d& X) {
   const Eigen::Quaterniond q(X.linear());
   if (!X.linear().isIdentity(0.0)) s += " quat=\"" + Quat(q) + "\"";
   return s;
-}
-
-Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
-  Eigen::Quaterniond q(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
-  q.normalize();
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = q.toRotationMatrix();
-  X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  return X;
 }
 
 Eigen::Isometry3d FramePose(const NamedFrame& f) {

@@ -13,6 +13,8 @@
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "model/urdf_pose.h"
+
 namespace wbc::model {
 namespace {
 
@@ -39,15 +41,6 @@ std::string JoinKeys(const Map& map) {
 bool IsActuated(const urdf::Joint& joint) {
   return joint.type == urdf::Joint::REVOLUTE || joint.type == urdf::Joint::CONTINUOUS ||
          joint.type == urdf::Joint::PRISMATIC;
-}
-
-Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
-  Eigen::Quaterniond q(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
-  q.normalize();
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = q.toRotationMatrix();
-  X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  return X;
 }
 
 double LinkMass(const urdf::Link& link) { return link.inertial ? link.inertial->mass : 0.0; }

@@ -31,6 +31,18 @@ enum class ConstraintMode {
 // How a pass over the levels ended.
 enum class RunEnd { kAllSolved, kMaxIter, kInfeasible, kError };
 
+// The stack's status after a pass over the levels; `solved` is what a pass
+// in which every level solved means (kSolved, or kRelaxed after relaxation).
+StackStatus ToStackStatus(RunEnd end, StackStatus solved) {
+  switch (end) {
+    case RunEnd::kAllSolved: return solved;
+    case RunEnd::kMaxIter: return StackStatus::kMaxIter;
+    case RunEnd::kError: return StackStatus::kError;
+    case RunEnd::kInfeasible: return StackStatus::kInfeasible;
+  }
+  return StackStatus::kError;
+}
+
 // Appends the rows i with l(i) > u(i) and m_in + i for lb(i) > ub(i).
 // Returns true if any.
 bool FindInconsistentBounds(const QpProblem& p, std::vector<int>& rows) {
@@ -468,21 +480,7 @@ const StackResult& Stack::SolveUpdated(const Eigen::Ref<const Eigen::VectorXd>& 
   im.StackConstraints(ConstraintMode::kAll);
   im.x_prev.setZero();
   RunEnd end = im.RunLevels();
-  StackStatus status = StackStatus::kSolved;
-  switch (end) {
-    case RunEnd::kAllSolved:
-      status = StackStatus::kSolved;
-      break;
-    case RunEnd::kMaxIter:
-      status = StackStatus::kMaxIter;
-      break;
-    case RunEnd::kError:
-      status = StackStatus::kError;
-      break;
-    case RunEnd::kInfeasible:
-      status = StackStatus::kInfeasible;
-      break;
-  }
+  StackStatus status = ToStackStatus(end, StackStatus::kSolved);
 
   if (end == RunEnd::kInfeasible) {
     bool any_relaxable = false;
@@ -498,20 +496,7 @@ const StackResult& Stack::SolveUpdated(const Eigen::Ref<const Eigen::VectorXd>& 
         im.StackConstraints(ConstraintMode::kHardPlusRelaxed);
         im.x_prev = im.x_relax;
         end = im.RunLevels();
-        switch (end) {
-          case RunEnd::kAllSolved:
-            status = StackStatus::kRelaxed;
-            break;
-          case RunEnd::kMaxIter:
-            status = StackStatus::kMaxIter;
-            break;
-          case RunEnd::kError:
-            status = StackStatus::kError;
-            break;
-          case RunEnd::kInfeasible:
-            status = StackStatus::kInfeasible;
-            break;
-        }
+        status = ToStackStatus(end, StackStatus::kRelaxed);
       } else {
         // The relaxation itself failed: keep the unrelaxed pass's fallback.
         im.x_prev = im.x_normal;
