@@ -1,10 +1,9 @@
 #include "bench/squat_recording.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <memory>
 #include <stdexcept>
-
-#include <Eigen/Geometry>
 
 #include "controllers/tasks/cartesian_task.h"
 #include "daemon/controller.h"
@@ -53,8 +52,7 @@ ComanFiles ComanFiles::FromSourceDir(const std::string& source_dir) {
           root + "/mjcf/coman.xml", root + "/mjcf/coman_scene.xml"};
 }
 
-SquatRecording RecordSquat(const ComanFiles& files, const std::string& stack_path,
-                           int num_ticks) {
+SquatRecording RecordSquat(const ComanFiles& files, const std::string& stack_path, int num_ticks) {
   if (num_ticks <= 0) throw std::invalid_argument("RecordSquat: num_ticks must be > 0");
   auto robot = std::make_unique<model::RobotModel>(
       model::LoadRobotDescription(files.urdf, files.srdf), files.mjcf);
@@ -81,24 +79,28 @@ SquatRecording RecordSquat(const ComanFiles& files, const std::string& stack_pat
   for (int k = 0; k < num_ticks; ++k) {
     sim::FillRobotState(scene, k, &msg);
     const std::string error = daemon::DecodeState(msg, controller.robot(), state);
-    if (!error.empty()) throw std::runtime_error("squat recording, tick " + std::to_string(k) + ": " + error);
+    if (!error.empty())
+      throw std::runtime_error("squat recording, tick " + std::to_string(k) + ": " + error);
     const double t = state.utime * 1e-6;
     if (k == kDownTick || k == kUpTick) {
       for (const char* name : {"left_wrist", "right_wrist"}) {
         auto* task = controller.stack().task<controllers::CartesianTask>(name);
         if (task == nullptr) {
-          throw std::runtime_error(std::string("squat recording: the stack has no Cartesian task '") +
-                                   name + "' (use the squat stack, controllers/config/coman_squat.yaml)");
+          throw std::runtime_error(
+              std::string("squat recording: the stack has no Cartesian task '") + name +
+              "' (use the squat stack, controllers/config/coman_squat.yaml)");
         }
-        TimedReference timed{k, t, VerticalMove(*task, k == kDownTick ? -kSquatDepth_m : kSquatDepth_m)};
+        TimedReference timed{k, t,
+                             VerticalMove(*task, k == kDownTick ? -kSquatDepth_m : kSquatDepth_m)};
         const std::string refused = controller.ApplyReference(timed.reference, t);
-        if (!refused.empty()) throw std::runtime_error("squat recording: reference refused: " + refused);
+        if (!refused.empty())
+          throw std::runtime_error("squat recording: reference refused: " + refused);
         rec.references.push_back(timed);
       }
     }
     rec.states.push_back(state);
     controller.Tick(state, command, status);
-    if (command.mode != wbc::joint_command_t::MODE_TRACK) ++rec.hold_ticks;
+    if (command.mode != wbc::joint_command_t::MODE_TRACK) rec.hold_ticks.push_back(k);
     for (int j = 0; j < n; ++j) {
       joint_ref.q_ref[j] = command.q_ref[j];
       joint_ref.qd_ref[j] = command.qd_ref[j];

@@ -30,8 +30,8 @@ struct TimedReference {
 struct SquatRecording {
   std::vector<daemon::MeasuredState> states;  // one per tick, in order
   std::vector<TimedReference> references;     // in tick order
-  int hold_ticks = 0;  // ticks whose command was a hold (trouble) while recording
-  double min_base_z_m = 0.0;  // lowest base height seen (a fall shows here)
+  std::vector<int> hold_ticks;  // ticks whose command was a hold (trouble) while recording
+  double min_base_z_m = 0.0;    // lowest base height seen (a fall shows here)
 };
 
 // Paths of the project's COMAN files, from the source tree.
@@ -46,7 +46,6 @@ struct ComanFiles {
 // Throws std::runtime_error if a state does not decode or a reference is
 // refused (the files do not match each other), and whatever loading the
 // model, the scene or the stack file throws.
-SquatRecording RecordSquat(const ComanFiles& files, const std::string& stack_path,
-                           int num_ticks);
+SquatRecording RecordSquat(const ComanFiles& files, const std::string& stack_path, int num_ticks);
 
 }  // namespace wbc::bench

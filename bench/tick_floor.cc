@@ -1,13 +1,12 @@
 #include "bench/tick_floor.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
-
-#include <Eigen/Cholesky>
-#include <Eigen/Core>
 
 #include "controllers/config/stack_loader.h"
 #include "controllers/constraints/torque_limits.h"
@@ -103,7 +102,8 @@ FloorResult MeasureFloor(const ComanFiles& files, const std::string& stack_path,
       robot.CenterOfMassJacobian(J_com);
     }
     const double queries = MicrosecondsSince(start);
-    checksum += M(0, 0) + h(0) + p_com.z() + (frames.empty() ? 0.0 : J[0](0, 0) + X[0].translation().z());
+    checksum +=
+        M(0, 0) + h(0) + p_com.z() + (frames.empty() ? 0.0 : J[0](0, 0) + X[0].translation().z());
 
     // Not timed: the tasks' Jacobians and the levels' ranks as the stack has them.
     const controllers::StackResult& solved = stack.Solve(robot, loaded.context);

@@ -32,11 +32,11 @@
 namespace wbc::bench {
 
 struct FloorResult {
-  TickStatistics update_us;             // RobotModel::Update
-  TickStatistics queries_us;            // M, h, poses and Jacobians
-  std::vector<TickStatistics> kkt_us;   // per level, its one LDLT
-  std::vector<int> kkt_size;            // per level, nv + r_k at the last state (0: no solve)
-  TickStatistics total_us;              // per state: update + queries + every kkt
+  TickStatistics update_us;            // RobotModel::Update
+  TickStatistics queries_us;           // M, h, poses and Jacobians
+  std::vector<TickStatistics> kkt_us;  // per level, its one LDLT
+  std::vector<int> kkt_size;           // per level, nv + r_k at the last state (0: no solve)
+  TickStatistics total_us;             // per state: update + queries + every kkt
 };
 
 // Times the floor on `states` (non-empty) for the stack file at stack_path.

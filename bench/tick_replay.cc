@@ -48,6 +48,8 @@ ReplayResult ReplayTicks(const ComanFiles& files, const std::string& stack_path,
   result.solve_us.reserve(num_ticks);
   result.level_us.assign(levels, {});
   for (auto& series : result.level_us) series.reserve(num_ticks);
+  result.level_iterations.assign(levels, {});
+  for (auto& series : result.level_iterations) series.reserve(num_ticks);
 
   size_t next_reference = 0;
   for (int k = 0; k < num_ticks; ++k) {
@@ -64,11 +66,12 @@ ReplayResult ReplayTicks(const ComanFiles& files, const std::string& stack_path,
     double solve = 0.0;
     for (int l = 0; l < levels; ++l) {
       result.level_us[l].push_back(status.level_time_us[l]);
+      result.level_iterations[l].push_back(status.level_iterations[l]);
       solve += status.level_time_us[l];
     }
     result.tick_us.push_back(tick);
     result.solve_us.push_back(solve);
-    if (command.mode != wbc::joint_command_t::MODE_TRACK) ++result.hold_ticks;
+    if (command.mode != wbc::joint_command_t::MODE_TRACK) result.hold_ticks.push_back(k);
     if (status.relaxed) ++result.relaxed_ticks;
   }
   return result;

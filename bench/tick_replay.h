@@ -11,11 +11,12 @@
 namespace wbc::bench {
 
 struct ReplayResult {
-  std::string back_end;                 // the stack file's back_end
-  std::vector<double> tick_us;          // (ticks) wall time of each Tick call
-  std::vector<double> solve_us;         // (ticks) sum of the levels' time_us
-  std::vector<std::vector<double>> level_us;  // (levels x ticks) status.level_time_us
-  int hold_ticks = 0;     // ticks that answered with a hold command
+  std::string back_end;                               // the stack file's back_end
+  std::vector<double> tick_us;                        // (ticks) wall time of each Tick call
+  std::vector<double> solve_us;                       // (ticks) sum of the levels' time_us
+  std::vector<std::vector<double>> level_us;          // (levels x ticks) status.level_time_us
+  std::vector<std::vector<double>> level_iterations;  // (levels x ticks) status.level_iterations
+  std::vector<int> hold_ticks;                        // ticks that answered with a hold command
   int relaxed_ticks = 0;  // ticks whose stack was relaxed (relaxation level time is in "rest")
 };
 

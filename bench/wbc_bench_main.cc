@@ -23,6 +23,15 @@ namespace {
 
 using wbc::bench::TickStatistics;
 
+// "1212, 1213" (at most 8 entries, then "...").
+std::string ListTicks(const std::vector<int>& ticks) {
+  std::string out;
+  for (size_t i = 0; i < ticks.size() && i < 8; ++i)
+    out += (i ? ", " : "") + std::to_string(ticks[i]);
+  if (ticks.size() > 8) out += ", ...";
+  return out;
+}
+
 constexpr int kIpoptDefaultTicks = 500;
 
 const char* const kUsage =
@@ -86,7 +95,8 @@ Options ParseOptions(int argc, char** argv) {
   for (const BackEnd& b : kBackEnds) {
     if (back_end.empty() || back_end == b.name) o.back_ends.push_back(b);
   }
-  if (o.back_ends.empty()) BadUsage("--back-end: expected active-set or ipopt, got '" + back_end + "'");
+  if (o.back_ends.empty())
+    BadUsage("--back-end: expected active-set or ipopt, got '" + back_end + "'");
   return o;
 }
 
@@ -96,6 +106,7 @@ struct BackEndRun {
   wbc::bench::ReplayResult replay;
   TickStatistics tick, solve, rest;
   std::vector<TickStatistics> levels;
+  std::vector<TickStatistics> iterations;  // per level
 };
 
 // rest per tick = tick - solve; the dynamics median is subtracted afterwards.
@@ -106,41 +117,56 @@ std::vector<double> TickMinusSolve(const wbc::bench::ReplayResult& r) {
 }
 
 void PrintJson(const std::vector<BackEndRun>& runs, const wbc::bench::FloorResult& floor,
-               double dynamics_us, int recorded, int recording_holds, double ratio, int ratio_ticks) {
+               double dynamics_us, int recorded, const std::vector<int>& recording_holds,
+               double ratio, int ratio_ticks) {
   std::printf("{\"back_ends\": {");
   for (size_t i = 0; i < runs.size(); ++i) {
     const BackEndRun& r = runs[i];
-    std::printf("%s\"%s\": {\"ticks\": %d, \"tick_us\": {\"median\": %.3f, \"p90\": %.3f, "
-                "\"p99\": %.3f, \"max\": %.3f, \"mean\": %.3f}, \"levels_us\": [",
-                i ? ", " : "", r.back_end.name, r.ticks, r.tick.median, r.tick.p90, r.tick.p99,
-                r.tick.max, r.tick.mean);
-    for (size_t l = 0; l < r.levels.size(); ++l) std::printf("%s%.3f", l ? ", " : "", r.levels[l].median);
+    std::printf(
+        "%s\"%s\": {\"ticks\": %d, \"tick_us\": {\"median\": %.3f, \"p90\": %.3f, "
+        "\"p99\": %.3f, \"max\": %.3f, \"mean\": %.3f}, \"levels_us\": [",
+        i ? ", " : "", r.back_end.name, r.ticks, r.tick.median, r.tick.p90, r.tick.p99, r.tick.max,
+        r.tick.mean);
+    for (size_t l = 0; l < r.levels.size(); ++l)
+      std::printf("%s%.3f", l ? ", " : "", r.levels[l].median);
     std::printf("], \"levels_p99_us\": [");
-    for (size_t l = 0; l < r.levels.size(); ++l) std::printf("%s%.3f", l ? ", " : "", r.levels[l].p99);
-    std::printf("], \"phases_us\": {\"dynamics\": %.3f, \"solve\": %.3f, \"rest\": %.3f}, "
-                "\"hold_ticks\": %d, \"relaxed_ticks\": %d}",
-                dynamics_us, r.solve.median, r.rest.median - dynamics_us, r.replay.hold_ticks,
-                r.replay.relaxed_ticks);
+    for (size_t l = 0; l < r.levels.size(); ++l)
+      std::printf("%s%.3f", l ? ", " : "", r.levels[l].p99);
+    std::printf("], \"levels_iterations\": [");
+    for (size_t l = 0; l < r.iterations.size(); ++l)
+      std::printf("%s%.1f", l ? ", " : "", r.iterations[l].mean);
+    std::printf(
+        "], \"phases_us\": {\"dynamics\": %.3f, \"solve\": %.3f, \"rest\": %.3f}, "
+        "\"hold_ticks\": %d, \"relaxed_ticks\": %d}",
+        dynamics_us, r.solve.median, r.rest.median - dynamics_us,
+        static_cast<int>(r.replay.hold_ticks.size()), r.replay.relaxed_ticks);
   }
-  std::printf("}, \"floor_us\": %.3f, \"floor_parts_us\": {\"update\": %.3f, \"queries\": %.3f, "
-              "\"kkt\": [",
-              floor.total_us.median, floor.update_us.median, floor.queries_us.median);
-  for (size_t l = 0; l < floor.kkt_us.size(); ++l) std::printf("%s%.3f", l ? ", " : "", floor.kkt_us[l].median);
+  std::printf(
+      "}, \"floor_us\": %.3f, \"floor_parts_us\": {\"update\": %.3f, \"queries\": %.3f, "
+      "\"kkt\": [",
+      floor.total_us.median, floor.update_us.median, floor.queries_us.median);
+  for (size_t l = 0; l < floor.kkt_us.size(); ++l)
+    std::printf("%s%.3f", l ? ", " : "", floor.kkt_us[l].median);
   std::printf("], \"kkt_size\": [");
-  for (size_t l = 0; l < floor.kkt_size.size(); ++l) std::printf("%s%d", l ? ", " : "", floor.kkt_size[l]);
-  std::printf("]}, \"ticks\": %d, \"recording_hold_ticks\": %d", recorded, recording_holds);
-  if (ratio > 0) std::printf(", \"ipopt_over_active_set\": %.3f, \"ratio_ticks\": %d", ratio, ratio_ticks);
+  for (size_t l = 0; l < floor.kkt_size.size(); ++l)
+    std::printf("%s%d", l ? ", " : "", floor.kkt_size[l]);
+  std::printf("]}, \"ticks\": %d, \"recording_hold_ticks\": %d", recorded,
+              static_cast<int>(recording_holds.size()));
+  if (ratio > 0)
+    std::printf(", \"ipopt_over_active_set\": %.3f, \"ratio_ticks\": %d", ratio, ratio_ticks);
   std::printf("}\n");
 }
 
 void PrintTable(const std::vector<BackEndRun>& runs, const wbc::bench::FloorResult& floor,
-                double dynamics_us, int recorded, int recording_holds, double ratio, int ratio_ticks,
-                bool ipopt_cut) {
-  std::printf("wbc-bench: COMAN squat, %d recorded states at 1 kHz (hands 0.18 m down from t = 1 s,\n"
-              "up from t = 2 s); full Controller::Tick, steady_clock, microseconds per tick\n\n",
-              recorded);
-  if (recording_holds > 0) {
-    std::printf("(the recording closed loop answered %d of them with a hold command)\n\n", recording_holds);
+                double dynamics_us, int recorded, const std::vector<int>& recording_holds,
+                double ratio, int ratio_ticks, bool ipopt_cut) {
+  std::printf(
+      "wbc-bench: COMAN squat, %d recorded states at 1 kHz (hands 0.18 m down from t = 1 s,\n"
+      "up from t = 2 s); full Controller::Tick, steady_clock, microseconds per tick\n\n",
+      recorded);
+  if (!recording_holds.empty()) {
+    std::printf("(the recording closed loop answered %d of them with a hold command: ticks %s)\n\n",
+                static_cast<int>(recording_holds.size()), ListTicks(recording_holds).c_str());
   }
   std::printf("%-11s %6s %9s %9s %9s %9s | %9s %9s %9s | levels (median)\n", "back-end", "ticks",
               "median", "p90", "p99", "max", "dynamics", "solve", "rest");
@@ -149,31 +175,39 @@ void PrintTable(const std::vector<BackEndRun>& runs, const wbc::bench::FloorResu
                 r.tick.median, r.tick.p90, r.tick.p99, r.tick.max, dynamics_us, r.solve.median,
                 r.rest.median - dynamics_us);
     for (const TickStatistics& l : r.levels) std::printf(" %.1f", l.median);
-    std::printf("\n");
+    std::printf("  (iterations, mean:");
+    for (const TickStatistics& i : r.iterations) std::printf(" %.1f", i.mean);
+    std::printf(")\n");
   }
   for (const BackEndRun& r : runs) {
-    if (r.replay.hold_ticks || r.replay.relaxed_ticks) {
-      std::printf("  %s: %d hold ticks, %d relaxed ticks\n", r.back_end.name, r.replay.hold_ticks,
-                  r.replay.relaxed_ticks);
+    if (!r.replay.hold_ticks.empty() || r.replay.relaxed_ticks) {
+      std::printf("  %s: %d hold ticks (%s), %d relaxed ticks\n", r.back_end.name,
+                  static_cast<int>(r.replay.hold_ticks.size()),
+                  ListTicks(r.replay.hold_ticks).c_str(), r.replay.relaxed_ticks);
     }
   }
   if (ipopt_cut) {
-    std::printf("  ipopt replays only the first %d ticks by default (standing; --ticks N to change)\n",
-                kIpoptDefaultTicks);
+    std::printf(
+        "  ipopt replays only the first %d ticks by default (standing; --ticks N to change)\n",
+        kIpoptDefaultTicks);
   }
-  std::printf("phases are medians: dynamics = RobotModel::Update timed apart on the same states,\n"
-              "solve = sum of the levels' time_us (build + solve), rest = tick - solve - dynamics\n\n");
-  std::printf("floor (median per state): %.1f us = update %.1f + M, h, poses, Jacobians %.1f", floor.total_us.median,
-              floor.update_us.median, floor.queries_us.median);
+  std::printf(
+      "phases are medians: dynamics = RobotModel::Update timed apart on the same states,\n"
+      "solve = sum of the levels' time_us (build + solve), rest = tick - solve - dynamics\n\n");
+  std::printf("floor (median per state): %.1f us = update %.1f + M, h, poses, Jacobians %.1f",
+              floor.total_us.median, floor.update_us.median, floor.queries_us.median);
   for (size_t l = 0; l < floor.kkt_us.size(); ++l) {
-    if (floor.kkt_size[l] > 0) std::printf(" + LDLT(%d) %.1f", floor.kkt_size[l], floor.kkt_us[l].median);
+    if (floor.kkt_size[l] > 0)
+      std::printf(" + LDLT(%d) %.1f", floor.kkt_size[l], floor.kkt_us[l].median);
   }
   std::printf("\n");
   for (const BackEndRun& r : runs) {
-    std::printf("  %s median / floor: %.1f\n", r.back_end.name, r.tick.median / floor.total_us.median);
+    std::printf("  %s median / floor: %.1f\n", r.back_end.name,
+                r.tick.median / floor.total_us.median);
   }
   if (ratio > 0) {
-    std::printf("ipopt / active-set median over the same first %d ticks: %.1f\n", ratio_ticks, ratio);
+    std::printf("ipopt / active-set median over the same first %d ticks: %.1f\n", ratio_ticks,
+                ratio);
   }
 }
 
@@ -198,12 +232,15 @@ int main(int argc, char** argv) {
         run.ticks = kIpoptDefaultTicks;
         ipopt_cut = true;
       }
-      run.replay = wbc::bench::ReplayTicks(files, source_dir + "/" + b.stack_file, b.name, recording,
-                                           run.ticks);
+      run.replay = wbc::bench::ReplayTicks(files, source_dir + "/" + b.stack_file, b.name,
+                                           recording, run.ticks);
       run.tick = wbc::bench::Summarize(run.replay.tick_us);
       run.solve = wbc::bench::Summarize(run.replay.solve_us);
       run.rest = wbc::bench::Summarize(TickMinusSolve(run.replay));
-      for (const auto& series : run.replay.level_us) run.levels.push_back(wbc::bench::Summarize(series));
+      for (const auto& series : run.replay.level_us)
+        run.levels.push_back(wbc::bench::Summarize(series));
+      for (const auto& series : run.replay.level_iterations)
+        run.iterations.push_back(wbc::bench::Summarize(series));
       runs.push_back(std::move(run));
     }
 
@@ -222,7 +259,8 @@ int main(int argc, char** argv) {
     if (options.json) {
       PrintJson(runs, floor, dynamics_us, recorded, recording.hold_ticks, ratio, ratio_ticks);
     } else {
-      PrintTable(runs, floor, dynamics_us, recorded, recording.hold_ticks, ratio, ratio_ticks, ipopt_cut);
+      PrintTable(runs, floor, dynamics_us, recorded, recording.hold_ticks, ratio, ratio_ticks,
+                 ipopt_cut);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wbc-bench: %s\n", e.what());
