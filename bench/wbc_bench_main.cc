@@ -41,7 +41,7 @@ const char* const kUsage =
     "  primitives + one dense LDLT of each level's KKT system).\n"
     "  --back-end NAME  active-set or ipopt (default: both, with their ratio)\n"
     "  --ticks N        states replayed, N > 0 (default: the whole squat, 4000;\n"
-    "                   ipopt then replays only the first 500, ~20 ms a tick)\n"
+    "                   ipopt then replays only the first 500: 2-40 ms a tick)\n"
     "  --json           print one JSON object instead of the table\n"
     "  --help           this text\n";
 
