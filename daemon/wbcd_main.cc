@@ -20,6 +20,7 @@
 #include "daemon/controller.h"
 #include "daemon/measured_state.h"
 #include "lcmtypes/lcm_codec.h"
+#include "lcmtypes/lcm_url.h"
 
 namespace {
 
@@ -257,7 +258,7 @@ int main(int argc, char** argv) {
     std::cerr << "wbcd: " << e.what() << "\n";
     return 1;
   }
-  lcm::LCM lcm(options.lcm_url);
+  lcm::LCM lcm(wbc::lcmtypes::WithReceiveBuffer(options.lcm_url));
   if (!lcm.good()) {
     std::cerr << "wbcd: cannot open LCM at '" << options.lcm_url << "'\n";
     return 1;

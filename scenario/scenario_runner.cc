@@ -11,6 +11,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "lcmtypes/lcm_codec.h"
+#include "lcmtypes/lcm_url.h"
 #include "scenario/child_process.h"
 #include "scenario/scenario_player.h"
 #include "scenario/state_kinematics.h"
@@ -221,7 +222,7 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
                      const RunnerOptions& options) {
   const auto wall0 = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - wall0).count(); };
-  lcm::LCM lcm(options.lcm_url);
+  lcm::LCM lcm(wbc::lcmtypes::WithReceiveBuffer(options.lcm_url));
   if (!lcm.good())
     throw std::runtime_error("cannot open LCM at '" + options.lcm_url +
                              "' (for udpm:// the host needs a multicast route, e.g. "
@@ -306,7 +307,10 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
       finish_wall = t;
     }
     if (finishing && (recorder.last_status_arrived() || t - finish_wall > 1.0)) break;
-    const int rc = lcm.handleTimeout(50);
+    // Drain everything that has arrived before the next round of checks:
+    // the lockstep pair produces thousands of messages a second.
+    int rc = lcm.handleTimeout(50);
+    for (int drained = 0; rc > 0 && drained < 10000; ++drained) rc = lcm.handleTimeout(0);
     if (rc < 0) {
       abort_reason = "LCM receive failed";
       break;

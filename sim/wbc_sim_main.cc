@@ -17,6 +17,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "lcmtypes/lcm_codec.h"
+#include "lcmtypes/lcm_url.h"
 #include "model/robot_description.h"
 #include "sim/command_inbox.h"
 #include "sim/command_supervisor.h"
@@ -87,7 +88,7 @@ int Run(const wbc::sim::SimOptions& options) {
   config.default_kd = DefaultGains(scene, options.hold_kd_large, options.hold_kd_small);
   wbc::sim::CommandSupervisor supervisor(config);
 
-  lcm::LCM lcm(options.lcm_url);
+  lcm::LCM lcm(wbc::lcmtypes::WithReceiveBuffer(options.lcm_url));
   if (!lcm.good()) {
     std::fprintf(stderr, "wbc-sim: cannot open LCM at '%s'; check --lcm-url and the "
                  "multicast route (ip route add 239.0.0.0/8 dev lo)\n",

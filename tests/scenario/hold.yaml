@@ -9,7 +9,9 @@ model:
   urdf: ../../model/coman/coman.urdf
   srdf: ../../model/coman/coman.srdf
   mjcf: ../../mjcf/coman_scene.xml
-sim: {mode: lockstep}
+# Long lockstep waits: on a loaded machine a 100 ms wait can pass without a
+# command, and that tick would have no status.
+sim: {mode: lockstep, args: [--lockstep-timeout-ms, "5000"]}
 timeout_s: 120
 startup_timeout_s: 30
 daemon_startup_s: 0.5

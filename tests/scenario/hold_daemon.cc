@@ -15,6 +15,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "lcmtypes/lcm_codec.h"
+#include "lcmtypes/lcm_url.h"
 
 namespace {
 
@@ -93,7 +94,7 @@ int main(int argc, char** argv) {
   }
   std::signal(SIGTERM, OnSignal);
   std::signal(SIGINT, OnSignal);
-  lcm::LCM lcm(url);
+  lcm::LCM lcm(wbc::lcmtypes::WithReceiveBuffer(url));
   if (!lcm.good()) {
     std::cerr << "hold_daemon: cannot open LCM " << url << "\n";
     return 1;
