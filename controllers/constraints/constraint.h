@@ -4,6 +4,7 @@
 // Update() fills both for the current state and time step; a constraint that
 // has no rows of one kind leaves them empty (0 rows) or its bounds infinite.
 
+#include <limits>
 #include <string>
 
 #include <Eigen/Core>
@@ -34,6 +35,16 @@ class Constraint {
   const Eigen::VectorXd& ub() const { return ub_; }  // (nv), +inf when unbounded
 
  protected:
+  // Sizes the members for nv variables: no rows, infinite bounds.
+  void ResetRowsAndBounds(int nv) {
+    const double inf = std::numeric_limits<double>::infinity();
+    lb_ = Eigen::VectorXd::Constant(nv, -inf);
+    ub_ = Eigen::VectorXd::Constant(nv, inf);
+    C_.resize(0, nv);
+    l_.resize(0);
+    u_.resize(0);
+  }
+
   std::string name_;
   bool active_ = true;
   Eigen::MatrixXd C_;

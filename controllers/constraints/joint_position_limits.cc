@@ -26,12 +26,7 @@ JointPositionLimits::JointPositionLimits(std::string name, Config config,
     qpos_[j] = robot.qpos_address(j);
     dof_[j] = robot.dof_address(j);
   }
-  const double inf = std::numeric_limits<double>::infinity();
-  lb_ = Eigen::VectorXd::Constant(robot.nv(), -inf);
-  ub_ = Eigen::VectorXd::Constant(robot.nv(), inf);
-  C_.resize(0, robot.nv());
-  l_.resize(0);
-  u_.resize(0);
+  ResetRowsAndBounds(robot.nv());
 }
 
 void JointPositionLimits::Update(const model::RobotModel& robot, const ControlContext& context) {

@@ -24,12 +24,7 @@ JointVelocityLimits::JointVelocityLimits(std::string name, Config config,
     }
     dof_[j] = robot.dof_address(j);
   }
-  const double inf = std::numeric_limits<double>::infinity();
-  lb_ = Eigen::VectorXd::Constant(robot.nv(), -inf);
-  ub_ = Eigen::VectorXd::Constant(robot.nv(), inf);
-  C_.resize(0, robot.nv());
-  l_.resize(0);
-  u_.resize(0);
+  ResetRowsAndBounds(robot.nv());
 }
 
 void JointVelocityLimits::SetJointLimit(const model::RobotModel& robot, const std::string& joint,
