@@ -1,0 +1,74 @@
+// The daemon's tick allocates nothing in steady state: decoding the state
+// message, the controller tick, encoding the command and the status.
+
+#include "daemon/controller.h"
+
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "lcmtypes/lcm_codec.h"
+#include "sim/pd_law.h"
+#include "sim/sim_scene.h"
+#include "sim/state_builder.h"
+#include "tests/support/coman.h"
+#include "tests/support/malloc_counter.h"
+
+namespace wbc::daemon {
+namespace {
+
+TEST_CASE("1000 steady-state ticks, LCM encode and decode included, allocate nothing",
+          "[daemon]") {
+  auto robot = test::LoadComan(false);
+  auto stack = controllers::LoadStack(test::SourcePath("controllers/config/coman_squat.yaml"), *robot);
+  const CommandGains gains = DefaultCommandGains(*robot);
+  sim::SimScene scene(test::SourcePath("mjcf/coman_scene.xml"), robot->joint_names());
+  Controller controller(std::move(robot), std::move(stack), gains);
+  scene.ResetToHome();
+
+  wbc::robot_state_t sent{}, received{};
+  sim::InitRobotState(scene, &sent);
+  MeasuredState state;
+  state.Resize(controller.robot());
+  wbc::joint_command_t command{}, command_received{};
+  wbc::controller_status_t status{};
+  std::vector<uint8_t> state_buffer, command_buffer, status_buffer;
+  sim::JointReference reference;
+  const int n = scene.num_joints();
+  reference.Resize(n);
+  std::vector<double> q(n), qd(n), tau(n);
+
+  auto step = [&](int k) {
+    sim::FillRobotState(scene, k, &sent);
+    const int size = lcmtypes::EncodeMessage(sent, &state_buffer);
+    REQUIRE(lcmtypes::DecodeMessage(state_buffer.data(), size, &received) == lcmtypes::DecodeStatus::kOk);
+    REQUIRE(DecodeState(received, controller.robot(), state).empty());
+    controller.Tick(state, command, status);
+    REQUIRE(lcmtypes::EncodeMessage(command, &command_buffer) > 0);
+    REQUIRE(lcmtypes::EncodeMessage(status, &status_buffer) > 0);
+    const int command_size = static_cast<int>(command.getEncodedSize());
+    REQUIRE(lcmtypes::DecodeMessage(command_buffer.data(), command_size, &command_received) ==
+            lcmtypes::DecodeStatus::kOk);
+    for (int j = 0; j < n; ++j) {
+      reference.q_ref[j] = command.q_ref[j];
+      reference.qd_ref[j] = command.qd_ref[j];
+      reference.tau_ff[j] = command.tau_ff[j];
+      reference.kp[j] = command.kp[j];
+      reference.kd[j] = command.kd[j];
+    }
+    scene.ReadJointState(q.data(), qd.data());
+    sim::ComputePdTorque(reference, q.data(), qd.data(), scene.tau_min().data(),
+                         scene.tau_max().data(), tau.data());
+    scene.SetJointTorque(tau.data());
+    scene.Step();
+  };
+  for (int k = 0; k < 200; ++k) step(k);  // sizes every buffer, settles
+  const long allocations = test::CountAllocations([&] {
+    for (int k = 200; k < 1200; ++k) step(k);
+  });
+  CHECK(command.mode == wbc::joint_command_t::MODE_TRACK);
+  CHECK(allocations == 0);
+}
+
+}  // namespace
+}  // namespace wbc::daemon
