@@ -1,4 +1,4 @@
-foreach(t measured_state pose_trajectory controller wbcd)
+foreach(t measured_state pose_trajectory controller)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}_test.cc)
     wbc_add_test(${t}_test SOURCES ${t}_test.cc LIBS wbc_daemon LABELS daemon)
   endif()
@@ -7,3 +7,9 @@ endforeach()
 # Links the sim library as the test's physics (the daemon itself never does).
 wbc_add_test(controller_allocation_test SOURCES controller_allocation_test.cc
   LIBS wbc_daemon wbc_sim LABELS daemon)
+
+# wbcd as a process over LCM (port 7720 of its own).
+wbc_add_test(wbcd_process_test SOURCES wbcd_test.cc LIBS wbc_sim wbc_lcmtypes wbc_model
+  LABELS process)
+target_compile_definitions(wbcd_process_test PRIVATE WBCD_PATH="$<TARGET_FILE:wbcd>")
+add_dependencies(wbcd_process_test wbcd)
