@@ -7,36 +7,27 @@
 #include <Eigen/Cholesky>
 #include <catch2/catch.hpp>
 
+#include "controllers/stack/task_rows.h"
 #include "controllers/tasks/cartesian_task.h"
 #include "controllers/tasks/contact_task.h"
+#include "tests/controllers/tasks/named_config.h"
 #include "tests/support/coman.h"
 
 namespace wbc::controllers {
 namespace {
 
-TaskConfig Named(std::string name, double lambda = 1.0) {
-  TaskConfig config;
-  config.name = std::move(name);
-  config.lambda = lambda;
-  return config;
-}
-
-// One tick: velocity-level rows J x = (lambda/dT) e + ff of every task
-// (the gain law of task.h), stacked with weights, solved with a tiny damping.
+// One tick: every task's rows from BuildTaskRows (the stack's gain law),
+// stacked with extra weights, solved with a tiny damping.
 Eigen::VectorXd SolveTick(const std::vector<Task*>& tasks, const std::vector<double>& weights,
-                          int nv, double dt) {
+                          const model::RobotModel& robot, const ControlContext& context) {
+  const int nv = robot.nv();
   Eigen::MatrixXd H = 1e-8 * Eigen::MatrixXd::Identity(nv, nv);
   Eigen::VectorXd g = Eigen::VectorXd::Zero(nv);
+  TaskRows rows;
   for (size_t t = 0; t < tasks.size(); ++t) {
-    const Task& task = *tasks[t];
-    std::vector<int> rows = task.config().indices;
-    if (rows.empty()) for (int i = 0; i < task.dim(); ++i) rows.push_back(i);
-    for (int i : rows) {
-      const Eigen::RowVectorXd a = task.jacobian().row(i);
-      const double b = task.feedforward()[i] + task.config().lambda / dt * task.error()[i];
-      H += weights[t] * a.transpose() * a;
-      g += weights[t] * a.transpose() * b;
-    }
+    BuildTaskRows(*tasks[t], robot, context, rows);
+    H += weights[t] * rows.A.transpose() * rows.A;
+    g += weights[t] * rows.A.transpose() * rows.b;
   }
   return H.ldlt().solve(g);
 }
@@ -74,7 +65,7 @@ void Converge(const std::string& base, const std::vector<int>& indices, double t
     error = 0.0;
     for (int i : indices) error = std::max(error, std::abs(hand.error()[i]));
     if (first_error < 0) first_error = error;
-    const Eigen::VectorXd x = SolveTick(tasks, weights, robot->nv(), context.dt_s);
+    const Eigen::VectorXd x = SolveTick(tasks, weights, *robot, context);
     robot->Integrate(q, x, context.dt_s, q);
   }
   INFO("base " << base << ": error " << first_error << " -> " << error);

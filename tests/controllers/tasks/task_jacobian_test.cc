@@ -14,17 +14,11 @@
 #include "controllers/tasks/minimum_velocity_task.h"
 #include "controllers/tasks/pose_error.h"
 #include "controllers/tasks/postural_task.h"
+#include "tests/controllers/tasks/named_config.h"
 #include "tests/support/coman.h"
 
 namespace wbc::controllers {
 namespace {
-
-TaskConfig Named(std::string name, double lambda = 1.0) {
-  TaskConfig config;
-  config.name = std::move(name);
-  config.lambda = lambda;
-  return config;
-}
 
 using model::RobotModel;
 using model::Vector6d;
