@@ -15,7 +15,8 @@ wbc_add_test(scenario_test
 # do not slip and every tick solves; without it the knee peaks at 21.4 Nm,
 # short of the 22 Nm the issue asks for, and the hand error at the bottom is
 # not yet larger with the constraint. Deeper or faster squats raise the
-# unconstrained knee past 22 Nm but make the constrained run unstable.
+# unconstrained knee past 22 Nm, but the constrained run then exceeds 21 Nm
+# or becomes unstable.
 # Run it by hand: build/scenario/wbc-scenario squat --out out/squat.
 if(TARGET wbc-scenario)
   add_test(NAME squat_acceptance
