@@ -18,6 +18,18 @@ void QpProblem::Resize(int n, int m_eq, int m_in) {
   ub.setConstant(n, inf);
 }
 
+void QpProblem::ResizeForOverwrite(int n, int m_eq, int m_in) {
+  H.resize(n, n);
+  g.resize(n);
+  A_eq.resize(m_eq, n);
+  b_eq.resize(m_eq);
+  C.resize(m_in, n);
+  l.resize(m_in);
+  u.resize(m_in);
+  lb.resize(n);
+  ub.resize(n);
+}
+
 const char* ToString(SolverStatus status) {
   switch (status) {
     case SolverStatus::kSolved:

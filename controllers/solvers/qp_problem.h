@@ -29,6 +29,11 @@ struct QpProblem {
   // inequalities, and fills them with the neutral values (zeros, infinite
   // bounds). Allocates only when a size changes.
   void Resize(int n, int m_eq, int m_in);
+  // The same sizes as Resize, but the entries are left as they are (stale or
+  // uninitialised): for callers that write every entry afterwards, each tick
+  // (the stack's levels), where Resize's fill would be wasted work.
+  // Allocates only when a size changes.
+  void ResizeForOverwrite(int n, int m_eq, int m_in);
 };
 
 enum class SolverStatus {

@@ -2,9 +2,38 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <utility>
 
 namespace wbc::controllers {
+namespace {
+
+// Y <- (I - tau v v^T) Y for the len x cols block Y (column-major, leading
+// dimension ld), one column at a time: a dot product and an axpy over the
+// column, contiguous. The blocks here are a few tens of rows, where this
+// beats Eigen's general matrix-vector and rank-1 kernels (their dispatch
+// costs as much as the arithmetic).
+void ApplyReflector(const double* __restrict v, int len, double tau, double* __restrict Y,
+                    int ld, int cols) {
+  for (int c = 0; c < cols; ++c) {
+    double* __restrict y = Y + static_cast<std::ptrdiff_t>(c) * ld;
+    // Four partial sums: independent chains the CPU can overlap (a single
+    // running sum serialises on the add latency).
+    double d0 = 0.0, d1 = 0.0, d2 = 0.0, d3 = 0.0;
+    int i = 0;
+    for (; i + 4 <= len; i += 4) {
+      d0 += v[i] * y[i];
+      d1 += v[i + 1] * y[i + 1];
+      d2 += v[i + 2] * y[i + 2];
+      d3 += v[i + 3] * y[i + 3];
+    }
+    for (; i < len; ++i) d0 += v[i] * y[i];
+    const double s = tau * ((d0 + d1) + (d2 + d3));
+    for (int i = 0; i < len; ++i) y[i] -= s * v[i];
+  }
+}
+
+}  // namespace
 
 void NullSpaceBasis::Compute(const Eigen::Ref<const Eigen::MatrixXd>& B, double threshold) {
   const int m = static_cast<int>(B.rows());
@@ -25,7 +54,6 @@ void NullSpaceBasis::Compute(const Eigen::Ref<const Eigen::MatrixXd>& B, double 
     for (int i = 0; i < n; ++i) W_(i, c) = B(c, nonzero_[i]);
   }
   tau_.resize(p);
-  work_.resize(std::max(m, n));
   norms_.resize(m);
   for (int c = 0; c < m; ++c) norms_(c) = W_.col(c).squaredNorm();
   const double threshold2 = threshold * threshold;
@@ -61,12 +89,7 @@ void NullSpaceBasis::Compute(const Eigen::Ref<const Eigen::MatrixXd>& B, double 
     const int rest = m - r - 1;
     if (rest > 0 && tau != 0.0) {
       x[0] = 1.0;
-      const auto v = W_.col(r).segment(r, len);
-      auto Y = W_.block(r, r + 1, len, rest);
-      auto w = work_.head(rest);
-      w.noalias() = Y.transpose() * v;
-      w *= tau;
-      Y.noalias() -= v * w.transpose();
+      ApplyReflector(x, len, tau, &W_(r, r + 1), static_cast<int>(W_.outerStride()), rest);
       x[0] = beta;
     }
     for (int c = r + 1; c < m; ++c) norms_(c) = W_.col(c).tail(len - 1).squaredNorm();
@@ -83,12 +106,7 @@ void NullSpaceBasis::Compute(const Eigen::Ref<const Eigen::MatrixXd>& B, double 
     const int len = n - j;
     const double beta = W_(j, j);
     W_(j, j) = 1.0;  // v = [1; W(j+1:, j)]
-    const auto v = W_.col(j).segment(j, len);
-    auto Y = N.bottomRows(len);
-    auto w = work_.head(k);
-    w.noalias() = Y.transpose() * v;
-    w *= tau;
-    Y.noalias() -= v * w.transpose();
+    if (k > 0) ApplyReflector(&W_(j, j), len, tau, &N(j, 0), static_cast<int>(N.outerStride()), k);
     W_(j, j) = beta;
   }
   // Scatter: N = [N_d E] over all n_all rows.

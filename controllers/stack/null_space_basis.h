@@ -46,7 +46,6 @@ class NullSpaceBasis {
   Eigen::MatrixXd W_;      // (n x m) B^T, then the reflectors below the diagonal
   Eigen::VectorXd tau_;    // (min(m, n))
   Eigen::VectorXd norms_;  // (m) squared norms of the remaining column parts
-  Eigen::VectorXd work_;   // (max(m, n))
   Eigen::MatrixXd Nd_;     // (n' x d) the null space of B' (before scattering)
   Eigen::MatrixXd N_;
   std::vector<int> nonzero_, zero_;  // B's columns, nonzero / exactly zero

@@ -65,12 +65,22 @@ bool FindInconsistentBounds(const QpProblem& p, std::vector<int>& rows) {
   return FindInconsistentBounds(p.l, p.u, p.lb, p.ub, rows);
 }
 
-// True if every row of A has at most one nonzero entry.
-bool IsSelection(const Eigen::MatrixXd& A) {
+// True if every row of A has at most one nonzero entry (a selection of
+// dofs); then appends, per row, the column of that entry (-1 for a zero
+// row) to `columns`. Otherwise leaves `columns` as it was.
+bool AppendSelectionColumns(const Eigen::MatrixXd& A, std::vector<int>& columns) {
+  const std::size_t start = columns.size();
   for (Eigen::Index i = 0; i < A.rows(); ++i) {
-    int nonzeros = 0;
-    for (Eigen::Index c = 0; c < A.cols() && nonzeros < 2; ++c) nonzeros += A(i, c) != 0.0;
-    if (nonzeros > 1) return false;
+    int column = -1;
+    for (Eigen::Index c = 0; c < A.cols(); ++c) {
+      if (A(i, c) == 0.0) continue;
+      if (column >= 0) {
+        columns.resize(start);
+        return false;
+      }
+      column = static_cast<int>(c);
+    }
+    columns.push_back(column);
   }
   return true;
 }
@@ -131,6 +141,7 @@ struct Stack::Impl {
     Eigen::VectorXd Gx;       // (m_k + m_in) G x_{k-1}*
     Eigen::VectorXd b;        // (m_k) b_k, then b_k - A_k x_{k-1}*, in G's row order
     std::vector<int> sel_col;  // (m_s) the nonzero column of G's first m_s rows, or -1
+    std::vector<char> selection;  // per task: its rows are a selection (first in G)
     Eigen::VectorXd c;        // (n_k) Z_k^T x_{k-1}* (k > 0)
     // The unconstrained minimum (SolveUnconstrained):
     Eigen::MatrixXd K;        // (m_k x m_k) A Z (A Z)^T + eps I, when m_k < n_k
@@ -324,11 +335,11 @@ void Stack::Impl::ComputeNullSpace(int k, LevelResult& lr) {
 void Stack::Impl::BuildHessian(int k) {
   Level& lv = levels[k];
   QpProblem& p = lv.problem;
+  p.H.setZero();
   if (lv.m > 0) {
-    const auto AZ = lv.GZ.topRows(lv.m);
-    p.H.noalias() = AZ.transpose() * AZ;
-  } else {
-    p.H.setZero();
+    // One triangle (half the products), then mirrored.
+    p.H.selfadjointView<Eigen::Lower>().rankUpdate(lv.GZ.topRows(lv.m).transpose());
+    for (int c = 1; c < lv.n; ++c) p.H.col(c).head(c) = p.H.row(c).head(c).transpose();
   }
   p.H.diagonal().array() += s->options_.regularisation;
 }
@@ -356,22 +367,18 @@ void Stack::Impl::BuildLevelProblem(int k) {
   // (a postural task: a selection of dofs) first, their products with Z
   // taken as scaled rows of Z; then the other tasks; then C.
   lv.sel_col.clear();
+  const int num_tasks = static_cast<int>(lv.rows.size());
+  for (int t = 0; t < num_tasks; ++t) {
+    lv.selection[t] = lv.rows[t].rows() > 0 && AppendSelectionColumns(lv.rows[t].A, lv.sel_col);
+  }
   int row = 0;
   for (int pass = 0; pass < 2; ++pass) {
-    for (const TaskRows& rows : lv.rows) {
+    for (int t = 0; t < num_tasks; ++t) {
+      const TaskRows& rows = lv.rows[t];
       const int mt = rows.rows();
-      if (mt == 0 || IsSelection(rows.A) != (pass == 0)) continue;
+      if (mt == 0 || static_cast<bool>(lv.selection[t]) != (pass == 0)) continue;
       lv.G.middleRows(row, mt) = rows.A;
       lv.b.segment(row, mt) = rows.b;
-      if (pass == 0) {
-        for (int i = 0; i < mt; ++i) {
-          int col = -1;
-          for (int c = 0; c < nv && col < 0; ++c) {
-            if (rows.A(i, c) != 0.0) col = c;
-          }
-          lv.sel_col.push_back(col);
-        }
-      }
       row += mt;
     }
   }
@@ -381,8 +388,12 @@ void Stack::Impl::BuildLevelProblem(int k) {
   if (k == 0) {
     lv.GZ.resize(m, n);
     lv.GZ = lv.G;
-    p.Resize(n, 0, m_in);
-    if (m > 0) p.g.noalias() = -lv.G.transpose() * lv.b;
+    p.ResizeForOverwrite(n, 0, m_in);
+    if (m > 0) {
+      p.g.noalias() = -lv.G.transpose() * lv.b;
+    } else {
+      p.g.setZero();
+    }
     p.C = C;
     p.l = l;
     p.u = u;
@@ -414,8 +425,14 @@ void Stack::Impl::BuildLevelProblem(int k) {
   lv.Gx.tail(m_rest).noalias() = G_rest * x_prev;
   lv.b -= lv.Gx.head(m);
   const int m_b = static_cast<int>(bounded.size());
-  p.Resize(n, 0, m_in + m_b);
-  if (m > 0) p.g.noalias() = -lv.GZ.topRows(m).transpose() * lv.b;
+  p.ResizeForOverwrite(n, 0, m_in + m_b);
+  p.lb.setConstant(-kInf);
+  p.ub.setConstant(kInf);
+  if (m > 0) {
+    p.g.noalias() = -lv.GZ.topRows(m).transpose() * lv.b;
+  } else {
+    p.g.setZero();
+  }
   lv.c.resize(n);
   lv.c.noalias() = lv.Z.transpose() * x_prev;
   p.g.noalias() += eps * lv.c;
@@ -646,6 +663,7 @@ void Stack::AddLevel(std::vector<std::unique_ptr<Task>> tasks) {
   lv.rows.resize(tasks.size());
   lv.dofs.resize(tasks.size());
   lv.mapped.assign(tasks.size(), 0);
+  lv.selection.assign(tasks.size(), 0);
   lv.x = Eigen::VectorXd::Zero(nv_);
   impl_->levels.push_back(std::move(lv));
   levels_.push_back(std::move(tasks));

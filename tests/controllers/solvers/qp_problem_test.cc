@@ -58,6 +58,31 @@ TEST_CASE("QpProblem::Resize resets values and keeps storage of a size",
   CHECK(p.A_eq.cols() == 2);
 }
 
+TEST_CASE("QpProblem::ResizeForOverwrite sets the sizes and keeps entries and storage",
+          "[solvers]") {
+  QpProblem p;
+  p.Resize(3, 1, 2);
+  p.H(0, 0) = 5.0;
+  p.l(1) = -1.0;
+  const double* h_data = p.H.data();
+  p.ResizeForOverwrite(3, 1, 2);
+  CHECK(p.H.data() == h_data);
+  CHECK(p.H(0, 0) == 5.0);  // not filled: the caller overwrites
+  CHECK(p.l(1) == -1.0);
+  p.ResizeForOverwrite(4, 0, 5);
+  CHECK(p.num_variables() == 4);
+  CHECK(p.g.size() == 4);
+  CHECK(p.num_equalities() == 0);
+  CHECK(p.A_eq.cols() == 4);
+  CHECK(p.b_eq.size() == 0);
+  CHECK(p.num_inequalities() == 5);
+  CHECK(p.C.cols() == 4);
+  CHECK(p.l.size() == 5);
+  CHECK(p.u.size() == 5);
+  CHECK(p.lb.size() == 4);
+  CHECK(p.ub.size() == 4);
+}
+
 TEST_CASE("ToString names every status", "[solvers]") {
   CHECK(std::string(ToString(SolverStatus::kSolved)) == "solved");
   CHECK(std::string(ToString(SolverStatus::kInfeasible)) == "infeasible");
