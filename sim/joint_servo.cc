@@ -17,13 +17,24 @@ JointServo::JointServo(SimScene* scene, int substeps)
   tau_.assign(n, 0.0);
 }
 
+void JointServo::Prepare() noexcept {
+  if (prepared_) return;
+  scene_->PrepareStep();
+  prepared_ = true;
+}
+
 void JointServo::Advance(const JointReference& ref) noexcept {
   for (int s = 0; s < substeps_; ++s) {
     scene_->ReadJointState(q_.data(), qd_.data());
     ComputePdTorque(ref, q_.data(), qd_.data(), scene_->tau_min().data(),
                     scene_->tau_max().data(), tau_.data());
     scene_->SetJointTorque(tau_.data());
-    scene_->Step();
+    if (s == 0 && prepared_) {
+      scene_->FinishStep();
+      prepared_ = false;
+    } else {
+      scene_->Step();
+    }
   }
 }
 

@@ -11,6 +11,9 @@
 // servos lag and overshoot the torques the IK predicts. At 2 substeps
 // (2 kHz) both hold; lockstep with wbcd runs at 2.5x real time standing
 // (1.5x at 4 substeps, 2.75x at 1).
+//
+// Prepare lets the first substep's state-only half (about half of a
+// physics step) overlap the controller's tick.
 
 #include <vector>
 
@@ -33,6 +36,12 @@ class JointServo {
   // applies ComputePdTorque(ref) and steps the physics. ref.size() must be
   // the scene's num_joints(). No allocation.
   void Advance(const JointReference& ref) noexcept;
+  // Optional, before Advance: the part of the first substep that does not
+  // depend on the reference (SimScene::PrepareStep), so that it can run
+  // while the command is still being computed (wbc-sim does it while it
+  // waits for wbcd). Advance then finishes that substep; the result is the
+  // same as without Prepare. A second Prepare before Advance does nothing.
+  void Prepare() noexcept;
 
   double period_s() const { return period_s_; }
   int substeps() const { return substeps_; }
@@ -42,6 +51,7 @@ class JointServo {
   int substeps_;
   double period_s_;
   std::vector<double> q_, qd_, tau_;  // (num_joints) scratch
+  bool prepared_ = false;             // the first substep's PrepareStep ran
 };
 
 }  // namespace wbc::sim

@@ -140,4 +140,8 @@ void SimScene::SetJointTorque(const double* tau) noexcept {
 
 void SimScene::Step() noexcept { mj_step(model_, data_); }
 
+void SimScene::PrepareStep() noexcept { mj_step1(model_, data_); }
+
+void SimScene::FinishStep() noexcept { mj_step2(model_, data_); }
+
 }  // namespace wbc::sim

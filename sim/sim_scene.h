@@ -76,6 +76,15 @@ class SimScene {
   void SetJointTorque(const double* tau) noexcept;
   // One physics step (mj_step) of timestep_s().
   void Step() noexcept;
+  // The same step in two halves (MuJoCo's mj_step1 / mj_step2, Euler
+  // integrator): PrepareStep computes everything that depends on q and qd
+  // only (kinematics, inertia, collision, constraint rows, velocity terms),
+  // FinishStep the rest (actuation from the torques set in between,
+  // accelerations, the contact solve) and integrates. PrepareStep then
+  // FinishStep is the same step as Step, bit for bit; the torques may be set
+  // before or between the halves.
+  void PrepareStep() noexcept;
+  void FinishStep() noexcept;
 
   int qpos_address(int joint) const { return qpos_address_[joint]; }
   int dof_address(int joint) const { return dof_address_[joint]; }

@@ -128,6 +128,9 @@ int Run(const wbc::sim::SimOptions& options) {
     wbc::sim::FillRobotState(scene, steps, &state);
     if (wbc::lcmtypes::EncodeMessage(state, &buffer) > 0)
       lcm.publish(state_channel, buffer.data(), static_cast<unsigned>(buffer.size()));
+    // The state-only half of the next physics step runs while wbcd computes
+    // the command (in lockstep, the sim's share of the critical path shrinks).
+    servo.Prepare();
 
     switch (options.mode) {
       case wbc::sim::StepMode::kFast:

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -55,6 +56,35 @@ TEST_CASE("one Advance is one control period of substeps physics steps") {
   const long long t0 = scene.time_us();
   for (int k = 0; k < 10; ++k) servo.Advance(ref);
   CHECK(scene.time_us() - t0 == std::llround(10 * period * 1e6));
+}
+
+TEST_CASE("Prepare before Advance gives the same motion, bit for bit") {
+  const auto names = test::UrdfJointNames();
+  SimScene plain(test::ScenePath(), names);
+  SimScene prepared(test::ScenePath(), names);
+  JointServo plain_servo(&plain, kDefaultServoSubsteps);
+  JointServo prepared_servo(&prepared, kDefaultServoSubsteps);
+  const int n = plain.num_joints();
+  JointReference ref;
+  ref.Resize(n);
+  for (int j = 0; j < n; ++j) {
+    ref.q_ref[j] = plain.home_q()[j] + (j % 2 == 0 ? 0.05 : -0.05);  // a motion, not a rest
+    ref.kp[j] = 1000.0 * plain.tau_max()[j] / 50.0;
+    ref.kd[j] = 10.0 * plain.tau_max()[j] / 50.0;
+  }
+  std::vector<double> q_a(n), qd_a(n), q_b(n), qd_b(n);
+  for (int k = 0; k < 300; ++k) {
+    plain_servo.Advance(ref);
+    prepared_servo.Prepare();
+    prepared_servo.Prepare();  // a second one does nothing
+    prepared_servo.Advance(ref);
+  }
+  plain.ReadJointState(q_a.data(), qd_a.data());
+  prepared.ReadJointState(q_b.data(), qd_b.data());
+  CHECK(plain.time_us() == prepared.time_us());
+  CHECK(q_a == q_b);
+  CHECK(qd_a == qd_b);
+  CHECK(q_a != plain.home_q());
 }
 
 TEST_CASE("substeps below 1 are refused") {
