@@ -114,6 +114,10 @@ void ActiveSetSolver::Resize(int n, int m_eq, int m_in) {
   hx_.setZero(n);
   active_id_.assign(n, -1);
   active_side_.assign(n, 0);
+  coupled_.clear();
+  coupled_.reserve(n);
+  isolated_.clear();
+  isolated_.reserve(n);
   row_side_.assign(m_in, 0);
   bound_side_.assign(n, 0);
   dependent_eq_.clear();
@@ -142,24 +146,48 @@ void ActiveSetSolver::Resize(int n, int m_eq, int m_in) {
 
 // L L^T = H + delta I (lower triangle of H), then J = L^-T and
 // x0 = -J J^T g. Returns false if no delta in the schedule works.
+// A variable that H couples to no other (every off-diagonal entry of its
+// row is zero: a dof no task row of the level touches, with only the
+// regularisation on its diagonal) is factored on its own, L_jj =
+// sqrt(H_jj + delta), J_jj = 1 / L_jj; the coupled ones (nc) are gathered
+// into L_'s top-left corner and factored densely, nc^3 / 3 flops instead of
+// n^3 / 3. J is then L^-T up to a permutation: still J^T (H + delta I) J = I,
+// all the method needs.
 bool ActiveSetSolver::Factorize(const QpProblem& p) {
   const int n = n_;
   double max_diag = 1.0;
   for (int i = 0; i < n; ++i) {
     max_diag = std::max(max_diag, std::abs(p.H(i, i)));
   }
+  coupled_.clear();
+  isolated_.clear();
+  for (int j = 0; j < n; ++j) {
+    bool alone = true;
+    for (int i = 0; i < j && alone; ++i) alone = p.H(j, i) == 0.0;
+    for (int i = j + 1; i < n && alone; ++i) alone = p.H(i, j) == 0.0;
+    (alone ? isolated_ : coupled_).push_back(j);
+  }
+  const int nc = static_cast<int>(coupled_.size());
+  auto Lc = L_.topLeftCorner(nc, nc);
   const double min_pivot = config_.min_pivot_ratio * max_diag;
   regularisation_ = 0.0;
   bool ok = false;
   for (int attempt = 0; attempt <= 9 && !ok; ++attempt) {
-    L_.triangularView<Eigen::Lower>() = p.H;
-    L_.diagonal().array() += regularisation_;
+    for (int b = 0; b < nc; ++b) {
+      for (int a = b; a < nc; ++a) Lc(a, b) = p.H(coupled_[a], coupled_[b]);
+    }
+    Lc.diagonal().array() += regularisation_;
     // Eigen's in-place LLT on the preallocated L_ (no allocation); it
     // returns the index of a non-positive pivot, or -1.
-    ok = Eigen::internal::llt_inplace<double, Eigen::Lower>::unblocked(L_) < 0;
+    ok = Eigen::internal::llt_inplace<double, Eigen::Lower>::unblocked(Lc) < 0;
     // An ill-conditioned H passes the LLT with tiny pivots: regularise too.
-    if (ok) ok = L_.diagonal().minCoeff() > std::sqrt(min_pivot);
-    if (ok) ok = L_.diagonal().allFinite();
+    double min_diag = nc > 0 ? Lc.diagonal().minCoeff() : kInf;
+    for (const int j : isolated_) {
+      const double h = p.H(j, j) + regularisation_;
+      min_diag = std::min(min_diag, h > 0.0 ? std::sqrt(h) : 0.0);
+    }
+    if (ok) ok = min_diag > std::sqrt(min_pivot);
+    if (ok) ok = nc == 0 || Lc.diagonal().allFinite();
     if (!ok) {
       regularisation_ = regularisation_ == 0.0
                             ? config_.regularisation * max_diag
@@ -167,18 +195,20 @@ bool ActiveSetSolver::Factorize(const QpProblem& p) {
     }
   }
   if (!ok) return false;
-  // J = L^-T: column j of L^-1 by forward substitution with contiguous
-  // column updates (n^3 / 6 flops), stored as row j of J.
+  // J = L^-T on the coupled block: column a of Lc^-1 by forward substitution
+  // with contiguous column updates (nc^3 / 6 flops), scattered as row
+  // coupled_[a] of J.
   J_.setZero();
-  for (int j = 0; j < n; ++j) {
-    auto x = w_.head(n);
+  for (const int j : isolated_) J_(j, j) = 1.0 / std::sqrt(p.H(j, j) + regularisation_);
+  for (int a = 0; a < nc; ++a) {
+    auto x = w_.head(nc);
     x.setZero();
-    x(j) = 1.0;
-    for (int k = j; k < n; ++k) {
-      x(k) /= L_(k, k);
-      if (k + 1 < n) x.tail(n - k - 1) -= x(k) * L_.col(k).tail(n - k - 1);
+    x(a) = 1.0;
+    for (int k = a; k < nc; ++k) {
+      x(k) /= Lc(k, k);
+      if (k + 1 < nc) x.tail(nc - k - 1) -= x(k) * Lc.col(k).tail(nc - k - 1);
     }
-    for (int k = j; k < n; ++k) J_(j, k) = x(k);
+    for (int k = a; k < nc; ++k) J_(coupled_[a], coupled_[k]) = x(k);
   }
   d_.noalias() = J_.transpose() * p.g;
   x0_.noalias() = -J_ * d_;

@@ -128,7 +128,9 @@ struct ActiveSetMultipliers {
 // (or on the first call); then it allocates nothing.
 //
 // Cost per solve (n variables, q active): the Cholesky and J = L^-T, n^3/2
-// flops; each added constraint (the equalities and the warm set too) about
+// flops (nc^3/2 when only nc variables are coupled by off-diagonal entries
+// of H: the others are factored alone, e.g. the arms at a level of feet
+// contacts); each added constraint (the equalities and the warm set too) about
 // 4 n (n - q) for the Householder update of J plus n^2 for J^T n; a dropped
 // one 6 n per rotation; C x once per added constraint (m_in n). A warm start
 // saves the dual iterations but still rebuilds the factors of the whole
@@ -210,6 +212,8 @@ class ActiveSetSolver final : public QpSolver {
   Eigen::VectorXd u_;       // (n) multipliers of the active set, in order
   Eigen::VectorXd hx_;      // (n) work for the objective
   std::vector<int> active_id_, active_side_;  // (n) the active set, in order
+  // (<= n) the variables H couples to others / to none (Factorize).
+  std::vector<int> coupled_, isolated_;
   int q_ = 0;               // active set size
   int q_eq_ = 0;            // how many of them are equalities (the first)
   // (m_in) / (n): 0 inactive, +1 lower, -1 upper active, 2 left out.

@@ -73,7 +73,8 @@ void CheckKkt(const QpProblem& p, const QpSolution& s,
 // m_eq in [0, 25] (some rows combinations of others, consistent), m_in in
 // [0, 60] two-sided rows (some one-sided, some l == u), bounds on a random
 // subset of the variables, H = T^T T + eps I with T of 3..40 rows (so H is
-// close to singular when T has fewer rows than n).
+// close to singular when T has fewer rows than n), in 30 % of them with
+// about half of T's columns zero.
 QpProblem MakeStackLikeQp(std::mt19937* rng) {
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -92,7 +93,15 @@ QpProblem MakeStackLikeQp(std::mt19937* rng) {
   const int m_in = randint(0, 60);
   QpProblem p;
   p.Resize(n, m_eq, m_in);
-  const Eigen::MatrixXd T = randn(randint(3, 40), n);
+  Eigen::MatrixXd T = randn(randint(3, 40), n);
+  // Sometimes columns the objective does not touch (the arms at a level of
+  // feet contacts): H couples those variables to none, and Factorize takes
+  // them apart from the dense block.
+  if (unit(*rng) < 0.3) {
+    for (int j = 0; j < n; ++j) {
+      if (unit(*rng) < 0.5) T.col(j).setZero();
+    }
+  }
   // Mostly the stack's objective, g = -T^T b (eps as small as the stack's
   // 1e-6); sometimes a g with a component in the near-null space of H, so
   // that the unconstrained minimum is far away (larger eps then).
