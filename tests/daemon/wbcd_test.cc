@@ -243,6 +243,27 @@ class BadInputFixture {
     return SendAndWait();
   }
 
+  // Step() after refused input: the answer tracks and its status reports
+  // `fault`. Returns the command (never nullptr: REQUIREd).
+  const wbc::joint_command_t* StepReportingFault(const std::string& fault) {
+    const wbc::joint_command_t* next = Step();
+    INFO(Log());
+    REQUIRE(next != nullptr);
+    CHECK(next->mode == wbc::joint_command_t::MODE_TRACK);
+    const wbc::controller_status_t* status = bus.StatusFor(state_.seq);
+    REQUIRE(status != nullptr);
+    CHECK_THAT(status->fault, Catch::Contains(fault));
+    return next;
+  }
+
+  // True if some command answered the state `seq`.
+  bool Answered(int64_t seq) const {
+    for (const auto& c : bus.commands) {
+      if (c.state_seq == seq) return true;
+    }
+    return false;
+  }
+
   template <class Msg>
   void Publish(const std::string& channel, const Msg& msg) {
     std::vector<uint8_t> buffer;
@@ -403,19 +424,11 @@ TEST_CASE("wbcd refuses a malformed WBC_STATE with a fault and answers the next 
     CHECK(f.Running());
     CHECK(f.bus.commands.size() == commands_before);  // no command for it
     CHECK(f.bus.statuses.size() == statuses_before);
-    const wbc::joint_command_t* next = f.Step();
-    INFO(f.Log());
-    REQUIRE(next != nullptr);
-    CHECK(next->mode == wbc::joint_command_t::MODE_TRACK);
-    const wbc::controller_status_t* status = f.bus.StatusFor(f.state().seq);
-    REQUIRE(status != nullptr);
-    CHECK_THAT(status->fault, Catch::Contains("malformed WBC_STATE"));
-    CHECK(status->mode == wbc::joint_command_t::MODE_TRACK);
+    f.StepReportingFault("malformed WBC_STATE");
+    CHECK(f.bus.StatusFor(f.state().seq)->mode == wbc::joint_command_t::MODE_TRACK);
   }
   CHECK(f.bus.StatusFor(truncated_seq) == nullptr);
-  bool any_for_truncated = false;
-  for (const auto& c : f.bus.commands) any_for_truncated |= c.state_seq == truncated_seq;
-  CHECK_FALSE(any_for_truncated);
+  CHECK_FALSE(f.Answered(truncated_seq));
   // The fault is reported once: the status after is clean.
   REQUIRE(f.Step() != nullptr);
   CHECK(f.bus.StatusFor(f.state().seq)->fault.empty());
@@ -447,20 +460,12 @@ TEST_CASE("wbcd refuses a WBC_STATE with a wrong joint order or a non-finite val
     f.Publish("WBC_STATE", bad);
     f.Pump(0.15);
     CHECK(f.Running());
-    bool answered = false;
-    for (const auto& cmd : f.bus.commands) answered |= cmd.state_seq == bad_seq;
-    CHECK_FALSE(answered);
+    CHECK_FALSE(f.Answered(bad_seq));
     CHECK(f.bus.StatusFor(bad_seq) == nullptr);
 
-    const wbc::joint_command_t* next = f.Step();
-    INFO(f.Log());
-    REQUIRE(next != nullptr);
-    CHECK(next->mode == wbc::joint_command_t::MODE_TRACK);
+    const wbc::joint_command_t* next = f.StepReportingFault(c.fault);
     CHECK(AllFinite(next->q_ref));
     CHECK(MaxAbsDifference(next->q_ref, before) < 0.01);  // nothing of it reached the command
-    const wbc::controller_status_t* status = f.bus.StatusFor(f.state().seq);
-    REQUIRE(status != nullptr);
-    CHECK_THAT(status->fault, Catch::Contains(c.fault));
   }
   CHECK_THAT(f.Log(), Catch::Contains("joint order") && Catch::Contains("non-finite"));
   CHECK(f.Stop() == 0);
