@@ -160,6 +160,9 @@ class ActiveSetSolver final : public QpSolver {
   // otherwise (the only throw).
   const QpSolution& Solve(const QpProblem& problem) override;
   const char* name() const override { return "active-set"; }
+  // Sizes every work array for (n, m_eq, m_in); drops the warm start when
+  // they differ from the last call's. No allocation when they are the same.
+  void Reserve(int n, int m_eq, int m_in) override { Resize(n, m_eq, m_in); }
 
   // The multipliers of the last Solve (sizes of that problem; meaningful
   // for kSolved).

@@ -24,6 +24,16 @@ class QpSolver {
   // rebuilds its structure); the result is valid until the next call.
   virtual const QpSolution& Solve(const QpProblem& problem) = 0;
   virtual const char* name() const = 0;
+  // Makes a later Solve of a problem with these sizes allocate nothing, for
+  // back-ends that can promise it (active-set); the others ignore it. Cheap
+  // when the sizes are those of the last call. The stack calls it for each
+  // level every tick, so that the first tick that needs a level's back-end
+  // (its unconstrained minimum was enough until then) allocates nothing.
+  virtual void Reserve(int n, int m_eq, int m_in) {
+    (void)n;
+    (void)m_eq;
+    (void)m_in;
+  }
 };
 
 // Makes the back-end named options.back_end; throws std::invalid_argument

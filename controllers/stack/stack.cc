@@ -531,6 +531,8 @@ RunEnd Stack::Impl::RunLevels() {
       lr.status = SolverStatus::kSolved;
     } else {
       BuildLevelProblem(k);
+      lv.solver->Reserve(lv.problem.num_variables(), lv.problem.num_equalities(),
+                         lv.problem.num_inequalities());
       // After a failed try, the next kShortcutPause ticks go straight to the
       // back-end (a level held by its constraints usually stays so); the
       // answer is the same either way, only the work differs.

@@ -64,8 +64,12 @@
 // - Allocation: once task, constraint and level sizes are stable (the
 //   ranks included), the stack's own work (rows, null spaces, H, g,
 //   constraint stacking, the unconstrained minimum, residuals) allocates
-//   nothing; the back-end may (Ipopt does), and a relaxation tick
-//   copies the relaxed constraints' names. Not thread-safe.
+//   nothing; every level reserves its back-end's work arrays
+//   (QpSolver::Reserve) each tick, also while its unconstrained minimum is
+//   enough, so that a back-end that can promise it (active-set) does not
+//   allocate on the first tick that needs it. Ipopt allocates in every
+//   solve, and a relaxation tick copies the relaxed constraints' names.
+//   Not thread-safe.
 
 #include <memory>
 #include <string>

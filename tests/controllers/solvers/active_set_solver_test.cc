@@ -515,6 +515,28 @@ TEST_CASE("active-set allocates nothing over 1000 warm solves",
   CHECK(more == 0);
 }
 
+TEST_CASE("active-set: after Reserve the first solve allocates nothing",
+          "[solvers][active-set]") {
+  std::mt19937 rng(17);
+  RandomQpSpec spec;
+  spec.m_eq = 0;
+  spec.m_in = 29;
+  spec.task_rows = 12;
+  const QpProblem p = MakeRandomQp(spec, &rng);
+  ActiveSetSolver solver(Options(true));
+  solver.Reserve(p.num_variables(), p.num_equalities(), p.num_inequalities());
+  SolverStatus status = SolverStatus::kNumericalError;
+  const long allocations = wbc::test::CountAllocations([&] {
+    solver.Reserve(p.num_variables(), p.num_equalities(), p.num_inequalities());  // again: nothing
+    status = solver.Solve(p).status;
+  });
+  CHECK(status == SolverStatus::kSolved);
+  CHECK(allocations == 0);
+  // Without it, the first solve sizes the arrays (the reason for Reserve).
+  ActiveSetSolver fresh(Options(true));
+  CHECK(wbc::test::CountAllocations([&] { fresh.Solve(p); }) > 0);
+}
+
 TEST_CASE("MakeQpSolver makes the active-set back-end",
           "[solvers][active-set]") {
   const std::unique_ptr<QpSolver> solver = MakeQpSolver(Options());
