@@ -6,9 +6,16 @@
 # limited to 20 N m (from 50), sigma = 0.85, F/T wrenches at the ankles
 # filtered with alpha = 0.9. Velocity level, dT = 1 ms, open-loop integration.
 # Format: controllers/config/stack_loader.h.
+# regularisation is the damping of every level's least squares (eps ||x||^2,
+# damped least squares with lambda^2 = 0.01). At the default 1e-6 the
+# squat's bottom, where the hands' reference is faster than the 0.6 rad/s
+# joints allow, made the shoulders' lateral and yaw joints dither between
+# +-0.6 rad/s from one tick to the next (a period-2 cycle over 1018 of the
+# 4000 ticks of wbc-bench's squat, with 40-50 active-set iterations every
+# other tick); at 1e-3 they still did, at 1e-2 on no tick.
 solver_options:
   back_end: ipopt
-  regularisation: 1.0e-6
+  regularisation: 1.0e-2
   control_dt: 0.001
   level: velocity
   kinematic_state: open_loop

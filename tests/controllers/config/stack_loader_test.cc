@@ -55,7 +55,7 @@ TEST_CASE("the squat stack file loads as the paper's experiment", "[config]") {
   CHECK(loaded.context.level == ControlLevel::kVelocity);
   CHECK(loaded.kinematic_state == KinematicState::kOpenLoop);
   CHECK(loaded.options.solver.back_end == "active-set");
-  CHECK(loaded.options.regularisation == 1e-6);
+  CHECK(loaded.options.regularisation == 1e-2);
   REQUIRE(loaded.stack->num_levels() == 3);
   CHECK(loaded.levels[0] == std::vector<std::string>{"left_foot", "right_foot"});
   CHECK(loaded.levels[1].size() == 4);
