@@ -16,8 +16,11 @@ namespace wbc::controllers {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Ticks a level skips its unconstrained-minimum try after a failed one.
+// Ticks a level skips its unconstrained-minimum try after a failed one: 3,
+// doubled after each further failure in a row up to 24, back to 3 after a
+// success.
 constexpr int kShortcutPause = 3;
+constexpr int kMaxShortcutPause = 24;
 using Clock = std::chrono::steady_clock;
 
 double MicrosecondsSince(Clock::time_point t0) {
@@ -154,6 +157,7 @@ struct Stack::Impl {
     Eigen::VectorXd Cy;       // (rows of the level's problem) C y0
     bool hessian_built = false;  // problem.H filled this tick
     int shortcut_pause = 0;      // ticks left without SolveUnconstrained
+    int shortcut_backoff = kShortcutPause;  // the pause after the next failed try
     Eigen::VectorXd x;        // (nv) x_k*
   };
 
@@ -533,15 +537,20 @@ RunEnd Stack::Impl::RunLevels() {
       BuildLevelProblem(k);
       lv.solver->Reserve(lv.problem.num_variables(), lv.problem.num_equalities(),
                          lv.problem.num_inequalities());
-      // After a failed try, the next kShortcutPause ticks go straight to the
-      // back-end (a level held by its constraints usually stays so); the
-      // answer is the same either way, only the work differs.
+      // After a failed try, the next ticks go straight to the back-end (a
+      // level held by its constraints usually stays so; see kShortcutPause);
+      // the answer is the same either way, only the work differs.
       bool unconstrained = false;
       if (lv.shortcut_pause > 0) {
         --lv.shortcut_pause;
       } else {
         unconstrained = SolveUnconstrained(k);
-        if (!unconstrained) lv.shortcut_pause = kShortcutPause;
+        if (unconstrained) {
+          lv.shortcut_backoff = kShortcutPause;
+        } else {
+          lv.shortcut_pause = lv.shortcut_backoff;
+          lv.shortcut_backoff = std::min(2 * lv.shortcut_backoff, kMaxShortcutPause);
+        }
       }
       if (!unconstrained && !lv.hessian_built) BuildHessian(k);
       const QpSolution* sol = unconstrained ? nullptr : &lv.solver->Solve(lv.problem);

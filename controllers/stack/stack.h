@@ -42,8 +42,9 @@
 //   row and bound within the back-end's tolerance (violation >
 //   tolerance * max(1, |bound|)), it is the optimum of the strictly convex
 //   level and the back-end is not called (iterations 0, kSolved). Any
-//   other case goes to the back-end, and the level's next 3 ticks go there
-//   directly (the answer is the same either way).
+//   other case goes to the back-end, and the level's next ticks go there
+//   directly: 3 after a first failed try, twice as many after each further
+//   one in a row, up to 24 (the answer is the same either way).
 // - An infeasible level's rows are reported in terms of C: rows of C as
 //   they are, a variable's bounds (its reduced row, or its bound in the
 //   back-end's certificate) as m_in + i.
