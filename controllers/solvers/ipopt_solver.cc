@@ -286,6 +286,23 @@ IpoptSolver::IpoptSolver(const SolverOptions& options,
   o.SetNumericValue("warm_start_bound_push", 1e-9);
   o.SetNumericValue("warm_start_slack_bound_push", 1e-9);
   o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
+  // Per-tick cost (controllers/solvers/README.md, wbc-bench on the squat):
+  // about two thirds of a solve is MUMPS, and every MUMPS call has a large
+  // fixed overhead on these ~100 x 100 KKT systems (measured: ~120 us a
+  // back-solve, ~300 us a factorisation, ~470 us init + analysis per solve),
+  // so the options below cut MUMPS calls and MUMPS work.
+  // No iterative-refinement step unless the residual asks for one (Ipopt's
+  // default forces one back-solve more per direction): 2.7 -> 1.9
+  // back-solves per iteration, the same iterations.
+  o.SetIntegerValue("min_refinement_steps", 0);
+  // The probing mu oracle (Mehrotra's affine-scaling probe, one back-solve)
+  // instead of the quality function's golden-section search: a few more
+  // iterations, fewer back-solves in all. Unlike mehrotra_algorithm it keeps
+  // the line search, so the restoration phase still proves infeasibility.
+  o.SetStringValue("mu_oracle", "probing");
+  // MUMPS ordering AMD instead of automatic: analysis and factorisation about
+  // 10 % cheaper on these small dense-block KKT systems.
+  o.SetIntegerValue("mumps_pivot_order", 0);
   // "" skips reading an ipopt.opt file from the working directory.
   if (s.app->Initialize("") != Ipopt::Solve_Succeeded) {
     throw std::runtime_error("IpoptSolver: Ipopt failed to initialise");
