@@ -291,10 +291,11 @@ IpoptSolver::IpoptSolver(const SolverOptions& options,
   // fixed overhead on these ~100 x 100 KKT systems (measured: ~120 us a
   // back-solve, ~300 us a factorisation, ~470 us init + analysis per solve),
   // so the options below cut MUMPS calls and MUMPS work.
-  // No iterative-refinement step unless the residual asks for one (Ipopt's
-  // default forces one back-solve more per direction): 2.7 -> 1.9
-  // back-solves per iteration, the same iterations.
-  o.SetIntegerValue("min_refinement_steps", 0);
+  // Not min_refinement_steps 0 (no forced refinement back-solve): 2.7 -> 1.9
+  // back-solves per iteration on the squat, but Ipopt then failed with a
+  // numerical error on one of the 1000 random cross-check QPs (trial 112 of
+  // active_set_solver_test: near-singular H with variables it couples to
+  // none, 18 equalities); Ipopt's default (1) is kept.
   // The probing mu oracle (Mehrotra's affine-scaling probe, one back-solve)
   // instead of the quality function's golden-section search: a few more
   // iterations, fewer back-solves in all. Unlike mehrotra_algorithm it keeps
