@@ -29,11 +29,7 @@ class QpSolver {
   // when the sizes are those of the last call. The stack calls it for each
   // level every tick, so that the first tick that needs a level's back-end
   // (its unconstrained minimum was enough until then) allocates nothing.
-  virtual void Reserve(int n, int m_eq, int m_in) {
-    (void)n;
-    (void)m_eq;
-    (void)m_in;
-  }
+  virtual void Reserve(int /*n*/, int /*m_eq*/, int /*m_in*/) {}
 };
 
 // Makes the back-end named options.back_end; throws std::invalid_argument
