@@ -1,6 +1,6 @@
 // wbcd as a process: it answers states over LCM, its last command after
 // SIGTERM is a hold, and a bad stack file is one line and exit status 1.
-// Bad input over LCM (port 7750 of their own): a stale state stream gives a
+// Bad input over LCM (ports 7750-7753, one per test): a stale state stream gives a
 // hold at the last q_ref and a resumed stream continues without a jump; a
 // malformed, reordered or non-finite WBC_STATE and a malformed or refused
 // WBC_REFERENCE are refused with a fault in the next status, nothing else
@@ -30,7 +30,11 @@
 
 namespace {
 
-const char* const kUrl = "udpm://239.255.76.67:7720?ttl=0";
+// Each test case gets a UDP port of its own: ctest runs them in parallel,
+// and LCM 1.3.1 delivers one port's traffic to every group on it.
+std::string BusUrl(int port) {
+  return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
+}
 
 pid_t Spawn(const std::vector<std::string>& args, const std::string& stderr_path) {
   const pid_t pid = fork();
@@ -95,10 +99,10 @@ struct CommandListener {
 TEST_CASE("wbcd answers states, and its last command after SIGTERM is a hold", "[daemon][process]") {
   const std::string log = std::string(WBC_BINARY_DIR) + "/wbcd-test.stderr";
   const pid_t pid = Spawn({WBCD_PATH, "--config", wbc::test::SourcePath("controllers/config/coman_squat.yaml"),
-                           "--lcm-url", kUrl},
+                           "--lcm-url", BusUrl(7720)},
                           log);
   ChildGuard guard{pid};
-  lcm::LCM lcm(kUrl);
+  lcm::LCM lcm(BusUrl(7720));
   REQUIRE(lcm.good());
   CommandListener listener;
   lcm.subscribe("WBC_COMMAND", &CommandListener::OnCommand, &listener);
@@ -129,7 +133,7 @@ TEST_CASE("wbcd answers states, and its last command after SIGTERM is a hold", "
 
 TEST_CASE("a missing stack file is one line and exit status 1", "[daemon][process]") {
   const std::string log = std::string(WBC_BINARY_DIR) + "/wbcd-bad-config.stderr";
-  const pid_t pid = Spawn({WBCD_PATH, "--config", "/nonexistent/stack.yaml", "--lcm-url", kUrl}, log);
+  const pid_t pid = Spawn({WBCD_PATH, "--config", "/nonexistent/stack.yaml", "--lcm-url", BusUrl(7721)}, log);
   ChildGuard guard{pid};
   CHECK(WaitFor(pid, 20.0) == 1);
   const std::string text = ReadFile(log);
@@ -138,9 +142,7 @@ TEST_CASE("a missing stack file is one line and exit status 1", "[daemon][proces
 }
 
 // ---------------------------------------------------------------------------
-// Bad input over LCM, on a port of their own.
-
-const char* const kBadInputUrl = "udpm://239.255.76.67:7750?ttl=0";
+// Bad input over LCM, each test on a port of its own (7750-7753).
 
 using SteadyClock = std::chrono::steady_clock;
 
@@ -187,18 +189,18 @@ bool AllFinite(const std::vector<double>& values) {
   return std::all_of(values.begin(), values.end(), [](double x) { return std::isfinite(x); });
 }
 
-// A wbcd on kBadInputUrl, a bus client, and COMAN standing at home (the
+// A wbcd on UDP port `port`, a bus client, and COMAN standing at home (the
 // scene is never stepped: every state is the same posture).
 class BadInputFixture {
  public:
-  BadInputFixture(const std::string& name, double stale_ms)
+  BadInputFixture(const std::string& name, double stale_ms, int port)
       : log_(std::string(WBC_BINARY_DIR) + "/wbcd-" + name + ".stderr"),
         pid_(Spawn({WBCD_PATH, "--config",
                     wbc::test::SourcePath("controllers/config/coman_squat.yaml"), "--lcm-url",
-                    kBadInputUrl, "--stale-ms", std::to_string(stale_ms)},
+                    BusUrl(port), "--stale-ms", std::to_string(stale_ms)},
                    log_)),
         guard_{pid_},
-        lcm_(kBadInputUrl),
+        lcm_(BusUrl(port)),
         robot_(wbc::test::LoadComan(false)),
         scene_(wbc::test::SourcePath("mjcf/coman_scene.xml"), robot_->joint_names()) {
     REQUIRE(lcm_.good());
@@ -316,7 +318,7 @@ class BadInputFixture {
 
 TEST_CASE("wbcd holds the last q_ref when the state stream goes stale, and resumes without a jump",
           "[daemon][process]") {
-  BadInputFixture f("stale", 100.0);
+  BadInputFixture f("stale", 100.0, 7750);
   f.WaitUntilUp();
   // Something to hold: the postural task turns LWrj2 (which moves no task
   // frame; l_wrist is at its child's origin) 0.3 rad, at the 0.6 rad/s
@@ -401,7 +403,7 @@ TEST_CASE("wbcd holds the last q_ref when the state stream goes stale, and resum
 
 TEST_CASE("wbcd refuses a malformed WBC_STATE with a fault and answers the next one",
           "[daemon][process]") {
-  BadInputFixture f("malformed-state", 2000.0);
+  BadInputFixture f("malformed-state", 2000.0, 7751);
   f.WaitUntilUp();
   for (int k = 0; k < 5; ++k) REQUIRE(f.Step() != nullptr);
 
@@ -437,7 +439,7 @@ TEST_CASE("wbcd refuses a malformed WBC_STATE with a fault and answers the next 
 
 TEST_CASE("wbcd refuses a WBC_STATE with a wrong joint order or a non-finite value",
           "[daemon][process]") {
-  BadInputFixture f("refused-state", 2000.0);
+  BadInputFixture f("refused-state", 2000.0, 7752);
   f.WaitUntilUp();
   for (int k = 0; k < 5; ++k) REQUIRE(f.Step() != nullptr);
 
@@ -473,7 +475,7 @@ TEST_CASE("wbcd refuses a WBC_STATE with a wrong joint order or a non-finite val
 
 TEST_CASE("wbcd reports a malformed or refused WBC_REFERENCE and keeps tracking",
           "[daemon][process]") {
-  BadInputFixture f("bad-reference", 2000.0);
+  BadInputFixture f("bad-reference", 2000.0, 7753);
   f.WaitUntilUp();
   for (int k = 0; k < 5; ++k) REQUIRE(f.Step() != nullptr);
 
