@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -228,15 +229,18 @@ struct IpoptSolver::Impl {
   Ipopt::SmartPtr<Ipopt::TNLP> tnlp_base;  // the same object, as Ipopt takes it
   bool optimized_once = false;  // OptimizeTNLP has run (ReOptimize allowed)
   int last_n = -1, last_m_eq = -1, last_m_in = -1;
-  bool warm_point_option = false;  // current "warm_start_init_point"
+  // Values of the options switched per solve (Ipopt's defaults until set).
+  const char* warm_start_init_point = "no";
+  const char* alpha_for_y = "primal";
   bool last_reoptimized = false;
   QpSolution solution;
   IpoptMultipliers multipliers;
 
-  void SetWarmPointOption(bool on) {
-    if (on == warm_point_option) return;
-    app->Options()->SetStringValue("warm_start_init_point", on ? "yes" : "no");
-    warm_point_option = on;
+  // Sets option `name` to `value` unless `current` already says so.
+  void SwitchOption(const char* name, const char*& current, const char* value) {
+    if (std::strcmp(current, value) == 0) return;
+    app->Options()->SetStringValue(name, value);
+    current = value;
   }
 };
 
@@ -334,7 +338,16 @@ const QpSolution& IpoptSolver::Solve(const QpProblem& problem) {
   const bool have_x = tnlp.x().size() == n;
   const bool have_point = have_x && tnlp.lambda().size() == m_eq + m_in;
   tnlp.set_start(s.options.warm_start && have_x);
-  s.SetWarmPointOption(s.options.warm_start && same_sizes && have_point);
+  s.SwitchOption("warm_start_init_point", s.warm_start_init_point,
+                 s.options.warm_start && same_sizes && have_point ? "yes" : "no");
+  // Without equality rows, y holds only the inequality rows' multipliers
+  // (the bound multipliers of their slacks in disguise), so they take the
+  // bound multipliers' step instead of the primal one: over the squat's 4000
+  // ticks (wbc-bench) level 1 then needs 5243 instead of 5389 iterations and
+  // level 2 6404 instead of 8231, about 0.3 ms off the mean tick (README).
+  // With equality rows it is Ipopt's default: bound-mult then failed
+  // (numerical error) on one of the 1000 random cross-check QPs (23 rows).
+  s.SwitchOption("alpha_for_y", s.alpha_for_y, m_eq == 0 ? "bound-mult" : "primal");
   tnlp.ClearFinalized();
 
   Ipopt::ApplicationReturnStatus ret;
