@@ -7,11 +7,14 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <memory>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -37,7 +40,8 @@ options:
   --lcm-url URL          LCM provider (default udpm://239.255.76.67:7667?ttl=0)
   --channel-prefix P     channel prefix (default WBC_)
   --rate HZ              tick at a fixed rate on the latest state instead of
-                         once per state message (default 0: per message)
+                         once per state message (default 0: per message);
+                         must be 1 / the stack's control_dt
   --stale-ms MS          state older than this (wall clock) is stale: the
                          status says so and the next state restarts the
                          kinematic state from the measured one (default 100)
@@ -259,6 +263,17 @@ class Daemon {
   Clock::time_point last_state_time_;
 };
 
+// The stack integrates and bounds the torques over one control_dt, so a
+// fixed --rate must tick once per control_dt.
+void CheckRateMatchesStack(const Options& options, double control_dt) {
+  if (options.rate_hz <= 0 || std::abs(options.rate_hz * control_dt - 1.0) <= 1e-6) return;
+  std::ostringstream msg;
+  msg << "--rate " << options.rate_hz << " Hz ticks every " << 1e3 / options.rate_hz
+      << " ms, but " << options.config << " has control_dt " << control_dt
+      << " s: set --rate " << 1.0 / control_dt << " or control_dt " << 1.0 / options.rate_hz;
+  throw std::invalid_argument(msg.str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -268,6 +283,7 @@ int main(int argc, char** argv) {
     auto robot = std::make_unique<wbc::model::RobotModel>(
         wbc::model::LoadRobotDescription(options.urdf, options.srdf), options.mjcf);
     auto stack = wbc::controllers::LoadStack(options.config, *robot);
+    CheckRateMatchesStack(options, stack.context.dt_s);
     const auto gains = wbc::daemon::CommandGainsFor(*robot, stack.command_gains);
     controller = std::make_unique<wbc::daemon::Controller>(std::move(robot), std::move(stack), gains);
   } catch (const std::exception& e) {

@@ -30,8 +30,9 @@
 
 namespace {
 
-// Each test case gets a UDP port of its own: ctest runs them in parallel,
-// and LCM 1.3.1 delivers one port's traffic to every group on it.
+// Each test case gets a UDP port of its own (7720-7722, 7750-7753): ctest
+// runs them in parallel, and LCM 1.3.1 delivers one port's traffic to every
+// group on it.
 std::string BusUrl(int port) {
   return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
 }
@@ -138,6 +139,21 @@ TEST_CASE("a missing stack file is one line and exit status 1", "[daemon][proces
   CHECK(WaitFor(pid, 20.0) == 1);
   const std::string text = ReadFile(log);
   CHECK_THAT(text, Catch::Contains("/nonexistent/stack.yaml"));
+  CHECK(std::count(text.begin(), text.end(), '\n') == 1);
+}
+
+TEST_CASE("a --rate that is not 1 / control_dt is one line and exit status 1",
+          "[daemon][process]") {
+  const std::string log = std::string(WBC_BINARY_DIR) + "/wbcd-bad-rate.stderr";
+  const pid_t pid =
+      Spawn({WBCD_PATH, "--config", wbc::test::SourcePath("controllers/config/coman_squat.yaml"),
+             "--rate", "50", "--lcm-url", BusUrl(7722)},
+            log);
+  ChildGuard guard{pid};
+  CHECK(WaitFor(pid, 20.0) == 1);
+  const std::string text = ReadFile(log);
+  CHECK_THAT(text, Catch::Contains("--rate 50 Hz ticks every 20 ms"));
+  CHECK_THAT(text, Catch::Contains("control_dt 0.001 s"));
   CHECK(std::count(text.begin(), text.end(), '\n') == 1);
 }
 
