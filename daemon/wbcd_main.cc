@@ -298,9 +298,12 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   Daemon daemon(options, *controller, lcm);
-  std::cerr << "wbcd: " << options.config << " on " << options.lcm_url << ", "
-            << (options.rate_hz > 0 ? std::to_string(options.rate_hz) + " Hz" : "one tick per state")
-            << "\n";
+  std::cerr << "wbcd: " << options.config << " on " << options.lcm_url << ", ";
+  if (options.rate_hz > 0) {
+    std::cerr << options.rate_hz << " Hz\n";
+  } else {
+    std::cerr << "one tick per state\n";
+  }
   daemon.Run();
   return 0;
 }
