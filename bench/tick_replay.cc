@@ -3,6 +3,7 @@
 #include <chrono>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 
 #include "daemon/controller.h"
 #include "model/robot_description.h"
@@ -26,7 +27,7 @@ std::unique_ptr<daemon::Controller> MakeController(const ComanFiles& files,
 
 ReplayResult ReplayTicks(const ComanFiles& files, const std::string& stack_path,
                          const std::string& back_end, const SquatRecording& recording,
-                         int num_ticks) {
+                         int num_ticks, controllers::Stack::LevelObserver observer) {
   if (num_ticks <= 0 || num_ticks > static_cast<int>(recording.states.size())) {
     throw std::invalid_argument("ReplayTicks: num_ticks must be in [1, recorded states]");
   }
@@ -43,6 +44,7 @@ ReplayResult ReplayTicks(const ComanFiles& files, const std::string& stack_path,
     throw std::runtime_error(stack_path + ": back_end is '" + result.back_end + "', expected '" +
                              back_end + "'");
   }
+  controller->stack().stack->SetLevelObserver(std::move(observer));
   const int levels = controller->stack().stack->num_levels();
   result.tick_us.reserve(num_ticks);
   result.solve_us.reserve(num_ticks);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bench/squat_recording.h"
+#include "controllers/stack/stack.h"
 
 namespace wbc::bench {
 
@@ -25,10 +26,12 @@ struct ReplayResult {
 // (1..states.size()) states of `recording`, applying each reference before
 // the tick it was recorded at. The command and status messages are sized by
 // a throwaway controller first, so the timed first tick does not size them.
+// `observer`, if set, is installed on the replaying controller's stack
+// (Stack::SetLevelObserver), so it also sees the timed ticks' levels.
 // Throws std::runtime_error if the file's back_end differs or a reference is
 // refused, and what loading the model or the stack throws.
 ReplayResult ReplayTicks(const ComanFiles& files, const std::string& stack_path,
                          const std::string& back_end, const SquatRecording& recording,
-                         int num_ticks);
+                         int num_ticks, controllers::Stack::LevelObserver observer = {});
 
 }  // namespace wbc::bench

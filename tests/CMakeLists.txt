@@ -38,7 +38,7 @@ function(wbc_add_test name)
   endif()
 endfunction()
 
-foreach(area lcmtypes model controllers sim daemon scenario)
+foreach(area lcmtypes model controllers sim daemon scenario bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

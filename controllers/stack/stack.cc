@@ -561,6 +561,11 @@ RunEnd Stack::Impl::RunLevels() {
       const bool usable = finite && (lr.status == SolverStatus::kSolved ||
                                      lr.status == SolverStatus::kMaxIterations);
       if (usable) {
+        if (s->level_observer_) {
+          if (!lv.hessian_built) BuildHessian(k);
+          lv.hessian_built = true;
+          s->level_observer_(k, lv.problem, y);
+        }
         if (k == 0) {
           lv.x = y;
         } else {

@@ -72,8 +72,10 @@
 //   solve, and a relaxation tick copies the relaxed constraints' names.
 //   Not thread-safe.
 
+#include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -172,6 +174,14 @@ class Stack {
   const StackResult& SolveUpdated(const Eigen::Ref<const Eigen::VectorXd>& v,
                                   const ControlContext& context);
 
+  // Called once per solved level of every pass (a relaxed pass too), with
+  // the level's problem in y (see stack.cc; H filled also when the
+  // unconstrained minimum answered) and the solution y the stack took, for
+  // cross-checks and tools. Empty (the default): not called.
+  using LevelObserver =
+      std::function<void(int level, const QpProblem& problem, const Eigen::VectorXd& y)>;
+  void SetLevelObserver(LevelObserver observer) { level_observer_ = std::move(observer); }
+
  private:
   struct Impl;
   StackOptions options_;
@@ -180,6 +190,7 @@ class Stack {
   std::vector<std::unique_ptr<Constraint>> constraints_;
   std::unique_ptr<Impl> impl_;
   StackResult result_;
+  LevelObserver level_observer_;
 };
 
 }  // namespace wbc::controllers

@@ -26,6 +26,7 @@ using testing::MakeRandomQp;
 using testing::Objective;
 using testing::PrimalViolation;
 using testing::RandomQpSpec;
+using testing::RelativeViolation;
 using testing::SolveEqualityQp;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -37,21 +38,6 @@ IpoptMultipliers AsIpopt(const ActiveSetMultipliers& m) {
   out.z_lower = m.z_lower;
   out.z_upper = m.z_upper;
   return out;
-}
-
-// Largest violation of p at x, each constraint relative to max(1, |bound|).
-double RelativeViolation(const QpProblem& p, const Eigen::VectorXd& x) {
-  double v = 0.0;
-  auto check = [&](double value, double lo, double hi) {
-    if (std::isfinite(lo)) v = std::max(v, (lo - value) / std::max(1.0, std::abs(lo)));
-    if (std::isfinite(hi)) v = std::max(v, (value - hi) / std::max(1.0, std::abs(hi)));
-  };
-  const Eigen::VectorXd ax = p.A_eq * x;
-  for (int i = 0; i < p.num_equalities(); ++i) check(ax(i), p.b_eq(i), p.b_eq(i));
-  const Eigen::VectorXd cx = p.C * x;
-  for (int i = 0; i < p.num_inequalities(); ++i) check(cx(i), p.l(i), p.u(i));
-  for (int i = 0; i < p.num_variables(); ++i) check(x(i), p.lb(i), p.ub(i));
-  return v;
 }
 
 // KKT conditions of p at the active-set solution (multipliers included).

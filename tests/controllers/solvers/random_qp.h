@@ -2,6 +2,8 @@
 // Test helpers: random QPs that are feasible by construction, an exact
 // equality-constrained QP solve, and a KKT check in Ipopt's sign convention.
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <random>
 #include <string>
@@ -99,6 +101,21 @@ inline double PrimalViolation(const QpProblem& p, const Eigen::VectorXd& x) {
   v = std::max(v, (p.lb - x).maxCoeff());
   v = std::max(v, (x - p.ub).maxCoeff());
   return std::max(v, 0.0);
+}
+
+// Largest violation of p at x, each constraint relative to max(1, |bound|).
+inline double RelativeViolation(const QpProblem& p, const Eigen::VectorXd& x) {
+  double v = 0.0;
+  auto check = [&](double value, double lo, double hi) {
+    if (std::isfinite(lo)) v = std::max(v, (lo - value) / std::max(1.0, std::abs(lo)));
+    if (std::isfinite(hi)) v = std::max(v, (value - hi) / std::max(1.0, std::abs(hi)));
+  };
+  const Eigen::VectorXd ax = p.A_eq * x;
+  for (int i = 0; i < p.num_equalities(); ++i) check(ax(i), p.b_eq(i), p.b_eq(i));
+  const Eigen::VectorXd cx = p.C * x;
+  for (int i = 0; i < p.num_inequalities(); ++i) check(cx(i), p.l(i), p.u(i));
+  for (int i = 0; i < p.num_variables(); ++i) check(x(i), p.lb(i), p.ub(i));
+  return v;
 }
 
 struct KktResiduals {
