@@ -2,6 +2,7 @@
 add_library(wbc_daemon
   controller.cc
   measured_state.cc
+  state_period_monitor.cc
   pose_trajectory.cc
 )
 target_link_libraries(wbc_daemon PUBLIC wbc_config wbc_lcmtypes wbc_model)

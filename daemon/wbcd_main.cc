@@ -22,6 +22,7 @@
 
 #include "daemon/controller.h"
 #include "daemon/measured_state.h"
+#include "daemon/state_period_monitor.h"
 #include "lcmtypes/lcm_codec.h"
 #include "lcmtypes/lcm_url.h"
 
@@ -40,8 +41,10 @@ options:
   --lcm-url URL          LCM provider (default udpm://239.255.76.67:7667?ttl=0)
   --channel-prefix P     channel prefix (default WBC_)
   --rate HZ              tick at a fixed rate on the latest state instead of
-                         once per state message (default 0: per message);
-                         must be 1 / the stack's control_dt
+                         once per state message (default 0: per message;
+                         states 100 in a row more than 25 % off control_dt
+                         apart are then reported as a fault); must be
+                         1 / the stack's control_dt
   --stale-ms MS          state older than this (wall clock) is stale: the
                          status says so and the next state restarts the
                          kinematic state from the measured one (default 100)
@@ -116,7 +119,10 @@ using Clock = std::chrono::steady_clock;
 class Daemon {
  public:
   Daemon(const Options& options, wbc::daemon::Controller& controller, lcm::LCM& lcm)
-      : options_(options), controller_(controller), lcm_(lcm) {
+      : options_(options),
+        controller_(controller),
+        lcm_(lcm),
+        state_period_(controller.stack().context.dt_s) {
     state_.Resize(controller.robot());
     command_channel_ = options.prefix + "COMMAND";
     status_channel_ = options.prefix + "STATUS";
@@ -163,6 +169,11 @@ class Daemon {
     }
     last_state_time_ = Clock::now();
     have_state_ = true;
+    if (options_.rate_hz <= 0) {
+      // One tick per state: the states must come once per control_dt.
+      const std::string period_fault = state_period_.Observe(state_.utime);
+      if (!period_fault.empty()) Fault(period_fault);
+    }
     if (stale_) {
       stale_ = false;
       controller_.Resynchronise();
@@ -252,6 +263,7 @@ class Daemon {
   lcm::LCM& lcm_;
   wbc::robot_state_t state_msg_{};
   wbc::daemon::MeasuredState state_;
+  wbc::daemon::StatePeriodMonitor state_period_;
   wbc::joint_command_t command_{};
   wbc::controller_status_t status_{};
   std::vector<uint8_t> buffer_;

@@ -1,10 +1,10 @@
 // wbcd as a process: it answers states over LCM, its last command after
 // SIGTERM is a hold, and a bad stack file is one line and exit status 1.
-// Bad input over LCM (ports 7750-7753, one per test): a stale state stream gives a
-// hold at the last q_ref and a resumed stream continues without a jump; a
-// malformed, reordered or non-finite WBC_STATE and a malformed or refused
-// WBC_REFERENCE are refused with a fault in the next status, nothing else
-// changes.
+// Bad input over LCM (ports 7750-7754, one per test): a stale state stream
+// gives a hold at the last q_ref and a resumed stream continues without a
+// jump; a malformed, reordered or non-finite WBC_STATE and a malformed or
+// refused WBC_REFERENCE are refused with a fault in the next status, nothing
+// else changes; states at another period than control_dt are reported once.
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -30,7 +30,7 @@
 
 namespace {
 
-// Each test case gets a UDP port of its own (7720-7722, 7750-7753): ctest
+// Each test case gets a UDP port of its own (7720-7722, 7750-7754): ctest
 // runs them in parallel, and LCM 1.3.1 delivers one port's traffic to every
 // group on it.
 std::string BusUrl(int port) {
@@ -158,7 +158,7 @@ TEST_CASE("a --rate that is not 1 / control_dt is one line and exit status 1",
 }
 
 // ---------------------------------------------------------------------------
-// Bad input over LCM, each test on a port of its own (7750-7753).
+// Bad input over LCM, each test on a port of its own (7750-7754).
 
 using SteadyClock = std::chrono::steady_clock;
 
@@ -487,6 +487,31 @@ TEST_CASE("wbcd refuses a WBC_STATE with a wrong joint order or a non-finite val
   }
   CHECK_THAT(f.Log(), Catch::Contains("joint order") && Catch::Contains("non-finite"));
   CHECK(f.Stop() == 0);
+}
+
+TEST_CASE("wbcd reports states that come at another period than control_dt, and keeps tracking",
+          "[daemon][process]") {
+  BadInputFixture f("state-period", 2000.0, 7754);
+  f.WaitUntilUp();
+  // 2 ms apart on the 1 kHz stack, as from a bridge at 500 Hz.
+  bool reported = false;
+  for (int i = 0; i < 120; ++i) {
+    const int64_t seq = f.NextState();
+    f.state().utime = seq * 2000;
+    const wbc::joint_command_t* next = f.SendAndWait();
+    INFO("state " << i << "\n" << f.Log());
+    REQUIRE(next != nullptr);
+    CHECK(next->mode == wbc::joint_command_t::MODE_TRACK);
+    const wbc::controller_status_t* status = f.bus.StatusFor(seq);
+    REQUIRE(status != nullptr);
+    if (status->fault.find("arrives every 2 ms") != std::string::npos) {
+      CHECK_FALSE(reported);  // once
+      CHECK(i >= 99);         // not before 100 such periods
+      reported = true;
+    }
+  }
+  CHECK(reported);
+  CHECK_THAT(f.Log(), Catch::Contains("control_dt is 1 ms"));
 }
 
 TEST_CASE("wbcd reports a malformed or refused WBC_REFERENCE and keeps tracking",
