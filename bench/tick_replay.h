@@ -27,7 +27,8 @@ struct ReplayResult {
 // the tick it was recorded at. The command and status messages are sized by
 // a throwaway controller first, so the timed first tick does not size them.
 // `observer`, if set, is installed on the replaying controller's stack
-// (Stack::SetLevelObserver), so it also sees the timed ticks' levels.
+// (Stack::SetLevelObserver), so it also sees the timed ticks' levels; its
+// own time is then part of the measured times, which are no tick costs.
 // Throws std::runtime_error if the file's back_end differs or a reference is
 // refused, and what loading the model or the stack throws.
 ReplayResult ReplayTicks(const ComanFiles& files, const std::string& stack_path,

@@ -19,6 +19,7 @@ std::string StatePeriodMonitor::Observe(int64_t utime_us) {
   have_last_ = true;
   if (!advanced) {
     mismatched_ = 0;
+    reported_ = false;
     return "";
   }
   if (std::abs(period_s / control_dt_s_ - 1.0) <= kTolerance) {
@@ -30,9 +31,10 @@ std::string StatePeriodMonitor::Observe(int64_t utime_us) {
   reported_ = true;
   char text[200];
   std::snprintf(text, sizeof(text),
-                "WBC_STATE arrives every %.3g ms (the last %d states), but the stack's control_dt "
-                "is %.3g ms: every tick integrates and bounds torques over control_dt",
-                period_s * 1e3, kMismatchedInARow, control_dt_s_ * 1e3);
+                "WBC_STATE period %.3g ms (the last of %d in a row more than %.0f %% off), but the "
+                "stack's control_dt is %.3g ms: every tick integrates and bounds torques over "
+                "control_dt",
+                period_s * 1e3, kMismatchedInARow, kTolerance * 100, control_dt_s_ * 1e3);
   return text;
 }
 

@@ -25,7 +25,8 @@ class StatePeriodMonitor {
   // Feeds the utime (us) of the next accepted state. Returns a fault text
   // once when the period has been wrong kMismatchedInARow states in a row,
   // and "" otherwise; after a right period it may report again. A clock
-  // that does not advance (a restarted source) starts the count again.
+  // that does not advance (a restarted source) starts afresh: the count
+  // restarts and a wrong period is reported again.
   std::string Observe(int64_t utime_us);
 
  private:

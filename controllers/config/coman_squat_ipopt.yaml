@@ -1,6 +1,7 @@
 # The same stack as coman_squat.yaml on the ipopt back-end (5.3-8 ms median,
 # 13-20 ms p99 a tick over the squat on this project's 2-core machine,
-# wbc-bench: run it in lockstep or at <= 50 Hz).
+# wbc-bench: run it in lockstep; at 1 kHz it cannot keep up in real time, and
+# a slower --rate would need a control_dt to match).
 # The squat of the reference paper (section 4): both hands move down in the
 # world while the feet stay on the floor, under joint limits, joint velocity
 # limits of 0.6 rad/s and the robot dynamics constraint with the legs' torque

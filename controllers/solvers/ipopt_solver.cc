@@ -239,7 +239,10 @@ struct IpoptSolver::Impl {
   // Sets option `name` to `value` unless `current` already says so.
   void SwitchOption(const char* name, const char*& current, const char* value) {
     if (std::strcmp(current, value) == 0) return;
-    app->Options()->SetStringValue(name, value);
+    if (!app->Options()->SetStringValue(name, value)) {
+      throw std::logic_error(std::string("IpoptSolver: Ipopt refused option ") + name + " " +
+                             value);
+    }
     current = value;
   }
 };

@@ -174,10 +174,13 @@ class Stack {
   const StackResult& SolveUpdated(const Eigen::Ref<const Eigen::VectorXd>& v,
                                   const ControlContext& context);
 
-  // Called once per solved level of every pass (a relaxed pass too), with
+  // Called for every level whose answer the stack takes (solved, or at its
+  // iteration limit), in each pass over the levels (the first and, after a
+  // relaxation, the relaxed one; not for the relaxation level itself), with
   // the level's problem in y (see stack.cc; H filled also when the
-  // unconstrained minimum answered) and the solution y the stack took, for
-  // cross-checks and tools. Empty (the default): not called.
+  // unconstrained minimum answered) and the y taken, for cross-checks and
+  // tools. It runs inside the level's timed section (LevelResult::time_us).
+  // Empty (the default): not called.
   using LevelObserver =
       std::function<void(int level, const QpProblem& problem, const Eigen::VectorXd& y)>;
   void SetLevelObserver(LevelObserver observer) { level_observer_ = std::move(observer); }

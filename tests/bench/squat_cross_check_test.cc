@@ -81,6 +81,8 @@ TEST_CASE("active-set and ipopt agree on every level of every squat tick", "[ben
 
   INFO("levels checked " << checked << " over " << tick + 1 << " ticks");
   CHECK(replay.hold_ticks.empty());
+  // A relaxed tick would pass level 0 twice (and break the tick count).
+  REQUIRE(replay.relaxed_ticks == 0);
   CHECK(tick + 1 == kSquatTicks);
   CHECK(checked >= kSquatTicks * 3);
   CHECK(not_solved == 0);

@@ -47,7 +47,7 @@ TEST_CASE("a stream at half the control rate is reported once, after the count",
   CHECK(Feed(m, &t, 2000, kInARow - 1) == 0);
   std::string text;
   CHECK(Feed(m, &t, 2000, 1, &text) == 1);
-  CHECK_THAT(text, Catch::Contains("every 2 ms"));
+  CHECK_THAT(text, Catch::Contains("period 2 ms"));
   CHECK_THAT(text, Catch::Contains("control_dt is 1 ms"));
   CHECK(Feed(m, &t, 2000, 5 * kInARow) == 0);  // once, not per state
   // Back at the right period, then wrong again: reported again.
@@ -65,6 +65,9 @@ TEST_CASE("a clock that stands still or goes back restarts the count", "[daemon]
   CHECK(m.Observe(t).empty());
   CHECK(Feed(m, &t, 2000, kInARow - 1) == 0);
   CHECK(Feed(m, &t, 2000, 1) == 1);
+  t = 0;  // restarted again, at the same wrong period: reported again
+  CHECK(m.Observe(t).empty());
+  CHECK(Feed(m, &t, 2000, kInARow) == 1);
 }
 
 TEST_CASE("the monitor refuses a control_dt that is not > 0", "[daemon]") {

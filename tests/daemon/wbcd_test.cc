@@ -1,5 +1,6 @@
 // wbcd as a process: it answers states over LCM, its last command after
-// SIGTERM is a hold, and a bad stack file is one line and exit status 1.
+// SIGTERM is a hold, and a bad stack file or a --rate that is not
+// 1 / control_dt is one line and exit status 1.
 // Bad input over LCM (ports 7750-7754, one per test): a stale state stream
 // gives a hold at the last q_ref and a resumed stream continues without a
 // jump; a malformed, reordered or non-finite WBC_STATE and a malformed or
@@ -504,7 +505,7 @@ TEST_CASE("wbcd reports states that come at another period than control_dt, and 
     CHECK(next->mode == wbc::joint_command_t::MODE_TRACK);
     const wbc::controller_status_t* status = f.bus.StatusFor(seq);
     REQUIRE(status != nullptr);
-    if (status->fault.find("arrives every 2 ms") != std::string::npos) {
+    if (status->fault.find("WBC_STATE period 2 ms") != std::string::npos) {
       CHECK_FALSE(reported);  // once
       CHECK(i >= 99);         // not before 100 such periods
       reported = true;
@@ -512,6 +513,7 @@ TEST_CASE("wbcd reports states that come at another period than control_dt, and 
   }
   CHECK(reported);
   CHECK_THAT(f.Log(), Catch::Contains("control_dt is 1 ms"));
+  CHECK(f.Stop() == 0);
 }
 
 TEST_CASE("wbcd reports a malformed or refused WBC_REFERENCE and keeps tracking",
