@@ -17,12 +17,8 @@ std::string StatePeriodMonitor::Observe(int64_t utime_us) {
   const double period_s = advanced ? (utime_us - last_utime_us_) * 1e-6 : 0.0;
   last_utime_us_ = utime_us;
   have_last_ = true;
-  if (!advanced) {
-    mismatched_ = 0;
-    reported_ = false;
-    return "";
-  }
-  if (std::abs(period_s / control_dt_s_ - 1.0) <= kTolerance) {
+  // A restarted clock or a right period: start afresh.
+  if (!advanced || std::abs(period_s / control_dt_s_ - 1.0) <= kTolerance) {
     mismatched_ = 0;
     reported_ = false;
     return "";

@@ -347,7 +347,8 @@ const QpSolution& IpoptSolver::Solve(const QpProblem& problem) {
   // (the bound multipliers of their slacks in disguise), so they take the
   // bound multipliers' step instead of the primal one: over the squat's 4000
   // ticks (wbc-bench) level 1 then needs 5243 instead of 5389 iterations and
-  // level 2 6404 instead of 8231, about 0.3 ms off the mean tick (README).
+  // level 2 6404 instead of 8231, about 0.3 ms off the mean tick
+  // (controllers/solvers/README.md).
   // With equality rows it is Ipopt's default: bound-mult then failed
   // (numerical error) on one of the 1000 random cross-check QPs (23 rows).
   s.SwitchOption("alpha_for_y", s.alpha_for_y, m_eq == 0 ? "bound-mult" : "primal");

@@ -335,7 +335,7 @@ void Stack::Impl::ComputeNullSpace(int k, LevelResult& lr) {
 
 // H = (A Z)^T (A Z) + eps I of level k (the lower and upper triangles), for
 // the back-end or the unconstrained minimum; BuildLevelProblem leaves it out
-// because the unconstrained minimum seldom needs it.
+// because the unconstrained minimum seldom needs it. Sets hessian_built.
 void Stack::Impl::BuildHessian(int k) {
   Level& lv = levels[k];
   QpProblem& p = lv.problem;
@@ -346,6 +346,7 @@ void Stack::Impl::BuildHessian(int k) {
     for (int c = 1; c < lv.n; ++c) p.H.col(c).head(c) = p.H.row(c).head(c).transpose();
   }
   p.H.diagonal().array() += s->options_.regularisation;
+  lv.hessian_built = true;
 }
 
 // Level k's problem in y, with x = x_{k-1}* + Z_k y (level 0: y = x):
@@ -482,7 +483,6 @@ bool Stack::Impl::SolveUnconstrained(int k) {
     if (k > 0) lv.y -= lv.c;
   } else {
     BuildHessian(k);
-    lv.hessian_built = true;
     lv.llt.compute(p.H);
     if (lv.llt.info() != Eigen::Success) return false;
     lv.y = -p.g;
@@ -563,7 +563,6 @@ RunEnd Stack::Impl::RunLevels() {
       if (usable) {
         if (s->level_observer_) {
           if (!lv.hessian_built) BuildHessian(k);
-          lv.hessian_built = true;
           s->level_observer_(k, lv.problem, y);
         }
         if (k == 0) {
