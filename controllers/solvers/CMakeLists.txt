@@ -4,6 +4,8 @@ add_library(wbc_solvers
   qp_problem.cc
   qp_solver.cc
   ipopt_solver.cc
+  ipopt_ma27_slot.cc
+  dense_ldlt.cc
   active_set_solver.cc)
 target_link_libraries(wbc_solvers
   PUBLIC Eigen3::Eigen

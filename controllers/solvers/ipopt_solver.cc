@@ -10,6 +10,8 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
+#include "controllers/solvers/ipopt_ma27_slot.h"
+
 namespace wbc::controllers {
 namespace {
 
@@ -232,6 +234,8 @@ struct IpoptSolver::Impl {
   // Values of the options switched per solve (Ipopt's defaults until set).
   const char* warm_start_init_point = "no";
   const char* alpha_for_y = "primal";
+  const char* linear_solver = "mumps";
+  const char* dependency_detector = "none";
   bool last_reoptimized = false;
   QpSolution solution;
   IpoptMultipliers multipliers;
@@ -281,12 +285,6 @@ IpoptSolver::IpoptSolver(const SolverOptions& options,
   o.SetNumericValue("bound_relax_factor", 0.0);
   o.SetNumericValue("constr_viol_tol", std::max(options.tolerance, 1e-12));
   o.SetIntegerValue("max_iter", options.max_iterations);
-  if (config.detect_dependent_equalities) {
-    // Removes linearly dependent equality rows before the solve. Without it a
-    // repeated row makes Ipopt crawl (40-110 iterations) to an "acceptable"
-    // point 3e-3 away from the optimum (measured).
-    o.SetStringValue("dependency_detector", "mumps");
-  }
   o.SetStringValue("warm_start_init_point", "no");
   // When warm starting, keep the previous point where it is instead of
   // pushing it 1e-3 into the interior.
@@ -311,6 +309,14 @@ IpoptSolver::IpoptSolver(const SolverOptions& options,
   // MUMPS ordering AMD instead of automatic: analysis and factorisation about
   // 10 % cheaper on these small dense-block KKT systems.
   o.SetIntegerValue("mumps_pivot_order", 0);
+  // For the dense solver in MA27's slot (ipopt_ma27_slot.h, switched on per
+  // solve): no scaling of the linear system (Ipopt's default with MA27 is
+  // HSL's MC19, which is not there; with MUMPS it is none anyway), and the
+  // workspace it asks for, not Ipopt's default of five times that.
+  ma27_slot::RegisterWithIpopt();
+  o.SetStringValue("linear_system_scaling", "none");
+  o.SetNumericValue("ma27_la_init_factor", 1.0);
+  o.SetNumericValue("ma27_liw_init_factor", 1.0);
   // "" skips reading an ipopt.opt file from the working directory.
   if (s.app->Initialize("") != Ipopt::Solve_Succeeded) {
     throw std::runtime_error("IpoptSolver: Ipopt failed to initialise");
@@ -352,6 +358,23 @@ const QpSolution& IpoptSolver::Solve(const QpProblem& problem) {
   // With equality rows it is Ipopt's default: bound-mult then failed
   // (numerical error) on one of the 1000 random cross-check QPs (23 rows).
   s.SwitchOption("alpha_for_y", s.alpha_for_y, m_eq == 0 ? "bound-mult" : "primal");
+  // Removes linearly dependent equality rows (A_eq, and C rows with l == u,
+  // which Ipopt treats as equalities) before the solve. Without it a repeated
+  // row makes Ipopt crawl (40-110 iterations) to an "acceptable" point 3e-3
+  // away from the optimum (measured). Only when there are such rows: Ipopt
+  // makes the detector's MUMPS instance in every solve that asks for it
+  // (~0.1 ms), rows or not.
+  bool has_equalities = m_eq > 0;
+  for (int i = 0; i < m_in && !has_equalities; ++i) {
+    has_equalities = problem.l(i) == problem.u(i);
+  }
+  s.SwitchOption("dependency_detector", s.dependency_detector,
+                 s.config.detect_dependent_equalities && has_equalities ? "mumps" : "none");
+  // The KKT system has a row per variable, slack and constraint row (fewer
+  // when variables are fixed).
+  const bool dense = s.config.linear_solver == IpoptConfig::LinearSolver::kDense &&
+                     n + m_eq + 2 * m_in <= ma27_slot::kMaxDimension;
+  s.SwitchOption("linear_solver", s.linear_solver, dense ? "ma27" : "mumps");
   tnlp.ClearFinalized();
 
   Ipopt::ApplicationReturnStatus ret;

@@ -1,7 +1,8 @@
 #pragma once
-// The `ipopt` back-end: each stack level is an Ipopt NLP (interior point,
-// MUMPS linear solver). Ipopt stays an implementation detail: this header
-// does not include it.
+// The `ipopt` back-end: each stack level is an Ipopt NLP (interior point;
+// KKT systems solved by this project's dense LDL^T in Ipopt's MA27 slot, or
+// by MUMPS). Ipopt stays an implementation detail: this header does not
+// include it.
 
 #include <memory>
 
@@ -27,6 +28,12 @@ struct IpoptConfig {
   // factorisation per solve, against slow and inaccurate solves when the
   // rows are dependent.
   bool detect_dependent_equalities = true;
+  // The linear solver of Ipopt's KKT systems. kDense: dense_ldlt.h through
+  // Ipopt's MA27 slot (ipopt_ma27_slot.h), for systems of up to
+  // ma27_slot::kMaxDimension rows (n + m_eq + 2 m_in); larger ones, and
+  // kMumps always, go to MUMPS, the solver Debian's Ipopt is built with.
+  enum class LinearSolver { kDense, kMumps };
+  LinearSolver linear_solver = LinearSolver::kDense;
 };
 
 // Ipopt's multipliers at the returned point, in Ipopt's sign convention:

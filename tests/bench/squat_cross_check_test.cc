@@ -71,7 +71,11 @@ TEST_CASE("active-set and ipopt agree on every level of every squat tick", "[ben
     }
     const double f_stack = Objective(p, y);
     const double f_ipopt = Objective(p, sol.x);
-    objective_gap.Update(std::abs(f_stack - f_ipopt) / std::max(1.0, std::abs(f_ipopt)), at.str());
+    std::ostringstream gap_at;
+    gap_at << at.str() << ", stack - ipopt " << f_stack - f_ipopt << " of " << f_ipopt << ", "
+           << sol.iterations << " ipopt iterations";
+    objective_gap.Update(std::abs(f_stack - f_ipopt) / std::max(1.0, std::abs(f_ipopt)),
+                         gap_at.str());
     stack_violation.Update(RelativeViolation(p, y), at.str());
     ipopt_violation.Update(RelativeViolation(p, sol.x), at.str());
   };

@@ -194,8 +194,10 @@ TEST_CASE("ipopt: changed data of the same sizes is picked up (ReOptimize)",
 TEST_CASE("ipopt: sizes may change between solves", "[solvers][ipopt]") {
   std::mt19937 rng(6);
   IpoptSolver solver{SolverOptions()};
-  const int sizes[][3] = {{35, 10, 30}, {35, 0, 30}, {20, 5, 0},
-                          {35, 10, 30}, {35, 10, 31}, {1, 0, 0}};
+  // {60, 0, 480}: a KKT system of 60 + 2 * 480 > ma27_slot::kMaxDimension
+  // rows, which goes to MUMPS, and back to the dense solver after it.
+  const int sizes[][3] = {{35, 10, 30}, {35, 0, 30}, {20, 5, 0},  {35, 10, 30},
+                          {60, 0, 480}, {35, 10, 31}, {1, 0, 0}};
   for (const auto& sz : sizes) {
     RandomQpSpec spec;
     spec.n = sz[0];
@@ -283,7 +285,13 @@ TEST_CASE("ipopt: C rows with l == u and free rows", "[solvers][ipopt]") {
 TEST_CASE("ipopt: a repeated (rank-deficient) equality row still solves",
           "[solvers][ipopt]") {
   // The stack compresses its optimality rows; this checks that a
-  // consistent duplicate that slips through does not break the solve.
+  // consistent duplicate that slips through does not break the solve. With
+  // MUMPS it needs the dependency detector (without it: 37 / 109 iterations
+  // and x 3e-3 off); the dense solver reports the rank deficiency and Ipopt
+  // regularises.
+  IpoptConfig config;
+  config.linear_solver = GENERATE(IpoptConfig::LinearSolver::kDense,
+                                  IpoptConfig::LinearSolver::kMumps);
   std::mt19937 rng(14);
   RandomQpSpec spec;
   spec.m_eq = 6;
@@ -294,18 +302,51 @@ TEST_CASE("ipopt: a repeated (rank-deficient) equality row still solves",
   dup.b_eq.conservativeResize(7);
   dup.A_eq.row(6) = p.A_eq.row(2);
   dup.b_eq(6) = p.b_eq(2);
-  IpoptSolver solver{SolverOptions()};
+  IpoptSolver solver{SolverOptions(), config};
   const QpSolution reference = solver.Solve(p);
   const QpSolution& s = solver.Solve(dup);
   REQUIRE(reference.status == SolverStatus::kSolved);
-  INFO("iterations " << s.iterations << " objective " << s.objective
-                     << " reference " << reference.objective);
+  INFO("linear solver " << static_cast<int>(config.linear_solver) << ", iterations "
+                        << s.iterations << " objective " << s.objective << " reference "
+                        << reference.objective);
   REQUIRE(s.status == SolverStatus::kSolved);
   CHECK((s.x - reference.x).cwiseAbs().maxCoeff() <= 1e-6);
-  IpoptSolver fresh{SolverOptions()};  // cold, from x = 0
+  IpoptSolver fresh{SolverOptions(), config};  // cold, from x = 0
   const QpSolution& f = fresh.Solve(dup);
   REQUIRE(f.status == SolverStatus::kSolved);
   CHECK((f.x - reference.x).cwiseAbs().maxCoeff() <= 1e-6);
+  CHECK(testing::PrimalViolation(dup, s.x) <= 1e-8);
+}
+
+TEST_CASE("ipopt: a repeated l == u row after solves without equalities is removed too",
+          "[solvers][ipopt]") {
+  // The dependency detector is only switched on for problems with equality
+  // rows; this one has the sizes of the last, so it is re-optimised.
+  std::mt19937 rng(15);
+  RandomQpSpec spec;
+  spec.m_eq = 0;
+  spec.m_in = 15;
+  Eigen::VectorXd x0;
+  const QpProblem p = MakeRandomQp(spec, &rng, &x0);
+  QpProblem dup = p;
+  dup.C.row(14) = p.C.row(13);
+  const double c13 = p.C.row(13).dot(x0);
+  dup.l(13) = dup.u(13) = dup.l(14) = dup.u(14) = c13;
+  // Both linear solvers: MUMPS needs the detector (see the test above).
+  IpoptConfig config;
+  config.linear_solver = GENERATE(IpoptConfig::LinearSolver::kDense,
+                                  IpoptConfig::LinearSolver::kMumps);
+  IpoptSolver solver{SolverOptions(), config};
+  REQUIRE(solver.Solve(p).status == SolverStatus::kSolved);
+  const QpSolution& s = solver.Solve(dup);
+  CHECK(solver.last_solve_reoptimized());
+  IpoptSolver fresh{SolverOptions(), config};
+  const QpSolution& reference = fresh.Solve(dup);
+  REQUIRE(reference.status == SolverStatus::kSolved);
+  INFO("linear solver " << static_cast<int>(config.linear_solver) << ", iterations "
+                        << s.iterations << ", fresh " << reference.iterations);
+  REQUIRE(s.status == SolverStatus::kSolved);
+  CHECK((s.x - reference.x).cwiseAbs().maxCoeff() <= 1e-6);
   CHECK(testing::PrimalViolation(dup, s.x) <= 1e-8);
 }
 
