@@ -32,16 +32,13 @@ std::string ListTicks(const std::vector<int>& ticks) {
   return out;
 }
 
-constexpr int kIpoptDefaultTicks = 500;
-
 const char* const kUsage =
     "usage: wbc-bench [--back-end NAME] [--ticks N] [--json]\n"
     "  Times the daemon's full control tick (dynamics, tasks, constraints, every\n"
     "  level, command) on the recorded COMAN squat, and the floor (dynamics\n"
     "  primitives + one dense LDLT of each level's KKT system).\n"
     "  --back-end NAME  active-set or ipopt (default: both, with their ratio)\n"
-    "  --ticks N        states replayed, N > 0 (default: the whole squat, 4000;\n"
-    "                   ipopt then replays only the first 500: 2-40 ms a tick)\n"
+    "  --ticks N        states replayed, N > 0 (default: the whole squat, 4000)\n"
     "  --json           print one JSON object instead of the table\n"
     "  --help           this text\n";
 
@@ -159,7 +156,7 @@ void PrintJson(const std::vector<BackEndRun>& runs, const wbc::bench::FloorResul
 
 void PrintTable(const std::vector<BackEndRun>& runs, const wbc::bench::FloorResult& floor,
                 double dynamics_us, int recorded, const std::vector<int>& recording_holds,
-                double ratio, int ratio_ticks, bool ipopt_cut) {
+                double ratio, int ratio_ticks) {
   std::printf(
       "wbc-bench: COMAN squat, %d recorded states at 1 kHz (hands 0.18 m down from t = 1 s,\n"
       "up from t = 2 s); full Controller::Tick, steady_clock, microseconds per tick\n\n",
@@ -186,11 +183,6 @@ void PrintTable(const std::vector<BackEndRun>& runs, const wbc::bench::FloorResu
                   ListTicks(r.replay.hold_ticks).c_str(), r.replay.relaxed_ticks);
     }
   }
-  if (ipopt_cut) {
-    std::printf(
-        "  ipopt replays only the first %d ticks by default (standing; --ticks N to change)\n",
-        kIpoptDefaultTicks);
-  }
   std::printf(
       "phases are medians: dynamics = RobotModel::Update timed apart on the same states,\n"
       "solve = sum of the levels' time_us (build + solve), rest = tick - solve - dynamics\n\n");
@@ -206,7 +198,7 @@ void PrintTable(const std::vector<BackEndRun>& runs, const wbc::bench::FloorResu
                 r.tick.median / floor.total_us.median);
   }
   if (ratio > 0) {
-    std::printf("ipopt / active-set median over the same first %d ticks: %.1f\n", ratio_ticks,
+    std::printf("ipopt / active-set median over the same %d ticks: %.1f\n", ratio_ticks,
                 ratio);
   }
 }
@@ -223,15 +215,10 @@ int main(int argc, char** argv) {
         wbc::bench::RecordSquat(files, source_dir + "/" + kBackEnds[0].stack_file, recorded);
 
     std::vector<BackEndRun> runs;
-    bool ipopt_cut = false;
     for (const auto& b : options.back_ends) {
       BackEndRun run;
       run.back_end = b;
       run.ticks = recorded;
-      if (std::string(b.name) == "ipopt" && options.ticks == 0 && recorded > kIpoptDefaultTicks) {
-        run.ticks = kIpoptDefaultTicks;
-        ipopt_cut = true;
-      }
       run.replay = wbc::bench::ReplayTicks(files, source_dir + "/" + b.stack_file, b.name,
                                            recording, run.ticks);
       run.tick = wbc::bench::Summarize(run.replay.tick_us);
@@ -251,16 +238,13 @@ int main(int argc, char** argv) {
     double ratio = 0.0;
     int ratio_ticks = 0;
     if (runs.size() == 2) {
-      ratio_ticks = std::min(runs[0].ticks, runs[1].ticks);
-      const std::vector<double> prefix(runs[0].replay.tick_us.begin(),
-                                       runs[0].replay.tick_us.begin() + ratio_ticks);
-      ratio = runs[1].tick.median / wbc::bench::Summarize(prefix).median;
+      ratio_ticks = runs[0].ticks;  // both replay the same states
+      ratio = runs[1].tick.median / runs[0].tick.median;
     }
     if (options.json) {
       PrintJson(runs, floor, dynamics_us, recorded, recording.hold_ticks, ratio, ratio_ticks);
     } else {
-      PrintTable(runs, floor, dynamics_us, recorded, recording.hold_ticks, ratio, ratio_ticks,
-                 ipopt_cut);
+      PrintTable(runs, floor, dynamics_us, recorded, recording.hold_ticks, ratio, ratio_ticks);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wbc-bench: %s\n", e.what());

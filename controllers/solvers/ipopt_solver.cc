@@ -291,11 +291,12 @@ IpoptSolver::IpoptSolver(const SolverOptions& options,
   o.SetNumericValue("warm_start_bound_push", 1e-9);
   o.SetNumericValue("warm_start_slack_bound_push", 1e-9);
   o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
-  // Per-tick cost (controllers/solvers/README.md, wbc-bench on the squat):
-  // about two thirds of a solve is MUMPS, and every MUMPS call has a large
-  // fixed overhead on these ~100 x 100 KKT systems (measured: ~120 us a
-  // back-solve, ~300 us a factorisation, ~470 us init + analysis per solve),
-  // so the options below cut MUMPS calls and MUMPS work.
+  // Per-tick cost (controllers/solvers/README.md, wbc-bench on the squat),
+  // measured with MUMPS: about two thirds of a solve was MUMPS, and every
+  // MUMPS call has a large fixed overhead on these ~100 x 100 KKT systems
+  // (~120 us a back-solve, ~300 us a factorisation, ~470 us init + analysis
+  // per solve), so the options below cut linear-solver calls; the dense
+  // solver below then halved the tick.
   // Not min_refinement_steps 0 (no forced refinement back-solve): 2.7 -> 1.9
   // back-solves per iteration on the squat, but Ipopt then failed with a
   // numerical error on one of the 1000 random cross-check QPs (trial 112 of
@@ -310,9 +311,9 @@ IpoptSolver::IpoptSolver(const SolverOptions& options,
   // 10 % cheaper on these small dense-block KKT systems.
   o.SetIntegerValue("mumps_pivot_order", 0);
   // For the dense solver in MA27's slot (ipopt_ma27_slot.h, switched on per
-  // solve): no scaling of the linear system (Ipopt's default with MA27 is
-  // HSL's MC19, which is not there; with MUMPS it is none anyway), and the
-  // workspace it asks for, not Ipopt's default of five times that.
+  // solve): no scaling by Ipopt (the slot equilibrates; Ipopt's default with
+  // MA27 is HSL's MC19, which is not there; with MUMPS it is none anyway),
+  // and the workspace it asks for, not Ipopt's default of five times that.
   ma27_slot::RegisterWithIpopt();
   o.SetStringValue("linear_system_scaling", "none");
   o.SetNumericValue("ma27_la_init_factor", 1.0);

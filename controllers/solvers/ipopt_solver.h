@@ -24,9 +24,9 @@ struct IpoptConfig {
   // are unchanged since the last solve; otherwise rebuild them (OptimizeTNLP).
   bool reoptimize = true;
   // Let Ipopt remove linearly dependent equality rows (A_eq rows and C rows
-  // with l == u) before each solve ("dependency_detector mumps"): one extra
-  // factorisation per solve, against slow and inaccurate solves when the
-  // rows are dependent.
+  // with l == u) before each solve that has such rows ("dependency_detector
+  // mumps"): one extra factorisation per solve, against slow and inaccurate
+  // solves when the rows are dependent (with MUMPS; the dense solver copes).
   bool detect_dependent_equalities = true;
   // The linear solver of Ipopt's KKT systems. kDense: dense_ldlt.h through
   // Ipopt's MA27 slot (ipopt_ma27_slot.h), for systems of up to
