@@ -61,9 +61,12 @@ struct Inertia {
 // column whose entries have all cancelled to 1e-12 of the largest of its
 // original entries and of the terms its updates subtracted is a zero pivot
 // (rank deficiency). Only the rows from the first to the last nonzero of
-// each pivot column enter its update, so the cost follows the structure,
-// not n^3 (a slack's column has one nonzero, a constraint row's the x
-// block). Scratch: column_scale (n doubles).
+// each pivot column enter its update, so while the pivots come in order
+// the cost follows the structure (a slack's column has one nonzero, a
+// constraint row's the x block); a swap that brings a row with many
+// nonzeros forward (an active constraint's row has a small pivot, which
+// Bunch-Kaufman answers with an x row) makes the rest dense, up to n^3 / 3.
+// Scratch: column_scale (n doubles).
 Inertia Factorise(const Factor& f, double* column_scale);
 
 // Solves A x = b with a factorisation from Factorise: rhs (n) holds b on

@@ -26,9 +26,13 @@
 
 namespace wbc::controllers::ma27_slot {
 
-// The largest N accepted (MA27AD reports IFLAG = -1 beyond): dense storage
-// is N^2 doubles, 8 MB here; IpoptSolver hands larger systems to MUMPS.
-constexpr int kMaxDimension = 1000;
+// The largest N accepted (MA27AD reports IFLAG = -1 beyond); IpoptSolver
+// hands larger systems to MUMPS. Measured on random QPs with 30 variables
+// and m two-sided rows (N = 30 + 2 m), ms per Ipopt solve dense / MUMPS:
+// 27 / 66 at N = 230, 167 / 213 at 430, 423 / 301 at 630, 1931 / 401 at 930.
+// Active constraints give a row a small pivot that Bunch-Kaufman answers
+// by pulling an x row forward, after which the rest is dense (n^3 / 3).
+constexpr int kMaxDimension = 500;
 
 // MA27ID: zero controls (ICNTL 30, CNTL 5). None is read: the pivoting is
 // Bunch-Kaufman's whatever pivot tolerance (ma27_pivtol) Ipopt sets in

@@ -318,6 +318,10 @@ IpoptSolver::IpoptSolver(const SolverOptions& options,
   o.SetStringValue("linear_system_scaling", "none");
   o.SetNumericValue("ma27_la_init_factor", 1.0);
   o.SetNumericValue("ma27_liw_init_factor", 1.0);
+  // The slot ignores the pivot tolerance, so Ipopt's way to ask for a more
+  // accurate factorisation (raise ma27_pivtol up to ma27_pivtolmax and
+  // refactorise) would only repeat the same factorisation: no room for it.
+  o.SetNumericValue("ma27_pivtolmax", 1e-8);
   // "" skips reading an ipopt.opt file from the working directory.
   if (s.app->Initialize("") != Ipopt::Solve_Succeeded) {
     throw std::runtime_error("IpoptSolver: Ipopt failed to initialise");

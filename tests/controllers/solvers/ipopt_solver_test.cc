@@ -194,10 +194,10 @@ TEST_CASE("ipopt: changed data of the same sizes is picked up (ReOptimize)",
 TEST_CASE("ipopt: sizes may change between solves", "[solvers][ipopt]") {
   std::mt19937 rng(6);
   IpoptSolver solver{SolverOptions()};
-  // {60, 0, 480}: a KKT system of 60 + 2 * 480 > ma27_slot::kMaxDimension
+  // {60, 0, 240}: a KKT system of 60 + 2 * 240 > ma27_slot::kMaxDimension
   // rows, which goes to MUMPS, and back to the dense solver after it.
   const int sizes[][3] = {{35, 10, 30}, {35, 0, 30}, {20, 5, 0},  {35, 10, 30},
-                          {60, 0, 480}, {35, 10, 31}, {1, 0, 0}};
+                          {60, 0, 240}, {35, 10, 31}, {1, 0, 0}};
   for (const auto& sz : sizes) {
     RandomQpSpec spec;
     spec.n = sz[0];
@@ -287,11 +287,13 @@ TEST_CASE("ipopt: a repeated (rank-deficient) equality row still solves",
   // The stack compresses its optimality rows; this checks that a
   // consistent duplicate that slips through does not break the solve. With
   // MUMPS it needs the dependency detector (without it: 37 / 109 iterations
-  // and x 3e-3 off); the dense solver reports the rank deficiency and Ipopt
-  // regularises.
+  // and x 3e-3 off); the dense solver, here without the detector, reports
+  // the rank deficiency and Ipopt regularises.
   IpoptConfig config;
   config.linear_solver = GENERATE(IpoptConfig::LinearSolver::kDense,
                                   IpoptConfig::LinearSolver::kMumps);
+  config.detect_dependent_equalities =
+      config.linear_solver == IpoptConfig::LinearSolver::kMumps;
   std::mt19937 rng(14);
   RandomQpSpec spec;
   spec.m_eq = 6;
