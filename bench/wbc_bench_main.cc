@@ -115,7 +115,7 @@ std::vector<double> TickMinusSolve(const wbc::bench::ReplayResult& r) {
 
 void PrintJson(const std::vector<BackEndRun>& runs, const wbc::bench::FloorResult& floor,
                double dynamics_us, int recorded, const std::vector<int>& recording_holds,
-               double ratio, int ratio_ticks) {
+               double ratio) {
   std::printf("{\"back_ends\": {");
   for (size_t i = 0; i < runs.size(); ++i) {
     const BackEndRun& r = runs[i];
@@ -150,13 +150,13 @@ void PrintJson(const std::vector<BackEndRun>& runs, const wbc::bench::FloorResul
   std::printf("]}, \"ticks\": %d, \"recording_hold_ticks\": %d", recorded,
               static_cast<int>(recording_holds.size()));
   if (ratio > 0)
-    std::printf(", \"ipopt_over_active_set\": %.3f, \"ratio_ticks\": %d", ratio, ratio_ticks);
+    std::printf(", \"ipopt_over_active_set\": %.3f, \"ratio_ticks\": %d", ratio, recorded);
   std::printf("}\n");
 }
 
 void PrintTable(const std::vector<BackEndRun>& runs, const wbc::bench::FloorResult& floor,
                 double dynamics_us, int recorded, const std::vector<int>& recording_holds,
-                double ratio, int ratio_ticks) {
+                double ratio) {
   std::printf(
       "wbc-bench: COMAN squat, %d recorded states at 1 kHz (hands 0.18 m down from t = 1 s,\n"
       "up from t = 2 s); full Controller::Tick, steady_clock, microseconds per tick\n\n",
@@ -198,7 +198,7 @@ void PrintTable(const std::vector<BackEndRun>& runs, const wbc::bench::FloorResu
                 r.tick.median / floor.total_us.median);
   }
   if (ratio > 0) {
-    std::printf("ipopt / active-set median over the same %d ticks: %.1f\n", ratio_ticks,
+    std::printf("ipopt / active-set median over the same %d ticks: %.1f\n", recorded,
                 ratio);
   }
 }
@@ -235,16 +235,12 @@ int main(int argc, char** argv) {
         files, source_dir + "/" + kBackEnds[0].stack_file, recording.states);
     const double dynamics_us = floor.update_us.median;
 
-    double ratio = 0.0;
-    int ratio_ticks = 0;
-    if (runs.size() == 2) {
-      ratio_ticks = runs[0].ticks;  // both replay the same states
-      ratio = runs[1].tick.median / runs[0].tick.median;
-    }
+    // Both back-ends replay the same `recorded` states.
+    const double ratio = runs.size() == 2 ? runs[1].tick.median / runs[0].tick.median : 0.0;
     if (options.json) {
-      PrintJson(runs, floor, dynamics_us, recorded, recording.hold_ticks, ratio, ratio_ticks);
+      PrintJson(runs, floor, dynamics_us, recorded, recording.hold_ticks, ratio);
     } else {
-      PrintTable(runs, floor, dynamics_us, recorded, recording.hold_ticks, ratio, ratio_ticks);
+      PrintTable(runs, floor, dynamics_us, recorded, recording.hold_ticks, ratio);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wbc-bench: %s\n", e.what());

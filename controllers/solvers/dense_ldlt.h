@@ -55,9 +55,10 @@ struct Inertia {
 // column's largest entry below the diagonal dominates the diagonal (by more
 // than 1 / alpha), else the row r of that entry as a 1 x 1 or (k, r) as a
 // 2 x 2 pivot; element growth stays bounded, and every 2 x 2 block has one
-// positive and one negative eigenvalue. (A threshold below alpha, as MA27's
-// u = 1e-8 in Ipopt, keeps more structure but made the squat cross-check's
-// Ipopt answers less accurate; see controllers/solvers/README.md.) A pivot
+// positive and one negative eigenvalue. (A threshold below alpha keeps more
+// structure, but with MA27's u = 1e-8 Ipopt failed on random QPs and with
+// u = 0.1 the squat cross-check's gap grew past its bound; see
+// controllers/solvers/README.md.) A pivot
 // column whose entries have all cancelled to 1e-12 of the largest of its
 // original entries and of the terms its updates subtracted is a zero pivot
 // (rank deficiency). Only the rows from the first to the last nonzero of

@@ -21,10 +21,11 @@ constexpr int kNirnec = 5;    // INFO(6): LIW needed
 constexpr int kNegative = 14; // INFO(15): negative eigenvalues
 constexpr int kInfoSize = 20;
 
-
+// The sizes of A and IW that BD needs (see the storage in the header).
 std::int64_t RealsNeeded(int n, int nz) {
   return std::int64_t{nz} + std::int64_t{n} * n + 2 * n;
 }
+int IntegersNeeded(int n) { return 4 * n + 1; }
 
 // Sweeps of the symmetric equilibration below: Ruiz's iteration halves the
 // distance of every row's largest entry from 1 (in logarithm) per sweep.
@@ -54,7 +55,6 @@ void Equilibrate(int dim, int nz, const int* irn, const int* icn, const double* 
     }
   }
 }
-int IntegersNeeded(int n) { return 4 * n + 1; }
 
 // The factorisation's place in A and IW once BD has set IW(1), the offset;
 // after the factor come n doubles of scratch and then the scaling.

@@ -9,8 +9,11 @@
 //
 // Why: on the stack's ~100 x 100 KKT systems MUMPS 5.5 costs ~0.5 ms per
 // Ipopt solve (instance, analysis) and ~0.3 ms per factorisation, nearly all
-// of it fixed per-call overhead (controllers/solvers/README.md); these
-// functions cost a few tens of microseconds.
+// of it fixed per-call overhead (controllers/solvers/README.md). Here a
+// solve needs no instance and no analysis worth the name, and a
+// factorisation of the squat's systems (126 rows on average) took 132 us
+// of thread CPU time (mean of 14502 in one wbc-bench run, timed with a
+// temporary probe in one of this machine's slow minutes).
 //
 // Storage (all of it in the arrays Ipopt owns, so the functions keep no
 // state and any number of Ipopt instances can use them):
