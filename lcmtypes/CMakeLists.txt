@@ -14,6 +14,7 @@ set(WBC_LCM_TYPES
   joint_command_t
   task_reference_t
   controller_status_t
+  state_ack_t
 )
 
 set(wbc_lcm_files "")

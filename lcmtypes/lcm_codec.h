@@ -10,6 +10,7 @@
 #include "wbc/controller_status_t.hpp"
 #include "wbc/joint_command_t.hpp"
 #include "wbc/robot_state_t.hpp"
+#include "wbc/state_ack_t.hpp"
 #include "wbc/task_reference_t.hpp"
 #include "wbc/wrench_t.hpp"
 
@@ -120,6 +121,8 @@ inline const char* ArraySizeError(const wbc::controller_status_t& m) noexcept {
            "num_tasks (>= 0) entries";
   return nullptr;
 }
+
+inline const char* ArraySizeError(const wbc::state_ack_t&) noexcept { return nullptr; }
 
 // Encodes msg (a generated wbc type) into *buffer, resized to the encoded
 // length: buffer->size() == the returned byte count.

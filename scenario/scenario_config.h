@@ -4,8 +4,8 @@
 // and the checks evaluated over the recorded ticks. Plain data; filled by
 // ParseScenario() and validated against the robot by ValidateScenario().
 //
-// Times are simulated time in seconds, t = 0 at the first WBC_STATE that
-// arrives after the daemon's first WBC_STATUS (see scenario_runner.h).
+// Times are simulated time in seconds, t = 0 at the first WBC_STATE the
+// daemon answered (see scenario_runner.h).
 
 #include <map>
 #include <string>

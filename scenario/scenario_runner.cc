@@ -7,6 +7,7 @@
 #include <memory>
 #include <ostream>
 #include <unordered_map>
+#include <utility>
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -49,7 +50,8 @@ class Recorder {
         lcm_(lcm),
         log_(log),
         kinematics_(robot, config.tracked_tasks, config.foot_frames),
-        player_(config.tracked_tasks, RunSteps(config, run)) {
+        player_(config.tracked_tasks, RunSteps(config, run)),
+        lockstep_(config.sim_mode == "lockstep") {
     record_.name = run.name;
     record_.joint_names = robot->joint_names();
     for (const auto& t : config.tracked_tasks) record_.task_names.push_back(t.task);
@@ -57,6 +59,7 @@ class Recorder {
     state_channel_ = config.channel_prefix + "STATE";
     status_channel_ = config.channel_prefix + "STATUS";
     reference_channel_ = config.channel_prefix + "REFERENCE";
+    ack_channel_ = config.channel_prefix + "STATE_ACK";
   }
 
   void OnMessage(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
@@ -101,6 +104,11 @@ class Recorder {
   }
 
  private:
+  // A state is handled (recorded, the script advanced, references sent,
+  // acknowledged) once wbcd's status answering it has arrived, or, when that
+  // status is lost or late, when the next state arrives. The start (t = 0 at
+  // the first state wbcd answered) and the state each reference answers then
+  // do not depend on how the processes' messages interleave.
   void OnStatus(const lcm::ReceiveBuffer* rbuf) {
     if (lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), &status_) !=
         lcmtypes::DecodeStatus::kOk) {
@@ -108,24 +116,47 @@ class Recorder {
       return;
     }
     seen_status_ = true;
-    if (!started_) return;
     StatusInfo info;
     info.level_status = status_.level_status;
     info.relaxed = status_.relaxed;
     info.mode = status_.mode;
     statuses_[status_.state_seq] = std::move(info);
+    if (pending_ && status_.state_seq == state_.seq) HandleState();
   }
 
   void OnState(const lcm::ReceiveBuffer* rbuf) {
-    if (lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), &state_) !=
+    if (lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), &incoming_) !=
         lcmtypes::DecodeStatus::kOk) {
       ++bad_messages_;
       return;
     }
     seen_state_ = true;
+    if (pending_) HandleState();  // its status did not come in time
+    std::swap(state_, incoming_);
+    pending_ = true;
+    if (statuses_.count(state_.seq) > 0) HandleState();
+  }
+
+  void HandleState() {
+    pending_ = false;
+    RecordState(statuses_.count(state_.seq) > 0);
+    if (lockstep_) Acknowledge();
+  }
+
+  // wbc-sim --lockstep-ack waits for this before its next state, so the
+  // references just published reach wbcd before that state does.
+  void Acknowledge() {
+    ack_.utime = state_.utime;
+    ack_.state_seq = state_.seq;
+    if (lcmtypes::EncodeMessage(ack_, &buffer_) < 0)
+      throw std::logic_error("cannot encode a state_ack_t");
+    lcm_->publish(ack_channel_, buffer_.data(), static_cast<unsigned int>(buffer_.size()));
+  }
+
+  void RecordState(bool answered) {
     if (finished_) return;
     if (!started_) {
-      if (!seen_status_) {
+      if (!answered) {
         ++record_.num_states_before_start;
         return;
       }
@@ -182,8 +213,12 @@ class Recorder {
   StateKinematics kinematics_;
   ScenarioPlayer player_;
   RunRecord record_;
-  std::string state_channel_, status_channel_, reference_channel_;
-  wbc::robot_state_t state_{};
+  const bool lockstep_;
+  std::string state_channel_, status_channel_, reference_channel_, ack_channel_;
+  wbc::robot_state_t state_{};     // the state handled now or next
+  wbc::robot_state_t incoming_{};  // decoding target
+  bool pending_ = false;           // state_ not handled yet
+  wbc::state_ack_t ack_{};
   wbc::controller_status_t status_{};
   Observation obs_;
   std::vector<wbc::task_reference_t> refs_;
@@ -259,6 +294,7 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
       std::vector<std::string> sargs{options.sim_bin, "--" + config.sim_mode, "--lcm-url",
                                      options.lcm_url, "--channel-prefix", config.channel_prefix,
                                      "--model", config.mjcf};
+      if (config.sim_mode == "lockstep") sargs.push_back("--lockstep-ack");
       sargs.insert(sargs.end(), config.sim_args.begin(), config.sim_args.end());
       sim = std::make_unique<ChildProcess>(sargs, options.out_dir + "/" + run.name + ".sim.log");
       Say(options, "  started " + sim->CommandLine());

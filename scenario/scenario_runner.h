@@ -4,13 +4,19 @@
 // the four channels to an lcm-logger file, plays the run's steps against
 // simulated time and turns every WBC_STATE tick into a Sample.
 //
-// Time: t = 0 is the utime of the first WBC_STATE that arrives after the
-// daemon's first WBC_STATUS (so the daemon is up and answering); samples
-// are recorded from t = 0 on; t = (utime - utime_0) / 1e6. A run ends when
+// Time: t = 0 is the utime of the first WBC_STATE whose WBC_STATUS (the
+// daemon's answer) arrived; samples are recorded from t = 0 on; t = (utime - utime_0) / 1e6. A run ends when
 // its last step has completed (then it waits up to 1 s for the status of the
 // last recorded state), when a child exits, at the wall-clock timeout, or on
 // SIGINT / SIGTERM; the children are then stopped (SIGTERM, SIGKILL after
 // stop_grace_s).
+//
+// Reproducible: each state is handled once its status has arrived (or the
+// next state has), and in lockstep the runner acknowledges it on
+// PREFIX STATE_ACK after sending its references; the sim it starts runs with
+// --lockstep-ack and steps only when both the command and the
+// acknowledgement are in. Each reference thus reaches wbcd before the next
+// state, whatever the load.
 //
 // Files per run in out_dir: RUN.lcmlog (channels PREFIX{STATE, COMMAND,
 // REFERENCE, STATUS}, receive timestamps; lcm-logplayer / lcm-spy read it),

@@ -29,7 +29,7 @@ constexpr const char* kUsage = R"(usage:
 
 Each run of the scenario starts its own wbcd and wbc-sim (lockstep by default)
 on the LCM URL, plays the run's timed steps (simulated time, t = 0 at the
-first WBC_STATE after wbcd's first WBC_STATUS), records every tick and
+first WBC_STATE wbcd answered), records every tick and
 evaluates the checks. Writes into DIR: RUN.lcmlog (lcm-logger format), RUN.csv,
 RUN.sim.log, RUN.daemon.log, junit.xml, summary.txt, summary.json and the
 scenario's plots (gnuplot). Exit status: 0 all checks passed, 1 a check failed

@@ -11,19 +11,20 @@
 # stack file (stack: below); the run with the constraint sets the 20 N m
 # again with a torque_limit step so the scenario does not depend on it.
 #
-# Times: simulated seconds, t = 0 at the first WBC_STATE after wbcd's first
-# WBC_STATUS. Marks: a step's `mark: NAME` records NAME (its start) and
-# NAME.end (its completion); checks use them as window bounds.
+# Times: simulated seconds, t = 0 at the first WBC_STATE wbcd answered.
+# Marks: a step's `mark: NAME` records NAME (its start) and NAME.end (its
+# completion); checks use them as window bounds.
 name: squat
 stack: ../controllers/config/coman_squat.yaml
 model:
   urdf: ../model/coman/coman.urdf
   srdf: ../model/coman/coman.srdf
   mjcf: ../mjcf/coman_scene.xml
-# Lockstep: the sim waits for the command answering each state, so the
-# result does not depend on how fast the daemon solves. The waits are long so
-# that a slow tick never makes the sim step on without a command, nor the
-# daemon call its state stale (both on the wall clock).
+# Lockstep: the sim waits for the command answering each state and for the
+# runner's acknowledgement of it (sent after the runner's references), so the
+# result depends neither on how fast the daemon solves nor on machine load.
+# The waits are long so that a slow tick never makes the sim step on without
+# a command, nor the daemon call its state stale (both on the wall clock).
 sim:
   mode: lockstep
   args: [--lockstep-timeout-ms, "5000"]
@@ -111,11 +112,13 @@ checks:
 
 comparisons:
   # The constraint trades tracking for torque (the paper's Fig. 4). On the
-  # way down both runs lag their reference alike: the joint velocity limits
-  # (0.6 rad/s) bind there, not the torques. The torque constraint acts from
-  # the reversal at the bottom on: it slows the push back up, so the left
-  # hand stays behind its reference longer. The window starts 0.1 s after
-  # the bottom, when the lag of the descent (the same in both runs) is gone.
+  # way down both runs lag their reference alike (13 mm): the joint velocity
+  # limits (0.6 rad/s) bind there, not the torques. The torque constraint
+  # acts from the reversal at the bottom on: it slows the push back up. The
+  # window starts 0.1 s after the bottom, where the lag of the descent has
+  # become the overshoot of the reversal, which peaks there (measured: 9.2 mm
+  # with the constraint, 7.9 mm without); from 0.15 s after the bottom on,
+  # the constrained hand stays 2-5 mm further behind.
   - name: hand_error_leaving_bottom_larger_with_constraint
     metric: peak_abs_task_z_error
     task: left_wrist

@@ -9,6 +9,7 @@ add_library(wbc_sim
   pd_law.cc
   sim_options.cc
   sim_scene.cc
+  state_ack_inbox.cc
   state_builder.cc
 )
 target_link_libraries(wbc_sim PUBLIC wbc_model wbc_lcmtypes wbc::lcm wbc::mujoco)

@@ -62,6 +62,9 @@ SimOptions ParseSimOptions(const std::vector<std::string>& args) {
       flag();
       o.mode = StepMode::kLockstep;
       ++modes;
+    } else if (option == "--lockstep-ack") {
+      flag();
+      o.lockstep_ack = true;
     } else if (option == "--model") {
       o.model_path = next();
     } else if (option == "--urdf") {
@@ -97,6 +100,8 @@ SimOptions ParseSimOptions(const std::vector<std::string>& args) {
   }
   if (modes > 1)
     throw UsageError("choose one of --realtime, --fast, --lockstep");
+  if (o.lockstep_ack && o.mode != StepMode::kLockstep)
+    throw UsageError("--lockstep-ack: only with --lockstep");
   return o;
 }
 
@@ -115,6 +120,10 @@ std::string SimUsage() {
       "  --fast                    step as fast as possible\n"
       "  --lockstep                publish state, wait for the command answering it\n"
       "                            (joint_command_t.state_seq), then step\n"
+      "  --lockstep-ack            with --lockstep: wait as well for <prefix>STATE_ACK\n"
+      "                            (wbc.state_ack_t) naming the state, so a client's\n"
+      "                            messages reach wbcd before the next state\n"
+      "                            (wbc-scenario's reproducible runs)\n"
       "  --lockstep-timeout-ms MS  wall time to wait per state before stepping on\n"
       "                            the last reference (default 100)\n"
       "  --servo-substeps N        physics substeps per step, the PD law\n"

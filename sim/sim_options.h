@@ -20,6 +20,8 @@ struct SimOptions {
   std::string urdf_path;    // URDF giving the bus joint order; default model/coman/coman.urdf
   StepMode mode = StepMode::kRealtime;
   double lockstep_timeout_ms = 100.0;  // wall ms to wait per state, > 0
+  // Lockstep only: also wait for <prefix>STATE_ACK naming each state.
+  bool lockstep_ack = false;
   double command_expiry_ms = 50.0;     // simulated ms, > 0
   double damp_after_ms = 500.0;        // simulated ms after expiry, >= 0
   int servo_substeps = kDefaultServoSubsteps;  // PD updates per period, >= 1
@@ -43,7 +45,8 @@ class UsageError : public std::invalid_argument {
 
 // Parses argv[1..] (args excludes the program name). At most one of
 // --realtime, --fast, --lockstep. Throws UsageError for an unknown option, a
-// missing or malformed value, a value out of range, or two modes.
+// missing or malformed value, a value out of range, two modes, or
+// --lockstep-ack without --lockstep.
 SimOptions ParseSimOptions(const std::vector<std::string>& args);
 
 // The --help text.

@@ -25,6 +25,7 @@
 #include "sim/pd_law.h"
 #include "sim/sim_options.h"
 #include "sim/sim_scene.h"
+#include "sim/state_ack_inbox.h"
 #include "sim/state_builder.h"
 
 namespace {
@@ -43,6 +44,18 @@ struct CommandHandler {
     if (result.new_problem != nullptr)
       std::fprintf(stderr, "wbc-sim: %s: command rejected: %s\n", channel.c_str(),
                    result.new_problem->c_str());
+  }
+};
+
+// LCM handler of <prefix>STATE_ACK (--lockstep-ack); a malformed payload
+// goes to stderr once.
+struct AckHandler {
+  wbc::sim::StateAckInbox* inbox;
+  void OnMessage(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+    if (!inbox->HandlePayload(rbuf->data, static_cast<int>(rbuf->data_size)) &&
+        inbox->malformed() == 1)
+      std::fprintf(stderr, "wbc-sim: %s: payload is not a wbc.state_ack_t; ignored\n",
+                   channel.c_str());
   }
 };
 
@@ -101,6 +114,10 @@ int Run(const wbc::sim::SimOptions& options) {
   wbc::sim::CommandInbox inbox(scene.joint_names(), &supervisor);
   CommandHandler handler{&inbox};
   lcm.subscribe(command_channel, &CommandHandler::OnMessage, &handler);
+  wbc::sim::StateAckInbox acks;
+  AckHandler ack_handler{&acks};
+  if (options.lockstep_ack)
+    lcm.subscribe(options.channel_prefix + "STATE_ACK", &AckHandler::OnMessage, &ack_handler);
 
   wbc::robot_state_t state;
   wbc::sim::InitRobotState(scene, &state);
@@ -117,7 +134,7 @@ int Run(const wbc::sim::SimOptions& options) {
       std::chrono::duration<double, std::milli>(options.lockstep_timeout_ms));
 
   int64_t steps = 0;
-  int64_t lockstep_timeouts = 0;
+  int64_t lockstep_timeouts = 0, ack_timeouts = 0;
   const auto wall_start = Clock::now();
   auto next_tick = wall_start;
   while (!g_stop && (max_steps < 0 || steps < max_steps)) {
@@ -143,11 +160,18 @@ int Run(const wbc::sim::SimOptions& options) {
         PumpUntil(lcm, next_tick, [] { return false; });
         break;
       }
-      case wbc::sim::StepMode::kLockstep:
+      case wbc::sim::StepMode::kLockstep: {
         inbox.ExpectAnswerTo(state.seq);
-        PumpUntil(lcm, Clock::now() + lockstep_timeout, [&] { return inbox.answered(); });
-        if (!inbox.answered() && !g_stop) ++lockstep_timeouts;
+        acks.Expect(state.seq);
+        const auto acked = [&] { return !options.lockstep_ack || acks.acked(); };
+        PumpUntil(lcm, Clock::now() + lockstep_timeout,
+                  [&] { return inbox.answered() && acked(); });
+        if (!g_stop) {
+          if (!inbox.answered()) ++lockstep_timeouts;
+          if (!acked()) ++ack_timeouts;
+        }
         break;
+      }
     }
 
     const wbc::sim::JointReference& reference = supervisor.Update(now_us, q.data());
@@ -159,11 +183,13 @@ int Run(const wbc::sim::SimOptions& options) {
   const double sim_s = static_cast<double>(scene.time_us()) * 1e-6;
   std::printf(
       "wbc-sim: sim_time=%.3f s steps=%lld commands=%lld rejected=%lld "
-      "expired_periods=%lld lockstep_timeouts=%lld wall=%.3f s real_time_factor=%.2f\n",
+      "expired_periods=%lld lockstep_timeouts=%lld acks=%lld ack_timeouts=%lld wall=%.3f s "
+      "real_time_factor=%.2f\n",
       sim_s, static_cast<long long>(steps), static_cast<long long>(inbox.received()),
       static_cast<long long>(inbox.rejected()),
       static_cast<long long>(supervisor.expired_periods()),
-      static_cast<long long>(lockstep_timeouts), wall_s, wall_s > 0 ? sim_s / wall_s : 0.0);
+      static_cast<long long>(lockstep_timeouts), static_cast<long long>(acks.received()),
+      static_cast<long long>(ack_timeouts), wall_s, wall_s > 0 ? sim_s / wall_s : 0.0);
   std::fflush(stdout);
   return 0;
 }

@@ -134,12 +134,21 @@ TEST_CASE("controller_status_t round-trips, with and without a fault", "[lcmtype
   CheckRoundTrip(no_fault, status);
 }
 
+TEST_CASE("state_ack_t round-trips", "[lcmtypes]") {
+  wbc::state_ack_t other{};
+  other.state_seq = -1;
+  CheckRoundTrip(MakeStateAck(), other);
+  CheckTruncationRefused(MakeStateAck());
+}
+
 TEST_CASE("a buffer of another type is refused by its fingerprint", "[lcmtypes]") {
   CheckForeignRefused<wbc::joint_command_t>(MakeRobotState());
   CheckForeignRefused<wbc::robot_state_t>(MakeJointCommand());
   CheckForeignRefused<wbc::controller_status_t>(MakeTaskReference());
   CheckForeignRefused<wbc::task_reference_t>(MakeControllerStatus());
   CheckForeignRefused<wbc::wrench_t>(MakeRobotState());
+  CheckForeignRefused<wbc::state_ack_t>(MakeJointCommand());
+  CheckForeignRefused<wbc::joint_command_t>(MakeStateAck());
 }
 
 TEST_CASE("protocol constants have the documented values", "[lcmtypes]") {

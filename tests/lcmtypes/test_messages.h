@@ -11,6 +11,7 @@
 #include "wbc/controller_status_t.hpp"
 #include "wbc/joint_command_t.hpp"
 #include "wbc/robot_state_t.hpp"
+#include "wbc/state_ack_t.hpp"
 #include "wbc/task_reference_t.hpp"
 #include "wbc/wrench_t.hpp"
 
@@ -101,6 +102,13 @@ inline wbc::task_reference_t MakeTaskReference() {
   r.lambda = 0.1;
   r.weight = 3.5;
   return r;
+}
+
+inline wbc::state_ack_t MakeStateAck() {
+  wbc::state_ack_t a;
+  a.utime = 1700000000323456LL;
+  a.state_seq = 4241;
+  return a;
 }
 
 inline wbc::controller_status_t MakeControllerStatus() {
@@ -199,6 +207,11 @@ inline void RequireEqual(const wbc::task_reference_t& a, const wbc::task_referen
   CHECK(a.active == b.active);
   CHECK(a.lambda == b.lambda);
   CHECK(a.weight == b.weight);
+}
+
+inline void RequireEqual(const wbc::state_ack_t& a, const wbc::state_ack_t& b) {
+  CHECK(a.utime == b.utime);
+  CHECK(a.state_seq == b.state_seq);
 }
 
 inline void RequireEqual(const wbc::controller_status_t& a,

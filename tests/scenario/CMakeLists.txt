@@ -25,7 +25,8 @@ if(TARGET wbc-scenario)
 endif()
 
 # The runner end to end against the real wbc-sim, with a hold-only stand-in
-# for wbcd (hold_daemon): recording, LCM log, CSV, JUnit, plots, exit status.
+# for wbcd (hold_daemon): recording, LCM log, CSV, JUnit, plots, exit status;
+# and with the real wbcd, the reproducibility of a lockstep run.
 add_executable(scenario_hold_daemon hold_daemon.cc)
 target_link_libraries(scenario_hold_daemon PRIVATE wbc_lcmtypes)
 if(TARGET wbc-sim AND TARGET wbc-scenario)
@@ -36,6 +37,7 @@ if(TARGET wbc-sim AND TARGET wbc-scenario)
   target_compile_definitions(scenario_process_test PRIVATE
     WBC_SCENARIO_BIN="$<TARGET_FILE:wbc-scenario>"
     WBC_SIM_BIN="$<TARGET_FILE:wbc-sim>"
-    WBC_HOLD_DAEMON_BIN="$<TARGET_FILE:scenario_hold_daemon>")
-  add_dependencies(scenario_process_test wbc-scenario wbc-sim scenario_hold_daemon)
+    WBC_HOLD_DAEMON_BIN="$<TARGET_FILE:scenario_hold_daemon>"
+    WBC_DAEMON_BIN="$<TARGET_FILE:wbcd>")
+  add_dependencies(scenario_process_test wbc-scenario wbc-sim scenario_hold_daemon wbcd)
 endif()

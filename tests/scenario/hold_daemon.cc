@@ -63,11 +63,11 @@ class Holder {
     st.relaxed = false;
     st.num_joints = 0;
     st.num_tasks = 0;
-    // Status first, then the command the lockstep sim waits for.
-    if (wbc::lcmtypes::EncodeMessage(st, &buffer_) > 0)
-      lcm_->publish(prefix_ + "STATUS", buffer_.data(), static_cast<unsigned>(buffer_.size()));
+    // wbcd's order: the command, then the status.
     if (wbc::lcmtypes::EncodeMessage(cmd, &buffer_) > 0)
       lcm_->publish(prefix_ + "COMMAND", buffer_.data(), static_cast<unsigned>(buffer_.size()));
+    if (wbc::lcmtypes::EncodeMessage(st, &buffer_) > 0)
+      lcm_->publish(prefix_ + "STATUS", buffer_.data(), static_cast<unsigned>(buffer_.size()));
   }
 
  private:

@@ -1,17 +1,24 @@
 // wbc-scenario end to end: the real wbc-sim (lockstep) and a hold-only
 // stand-in for wbcd, scenario tests/scenario/hold.yaml. Checks the exit
 // status, the JUnit verdicts (three checks pass, the one the hold daemon
-// cannot meet fails), the CSV and the lcm-logger file.
+// cannot meet fails), the CSV and the lcm-logger file. And with the real
+// wbcd (tests/scenario/reach.yaml): a run on a busy machine records the same
+// numbers as one on an idle machine.
 
 #include <catch2/catch.hpp>
 
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <lcm/lcm-cpp.hpp>
 #include <tinyxml2.h>
@@ -19,6 +26,32 @@
 namespace {
 
 std::string Quote(const std::string& s) { return "'" + s + "'"; }
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Keeps every core busy while it exists.
+class BusyCores {
+ public:
+  BusyCores() {
+    const unsigned n = std::max(2u, std::thread::hardware_concurrency());
+    for (unsigned i = 0; i < n; ++i)
+      threads_.emplace_back([this] {
+        volatile double x = 1.0;
+        while (!stop_.load(std::memory_order_relaxed)) x = x * 1.0000001 + 1e-9;
+      });
+  }
+  ~BusyCores() {
+    stop_ = true;
+    for (auto& t : threads_) t.join();
+  }
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::vector<std::thread> threads_;
+};
 
 }  // namespace
 
@@ -72,6 +105,32 @@ TEST_CASE("wbc-scenario runs, records and judges a hold scenario with the real s
   CHECK(std::filesystem::exists(out + "/summary.txt"));
   CHECK(std::filesystem::exists(out + "/summary.json"));
   CHECK(std::filesystem::file_size(out + "/knees.png") > 1000);
+}
+
+TEST_CASE("a lockstep run with the real wbcd records the same numbers on a busy machine") {
+  const auto run = [](const std::string& name) {
+    const std::string out = std::string(WBC_BINARY_DIR) + "/scenario-process-test-" + name;
+    std::filesystem::remove_all(out);
+    const std::string cmd = Quote(WBC_SCENARIO_BIN) + " run " +
+                            Quote(std::string(WBC_SOURCE_DIR) + "/tests/scenario/reach.yaml") +
+                            " --out " + Quote(out) +
+                            " --lcm-url 'udpm://239.255.76.67:7715?ttl=0' --sim-bin " +
+                            Quote(WBC_SIM_BIN) + " --daemon-bin " + Quote(WBC_DAEMON_BIN) + " > " +
+                            Quote(out + ".stdout") + " 2>&1";
+    const int rc = std::system(cmd.c_str());
+    INFO("output in " << out << ".stdout");
+    REQUIRE(WIFEXITED(rc));
+    REQUIRE(WEXITSTATUS(rc) == 0);
+    return ReadFile(out + "/reach.csv");
+  };
+  const std::string idle = run("idle");
+  std::string busy;
+  {
+    BusyCores load;
+    busy = run("busy");
+  }
+  REQUIRE(idle.size() > 10000);  // ~500 rows
+  CHECK(busy == idle);
 }
 
 TEST_CASE("a daemon that exits aborts the run and every check fails with the reason") {

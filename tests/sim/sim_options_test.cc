@@ -12,6 +12,7 @@ TEST_CASE("Options: defaults", "[sim][options]") {
   CHECK(o.channel_prefix == "WBC_");
   CHECK(o.duration_s == 0.0);
   CHECK(o.lockstep_timeout_ms == 100.0);
+  CHECK_FALSE(o.lockstep_ack);
   CHECK(o.command_expiry_ms == 50.0);
   CHECK(o.damp_after_ms == 500.0);
   CHECK(o.hold_kp_large == 300.0);
@@ -36,12 +37,16 @@ TEST_CASE("Options: values, both spellings", "[sim][options]") {
   CHECK(o.hold_kd_small == 0.1);
   CHECK(o.model_path == "/tmp/a.xml");
   CHECK(ParseSimOptions({"--fast"}).mode == StepMode::kFast);
+  CHECK(ParseSimOptions({"--lockstep-ack", "--lockstep"}).lockstep_ack);
   CHECK(ParseSimOptions({"--help"}).help);
 }
 
 TEST_CASE("Options: bad command lines throw UsageError", "[sim][options]") {
   CHECK_THROWS_AS(ParseSimOptions({"--bogus"}), UsageError);
   CHECK_THROWS_AS(ParseSimOptions({"--fast", "--lockstep"}), UsageError);
+  CHECK_THROWS_AS(ParseSimOptions({"--lockstep-ack"}), UsageError);  // realtime
+  CHECK_THROWS_AS(ParseSimOptions({"--fast", "--lockstep-ack"}), UsageError);
+  CHECK_THROWS_AS(ParseSimOptions({"--lockstep", "--lockstep-ack=1"}), UsageError);
   CHECK_THROWS_AS(ParseSimOptions({"--duration"}), UsageError);
   CHECK_THROWS_AS(ParseSimOptions({"--duration", "-1"}), UsageError);
   CHECK_THROWS_AS(ParseSimOptions({"--duration", "1s"}), UsageError);

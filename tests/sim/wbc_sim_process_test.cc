@@ -1,5 +1,5 @@
 // Process-level tests of the wbc-sim executable: --help and a bad option,
-// and a lockstep run answered over LCM by a tiny client in this test.
+// and lockstep runs answered over LCM by a tiny client in this test.
 
 #include <fcntl.h>
 #include <signal.h>
@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <deque>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -171,6 +172,82 @@ TEST_CASE("wbc-sim --lockstep runs the right number of steps, answered over LCM"
   CHECK(out.find("rejected=0 ") != std::string::npos);
   CHECK(out.find("lockstep_timeouts=0 ") != std::string::npos);
   CHECK(out.find("expired_periods=0 ") != std::string::npos);
+}
+
+// A second client for --lockstep-ack: acknowledges each state only after
+// `delay` of wall time (from the test's main loop), and never state `skip`.
+// Records whether each state arrived after the previous one's ack was sent.
+struct Acker {
+  lcm::LCM* lcm = nullptr;
+  std::chrono::milliseconds delay{2};
+  int64_t skip = -1;
+  int64_t last_acked = -1;
+  int64_t states = 0;
+  int64_t early_states = 0;  // arrived before the previous state's ack
+  std::deque<std::pair<std::chrono::steady_clock::time_point, wbc::robot_state_t>> pending;
+
+  void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    wbc::robot_state_t state;
+    if (wbc::lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), &state) !=
+        wbc::lcmtypes::DecodeStatus::kOk)
+      return;
+    ++states;
+    if (state.seq > 0 && state.seq - 1 != skip && last_acked != state.seq - 1) ++early_states;
+    pending.emplace_back(std::chrono::steady_clock::now() + delay, state);
+  }
+  void SendDue() {
+    while (!pending.empty() && pending.front().first <= std::chrono::steady_clock::now()) {
+      const wbc::robot_state_t& state = pending.front().second;
+      if (state.seq != skip) {
+        wbc::state_ack_t ack{};
+        ack.utime = state.utime;
+        ack.state_seq = state.seq;
+        lcm->publish("WBC_STATE_ACK", &ack);
+        last_acked = state.seq;
+      }
+      pending.pop_front();
+    }
+  }
+};
+
+TEST_CASE("wbc-sim --lockstep --lockstep-ack waits for each state's acknowledgement",
+          "[sim][process]") {
+  const std::string url = "udpm://239.255.76.67:7702?ttl=0";
+  lcm::LCM lcm(url);
+  REQUIRE(lcm.good());
+  Answerer answerer;
+  answerer.lcm = &lcm;
+  answerer.names = wbc::sim::test::UrdfJointNames();
+  Acker acker;
+  acker.lcm = &lcm;
+  acker.skip = 50;
+  lcm.subscribe("WBC_STATE", &Answerer::OnState, &answerer);
+  lcm.subscribe("WBC_STATE", &Acker::OnState, &acker);
+
+  // The command comes at once, the acknowledgement 2 ms later: without the
+  // wait for it, the next state would come before it. State 50 is never
+  // acknowledged: one ack timeout of 300 ms, then the sim steps on.
+  Child child({WBC_SIM_EXE, "--lockstep", "--lockstep-ack", "--duration", "0.1", "--lcm-url",
+               url, "--lockstep-timeout-ms", "300", "--model", wbc::sim::test::ScenePath()},
+              LogBase("lockstep_ack"));
+  REQUIRE(child.started());
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (!child.Poll() && std::chrono::steady_clock::now() < end) {
+    lcm.handleTimeout(1);
+    acker.SendDue();
+  }
+  while (lcm.handleTimeout(0) > 0) {
+  }
+  INFO("stdout: " << child.Out() << "\nstderr: " << child.Err());
+  REQUIRE(child.Poll());
+  CHECK(child.exit_code() == 0);
+  CHECK(acker.states == 100);
+  CHECK(acker.early_states == 0);
+  const std::string out = child.Out();
+  CHECK(out.find("steps=100 ") != std::string::npos);
+  CHECK(out.find("lockstep_timeouts=0 ") != std::string::npos);
+  CHECK(out.find("acks=99 ") != std::string::npos);
+  CHECK(out.find("ack_timeouts=1 ") != std::string::npos);
 }
 
 }  // namespace

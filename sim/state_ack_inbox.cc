@@ -1,0 +1,17 @@
+#include "sim/state_ack_inbox.h"
+
+#include "lcmtypes/lcm_codec.h"
+
+namespace wbc::sim {
+
+bool StateAckInbox::HandlePayload(const void* data, int size) {
+  ++received_;
+  if (wbc::lcmtypes::DecodeMessage(data, size, &ack_) != wbc::lcmtypes::DecodeStatus::kOk) {
+    ++malformed_;
+    return false;
+  }
+  if (ack_.state_seq == expected_state_seq_) acked_ = true;
+  return true;
+}
+
+}  // namespace wbc::sim
