@@ -8,14 +8,15 @@ wbc_add_test(scenario_test
 
 # The paper's squat, with and without the torque constraint, through the real
 # processes over UDP multicast on a port of its own (active-set back-end,
-# lockstep: about 30 s for both runs). Every check of scenarios/squat.yaml.
+# lockstep: 9.6 s for both runs in a clean-clone CI run). Every check of
+# scenarios/squat.yaml.
 if(TARGET wbc-scenario)
   add_test(NAME squat_acceptance
     COMMAND $<TARGET_FILE:wbc-scenario> squat
             --out ${PROJECT_BINARY_DIR}/squat-test
             --lcm-url "udpm://239.255.76.67:7710?ttl=0")
   set_tests_properties(squat_acceptance PROPERTIES TIMEOUT 600 LABELS acceptance)
-  # The same on the ipopt back-end (about 10-20 ms a tick: 3 min for both runs).
+  # The same on the ipopt back-end (26 s for both runs in the same CI run).
   add_test(NAME squat_acceptance_ipopt
     COMMAND $<TARGET_FILE:wbc-scenario> squat
             --stack ${PROJECT_SOURCE_DIR}/controllers/config/coman_squat_ipopt.yaml
