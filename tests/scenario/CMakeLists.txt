@@ -41,4 +41,19 @@ if(TARGET wbc-sim AND TARGET wbc-scenario)
     WBC_HOLD_DAEMON_BIN="$<TARGET_FILE:scenario_hold_daemon>"
     WBC_DAEMON_BIN="$<TARGET_FILE:wbcd>")
   add_dependencies(scenario_process_test wbc-scenario wbc-sim scenario_hold_daemon wbcd)
+  # Keeps every core busy for one of its two runs: alone, not to slow others.
+  add_test(NAME scenario_lockstep_reproducible
+    COMMAND scenario_process_test "[reproducible]")
+  set_tests_properties(scenario_lockstep_reproducible PROPERTIES
+    RUN_SERIAL TRUE TIMEOUT 300 LABELS process)
+endif()
+
+# The sanitizer build's run-time options (tests/CMakeLists.txt) on the tests
+# registered here by hand, as wbc_add_test does for the discovered ones.
+if(WBC_SANITIZE)
+  foreach(t squat_acceptance squat_acceptance_ipopt scenario_lockstep_reproducible)
+    if(TEST ${t})
+      set_tests_properties(${t} PROPERTIES ENVIRONMENT "${WBC_SANITIZER_ENV}")
+    endif()
+  endforeach()
 endif()

@@ -107,7 +107,10 @@ TEST_CASE("wbc-scenario runs, records and judges a hold scenario with the real s
   CHECK(std::filesystem::file_size(out + "/knees.png") > 1000);
 }
 
-TEST_CASE("a lockstep run with the real wbcd records the same numbers on a busy machine") {
+// Hidden ([.]) from the test discovery: registered on its own with RUN_SERIAL
+// (tests/scenario/CMakeLists.txt), so that its busy threads slow no other test.
+TEST_CASE("a lockstep run with the real wbcd records the same numbers on a busy machine",
+          "[.][reproducible]") {
   const auto run = [](const std::string& name) {
     const std::string out = std::string(WBC_BINARY_DIR) + "/scenario-process-test-" + name;
     std::filesystem::remove_all(out);
