@@ -248,12 +248,10 @@ Inertia Factorise(const Factor& f, double* column_scale) {
     f.pivot[k + 1] = 0;
     first[k] = first[k + 1] = lo;
     last[k] = last[k + 1] = hi;
+    // The pivot tests give |a c| < alpha^2 b^2, so det < 0: one negative
+    // and one positive eigenvalue.
     inertia.rank += 2;
-    if (det < 0.0) {
-      inertia.negative_eigenvalues += 1;
-    } else if (a + c < 0.0) {
-      inertia.negative_eigenvalues += 2;
-    }
+    inertia.negative_eigenvalues += 1;
     k += 2;
   }
   return inertia;

@@ -27,6 +27,14 @@ std::int64_t RealsNeeded(int n, int nz) {
 }
 int IntegersNeeded(int n) { return 4 * n + 1; }
 
+// Triplet e's 0-based indices into *i, *j; false when either is outside
+// [0, dim) (MA27AD reports those, the others skip them).
+bool Entry(int dim, const int* irn, const int* icn, int e, int* i, int* j) {
+  *i = irn[e] - 1;
+  *j = icn[e] - 1;
+  return *i >= 0 && *i < dim && *j >= 0 && *j < dim;
+}
+
 // Sweeps of the symmetric equilibration below: Ruiz's iteration halves the
 // distance of every row's largest entry from 1 (in logarithm) per sweep.
 constexpr int kEquilibrationSweeps = 3;
@@ -44,8 +52,8 @@ void Equilibrate(int dim, int nz, const int* irn, const int* icn, const double* 
   for (int sweep = 0; sweep < kEquilibrationSweeps; ++sweep) {
     std::fill(row_max, row_max + dim, 0.0);
     for (int e = 0; e < nz; ++e) {
-      const int i = irn[e] - 1, j = icn[e] - 1;
-      if (i < 0 || i >= dim || j < 0 || j >= dim) continue;
+      int i, j;
+      if (!Entry(dim, irn, icn, e, &i, &j)) continue;
       const double v = std::abs(d[i] * a[e] * d[j]);
       row_max[i] = std::max(row_max[i], v);
       row_max[j] = std::max(row_max[j], v);
@@ -92,8 +100,8 @@ void Ma27ad(int* n, int* nz, const int* irn, const int* icn, int* /*iw*/,
   cols.reserve(*nz);
   int out_of_range = 0;
   for (int e = 0; e < *nz; ++e) {
-    const int i = irn[e] - 1, j = icn[e] - 1;
-    if (i < 0 || i >= dim || j < 0 || j >= dim) {
+    int i, j;
+    if (!Entry(dim, irn, icn, e, &i, &j)) {
       ++out_of_range;
       continue;
     }
@@ -136,8 +144,8 @@ void Ma27bd(int* n, int* nz, const int* irn, const int* icn, double* a, int* la,
   for (int k = 0; k < dim; ++k) position[ikeep[k]] = k;
   std::fill(f.s, f.s + std::int64_t{dim} * dim, 0.0);
   for (int e = 0; e < *nz; ++e) {
-    const int i = irn[e] - 1, j = icn[e] - 1;
-    if (i < 0 || i >= dim || j < 0 || j >= dim) continue;  // AD reported it
+    int i, j;
+    if (!Entry(dim, irn, icn, e, &i, &j)) continue;
     const int p = position[i], q = position[j];
     const double v = d[i] * a[e] * d[j];
     f.s[p + std::int64_t{q} * dim] += v;
