@@ -108,16 +108,21 @@ TEST_CASE("wbc-sim with a bad option exits 2 with an error and the usage", "[sim
   CHECK(child.Err().find("usage") != std::string::npos);
 }
 
-// Answers every state with a MODE_TRACK command holding the measured pose.
+// Answers every state on `lcm` with a MODE_TRACK command holding the
+// measured pose.
 struct Answerer {
-  lcm::LCM* lcm = nullptr;
+  explicit Answerer(lcm::LCM* lcm) : lcm(lcm), names(wbc::sim::test::UrdfJointNames()) {
+    lcm->subscribe("WBC_STATE", &Answerer::OnState, this);
+  }
+
+  lcm::LCM* lcm;
   int64_t states = 0;
   int64_t next_seq = 0;  // the seq the next state must carry
   bool in_order = true;
   bool names_ok = true;
   int64_t last_utime = -1;
   wbc::joint_command_t cmd;
-  std::vector<std::string> names;
+  const std::vector<std::string> names;
 
   void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     wbc::robot_state_t state;
@@ -138,15 +143,27 @@ struct Answerer {
   }
 };
 
+// Handles `lcm`'s messages (calling between() after each wait of up to
+// wait_ms) until the child exits or 20 s have passed, then what is still
+// queued. Returns whether the child exited (~Child kills it otherwise).
+template <class Between>
+bool PumpUntilExit(Child& child, lcm::LCM& lcm, int wait_ms, Between between) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (!child.Poll() && std::chrono::steady_clock::now() < end) {
+    lcm.handleTimeout(wait_ms);
+    between();
+  }
+  while (lcm.handleTimeout(0) > 0) {
+  }
+  return child.Poll();
+}
+
 TEST_CASE("wbc-sim --lockstep runs the right number of steps, answered over LCM",
           "[sim][process]") {
   const std::string url = "udpm://239.255.76.67:7701?ttl=0";
   lcm::LCM lcm(url);
   REQUIRE(lcm.good());
-  Answerer answerer;
-  answerer.lcm = &lcm;
-  answerer.names = wbc::sim::test::UrdfJointNames();
-  lcm.subscribe("WBC_STATE", &Answerer::OnState, &answerer);
+  Answerer answerer(&lcm);
 
   // A generous per-state timeout keeps "no lockstep timeout" independent of
   // machine load; a sim that never sees the answers still hits the 20 s bound.
@@ -154,13 +171,9 @@ TEST_CASE("wbc-sim --lockstep runs the right number of steps, answered over LCM"
                "--lockstep-timeout-ms", "1000", "--model", wbc::sim::test::ScenePath()},
               LogBase("lockstep"));
   REQUIRE(child.started());
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (!child.Poll() && std::chrono::steady_clock::now() < end) lcm.handleTimeout(10);
-  // Drain what is still queued.
-  while (lcm.handleTimeout(0) > 0) {
-  }
+  const bool exited = PumpUntilExit(child, lcm, 10, [] {});
   INFO("stdout: " << child.Out() << "\nstderr: " << child.Err());
-  REQUIRE(child.Poll());  // else it ran past the 20 s bound (killed by ~Child)
+  REQUIRE(exited);
   CHECK(child.exit_code() == 0);
   CHECK(answerer.states == 200);
   CHECK(answerer.in_order);
@@ -178,13 +191,21 @@ TEST_CASE("wbc-sim --lockstep runs the right number of steps, answered over LCM"
 // `delay` of wall time (from the test's main loop), and never state `skip`.
 // Records whether each state arrived after the previous one's ack was sent.
 struct Acker {
-  lcm::LCM* lcm = nullptr;
-  std::chrono::milliseconds delay{2};
-  int64_t skip = -1;
+  Acker(lcm::LCM* lcm, int64_t skip) : lcm(lcm), skip(skip) {
+    lcm->subscribe("WBC_STATE", &Acker::OnState, this);
+  }
+
+  lcm::LCM* lcm;
+  const int64_t skip;
+  const std::chrono::milliseconds delay{2};
   int64_t last_acked = -1;
   int64_t states = 0;
   int64_t early_states = 0;  // arrived before the previous state's ack
-  std::deque<std::pair<std::chrono::steady_clock::time_point, wbc::robot_state_t>> pending;
+  struct Due {
+    std::chrono::steady_clock::time_point at;
+    wbc::state_ack_t ack;
+  };
+  std::deque<Due> pending;
 
   void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     wbc::robot_state_t state;
@@ -193,17 +214,17 @@ struct Acker {
       return;
     ++states;
     if (state.seq > 0 && state.seq - 1 != skip && last_acked != state.seq - 1) ++early_states;
-    pending.emplace_back(std::chrono::steady_clock::now() + delay, state);
+    wbc::state_ack_t ack{};
+    ack.utime = state.utime;
+    ack.state_seq = state.seq;
+    pending.push_back({std::chrono::steady_clock::now() + delay, ack});
   }
   void SendDue() {
-    while (!pending.empty() && pending.front().first <= std::chrono::steady_clock::now()) {
-      const wbc::robot_state_t& state = pending.front().second;
-      if (state.seq != skip) {
-        wbc::state_ack_t ack{};
-        ack.utime = state.utime;
-        ack.state_seq = state.seq;
+    while (!pending.empty() && pending.front().at <= std::chrono::steady_clock::now()) {
+      const wbc::state_ack_t& ack = pending.front().ack;
+      if (ack.state_seq != skip) {
         lcm->publish("WBC_STATE_ACK", &ack);
-        last_acked = state.seq;
+        last_acked = ack.state_seq;
       }
       pending.pop_front();
     }
@@ -215,14 +236,8 @@ TEST_CASE("wbc-sim --lockstep --lockstep-ack waits for each state's acknowledgem
   const std::string url = "udpm://239.255.76.67:7702?ttl=0";
   lcm::LCM lcm(url);
   REQUIRE(lcm.good());
-  Answerer answerer;
-  answerer.lcm = &lcm;
-  answerer.names = wbc::sim::test::UrdfJointNames();
-  Acker acker;
-  acker.lcm = &lcm;
-  acker.skip = 50;
-  lcm.subscribe("WBC_STATE", &Answerer::OnState, &answerer);
-  lcm.subscribe("WBC_STATE", &Acker::OnState, &acker);
+  Answerer answerer(&lcm);
+  Acker acker(&lcm, /*skip=*/50);
 
   // The command comes at once, the acknowledgement 2 ms later: without the
   // wait for it, the next state would come before it. State 50 is never
@@ -231,15 +246,9 @@ TEST_CASE("wbc-sim --lockstep --lockstep-ack waits for each state's acknowledgem
                url, "--lockstep-timeout-ms", "300", "--model", wbc::sim::test::ScenePath()},
               LogBase("lockstep_ack"));
   REQUIRE(child.started());
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (!child.Poll() && std::chrono::steady_clock::now() < end) {
-    lcm.handleTimeout(1);
-    acker.SendDue();
-  }
-  while (lcm.handleTimeout(0) > 0) {
-  }
+  const bool exited = PumpUntilExit(child, lcm, 1, [&] { acker.SendDue(); });
   INFO("stdout: " << child.Out() << "\nstderr: " << child.Err());
-  REQUIRE(child.Poll());
+  REQUIRE(exited);
   CHECK(child.exit_code() == 0);
   CHECK(acker.states == 100);
   CHECK(acker.early_states == 0);
