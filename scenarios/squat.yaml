@@ -117,8 +117,9 @@ comparisons:
   # acts from the reversal at the bottom on: it slows the push back up. The
   # window starts 0.1 s after the bottom, where the lag of the descent has
   # become the overshoot of the reversal, which peaks there (measured: 9.2 mm
-  # with the constraint, 7.9 mm without); from 0.15 s after the bottom on,
-  # the constrained hand stays 2-5 mm further behind.
+  # with the constraint, 7.9 mm without); from 0.15 to 0.75 s after the
+  # bottom the constrained hand stays 2.0-5.6 mm further behind, and in the
+  # last 0.15 s of the way up both lag alike (within 0.5 mm).
   - name: hand_error_leaving_bottom_larger_with_constraint
     metric: peak_abs_task_z_error
     task: left_wrist
