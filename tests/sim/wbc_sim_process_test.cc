@@ -108,6 +108,11 @@ TEST_CASE("wbc-sim with a bad option exits 2 with an error and the usage", "[sim
   CHECK(child.Err().find("usage") != std::string::npos);
 }
 
+bool Decode(const lcm::ReceiveBuffer* rbuf, wbc::robot_state_t* state) {
+  return wbc::lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), state) ==
+         wbc::lcmtypes::DecodeStatus::kOk;
+}
+
 // Answers every state on `lcm` with a MODE_TRACK command holding the
 // measured pose.
 struct Answerer {
@@ -126,9 +131,7 @@ struct Answerer {
 
   void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     wbc::robot_state_t state;
-    if (wbc::lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), &state) !=
-        wbc::lcmtypes::DecodeStatus::kOk)
-      return;
+    if (!Decode(rbuf, &state)) return;
     ++states;
     if (state.seq != next_seq) in_order = false;
     next_seq = state.seq + 1;
@@ -209,9 +212,7 @@ struct Acker {
 
   void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     wbc::robot_state_t state;
-    if (wbc::lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), &state) !=
-        wbc::lcmtypes::DecodeStatus::kOk)
-      return;
+    if (!Decode(rbuf, &state)) return;
     ++states;
     if (state.seq > 0 && state.seq - 1 != skip && last_acked != state.seq - 1) ++early_states;
     wbc::state_ack_t ack{};
