@@ -1,7 +1,7 @@
 # Tests of the wbc LCM types (lcmtypes/).
 
 wbc_add_test(lcmtypes_test
-  SOURCES lcm_roundtrip_test.cc lcm_codec_test.cc lcm_url_test.cc
+  SOURCES lcm_roundtrip_test.cc lcm_codec_test.cc lcm_url_test.cc trajectory_profile_test.cc
   LIBS wbc_lcmtypes
   LABELS lcmtypes)
 

@@ -163,6 +163,8 @@ TEST_CASE("protocol constants have the documented values", "[lcmtypes]") {
   CHECK(wbc::task_reference_t::KIND_ACTIVATION == 3);
   CHECK(wbc::task_reference_t::KIND_GAINS == 4);
   CHECK(wbc::task_reference_t::KIND_TORQUE_LIMIT == 5);
+  CHECK(wbc::task_reference_t::PROFILE_LINEAR == 0);
+  CHECK(wbc::task_reference_t::PROFILE_MINIMUM_JERK == 1);
   CHECK(wbc::controller_status_t::STATUS_SOLVED == 0);
   CHECK(wbc::controller_status_t::STATUS_RELAXED == 1);
   CHECK(wbc::controller_status_t::STATUS_INFEASIBLE == 2);

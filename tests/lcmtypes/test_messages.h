@@ -93,6 +93,7 @@ inline wbc::task_reference_t MakeTaskReference() {
   for (int i = 0; i < 3; ++i) r.position[i] = Sample(11, i);
   for (int i = 0; i < 4; ++i) r.orientation[i] = Sample(12, i);
   r.duration_s = 2.5;
+  r.profile = wbc::task_reference_t::PROFILE_MINIMUM_JERK;
   r.num_joints = 3;
   for (int i = 0; i < r.num_joints; ++i) {
     r.joint_name.push_back(kJointNames[i + 1]);
@@ -201,6 +202,7 @@ inline void RequireEqual(const wbc::task_reference_t& a, const wbc::task_referen
   RequireArrayEqual(a.position, b.position);
   RequireArrayEqual(a.orientation, b.orientation);
   CHECK(a.duration_s == b.duration_s);
+  CHECK(a.profile == b.profile);
   CHECK(a.num_joints == b.num_joints);
   CHECK(a.joint_name == b.joint_name);
   CHECK(a.value == b.value);
