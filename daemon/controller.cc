@@ -140,6 +140,8 @@ void Controller::Tick(const MeasuredState& state, wbc::joint_command_t& command,
       torque_limits_ == nullptr || wrenches_found == torque_limits_->num_contacts();
   for (Motion& motion : motions_) {
     motion.task->SetTarget(motion.trajectory.Pose(t), motion.trajectory.Twist(t));
+    // Read at acceleration level only (the velocity level has no a_ff).
+    motion.task->SetTargetAcceleration(motion.trajectory.Acceleration(t));
   }
   motions_.erase(std::remove_if(motions_.begin(), motions_.end(),
                                 [t](const Motion& m) { return m.trajectory.Finished(t); }),
@@ -252,6 +254,12 @@ std::string Controller::ApplyReference(const wbc::task_reference_t& reference, d
       if (!std::isfinite(reference.duration_s) || reference.duration_s < 0) {
         return "duration_s must be finite and >= 0";
       }
+      TrajectoryProfile profile = TrajectoryProfile::kLinear;
+      if (reference.kind == R::KIND_TRAJECTORY &&
+          !lcmtypes::ProfileFromMessage(reference.profile, &profile)) {
+        return "unknown profile " + std::to_string(reference.profile) +
+               "; profiles are PROFILE_LINEAR (0) and PROFILE_MINIMUM_JERK (1)";
+      }
       Eigen::Isometry3d X_goal = Eigen::Isometry3d::Identity();
       X_goal.translation() = p;
       X_goal.linear() = Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized().toRotationMatrix();
@@ -260,7 +268,7 @@ std::string Controller::ApplyReference(const wbc::task_reference_t& reference, d
       motions_.erase(std::remove_if(motions_.begin(), motions_.end(),
                                     [&](const Motion& m) { return m.task == cartesian; }),
                      motions_.end());
-      motions_.push_back({cartesian, PoseTrajectory(X_start, X_goal, now_s, duration)});
+      motions_.push_back({cartesian, PoseTrajectory(X_start, X_goal, now_s, duration, profile)});
       return "";
     }
     case R::KIND_POSTURE: {

@@ -8,6 +8,7 @@
 #include <mujoco/mujoco.h>
 
 #include "controllers/constraints/torque_limits.h"
+#include "controllers/tasks/cartesian_task.h"
 #include "tests/support/coman.h"
 
 namespace wbc::daemon {
@@ -107,6 +108,29 @@ TEST_CASE("open loop, the model runs at the last command's velocity, not the mea
   CHECK(std::abs(robot.v()[robot.dof_address(knee)] - 0.3) > 1e-3);
 }
 
+TEST_CASE("a minimum-jerk trajectory reaches the task with its twist", "[daemon]") {
+  Fixture f;
+  auto* wrist = dynamic_cast<controllers::CartesianTask*>(
+      f.controller->stack().stack->FindTask("left_wrist"));
+  REQUIRE(wrist != nullptr);
+  f.controller->Tick(f.state, f.command, f.status);
+  wbc::task_reference_t ref = LeftWristDown(f.controller->robot(), 0.01);
+  ref.duration_s = 0.02;
+  ref.profile = wbc::task_reference_t::PROFILE_MINIMUM_JERK;
+  const double z0 = ref.position[2] + 0.01;
+  REQUIRE(f.controller->ApplyReference(ref, 0.0).empty());
+  for (int tick = 1; tick <= 21; ++tick) {
+    f.state.utime = 1000 * tick;
+    f.controller->Tick(f.state, f.command, f.status);
+    const double tau = tick / 20.0;
+    const double s = std::min(1.0, tau * tau * tau * (10 - 15 * tau + 6 * tau * tau));
+    const double ds = tau <= 1.0 ? 30 * tau * tau * (1 - tau) * (1 - tau) / 0.02 : 0.0;
+    INFO("tick " << tick);
+    CHECK(wrist->target().translation().z() == Approx(z0 - 0.01 * s));
+    CHECK(wrist->feedforward()[2] == Approx(-0.01 * ds).margin(1e-12));
+  }
+}
+
 TEST_CASE("command gains: the defaults, then the stack file's overrides in order", "[daemon]") {
   auto robot = test::LoadComan(false);
   const auto& d = robot->description();
@@ -134,6 +158,16 @@ TEST_CASE("bad references are refused with a reason", "[daemon]") {
   ref.task = "left_wrist";
   ref.position[0] = std::nan("");
   CHECK_THAT(f.controller->ApplyReference(ref, 0.0), Catch::Contains("finite"));
+  ref.position[0] = 0.1;
+  ref.kind = wbc::task_reference_t::KIND_TRAJECTORY;
+  ref.duration_s = 1.0;
+  ref.profile = 7;
+  const std::string refused = f.controller->ApplyReference(ref, 0.0);
+  CHECK_THAT(refused, Catch::Contains("unknown profile 7"));
+  CHECK_THAT(refused, Catch::Contains("PROFILE_MINIMUM_JERK (1)"));
+  CHECK(refused.find('\n') == std::string::npos);
+  ref.kind = wbc::task_reference_t::KIND_POSE;  // reads no profile
+  CHECK(f.controller->ApplyReference(ref, 0.0).empty());
   ref.task = "torque_limits";
   ref.kind = wbc::task_reference_t::KIND_TORQUE_LIMIT;
   ref.num_joints = 1;
