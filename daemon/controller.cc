@@ -139,13 +139,12 @@ void Controller::Tick(const MeasuredState& state, wbc::joint_command_t& command,
   const bool wrenches_complete =
       torque_limits_ == nullptr || wrenches_found == torque_limits_->num_contacts();
   for (Motion& motion : motions_) {
-    motion.task->SetTarget(motion.trajectory.Pose(t), motion.trajectory.Twist(t));
+    TrajectorySequence::Target target;
+    if (!motion.sequence.Sample(t, &target)) continue;
+    motion.task->SetTarget(target.X, target.twist);
     // Read at acceleration level only (the velocity level has no a_ff).
-    motion.task->SetTargetAcceleration(motion.trajectory.Acceleration(t));
+    motion.task->SetTargetAcceleration(target.acceleration);
   }
-  motions_.erase(std::remove_if(motions_.begin(), motions_.end(),
-                                [t](const Motion& m) { return m.trajectory.Finished(t); }),
-                 motions_.end());
 
   const controllers::StackResult& result = stack_.stack->Solve(*robot_, stack_.context);
   const bool usable =
@@ -263,12 +262,17 @@ std::string Controller::ApplyReference(const wbc::task_reference_t& reference, d
       Eigen::Isometry3d X_goal = Eigen::Isometry3d::Identity();
       X_goal.translation() = p;
       X_goal.linear() = Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized().toRotationMatrix();
-      const Eigen::Isometry3d X_start = cartesian->has_target() ? cartesian->target() : cartesian->pose();
+      const Eigen::Isometry3d X_held = cartesian->has_target() ? cartesian->target() : cartesian->pose();
       const double duration = reference.kind == R::KIND_POSE ? 0.0 : reference.duration_s;
-      motions_.erase(std::remove_if(motions_.begin(), motions_.end(),
-                                    [&](const Motion& m) { return m.task == cartesian; }),
-                     motions_.end());
-      motions_.push_back({cartesian, PoseTrajectory(X_start, X_goal, now_s, duration, profile)});
+      Motion* motion = nullptr;
+      for (Motion& m : motions_) {
+        if (m.task == cartesian) motion = &m;
+      }
+      if (motion == nullptr) {
+        motions_.push_back({cartesian, TrajectorySequence()});
+        motion = &motions_.back();
+      }
+      motion->sequence.Start(X_goal, duration, profile, now_s, stack_.context.dt_s, X_held);
       return "";
     }
     case R::KIND_POSTURE: {

@@ -23,7 +23,7 @@
 
 #include "controllers/config/stack_loader.h"
 #include "daemon/measured_state.h"
-#include "daemon/pose_trajectory.h"
+#include "daemon/trajectory_sequence.h"
 #include "model/robot_model.h"
 #include "wbc/controller_status_t.hpp"
 #include "wbc/joint_command_t.hpp"
@@ -67,7 +67,10 @@ class Controller {
   void Tick(const MeasuredState& state, wbc::joint_command_t& command,
             wbc::controller_status_t& status);
 
-  // Applies a WBC_REFERENCE message at time now_s (s, the state clock).
+  // Applies a WBC_REFERENCE message at time now_s (s, the state clock: the
+  // time of the latest tick). KIND_POSE and KIND_TRAJECTORY start a segment
+  // of the task's TrajectorySequence (trajectory_sequence.h: a move that
+  // arrives as the task's previous move ends joins it in time and space).
   // Returns an empty string, or one line saying why it was refused.
   std::string ApplyReference(const wbc::task_reference_t& reference, double now_s);
 
@@ -83,9 +86,11 @@ class Controller {
   double dt_s() const { return stack_.context.dt_s; }
 
  private:
+  // One per Cartesian task that has had a pose or trajectory reference
+  // (kept when idle: the hand-over reads the segment before).
   struct Motion {
     controllers::CartesianTask* task;
-    PoseTrajectory trajectory;
+    TrajectorySequence sequence;
   };
   void SizeMessages(wbc::joint_command_t& command, wbc::controller_status_t& status) const;
   void FillStatus(const controllers::StackResult& result, wbc::controller_status_t& status);

@@ -9,8 +9,11 @@
 //   v(t) = (s' / T) (p1 - p0),      w(t) = (s' / T) theta a
 //   a(t) = (s'' / T^2) (p1 - p0),   alpha(t) = (s'' / T^2) theta a
 //
-// with theta a the rotation vector of R1 R0^T (shortest arc); the twist and
-// acceleration are zero outside [t0, t0 + T).
+// with theta a the rotation vector of R1 R0^T (shortest arc). The twist and
+// acceleration are those of the closed interval [t0, t0 + T] (one-sided at
+// its ends: the linear profile's twist is (p1 - p0) / T at t0 + T too) and
+// zero outside it, so a sample at the end time carries the velocity the
+// motion ends with.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -35,12 +38,11 @@ class PoseTrajectory {
   // Pose at t_s (exactly X_start before t0, exactly X_goal from end_s() on).
   Eigen::Isometry3d Pose(double t_s) const;
   // Feed-forward twist [linear; angular] at t_s, m/s and rad/s in the poses'
-  // frame (zero outside [t0, end)).
+  // frame (zero outside [t0, end]).
   Vector6d Twist(double t_s) const;
   // Feed-forward acceleration [linear; angular] at t_s, m/s^2 and rad/s^2
-  // (zero outside [t0, end); the linear profile's is zero everywhere).
+  // (zero outside [t0, end]; the linear profile's is zero everywhere).
   Vector6d Acceleration(double t_s) const;
-  bool Finished(double t_s) const { return t_s >= end_s(); }
 
   double t0_s() const { return t0_s_; }
   double duration_s() const { return duration_s_; }
@@ -50,7 +52,7 @@ class PoseTrajectory {
   const Eigen::Isometry3d& goal() const { return X_goal_; }
 
  private:
-  bool Inside(double t_s) const { return duration_s_ > 0.0 && t_s >= t0_s_ && t_s < end_s(); }
+  bool Inside(double t_s) const { return duration_s_ > 0.0 && t_s >= t0_s_ && t_s <= end_s(); }
 
   Eigen::Isometry3d X_start_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_goal_ = Eigen::Isometry3d::Identity();

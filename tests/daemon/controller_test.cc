@@ -108,6 +108,44 @@ TEST_CASE("open loop, the model runs at the last command's velocity, not the mea
   CHECK(std::abs(robot.v()[robot.dof_address(knee)] - 0.3) > 1e-3);
 }
 
+TEST_CASE("consecutive trajectories hand over with no zero-velocity tick", "[daemon]") {
+  // The squat's down-then-up, shortened to 30 ms each way: the second
+  // reference is applied at the tick the first ends, as wbcd handles
+  // wbc-scenario's next step (lockstep: before the next state).
+  Fixture f;
+  auto* wrist = dynamic_cast<controllers::CartesianTask*>(
+      f.controller->stack().stack->FindTask("left_wrist"));
+  REQUIRE(wrist != nullptr);
+  const model::RobotModel& robot = f.controller->robot();
+  f.state.utime = 1000000;  // 1 s
+  f.controller->Tick(f.state, f.command, f.status);
+  wbc::task_reference_t down = LeftWristDown(robot, 0.01);
+  down.duration_s = 0.03;
+  const double z0 = down.position[2] + 0.01;
+  REQUIRE(f.controller->ApplyReference(down, f.state.utime * 1e-6).empty());
+  wbc::task_reference_t up = down;
+  up.position[2] = z0;
+  std::vector<double> vz, z;
+  for (int tick = 1; tick <= 62; ++tick) {
+    f.state.utime += 1000;
+    f.state.seq = tick;
+    f.controller->Tick(f.state, f.command, f.status);
+    INFO("tick " << tick << ": " << f.status.fault);
+    REQUIRE(f.command.mode == wbc::joint_command_t::MODE_TRACK);
+    vz.push_back(wrist->feedforward()[2]);  // the twist this tick used
+    z.push_back(wrist->target().translation().z());
+    if (tick == 30) REQUIRE(f.controller->ApplyReference(up, f.state.utime * 1e-6).empty());
+  }
+  const double v = 0.01 / 0.03;
+  for (int k = 0; k < 30; ++k) CHECK(vz[k] == Approx(-v));  // ticks 1..30, the end's too
+  for (int k = 30; k < 60; ++k) CHECK(vz[k] == Approx(v));  // straight on, no zero tick
+  CHECK(vz[60] == 0.0);  // the tick after the end of the way up holds
+  CHECK(vz[61] == 0.0);
+  CHECK(z[29] == Approx(z0 - 0.01));  // the bottom at tick 30
+  for (std::size_t k = 1; k < z.size(); ++k) CHECK(std::abs(z[k] - z[k - 1]) <= v * 0.001 + 1e-9);
+  CHECK(z.back() == Approx(z0));
+}
+
 TEST_CASE("a minimum-jerk trajectory reaches the task with its twist", "[daemon]") {
   Fixture f;
   auto* wrist = dynamic_cast<controllers::CartesianTask*>(

@@ -48,13 +48,13 @@ TEST_CASE("a linear pose trajectory is a straight line whose twist is its deriva
     CHECK((trajectory.Twist(t) - TwistByDifferences(trajectory, t, 1e-6)).norm() < 1e-6);
     CHECK(trajectory.Acceleration(t).isZero());
   }
+  // The closed interval: at both ends the twist is the constant rate.
   const PoseTrajectory::Vector6d rate = trajectory.Twist(2.75);
   CHECK(rate.head<3>().isApprox((e.goal.translation() - e.start.translation()) / 1.5));
   CHECK(trajectory.Twist(2.0) == rate);
-  CHECK(trajectory.Finished(3.5));
-  CHECK_FALSE(trajectory.Finished(3.4));
+  CHECK(trajectory.Twist(3.5) == rate);
   CHECK(trajectory.Twist(1.0).isZero());
-  CHECK(trajectory.Twist(3.5).isZero());
+  CHECK(trajectory.Twist(3.5 + 1e-9).isZero());
   CHECK(trajectory.Twist(4.0).isZero());
 }
 
