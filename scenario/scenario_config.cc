@@ -164,6 +164,13 @@ void ParseQuaternion(const Node& n, double* q) {
     n.Fail("expected a unit quaternion w x y z, its norm is " + std::to_string(norm));
 }
 
+lcmtypes::TrajectoryProfile ParseProfile(const Node& n) {
+  const std::string p = n.String();
+  for (auto k : {lcmtypes::TrajectoryProfile::kLinear, lcmtypes::TrajectoryProfile::kMinimumJerk})
+    if (p == lcmtypes::ProfileName(k)) return k;
+  n.Fail("unknown profile '" + p + "'; profiles are: linear, minimum_jerk");
+}
+
 Step ParseStep(const Node& n) {
   Step s;
   s.key = n.key();
@@ -196,16 +203,17 @@ Step ParseStep(const Node& n) {
     if (s.min_s > s.duration_s) b.Get("min_s").Fail("must be <= max_s");
   } else if (kind == "move") {
     s.kind = StepKind::kMove;
-    b.AllowKeys({"tasks", "offset", "duration_s", "wait"});
+    b.AllowKeys({"tasks", "offset", "duration_s", "wait", "profile"});
     s.tasks = b.Get("tasks").Strings();
     if (s.tasks.empty()) b.Get("tasks").Fail("expected at least one task");
     b.Get("offset").Vector(s.offset, 3);
     s.duration_s = b.Get("duration_s").Positive();
     if (b.Has("wait")) s.wait = b.Get("wait").Bool();
+    if (b.Has("profile")) s.profile = ParseProfile(b.Get("profile"));
   } else if (kind == "move_to" || kind == "set_pose") {
     s.kind = kind == "move_to" ? StepKind::kMoveTo : StepKind::kSetPose;
     if (s.kind == StepKind::kMoveTo)
-      b.AllowKeys({"task", "position", "orientation", "duration_s", "wait"});
+      b.AllowKeys({"task", "position", "orientation", "duration_s", "wait", "profile"});
     else
       b.AllowKeys({"task", "position", "orientation"});
     s.tasks = {b.Get("task").String()};
@@ -217,6 +225,7 @@ Step ParseStep(const Node& n) {
     if (s.kind == StepKind::kMoveTo) {
       s.duration_s = b.Get("duration_s").Positive();
       if (b.Has("wait")) s.wait = b.Get("wait").Bool();
+      if (b.Has("profile")) s.profile = ParseProfile(b.Get("profile"));
     }
   } else if (kind == "activate") {
     s.kind = StepKind::kActivate;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "model/robot_description.h"
+#include "lcmtypes/trajectory_profile.h"
 
 namespace wbc::scenario {
 
@@ -55,6 +56,9 @@ struct Step {
   double min_s = 0.0;       // settle: minimum time, >= 0
   double speed_tol = 0.0;   // settle: rad/s (joints) and m/s (base), > 0
   bool wait = true;         // move, move_to: block until the move is over
+  // move, move_to: the time scaling of the trajectory (`profile: linear |
+  // minimum_jerk`, task_reference_t.profile).
+  lcmtypes::TrajectoryProfile profile = lcmtypes::TrajectoryProfile::kLinear;
   // move: the tasks that move by `offset`; others: tasks[0] is the task or
   // constraint named by the step.
   std::vector<std::string> tasks;

@@ -1,6 +1,5 @@
 #include "scenario/scenario_player.h"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -21,6 +20,7 @@ wbc::task_reference_t Blank(const std::string& task, int8_t kind) {
   m.orientation[0] = 1.0;
   m.orientation[1] = m.orientation[2] = m.orientation[3] = 0.0;
   m.duration_s = 0.0;
+  m.profile = wbc::task_reference_t::PROFILE_LINEAR;
   m.num_joints = 0;
   m.active = false;
   m.lambda = 0.0;
@@ -43,8 +43,8 @@ Eigen::Vector3d ScenarioPlayer::ReferencePosition(int task, double t_s) const {
   const TaskReference& r = refs_.at(static_cast<std::size_t>(task));
   if (!r.valid) return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   if (r.duration_s <= 0.0) return r.target;
-  const double a = std::clamp((t_s - r.t0_s) / r.duration_s, 0.0, 1.0);
-  return r.start + a * (r.target - r.start);
+  const double s = lcmtypes::SampleProfile(r.profile, (t_s - r.t0_s) / r.duration_s).s;
+  return r.start + s * (r.target - r.start);
 }
 
 void ScenarioPlayer::SetTarget(int task, const Observation& obs, const Eigen::Vector3d* absolute,
@@ -53,7 +53,15 @@ void ScenarioPlayer::SetTarget(int task, const Observation& obs, const Eigen::Ve
                                int8_t kind) {
   TaskReference& r = refs_[static_cast<std::size_t>(task)];
   const Eigen::Isometry3d& measured = obs.task_pose[static_cast<std::size_t>(task)];
-  const Eigen::Vector3d current = r.valid ? ReferencePosition(task, obs.t_s) : measured.translation();
+  // The daemon's hand-over: this tick is the first at or after the end of
+  // the task's latest move.
+  const double end_s = r.t0_s + r.duration_s;
+  const bool handover = r.valid && kind == wbc::task_reference_t::KIND_TRAJECTORY &&
+                        r.duration_s > 0.0 && duration_s > 0.0 &&
+                        end_s <= obs.t_s + kTimeEps && end_s > previous_t_s_ + kTimeEps;
+  const Eigen::Vector3d current = handover  ? r.target
+                                  : r.valid ? ReferencePosition(task, obs.t_s)
+                                            : measured.translation();
   Eigen::Quaterniond orientation = r.valid ? r.orientation : Eigen::Quaterniond(measured.linear());
   if (step.has_orientation)
     orientation = Eigen::Quaterniond(step.orientation[0], step.orientation[1],
@@ -62,11 +70,12 @@ void ScenarioPlayer::SetTarget(int task, const Observation& obs, const Eigen::Ve
   r.valid = true;
   r.target = absolute ? *absolute : current + *offset;
   // A pose is set at once (duration 0); a trajectory starts where the
-  // reference is now.
+  // reference is now (at a hand-over: where the previous move ended).
   r.start = kind == wbc::task_reference_t::KIND_POSE ? r.target : current;
   r.orientation = orientation;
-  r.t0_s = obs.t_s;
+  r.t0_s = handover ? end_s : obs.t_s;
   r.duration_s = duration_s;
+  r.profile = step.profile;
   wbc::task_reference_t m = Blank(tasks_[static_cast<std::size_t>(task)].task, kind);
   for (int i = 0; i < 3; ++i) m.position[i] = r.target[i];
   m.orientation[0] = orientation.w();
@@ -74,6 +83,7 @@ void ScenarioPlayer::SetTarget(int task, const Observation& obs, const Eigen::Ve
   m.orientation[2] = orientation.y();
   m.orientation[3] = orientation.z();
   m.duration_s = duration_s;
+  m.profile = lcmtypes::ProfileToMessage(step.profile);
   out->push_back(m);
 }
 
@@ -162,6 +172,7 @@ bool ScenarioPlayer::Advance(const Observation& obs, std::vector<wbc::task_refer
     started_ = false;
     ++next_;
   }
+  previous_t_s_ = obs.t_s;
   return done();
 }
 

@@ -7,13 +7,18 @@
 // publishes what Advance() returns.
 //
 // Reference of a tracked task after a move started at t0 from p0 to p1 over
-// T seconds: p(t) = p0 + clamp((t - t0) / T, 0, 1) (p1 - p0). A move starts
-// from the current reference, or from the measured pose when the task has
-// had none (the daemon starts "from the current target"; before the first
-// reference that is the pose it holds, which the measured pose
-// approximates). Orientation: the step's, or the current reference's, or
-// the measured one.
+// T seconds with the step's profile: p(t) = p0 + s(clamp((t - t0) / T, 0, 1))
+// (p1 - p0), s from lcmtypes/trajectory_profile.h, the function the daemon
+// uses. A move starts now from the current reference, or from the measured
+// pose when the task has had none (the daemon starts "from the current
+// target"; before the first reference that is the pose it holds, which the
+// measured pose approximates). As in the daemon's hand-over
+// (daemon/trajectory_sequence.h), a move that follows a move of the task
+// which ended after the previous tick and by this one starts at that move's
+// end time from its target. Orientation: the step's, or the current
+// reference's, or the measured one.
 
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -69,6 +74,7 @@ class ScenarioPlayer {
     Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
     double t0_s = 0.0;
     double duration_s = 0.0;
+    lcmtypes::TrajectoryProfile profile = lcmtypes::TrajectoryProfile::kLinear;
   };
   void Start(const Step& step, const Observation& obs, std::vector<wbc::task_reference_t>* out);
   bool Completed(const Step& step, const Observation& obs) const;
@@ -84,6 +90,8 @@ class ScenarioPlayer {
   int next_ = 0;
   bool started_ = false;  // steps_[next_] has started
   double step_t0_s_ = 0.0;
+  // t_s of the previous Advance (the tick before the current one).
+  double previous_t_s_ = -std::numeric_limits<double>::infinity();
 };
 
 }  // namespace wbc::scenario

@@ -100,7 +100,45 @@ TEST_CASE("a minimal scenario parses with defaults") {
   CHECK(c.tracked_tasks[0].base_frame == "world");
 }
 
+TEST_CASE("moves take a profile, linear by default") {
+  ScenarioConfig c = ParseScenario(
+      Minimal("{move: {tasks: [left_wrist], offset: [0, 0, -0.1], duration_s: 1, "
+              "profile: minimum_jerk}}\n"
+              "      - {move: {tasks: [left_wrist], offset: [0, 0, 0.1], duration_s: 1, "
+              "profile: linear}}\n"
+              "      - {move_to: {task: left_wrist, position: [0, 0, 1], duration_s: 1, "
+              "profile: minimum_jerk}}\n"
+              "      - {move: {tasks: [left_wrist], offset: [0, 0, 0.1], duration_s: 1}}"),
+      "f.yaml");
+  const auto& steps = c.runs[0].steps;
+  REQUIRE(steps.size() == 4);
+  CHECK(steps[0].profile == lcmtypes::TrajectoryProfile::kMinimumJerk);
+  CHECK(steps[1].profile == lcmtypes::TrajectoryProfile::kLinear);
+  CHECK(steps[2].kind == StepKind::kMoveTo);
+  CHECK(steps[2].profile == lcmtypes::TrajectoryProfile::kMinimumJerk);
+  CHECK(steps[3].profile == lcmtypes::TrajectoryProfile::kLinear);
+}
+
 TEST_CASE("errors name the file, the line and the key") {
+  SECTION("unknown profile") {
+    const std::string e = ErrorOf([] {
+      ParseScenario(Minimal("{wait: 1}\n      - move:\n          tasks: [left_wrist]\n"
+                            "          offset: [0, 0, 1]\n          duration_s: 1\n"
+                            "          profile: cubic"),
+                    "f.yaml");
+    });
+    CHECK_THAT(e, Catch::Contains("f.yaml:14"));
+    CHECK_THAT(e, Catch::Contains("runs[0].steps[1].move.profile"));
+    CHECK_THAT(e, Catch::Contains("unknown profile 'cubic'; profiles are: linear, minimum_jerk"));
+  }
+  SECTION("a profile on a step that is no move") {
+    const std::string e = ErrorOf([] {
+      ParseScenario(Minimal("{set_pose: {task: left_wrist, position: [0, 0, 1], profile: linear}}"),
+                    "f.yaml");
+    });
+    CHECK_THAT(e, Catch::Contains("runs[0].steps[0].set_pose.profile"));
+    CHECK_THAT(e, Catch::Contains("unknown key"));
+  }
   SECTION("unknown top-level key") {
     const std::string e = ErrorOf([] { ParseScenario(Minimal("{wait: 1}", "colour: red\n"), "f.yaml"); });
     CHECK_THAT(e, Catch::Contains("f.yaml:10"));

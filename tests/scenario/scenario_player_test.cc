@@ -102,6 +102,53 @@ TEST_CASE("moves go down from the measured pose and back up from the reference")
   CHECK(p.ReferencePosition(1, 1.1).x() == Approx(0.2));
 }
 
+TEST_CASE("a move's profile reaches its message and shapes the runner's reference") {
+  Step jerk = Move({"left"}, -0.1, 1.0, "");
+  jerk.profile = lcmtypes::TrajectoryProfile::kMinimumJerk;
+  ScenarioPlayer p(Tasks(), {jerk, Move({"right"}, -0.1, 1.0, "")});
+  std::vector<Ref> out;
+  p.Advance(Obs(0.0), &out);
+  REQUIRE(out.size() == 1);
+  CHECK(out[0].profile == Ref::PROFILE_MINIMUM_JERK);
+  // s(1/4) = 10/64 - 15/256 + 6/1024; s(1/2) = 1/2; at rest at both ends.
+  CHECK(p.ReferencePosition(0, 0.25).z() == Approx(0.8 - 0.1 * 0.103515625));
+  CHECK(p.ReferencePosition(0, 0.5).z() == Approx(0.75));
+  CHECK(p.ReferencePosition(0, 1.0).z() == Approx(0.7));
+  CHECK(p.ReferencePosition(0, 0.001).z() == Approx(0.8).margin(1e-7));
+  out.clear();
+  p.Advance(Obs(1.0), &out);  // the next move: linear by default
+  REQUIRE(out.size() == 1);
+  CHECK(out[0].profile == Ref::PROFILE_LINEAR);
+  CHECK(p.ReferencePosition(1, 1.25).z() == Approx(0.7 - 0.025));
+}
+
+TEST_CASE("a move following a move that just ended starts at its end, as the daemon's does") {
+  // 19.5 ms moves on 1 ms ticks: the first ends between ticks 19 and 20,
+  // the second is sent at tick 20 and, like the daemon's hand-over, starts
+  // at 19.5 ms from the first one's target. After a wait it starts now.
+  Step wait;
+  wait.kind = StepKind::kWait;
+  wait.duration_s = 0.01;
+  ScenarioPlayer p(Tasks(), {Move({"left"}, -0.01, 0.0195, "a"), Move({"left"}, 0.005, 0.0195, "b"),
+                             wait, Move({"left"}, -0.005, 0.02, "c")});
+  const auto sent = Play(&p, 0.001, 1.0);
+  REQUIRE(sent.size() == 3);
+  CHECK(sent[1].first == Approx(0.020));
+  CHECK(sent[1].second.position[2] == Approx(0.8 - 0.005));
+  CHECK(p.marks().at("b") == Approx(0.020));
+  CHECK(p.marks().at("c") == Approx(0.050));
+  CHECK(p.ReferencePosition(0, 0.050).z() == Approx(0.795));
+  CHECK(p.ReferencePosition(0, 0.060).z() == Approx(0.795 - 0.0025));  // c began at 50 ms
+
+  ScenarioPlayer q(Tasks(), {Move({"left"}, -0.01, 0.0195, ""), Move({"left"}, 0.005, 0.0195, "")});
+  std::vector<Ref> out;
+  for (int i = 0; i <= 20; ++i) q.Advance(Obs(i * 0.001), &out);
+  REQUIRE(out.size() == 2);
+  // At tick 20 the second move is 0.5 ms along: 0.5 / 19.5 of its 5 mm.
+  CHECK(q.ReferencePosition(0, 0.020).z() == Approx(0.79 + 0.005 * 0.5 / 19.5));
+  CHECK(q.ReferencePosition(0, 0.039).z() == Approx(0.795));
+}
+
 TEST_CASE("no reference before the first move") {
   ScenarioPlayer p(Tasks(), {Move({"left"}, -0.1, 1.0, "")});
   CHECK(std::isnan(p.ReferencePosition(0, 0.0).z()));
