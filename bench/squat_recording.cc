@@ -58,10 +58,9 @@ SquatRecording RecordSquat(const ComanFiles& files, const std::string& stack_pat
   auto robot = std::make_unique<model::RobotModel>(
       model::LoadRobotDescription(files.urdf, files.srdf), files.mjcf);
   controllers::LoadedStack stack = controllers::LoadStack(stack_path, *robot);
-  const daemon::CommandGains gains = daemon::CommandGainsFor(*robot, stack.command_gains);
   sim::SimScene scene(files.scene_mjcf, robot->joint_names());
   sim::JointServo servo(&scene, sim::kDefaultServoSubsteps);
-  daemon::Controller controller(std::move(robot), std::move(stack), gains);
+  daemon::Controller controller(std::move(robot), std::move(stack));
   scene.ResetToHome();
 
   wbc::robot_state_t msg{};

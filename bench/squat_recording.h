@@ -41,7 +41,7 @@ struct ComanFiles {
 };
 
 // Runs the closed loop for num_ticks (> 0) ticks with `stack_path` and the
-// daemon's DefaultCommandGains, and records it. The PD law and torque
+// stack's servo gains, and records it. The PD law and torque
 // saturation are the ones wbc-sim applies (sim/pd_law.h).
 // Throws std::runtime_error if a state does not decode or a reference is
 // refused (the files do not match each other), and whatever loading the

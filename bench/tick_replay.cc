@@ -19,8 +19,7 @@ std::unique_ptr<daemon::Controller> MakeController(const ComanFiles& files,
   auto robot = std::make_unique<model::RobotModel>(
       model::LoadRobotDescription(files.urdf, files.srdf), files.mjcf);
   controllers::LoadedStack stack = controllers::LoadStack(stack_path, *robot);
-  const daemon::CommandGains gains = daemon::DefaultCommandGains(*robot);
-  return std::make_unique<daemon::Controller>(std::move(robot), std::move(stack), gains);
+  return std::make_unique<daemon::Controller>(std::move(robot), std::move(stack));
 }
 
 }  // namespace

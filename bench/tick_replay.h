@@ -22,7 +22,7 @@ struct ReplayResult {
 };
 
 // Builds a Controller for the stack file at stack_path (its back_end must be
-// `back_end`) with DefaultCommandGains and replays the first num_ticks
+// `back_end`) with the stack's servo gains and replays the first num_ticks
 // (1..states.size()) states of `recording`, applying each reference before
 // the tick it was recorded at. The command and status messages are sized by
 // a throwaway controller first, so the timed first tick does not size them.

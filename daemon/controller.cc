@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
-#include "controllers/constraints/torque_limits.h"
 #include "controllers/tasks/cartesian_task.h"
 #include "controllers/tasks/postural_task.h"
 
@@ -27,39 +27,67 @@ bool UsableSolution(controllers::StackStatus status) {
          status == controllers::StackStatus::kRelaxed;
 }
 
+// A torque row binds when its predicted torque is this close to its bound.
+constexpr double kBindingTolerance_Nm = 1e-4;
+// A constraint's row or bound binds when this close, relative to max(1, |bound|).
+constexpr double kBindingTolerance = 1e-6;
+
+int8_t ToLcmRow(controllers::TorqueRowState state) {
+  using S = wbc::controller_status_t;
+  switch (state) {
+    case controllers::TorqueRowState::kFree: return S::TORQUE_ROW_FREE;
+    case controllers::TorqueRowState::kLower: return S::TORQUE_ROW_LOWER;
+    case controllers::TorqueRowState::kUpper: return S::TORQUE_ROW_UPPER;
+    case controllers::TorqueRowState::kRelaxed: return S::TORQUE_ROW_RELAXED;
+  }
+  return S::TORQUE_ROW_FREE;
+}
+
+bool AtBound(double value, double bound) {
+  return std::isfinite(bound) && std::abs(value - bound) <= kBindingTolerance * std::max(1.0, std::abs(bound));
+}
+
+// Rows and bounds of `c` at a bound in x. No allocation.
+int CountBinding(const controllers::Constraint& c, const Eigen::VectorXd& x) {
+  int count = 0;
+  for (Eigen::Index i = 0; i < c.C().rows(); ++i) {
+    const double y = c.C().row(i).dot(x);
+    count += AtBound(y, c.l()[i]) || AtBound(y, c.u()[i]);
+  }
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    count += AtBound(x[i], c.lb()[i]) || AtBound(x[i], c.ub()[i]);
+  }
+  return count;
+}
+
+// Norm of the error of the rows the task controls (its indices), 0 when off.
+double ControlledError(const controllers::Task& task) {
+  if (!task.config().active) return 0.0;
+  if (task.config().indices.empty()) return task.error().norm();
+  double sum = 0.0;
+  for (const int i : task.config().indices) sum += task.error()[i] * task.error()[i];
+  return std::sqrt(sum);
+}
+
+// One line on the first joint with a torque fault, into `fault` (its
+// capacity reserved: no allocation).
+void AppendTorqueFault(const std::string& joint, int8_t fault, double predicted, double measured,
+                       double lo, double hi, std::string& out) {
+  char line[200];
+  if (fault & wbc::controller_status_t::TORQUE_FAULT_PREDICTED) {
+    std::snprintf(line, sizeof(line), "torque: %s predicted %.2f N m outside its limits [%.2f, %.2f]",
+                  joint.c_str(), predicted, lo, hi);
+  } else {
+    std::snprintf(line, sizeof(line), "torque: %s measured %.2f N m outside its limits [%.2f, %.2f]",
+                  joint.c_str(), measured, lo, hi);
+  }
+  out.assign(line);
+}
+
 }  // namespace
 
-CommandGains DefaultCommandGains(const model::RobotModel& robot) {
-  CommandGains gains{Eigen::VectorXd(robot.num_joints()), Eigen::VectorXd(robot.num_joints())};
-  for (int j = 0; j < robot.num_joints(); ++j) {
-    const double effort = robot.description().joints[j].limits.effort;
-    gains.kp[j] = 20.0 * effort;
-    gains.kd[j] = 0.2 * effort;
-  }
-  return gains;
-}
-
-CommandGains CommandGainsFor(const model::RobotModel& robot,
-                             const std::vector<controllers::CommandGain>& overrides) {
-  CommandGains gains = DefaultCommandGains(robot);
-  const auto& description = robot.description();
-  for (const controllers::CommandGain& g : overrides) {
-    const auto group = description.groups.find(g.joint_or_group);
-    const std::vector<std::string> joints =
-        group != description.groups.end() ? group->second
-                                          : std::vector<std::string>{g.joint_or_group};
-    for (const std::string& joint : joints) {
-      const int j = description.JointIndex(joint);
-      gains.kp[j] = g.kp;
-      gains.kd[j] = g.kd;
-    }
-  }
-  return gains;
-}
-
-Controller::Controller(std::unique_ptr<model::RobotModel> robot, controllers::LoadedStack stack,
-                       CommandGains gains)
-    : robot_(std::move(robot)), stack_(std::move(stack)), gains_(std::move(gains)) {
+Controller::Controller(std::unique_ptr<model::RobotModel> robot, controllers::LoadedStack stack)
+    : robot_(std::move(robot)), stack_(std::move(stack)) {
   for (const auto& constraint : stack_.stack->constraints()) {
     if (auto* limits = dynamic_cast<controllers::TorqueLimits*>(constraint.get())) {
       torque_limits_ = limits;
@@ -71,6 +99,7 @@ Controller::Controller(std::unique_ptr<model::RobotModel> robot, controllers::Lo
   v_d_ = Eigen::VectorXd::Zero(robot_->nv());
   q_ref_ = Eigen::VectorXd::Zero(robot_->num_joints());
   tau_predicted_ = Eigen::VectorXd::Zero(robot_->num_joints());
+  row_states_.resize(robot_->num_joints());
   motions_.reserve(16);
 }
 
@@ -88,8 +117,8 @@ void Controller::SizeMessages(wbc::joint_command_t& command,
     command.q_ref.assign(n, 0.0);
     command.qd_ref.assign(n, 0.0);
     command.tau_ff.assign(n, 0.0);
-    command.kp.assign(gains_.kp.data(), gains_.kp.data() + n);
-    command.kd.assign(gains_.kd.data(), gains_.kd.data() + n);
+    command.kp.assign(stack_.servo.kp.data(), stack_.servo.kp.data() + n);
+    command.kd.assign(stack_.servo.kd.data(), stack_.servo.kd.data() + n);
   }
   const int levels = stack_.stack->num_levels();
   if (static_cast<int>(status.level_status.size()) != levels || status.num_levels != levels ||
@@ -102,8 +131,16 @@ void Controller::SizeMessages(wbc::joint_command_t& command,
     status.num_joints = n;
     status.joint_name = robot_->joint_names();
     status.tau_predicted.assign(n, 0.0);
+    status.tau_limit_min.assign(n, 0.0);
+    status.tau_limit_max.assign(n, 0.0);
     status.tau_min.assign(n, 0.0);
     status.tau_max.assign(n, 0.0);
+    status.torque_row.assign(n, wbc::controller_status_t::TORQUE_ROW_OFF);
+    status.torque_fault.assign(n, 0);
+    status.constraint_name = stack_.constraint_names;
+    status.num_constraints = static_cast<int32_t>(status.constraint_name.size());
+    status.constraint_enabled.assign(status.num_constraints, false);
+    status.constraint_binding.assign(status.num_constraints, 0);
     status.task_name.clear();
     for (const auto& level : stack_.stack->levels()) {
       for (const auto& task : level) status.task_name.push_back(task->name());
@@ -129,6 +166,7 @@ void Controller::Tick(const MeasuredState& state, wbc::joint_command_t& command,
   robot_->Update(q_model_, open_loop ? v_d_ : state.v);
   int wrenches_found = 0;
   if (torque_limits_ != nullptr) {
+    torque_limits_->SetMeasuredJointState(state.q, state.v, state.tau);
     for (const MeasuredWrench& w : state.wrenches) {
       const int c = torque_limits_->ContactIndex(w.frame);
       if (c < 0) continue;
@@ -186,7 +224,7 @@ void Controller::Tick(const MeasuredState& state, wbc::joint_command_t& command,
   } else if (!usable) {
     status.fault = std::string("stack ") + controllers::ToString(result.status) + ": holding";
   }
-  FillStatus(result, status);
+  FillStatus(state, result, status);
   status.tick_time_us =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
 }
@@ -198,7 +236,7 @@ void Controller::PredictTorques() {
   torque_limits_->PredictedTorques(x_, tau_predicted_);
 }
 
-void Controller::FillStatus(const controllers::StackResult& result,
+void Controller::FillStatus(const MeasuredState& state, const controllers::StackResult& result,
                             wbc::controller_status_t& status) {
   for (int k = 0; k < status.num_levels && k < static_cast<int>(result.levels.size()); ++k) {
     status.level_time_us[k] = result.levels[k].time_us;
@@ -211,16 +249,62 @@ void Controller::FillStatus(const controllers::StackResult& result,
       if (s == wbc::controller_status_t::STATUS_SOLVED) s = wbc::controller_status_t::STATUS_RELAXED;
     }
   }
-  if (torque_limits_ != nullptr) {
-    for (int j = 0; j < status.num_joints; ++j) {
-      status.tau_predicted[j] = tau_predicted_[j];
-      status.tau_min[j] = torque_limits_->tau_min()[j];
-      status.tau_max[j] = torque_limits_->tau_max()[j];
-    }
-  }
+  if (torque_limits_ != nullptr) FillTorqueStatus(state, status);
+  FillConstraintStatus(result, status);
   int i = 0;
   for (const auto& level : stack_.stack->levels()) {
-    for (const auto& task : level) status.task_error[i++] = task->error().norm();
+    for (const auto& task : level) status.task_error[i++] = ControlledError(*task);
+  }
+}
+
+void Controller::FillTorqueStatus(const MeasuredState& state, wbc::controller_status_t& status) {
+  using S = wbc::controller_status_t;
+  const controllers::TorqueLimits& limits = *torque_limits_;
+  const bool active = limits.active();
+  if (active) limits.RowStates(x_, kBindingTolerance_Nm, row_states_);
+  const double tolerance = limits.config().measured_tolerance_Nm;
+  int faults = 0;
+  for (int j = 0; j < status.num_joints; ++j) {
+    const double lo = limits.tau_min()[j], hi = limits.tau_max()[j];
+    status.tau_predicted[j] = tau_predicted_[j];
+    status.tau_limit_min[j] = lo;
+    status.tau_limit_max[j] = hi;
+    status.tau_min[j] = active ? limits.bound_min()[j] : lo;
+    status.tau_max[j] = active ? limits.bound_max()[j] : hi;
+    status.torque_row[j] = active ? ToLcmRow(row_states_[j]) : S::TORQUE_ROW_OFF;
+    int8_t fault = 0;
+    // A hold command does not follow the prediction: only a tracking one is judged.
+    if (status.mode == wbc::joint_command_t::MODE_TRACK &&
+        (tau_predicted_[j] > hi + kBindingTolerance_Nm || tau_predicted_[j] < lo - kBindingTolerance_Nm)) {
+      fault |= S::TORQUE_FAULT_PREDICTED;
+    }
+    if (state.tau[j] > hi + tolerance || state.tau[j] < lo - tolerance) fault |= S::TORQUE_FAULT_MEASURED;
+    status.torque_fault[j] = fault;
+    if (fault != 0 && faults++ == 0 && status.fault.empty()) {
+      AppendTorqueFault(status.joint_name[j], fault, tau_predicted_[j], state.tau[j], lo, hi,
+                        status.fault);
+    }
+  }
+  if (!status.fault.empty() || !active) return;
+  for (int j = 0; j < status.num_joints; ++j) {
+    if (row_states_[j] != controllers::TorqueRowState::kRelaxed) continue;
+    char line[200];
+    std::snprintf(line, sizeof(line),
+                  "torque: %s cannot hold its posture within [%.2f, %.2f] N m (static %.2f): row relaxed",
+                  status.joint_name[j].c_str(), limits.tau_min()[j] * limits.sigma(),
+                  limits.tau_max()[j] * limits.sigma(), limits.static_torque()[j]);
+    status.fault.assign(line);
+    return;
+  }
+}
+
+void Controller::FillConstraintStatus(const controllers::StackResult& result,
+                                      wbc::controller_status_t& status) const {
+  const auto& constraints = stack_.stack->constraints();
+  for (int k = 0; k < status.num_constraints && k < static_cast<int>(constraints.size()); ++k) {
+    const controllers::Constraint& c = *constraints[k];
+    status.constraint_enabled[k] = c.active();
+    status.constraint_binding[k] = c.active() ? CountBinding(c, result.x) : 0;
   }
 }
 

@@ -28,38 +28,22 @@
 #include "wbc/controller_status_t.hpp"
 #include "wbc/joint_command_t.hpp"
 #include "wbc/task_reference_t.hpp"
+#include "controllers/constraints/torque_limits.h"
 
 namespace wbc::controllers {
 class CartesianTask;
-class TorqueLimits;
 }  // namespace wbc::controllers
 
 namespace wbc::daemon {
 
-// Gains sent with every command (per joint, URDF order). The command's
-// tau_ff is zero: as in the paper, the joints are position controlled and
-// the torque constraint shapes the motion they track. (A feed-forward of the
+// The command carries the stack's servo gains (LoadedStack::servo) and a
+// zero tau_ff: as in the paper, the joints are position controlled and the
+// torque constraint shapes the motion they track. (A feed-forward of the
 // model torques at the measured velocities and wrenches closes a loop
 // through the contact sensors that made the standing robot shake.)
-struct CommandGains {
-  Eigen::VectorXd kp;  // Nm/rad
-  Eigen::VectorXd kd;  // Nm s/rad
-};
-
-// kp = 20 Nm/rad and kd = 0.2 Nm s/rad per Nm of the joint's effort limit:
-// 1000 / 10 on COMAN's 50 Nm joints (its XBot gains), 100 / 1 on its 5 Nm
-// forearm and wrist joints.
-CommandGains DefaultCommandGains(const model::RobotModel& robot);
-
-// The defaults with a stack file's command_gains applied in order (a joint
-// or every joint of an SRDF group; the loader checked the names).
-CommandGains CommandGainsFor(const model::RobotModel& robot,
-                             const std::vector<controllers::CommandGain>& overrides);
-
 class Controller {
  public:
-  Controller(std::unique_ptr<model::RobotModel> robot, controllers::LoadedStack stack,
-             CommandGains gains);
+  Controller(std::unique_ptr<model::RobotModel> robot, controllers::LoadedStack stack);
   ~Controller();
 
   // Solves one tick for `state` and fills `command` and `status` (both sized
@@ -84,6 +68,8 @@ class Controller {
   const model::RobotModel& robot() const { return *robot_; }
   const controllers::LoadedStack& stack() const { return stack_; }
   double dt_s() const { return stack_.context.dt_s; }
+  // The last tick's solution x (nv): qd* or qdd; zero before the first good tick.
+  const Eigen::VectorXd& solution() const { return x_; }
 
  private:
   // One per Cartesian task that has had a pose or trajectory reference
@@ -93,14 +79,18 @@ class Controller {
     TrajectorySequence sequence;
   };
   void SizeMessages(wbc::joint_command_t& command, wbc::controller_status_t& status) const;
-  void FillStatus(const controllers::StackResult& result, wbc::controller_status_t& status);
+  void FillStatus(const MeasuredState& state, const controllers::StackResult& result,
+                  wbc::controller_status_t& status);
+  void FillTorqueStatus(const MeasuredState& state, wbc::controller_status_t& status);
+  void FillConstraintStatus(const controllers::StackResult& result,
+                            wbc::controller_status_t& status) const;
   // tau(x) from the torque constraint's model.
   void PredictTorques();
 
   std::unique_ptr<model::RobotModel> robot_;
   controllers::LoadedStack stack_;
-  CommandGains gains_;
   controllers::TorqueLimits* torque_limits_ = nullptr;  // nullptr if none
+  std::vector<controllers::TorqueRowState> row_states_;  // (num_joints) scratch
   std::vector<Motion> motions_;
 
   bool synchronised_ = false;

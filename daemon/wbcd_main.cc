@@ -296,8 +296,7 @@ int main(int argc, char** argv) {
         wbc::model::LoadRobotDescription(options.urdf, options.srdf), options.mjcf);
     auto stack = wbc::controllers::LoadStack(options.config, *robot);
     CheckRateMatchesStack(options, stack.context.dt_s);
-    const auto gains = wbc::daemon::CommandGainsFor(*robot, stack.command_gains);
-    controller = std::make_unique<wbc::daemon::Controller>(std::move(robot), std::move(stack), gains);
+    controller = std::make_unique<wbc::daemon::Controller>(std::move(robot), std::move(stack));
   } catch (const std::exception& e) {
     std::cerr << "wbcd: " << e.what() << "\n";
     return 1;

@@ -113,9 +113,17 @@ inline const char* ArraySizeError(const wbc::controller_status_t& m) noexcept {
            "level_iterations must each have num_levels (>= 0) entries";
   const int32_t n = m.num_joints;
   if (!SizeIs(m.joint_name, n) || !SizeIs(m.tau_predicted, n) ||
-      !SizeIs(m.tau_min, n) || !SizeIs(m.tau_max, n))
-    return "controller_status_t: joint_name, tau_predicted, tau_min, tau_max "
-           "must each have num_joints (>= 0) entries";
+      !SizeIs(m.tau_limit_min, n) || !SizeIs(m.tau_limit_max, n) ||
+      !SizeIs(m.tau_min, n) || !SizeIs(m.tau_max, n) || !SizeIs(m.torque_row, n) ||
+      !SizeIs(m.torque_fault, n))
+    return "controller_status_t: joint_name, tau_predicted, tau_limit_min, "
+           "tau_limit_max, tau_min, tau_max, torque_row, torque_fault must each "
+           "have num_joints (>= 0) entries";
+  const int32_t c = m.num_constraints;
+  if (!SizeIs(m.constraint_name, c) || !SizeIs(m.constraint_enabled, c) ||
+      !SizeIs(m.constraint_binding, c))
+    return "controller_status_t: constraint_name, constraint_enabled, "
+           "constraint_binding must each have num_constraints (>= 0) entries";
   if (!SizeIs(m.task_name, m.num_tasks) || !SizeIs(m.task_error, m.num_tasks))
     return "controller_status_t: task_name and task_error must each have "
            "num_tasks (>= 0) entries";

@@ -2,6 +2,9 @@
 add_library(wbc_model
   robot_description.cc
   robot_model.cc
+  static_torque.cc
+  rigid_contact_dynamics.cc
+  servo_model.cc
   mjcf_writer.cc
 )
 target_link_libraries(wbc_model PUBLIC Eigen3::Eigen wbc::mujoco

@@ -49,6 +49,10 @@ class RobotModel {
   const RobotDescription& description() const { return description_; }
   const std::vector<std::string>& joint_names() const { return joint_names_; }
   const mjModel_* mj_model() const { return model_; }
+  // MuJoCo's data at the last Update (kinematics, com quantities, cdof,
+  // inertia; no geom poses, no contacts): for model/ algorithms that read
+  // MuJoCo's tree quantities directly (static_torque.h).
+  const mjData_* mj_data() const { return data_; }
 
   // Maps between URDF joint order and MuJoCo addresses.
   int qpos_address(int joint) const { return qpos_address_[joint]; }
@@ -57,6 +61,8 @@ class RobotModel {
   // std::invalid_argument listing the known frames.
   int FrameIndex(const std::string& name) const;
   const std::vector<std::string>& frame_names() const { return frame_names_; }
+  // The MuJoCo body a frame is fixed to.
+  int FrameBody(int frame) const { return frames_[frame].body; }
 
   // Sets the state; every query below refers to the last Update.
   // q (nq x 1), v (nv x 1).
@@ -66,6 +72,9 @@ class RobotModel {
   const Eigen::VectorXd& v() const { return v_; }
 
   const Eigen::MatrixXd& mass_matrix() const { return M_; }  // (nv x nv)
+  // X <- M^-1 X for X (nv x k), through MuJoCo's sparse (tree) LDL^T of M,
+  // factorised on the first call after an Update. No allocation.
+  void SolveMassMatrix(Eigen::Ref<Eigen::MatrixXd> X) const;
   const Eigen::VectorXd& bias() const { return h_; }         // h (nv x 1)
   // g(q) (nv x 1) = -m J_CoM^T gravity, computed on the first call after
   // an Update (no allocation).
@@ -127,6 +136,8 @@ class RobotModel {
   mutable Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> body_acc_;  // (nbody x 6) com-based
   mutable Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jac_p_, jac_r_;
   mutable bool body_acc_valid_ = false;
+  mutable bool mass_factored_ = false;  // data_->qLD holds M's factor
+  mutable Eigen::VectorXd solve_in_;    // (nv) scratch of SolveMassMatrix
 };
 
 }  // namespace wbc::model

@@ -73,6 +73,7 @@ const double kInf = std::numeric_limits<double>::infinity();
 const Range kUnit{0.0, 1.0, true, false, "in (0, 1]"};
 const Range kPositive{0.0, kInf, true, true, "> 0"};
 const Range kNonNegative{0.0, kInf, false, true, ">= 0"};
+const Range kClosedUnit{0.0, 1.0, false, false, "in [0, 1]"};
 
 // A map being read: `where` is its key path for messages ("solver_options",
 // "stack[1][0] 'left_wrist'"). Every accessor records the key as known;
@@ -351,7 +352,8 @@ void CheckJointOrGroup(const Scope& s, const std::string& path, const YAML::Node
 
 std::unique_ptr<Constraint> BuildConstraint(const Scope& s, const std::string& name,
                                             const std::string& type,
-                                            const model::RobotModel& robot) {
+                                            const model::RobotModel& robot,
+                                            const LoadedStack& stack) {
   std::unique_ptr<Constraint> constraint;
   if (type == "JointLimits") {
     JointPositionLimits::Config c;
@@ -372,6 +374,25 @@ std::unique_ptr<Constraint> BuildConstraint(const Scope& s, const std::string& n
     constraint = std::make_unique<CartesianVelocityLimits>(name, c, robot);
   } else if (type == "TorqueLimits") {
     TorqueLimits::Config c;
+    c.prediction = s.Choice("prediction", "servo", {"servo", "dynamics"}) == "servo"
+                       ? TorquePrediction::kServo
+                       : TorquePrediction::kDynamics;
+    c.form = s.Choice("form", "tighten", {"tighten", "paper"}) == "tighten" ? TorqueForm::kTighten
+                                                                            : TorqueForm::kPaper;
+    if (c.form == TorqueForm::kPaper && c.prediction != TorquePrediction::kDynamics) {
+      s.Fail("form", "paper (eq. 8 as printed) needs `prediction: dynamics`");
+    }
+    if (c.form == TorqueForm::kPaper && stack.context.level != ControlLevel::kVelocity) {
+      s.Fail("form", "paper (eq. 8) is a velocity-level form; this stack is at the acceleration level");
+    }
+    for (const char* key : {"horizon", "velocity_alpha"}) {
+      if (c.prediction == TorquePrediction::kServo && s.Has(key)) {
+        s.Fail(key, "applies to `prediction: dynamics` only (this constraint predicts the servo's torque)");
+      }
+    }
+    c.static_gain = s.Number("static_gain", c.static_gain, kClosedUnit);
+    c.measured_tolerance_Nm = s.Number("measured_tolerance", c.measured_tolerance_Nm, kPositive);
+    c.servo = stack.servo;
     c.sigma = s.Number("sigma", c.sigma, kUnit);
     c.alpha = s.Number("alpha", c.alpha, kUnit);
     if (s.Has("horizon")) c.horizon_s = s.Number("horizon", c.horizon_s, kPositive);
@@ -433,6 +454,32 @@ std::vector<CommandGain> ReadCommandGains(const Scope& top, const model::RobotMo
     out.push_back(gain);
   }
   return out;
+}
+
+// The robot's servos: the default gains with command_gains applied in order,
+// and servo_rate_hz as substeps of the control period.
+model::ServoModel ServoFor(const Scope& top, const model::RobotModel& robot,
+                           const std::vector<CommandGain>& gains, double control_dt_s) {
+  model::ServoModel servo = model::DefaultServoModel(robot);
+  const auto& description = robot.description();
+  for (const CommandGain& g : gains) {
+    const auto group = description.groups.find(g.joint_or_group);
+    const std::vector<std::string> joints =
+        group != description.groups.end() ? group->second : std::vector<std::string>{g.joint_or_group};
+    for (const std::string& joint : joints) {
+      const int j = description.JointIndex(joint);
+      servo.kp[j] = g.kp;
+      servo.kd[j] = g.kd;
+    }
+  }
+  const double rate_hz = top.Number("servo_rate_hz", servo.substeps / control_dt_s, kPositive);
+  const double substeps = rate_hz * control_dt_s;
+  if (std::abs(substeps - std::round(substeps)) > 1e-6 || std::round(substeps) < 1.0) {
+    top.Fail("servo_rate_hz", "expected a whole multiple of the control rate (1 / control_dt = " +
+                                  FormatNumber(1.0 / control_dt_s) + " Hz), got " + FormatNumber(rate_hz));
+  }
+  servo.substeps = static_cast<int>(std::round(substeps));
+  return servo;
 }
 
 // The list `key` of the top-level map as names, with its element paths.
@@ -533,7 +580,7 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();
     if (key == "solver_options" || key == "stack" || key == "constraints" ||
-        key == "command_gains") {
+        key == "command_gains" || key == "servo_rate_hz") {
       continue;
     }
     if (!used_at.count(key)) {
@@ -547,6 +594,7 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
     top.Allow({key});
   }
   if (top.Has("command_gains")) out.command_gains = ReadCommandGains(top, robot);
+  out.servo = ServoFor(top, robot, out.command_gains, out.context.dt_s);
   top.CheckUnknown();
 
   // Tasks, level by level.
@@ -599,7 +647,7 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
     }
     std::unique_ptr<Constraint> constraint;
     try {
-      constraint = BuildConstraint(s, name, type, robot);
+      constraint = BuildConstraint(s, name, type, robot, out);
     } catch (const std::invalid_argument& e) {
       s.Fail("", e.what());
     }

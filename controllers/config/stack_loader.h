@@ -72,6 +72,7 @@
 #include "controllers/control_context.h"
 #include "controllers/stack/stack.h"
 #include "model/robot_model.h"
+#include "model/servo_model.h"
 
 namespace wbc::controllers {
 
@@ -106,6 +107,9 @@ struct LoadedStack {
   std::map<std::string, Constraint*> constraints;
   std::map<std::string, std::string> types;      // name -> type as in the file
   std::vector<CommandGain> command_gains;        // in the file's order
+  // The robot's servos: DefaultServoModel with command_gains applied, and
+  // servo_rate_hz; the gains every command carries.
+  model::ServoModel servo;
 
   // The named task / constraint as T (e.g. CartesianTask, TorqueLimits);
   // nullptr if there is none of that name or it is not a T.

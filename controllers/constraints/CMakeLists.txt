@@ -2,6 +2,9 @@
 # limits and the robot dynamics (torque) constraint.
 add_library(wbc_constraints
   contact_generalized_force.cc
+  contact_wrenches.cc
+  dynamics_torque_prediction.cc
+  servo_torque_prediction.cc
   joint_position_limits.cc
   joint_velocity_limits.cc
   cartesian_velocity_limits.cc

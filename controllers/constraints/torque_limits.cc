@@ -1,12 +1,24 @@
 #include "controllers/constraints/torque_limits.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include "controllers/constraints/contact_generalized_force.h"
-
 namespace wbc::controllers {
 namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// A relaxed joint's rows come back once its static torque is inside the
+// bounds by this fraction of their width (hysteresis).
+constexpr double kRelaxationHysteresis = 0.02;
+// A relaxed joint may apply its static torque plus this fraction of half
+// its bounds' width (to brake and hold).
+constexpr double kRelaxedReserve = 0.05;
+// Time constant of the static torque's filter for the relaxation decision,
+// s: a contact transient or the stance's rocking is not a posture that
+// cannot be held.
+constexpr double kStaticFilter_s = 0.02;
 
 std::string JoinKeys(const std::vector<std::string>& names) {
   std::string out;
@@ -14,33 +26,63 @@ std::string JoinKeys(const std::vector<std::string>& names) {
   return out;
 }
 
+std::vector<int> FrameIndices(const model::RobotModel& robot, const std::vector<std::string>& names) {
+  std::vector<int> frames;
+  for (const auto& name : names) frames.push_back(robot.FrameIndex(name));
+  return frames;
+}
+
+model::ServoModel ServoOrDefault(const model::ServoModel& servo, const model::RobotModel& robot) {
+  if (servo.kp.size() > 0) return servo;
+  model::ServoModel out = model::DefaultServoModel(robot);
+  out.substeps = servo.substeps;
+  return out;
+}
+
+void CheckUnit(const std::string& name, const char* key, double value) {
+  if (!(value > 0.0 && value <= 1.0)) {
+    throw std::invalid_argument("torque limits '" + name + "': " + key + " must be in (0, 1], got " +
+                                std::to_string(value));
+  }
+}
+
 }  // namespace
 
+const char* ToString(TorquePrediction prediction) {
+  return prediction == TorquePrediction::kServo ? "servo" : "dynamics";
+}
+
+const char* ToString(TorqueForm form) { return form == TorqueForm::kTighten ? "tighten" : "paper"; }
+
 TorqueLimits::TorqueLimits(std::string name, Config config, const model::RobotModel& robot)
-    : Constraint(std::move(name)), cfg_(std::move(config)) {
-  if (!(cfg_.sigma > 0.0 && cfg_.sigma <= 1.0)) {
-    throw std::invalid_argument("torque limits '" + name_ + "': sigma must be in (0, 1], got " +
-                                std::to_string(cfg_.sigma));
+    : Constraint(std::move(name)),
+      cfg_(std::move(config)),
+      wrenches_(robot, cfg_.contacts, cfg_.alpha),
+      statics_(robot, wrenches_.frames(), /*cop_follows_com=*/true),
+      servo_(robot, ServoOrDefault(cfg_.servo, robot), wrenches_.frames()),
+      dynamics_(robot, cfg_.horizon_s, cfg_.velocity_alpha) {
+  CheckUnit(name_, "sigma", cfg_.sigma);
+  if (!(cfg_.static_gain >= 0.0 && cfg_.static_gain <= 1.0)) {
+    throw std::invalid_argument("torque limits '" + name_ + "': static_gain must be in [0, 1], got " +
+                                std::to_string(cfg_.static_gain));
   }
-  if (!(cfg_.velocity_alpha > 0.0 && cfg_.velocity_alpha <= 1.0)) {
-    throw std::invalid_argument("torque limits '" + name_ + "': velocity_alpha must be in (0, 1], got " +
-                                std::to_string(cfg_.velocity_alpha));
+  if (!(cfg_.measured_tolerance_Nm > 0.0)) {
+    throw std::invalid_argument("torque limits '" + name_ + "': measured_tolerance must be > 0 N m");
   }
-  if (!(cfg_.alpha > 0.0 && cfg_.alpha <= 1.0)) {
-    throw std::invalid_argument("torque limits '" + name_ + "': alpha must be in (0, 1], got " +
-                                std::to_string(cfg_.alpha));
+  if (cfg_.form == TorqueForm::kPaper && cfg_.prediction != TorquePrediction::kDynamics) {
+    throw std::invalid_argument("torque limits '" + name_ +
+                                "': form paper (eq. 8 as printed) needs prediction dynamics");
   }
-  for (const auto& frame : cfg_.contacts) frames_.push_back(robot.FrameIndex(frame));
   const int n = robot.num_joints();
   const int nv = robot.nv();
   tau_min_.resize(n);
   tau_max_.resize(n);
-  dof_.resize(n);
+  effort_.resize(n);
   for (int j = 0; j < n; ++j) {
-    const double effort = robot.description().joints[j].limits.effort;
-    tau_max_[j] = effort;
-    tau_min_[j] = -effort;
-    dof_[j] = robot.dof_address(j);
+    effort_[j] = robot.description().joints[j].limits.effort;
+    tau_max_[j] = effort_[j];
+    tau_min_[j] = -effort_[j];
+    dof_.push_back(robot.dof_address(j));
   }
   for (const auto& [key, tau] : cfg_.limits) SetLimit(robot, key, tau);
   for (int j = 0; j < n; ++j) {
@@ -50,58 +92,60 @@ TorqueLimits::TorqueLimits(std::string name, Config config, const model::RobotMo
                                   "' has no URDF effort limit; set one under `limits`");
     }
   }
-  w_S_.assign(frames_.size(), model::Vector6d::Zero());
-  w_W_.assign(frames_.size(), model::Vector6d::Zero());
-  has_measurement_.assign(frames_.size(), false);
-  tau_c_ = Eigen::VectorXd::Zero(nv);
-  D_ = Eigen::VectorXd::Zero(nv);
-  qd_f_ = Eigen::VectorXd::Zero(nv);
-  D_a_ = Eigen::VectorXd::Zero(n);
-  Mqd_a_ = Eigen::VectorXd::Zero(n);
-  J_ = Eigen::MatrixXd::Zero(6, nv);
-  C_ = Eigen::MatrixXd::Zero(n, nv);
-  l_ = Eigen::VectorXd::Zero(n);
-  u_ = Eigen::VectorXd::Zero(n);
-  const double inf = std::numeric_limits<double>::infinity();
-  lb_ = Eigen::VectorXd::Constant(nv, -inf);
-  ub_ = Eigen::VectorXd::Constant(nv, inf);
-}
-
-int TorqueLimits::ContactIndex(const std::string& frame) const {
-  for (size_t c = 0; c < cfg_.contacts.size(); ++c) {
-    if (cfg_.contacts[c] == frame) return static_cast<int>(c);
-  }
-  return -1;
+  lo_t_ = Eigen::VectorXd::Zero(n);
+  hi_t_ = Eigen::VectorXd::Zero(n);
+  lo_ = Eigen::VectorXd::Zero(n);
+  hi_ = Eigen::VectorXd::Zero(n);
+  tau_s_ = Eigen::VectorXd::Zero(n);
+  tau_s_f_ = Eigen::VectorXd::Zero(n);
+  tau_scratch_ = Eigen::VectorXd::Zero(n);
+  G_ = Eigen::MatrixXd::Zero(n, nv);
+  static_rows_.assign(n, cfg_.static_gain > 0.0);
+  relaxed_.assign(n, 0);
+  w_static_.assign(wrenches_.size(), model::Vector6d::Zero());
+  q_meas_ = Eigen::VectorXd::Zero(robot.nq());
+  v_meas_ = Eigen::VectorXd::Zero(nv);
+  tau_meas_ = Eigen::VectorXd::Zero(n);
+  const int torque_rows = cfg_.prediction == TorquePrediction::kDynamics ? n : 0;
+  const int static_rows = cfg_.static_gain > 0.0 ? n : 0;
+  static_row0_ = torque_rows;
+  C_ = Eigen::MatrixXd::Zero(torque_rows + static_rows, nv);
+  l_ = Eigen::VectorXd::Zero(torque_rows + static_rows);
+  u_ = Eigen::VectorXd::Zero(torque_rows + static_rows);
+  lb_ = Eigen::VectorXd::Constant(nv, -kInf);
+  ub_ = Eigen::VectorXd::Constant(nv, kInf);
 }
 
 void TorqueLimits::SetMeasuredWrench(int contact, const Eigen::Vector3d& force_S,
                                      const Eigen::Vector3d& torque_S) {
-  model::Vector6d w;
-  w << force_S, torque_S;
-  if (!has_measurement_[contact]) {
-    w_S_[contact] = w;
-    has_measurement_[contact] = true;
-  } else {
-    w_S_[contact] += cfg_.alpha * (w - w_S_[contact]);
-  }
+  wrenches_.SetMeasured(contact, force_S, torque_S);
 }
 
 void TorqueLimits::SetMeasuredWrench(const std::string& frame, const Eigen::Vector3d& force_S,
                                      const Eigen::Vector3d& torque_S) {
-  const int c = ContactIndex(frame);
+  const int c = wrenches_.Index(frame);
   if (c < 0) {
     throw std::invalid_argument("torque limits '" + name_ + "': '" + frame +
-                                "' is not one of its contacts: " + JoinKeys(cfg_.contacts));
+                                "' is not one of its contacts: " + JoinKeys(wrenches_.names()));
   }
-  SetMeasuredWrench(c, force_S, torque_S);
+  wrenches_.SetMeasured(c, force_S, torque_S);
+}
+
+void TorqueLimits::SetMeasuredJointState(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                         const Eigen::Ref<const Eigen::VectorXd>& v,
+                                         const Eigen::Ref<const Eigen::VectorXd>& tau) {
+  q_meas_ = q;
+  v_meas_ = v;
+  tau_meas_ = tau;
+  has_measured_state_ = true;
 }
 
 void TorqueLimits::ResetFilter() {
-  for (size_t c = 0; c < w_S_.size(); ++c) {
-    w_S_[c].setZero();
-    has_measurement_[c] = false;
-  }
-  has_velocity_ = false;
+  wrenches_.Reset();
+  dynamics_.Reset();
+  servo_.Reset();
+  std::fill(relaxed_.begin(), relaxed_.end(), 0);
+  has_static_filter_ = false;
 }
 
 void TorqueLimits::SetLimit(const model::RobotModel& robot, const std::string& joint_or_group,
@@ -134,46 +178,125 @@ void TorqueLimits::SetLimit(const model::RobotModel& robot, const std::string& j
 }
 
 void TorqueLimits::Update(const model::RobotModel& robot, const ControlContext& context) {
-  dt_s_ = cfg_.horizon_s > 0.0 ? cfg_.horizon_s : context.dt_s;
+  dt_s_ = context.dt_s;
   level_ = context.level;
-  for (size_t c = 0; c < frames_.size(); ++c) {
-    const Eigen::Matrix3d R_WS = robot.FramePose(frames_[c]).linear();
-    w_W_[c].head<3>() = R_WS * w_S_[c].head<3>();
-    w_W_[c].tail<3>() = R_WS * w_S_[c].tail<3>();
-  }
-  ContactGeneralizedForce(robot, frames_, w_W_, tau_c_, J_);
-  D_ = tau_c_ - robot.bias();  // D = -h + sum J^T w
-  const Eigen::MatrixXd& M = robot.mass_matrix();
-  if (!has_velocity_) {
-    qd_f_ = robot.v();
-    has_velocity_ = true;
+  wrenches_.Update(robot);
+  const double s = cfg_.sigma;
+  lo_t_ = 0.5 * (tau_min_ + tau_max_) - 0.5 * s * (tau_max_ - tau_min_);
+  hi_t_ = 0.5 * (tau_min_ + tau_max_) + 0.5 * s * (tau_max_ - tau_min_);
+  w_static_ = wrenches_.world();
+  statics_.Balance(robot, w_static_);
+  statics_.Compute(robot, w_static_, static_rows_, tau_s_, G_);
+  UpdateRelaxation();
+  if (cfg_.prediction == TorquePrediction::kServo) {
+    if (has_measured_state_) {
+      servo_.Update(robot, context, q_meas_, v_meas_, tau_meas_);
+    } else {
+      servo_.Update(robot, context, robot.q(), robot.v(), tau_meas_);
+    }
   } else {
-    qd_f_ += cfg_.velocity_alpha * (robot.v() - qd_f_);
+    dynamics_.Update(robot, context, wrenches_.generalized_force());
   }
-  const Eigen::VectorXd& qd = qd_f_;
-  for (int j = 0; j < static_cast<int>(dof_.size()); ++j) {
-    const int i = dof_[j];
-    C_.row(j) = M.row(i);
-    D_a_[j] = D_[i];
-    Mqd_a_[j] = M.row(i).dot(qd);
-  }
-  if (level_ == ControlLevel::kAcceleration) {
-    l_ = D_a_ + tau_min_;
-    u_ = D_a_ + tau_max_;
+  FillRows(context);
+}
+
+void TorqueLimits::UpdateRelaxation() {
+  if (!has_static_filter_) {
+    tau_s_f_ = tau_s_;
+    has_static_filter_ = true;
   } else {
-    const double s = cfg_.sigma;
-    l_ = s * (dt_s_ * (D_a_ + tau_min_) + Mqd_a_);
-    u_ = s * (dt_s_ * (D_a_ + tau_max_) + Mqd_a_);
+    tau_s_f_ += dt_s_ / (kStaticFilter_s + dt_s_) * (tau_s_ - tau_s_f_);
+  }
+  for (int j = 0; j < static_cast<int>(relaxed_.size()); ++j) {
+    const double margin = kRelaxationHysteresis * (hi_t_[j] - lo_t_[j]);
+    if (tau_s_f_[j] > hi_t_[j] || tau_s_f_[j] < lo_t_[j]) {
+      relaxed_[j] = 1;
+    } else if (tau_s_f_[j] < hi_t_[j] - margin && tau_s_f_[j] > lo_t_[j] + margin) {
+      relaxed_[j] = 0;
+    }
+  }
+}
+
+void TorqueLimits::FillRows(const ControlContext& context) {
+  const int n = static_cast<int>(dof_.size());
+  const bool paper = cfg_.form == TorqueForm::kPaper && context.level == ControlLevel::kVelocity;
+  for (int j = 0; j < n; ++j) {
+    if (relaxed_[j]) {
+      const double reserve = kRelaxedReserve * 0.5 * (hi_t_[j] - lo_t_[j]);
+      lo_[j] = std::max(-effort_[j], std::min(lo_t_[j], tau_s_f_[j] - reserve));
+      hi_[j] = std::min(effort_[j], std::max(hi_t_[j], tau_s_f_[j] + reserve));
+    } else if (paper) {
+      const double shift =
+          (1.0 - cfg_.sigma) * (dynamics_.D_actuated()[j] + dynamics_.Mqd_actuated()[j] / dynamics_.dt_s());
+      lo_[j] = cfg_.sigma * tau_min_[j] - shift;
+      hi_[j] = cfg_.sigma * tau_max_[j] - shift;
+    } else {
+      lo_[j] = lo_t_[j];
+      hi_[j] = hi_t_[j];
+    }
+  }
+  if (cfg_.prediction == TorquePrediction::kServo) {
+    // tau_j = slope_j x_j + offset_j in [lo_j, hi_j] as bounds on x_j.
+    for (int j = 0; j < n; ++j) {
+      const double slope = servo_.slope()[j];
+      const int i = dof_[j];
+      if (!(slope > 0.0)) {
+        lb_[i] = -kInf;
+        ub_[i] = kInf;
+      } else {
+        lb_[i] = (lo_[j] - servo_.offset()[j]) / slope;
+        ub_[i] = (hi_[j] - servo_.offset()[j]) / slope;
+      }
+    }
+  } else {
+    C_.topRows(n) = dynamics_.slope();
+    for (int j = 0; j < n; ++j) {
+      l_[j] = lo_[j] - dynamics_.offset()[j];
+      u_[j] = hi_[j] - dynamics_.offset()[j];
+    }
+  }
+  if (cfg_.static_gain <= 0.0) return;
+  const double g = cfg_.static_gain;
+  for (int j = 0; j < n; ++j) {
+    const int r = static_row0_ + j;
+    C_.row(r) = dt_s_ * G_.row(j);
+    l_[r] = g * (lo_t_[j] - tau_s_[j]);
+    u_[r] = g * (hi_t_[j] - tau_s_[j]);
+    // Outside its bounds: the posture may not get worse on that side.
+    if (tau_s_[j] > hi_t_[j]) u_[r] = 0.0;
+    if (tau_s_[j] < lo_t_[j]) l_[r] = 0.0;
   }
 }
 
 void TorqueLimits::PredictedTorques(const Eigen::Ref<const Eigen::VectorXd>& x,
                                     Eigen::Ref<Eigen::VectorXd> tau) const {
-  tau.noalias() = C_ * x;
-  if (level_ == ControlLevel::kAcceleration) {
-    tau -= D_a_;
+  if (cfg_.prediction == TorquePrediction::kServo) {
+    servo_.Predict(x, tau);
   } else {
-    tau = (tau - Mqd_a_) / dt_s_ - D_a_;
+    dynamics_.Predict(x, tau);
+  }
+}
+
+void TorqueLimits::RowStates(const Eigen::Ref<const Eigen::VectorXd>& x, double tol_Nm,
+                             std::vector<TorqueRowState>& states) const {
+  const int n = static_cast<int>(dof_.size());
+  states.resize(n);
+  PredictedTorques(x, tau_scratch_);
+  for (int j = 0; j < n; ++j) {
+    if (relaxed_[j]) {
+      states[j] = TorqueRowState::kRelaxed;
+      continue;
+    }
+    bool lower = tau_scratch_[j] <= lo_[j] + tol_Nm;
+    bool upper = tau_scratch_[j] >= hi_[j] - tol_Nm;
+    if (cfg_.static_gain > 0.0) {
+      const int r = static_row0_ + j;
+      const double y = C_.row(r).dot(x);
+      lower = lower || y <= l_[r] + tol_Nm;
+      upper = upper || y >= u_[r] - tol_Nm;
+    }
+    states[j] = upper ? TorqueRowState::kUpper
+                      : lower ? TorqueRowState::kLower : TorqueRowState::kFree;
   }
 }
 

@@ -1,41 +1,57 @@
 #pragma once
-// The robot dynamics constraint of the reference paper (section 3): the
-// joint torques implied by the commanded motion stay in [tau_min, tau_max].
+// The robot dynamics constraint: the torque of every actuated joint stays in
+// its limits [tau_min, tau_max] (default +-URDF effort; Config::limits
+// overrides them by joint or SRDF group, in order; SetLimit at run time).
 //
-// Dynamics (project sign, see contact_generalized_force.h):
-//   M qdd + h = S^T tau + sum_c J_c^T w_c
-//   => tau = S (M qdd - D),  D = -h + sum_c J_c^T w_c            (nv)
-// (the paper's D = -(C qd + G) - J_c^T f_c with f_c = -w_c).
-// Only the actuated rows are bounded, each with its full row of M (the
-// floating-base columns included): C = S M (num_joints x nv).
+// Three parts, each per joint j:
 //
-//   acceleration level, eq. (5):  S D + tau_min <= S M qdd <= S D + tau_max
-//   velocity level, eq. (8), with qdd ~ (qd* - qd)/dT (eq. 6):
-//     sigma (dT (S D + tau_min) + S M qd) <= S M qd*
-//                                        <= sigma (dT (S D + tau_max) + S M qd)
-//   sigma in (0, 1] (1 gives eq. 7); qd = robot.v(), the measured velocity.
+// 1. The torque the next command makes the robot apply, affine in x:
+//    prediction: servo (default) -- what the position servos will apply, as
+//      the next state reports it (servo_torque_prediction.h): eq. (5) at the
+//      acceleration the servos produce. The rows are bounds on x_{dof j}.
+//    prediction: dynamics -- the paper's eq. (5) / (6)-(7)
+//      (dynamics_torque_prediction.h), rows S M / dT on x.
 //
-// Contact term: measured F/T wrenches at the configured sensor frames
-// (e.g. l_leg_ft, r_leg_ft), given with SetMeasuredWrench in the sensor's
-// axes, as the wrench the distal side (foot and floor) applies to the robot
-// at the sensor origin; rotated to world with the sensor's FramePose at each
-// Update. The sensor frame's Jacobian carries it: the mass distal to the
-// sensor (on COMAN, the part of the foot below the ankle sensor) is then
-// counted both in h and in the measured wrench -- the paper's approximation.
+// 2. The bounds in force [lo_j, hi_j], in torque:
+//    form: tighten (default) -- the limits shrunk about their centre c by
+//      sigma: c +- sigma (tau_max - tau_min) / 2. For every sigma in (0, 1]
+//      they lie inside the limits: sigma only tightens.
+//    form: paper -- eq. (8) as printed, sigma (dT (D + tau_lim) + M qd) <=
+//      M qd* <= ..., which in torque is
+//        lo = sigma tau_min - (1 - sigma) (S D + S M qd / dT)   (hi alike):
+//      limits scaled by sigma and shifted by (1 - sigma) (S D + S M qd / dT).
+//      At small dT the shift is dominated by S M qd / dT, 1000 times the
+//      momentum of the joint's row at 1 ms: on COMAN's squat it moved
+//      WaistSag's bounds by up to 45 N m, beyond the 50 N m limit. Only with
+//      prediction: dynamics at the velocity level (for reproducing the paper).
 //
-// Filter (paper eq. 9). Printed as "w_t += (w_t - w_{t-1}) 0.9", which read
-// literally adds 0.9 times the latest change to the latest sample: a lead
-// (extrapolating) filter with gain 1.9 on every step, amplifying noise, not
-// a smoother. We implement the evident intent, a first-order low-pass
-// (exponential moving average) on each measured wrench:
-//   w_f,t = w_f,t-1 + alpha (w_meas,t - w_f,t-1),  alpha in (0, 1]
-// (alpha = 1: no filtering; the paper's 0.9 weights the newest sample by
-// 0.9). The first sample after construction or ResetFilter() initialises
-// w_f. Filtering happens once per SetMeasuredWrench call, in sensor axes.
+// 3. Static rows (static_gain > 0). tau_s (model/static_torque.h) is the
+//    torque that holds the current posture still against gravity and the
+//    measured wrenches made statically consistent (StaticTorque::Balance:
+//    their dynamic part, a bounce, is not the posture's); the one-tick prediction cannot see that it grows
+//    with the posture (a squatting knee, a reaching shoulder), so the motion
+//    could walk into a posture the joint cannot hold. With G = d tau_s / dq,
+//      static_gain (lo_t - tau_s) <= dT G x <= static_gain (hi_t - tau_s)
+//    (lo_t, hi_t: the tighten form's bounds) lets tau_s approach its bounds
+//    by at most static_gain of the remaining margin per tick.
 //
-// Limits: per joint, default +-URDF effort; Config::limits overrides them
-// by joint name or SRDF group (paper: legs 50 -> 20 Nm), in order, later
-// entries winning; SetLimit changes them at run time.
+// Relaxation (no motion inside the limits exists): a joint whose tau_s
+// (through a 20 ms low-pass, so that a contact transient or the stance's
+// rocking does not count) is outside [lo_t, hi_t] cannot hold its posture
+// within its bounds. Its torque bounds widen to tau_s plus a reserve of 5 %
+// of the bound (to brake and hold; never beyond the effort), it is reported
+// relaxed, and its static row keeps only "no worse" (dT G x <= 0 on the side
+// exceeded): the robot holds rather than sinks, and is not driven harder
+// than holding needs. It is in force again once tau_s is back inside by 2 %
+// of the bounds' width.
+//
+// Rows as the stack sees them: servo: the torque rows are the bounds lb, ub
+// of the joints' dofs and C holds the static rows (num_joints, or none when
+// static_gain = 0); dynamics: C = [torque rows (num_joints); static rows].
+// Inputs before each Update: SetMeasuredWrench per contact (the F/T frames,
+// contact_wrenches.h: filter alpha), and for the servo prediction
+// SetMeasuredJointState. The contacts are also the frames the servo
+// prediction holds still.
 
 #include <string>
 #include <utility>
@@ -44,86 +60,127 @@
 #include <Eigen/Core>
 
 #include "controllers/constraints/constraint.h"
+#include "controllers/constraints/contact_wrenches.h"
+#include "controllers/constraints/dynamics_torque_prediction.h"
+#include "controllers/constraints/servo_torque_prediction.h"
+#include "model/servo_model.h"
+#include "model/static_torque.h"
 
 namespace wbc::controllers {
+
+enum class TorquePrediction { kServo, kDynamics };
+enum class TorqueForm { kTighten, kPaper };
+const char* ToString(TorquePrediction prediction);
+const char* ToString(TorqueForm form);
+
+// A joint's torque rows in a solution (TorqueLimits::RowStates).
+enum class TorqueRowState : int8_t {
+  kFree = 0,     // in force, not binding
+  kLower = 1,    // binding at its lower bound (the torque or the static row)
+  kUpper = 2,    // binding at its upper bound
+  kRelaxed = 3,  // widened to hold: its posture cannot be held within the bounds
+};
 
 class TorqueLimits : public Constraint {
  public:
   struct Config {
-    double sigma = 1.0;  // scaling of the velocity-level bounds, in (0, 1]
-    double alpha = 1.0;  // wrench filter factor, in (0, 1]; 1 = no filter
-    // dT of eq. (6)-(8), s: the time over which qd is taken to reach qd*.
-    // 0 = the control period. A position-controlled joint does not reach
-    // its velocity reference within one 1 ms tick but within its servo's
-    // time constant (sqrt(M/kp), ~10 ms for COMAN's knee at kp 1000), so a
-    // horizon of that order predicts the torques the servo will apply.
-    double horizon_s = 0.0;
-    // First-order filter factor, in (0, 1], for the measured velocity qd of
-    // eq. (7)-(8), like alpha for the wrenches (1 = no filter). Measured
-    // velocities carry the contact's vibration; through the (1 - sigma) M qd
-    // term of eq. (8) it reaches the bounds amplified by 1/dT.
-    double velocity_alpha = 1.0;
+    TorquePrediction prediction = TorquePrediction::kServo;
+    TorqueForm form = TorqueForm::kTighten;
+    double sigma = 1.0;           // in (0, 1]
+    double alpha = 1.0;           // wrench filter, in (0, 1]; 1 = no filter
+    double horizon_s = 0.0;       // dynamics: dT of eq. (6)-(8), s; 0 = control period
+    double velocity_alpha = 1.0;  // dynamics: filter of qd in eq. (7)-(8), in (0, 1]
+    double static_gain = 0.1;     // static rows, in [0, 1]; 0 = none
+    // A measured torque outside the nominal limits by more than this is a
+    // fault (reported by the daemon), N m, > 0.
+    double measured_tolerance_Nm = 1.0;
     std::vector<std::string> contacts;  // F/T sensor frames (RobotModel frames)
     // (joint or SRDF group name, symmetric limit in N m > 0), applied in order.
     std::vector<std::pair<std::string, double>> limits;
+    model::ServoModel servo;  // servo: the robot's servos (empty kp: DefaultServoModel)
   };
 
   // Throws std::invalid_argument for an unknown frame, joint or group
-  // (listing the known ones), sigma/alpha outside (0, 1], a limit <= 0, or a
-  // joint without URDF effort and no override.
+  // (listing the known ones), a number outside its range, form paper with
+  // prediction servo, or a joint without URDF effort and no override.
   TorqueLimits(std::string name, Config config, const model::RobotModel& robot);
 
   void Update(const model::RobotModel& robot, const ControlContext& context) override;
   bool relaxable() const override { return true; }
+  const Config& config() const { return cfg_; }
 
-  int num_contacts() const { return static_cast<int>(frames_.size()); }
-  const std::vector<std::string>& contact_names() const { return cfg_.contacts; }
+  int num_contacts() const { return wrenches_.size(); }
+  const std::vector<std::string>& contact_names() const { return wrenches_.names(); }
   // Index of a configured contact frame, -1 if it is not one. No allocation.
-  int ContactIndex(const std::string& frame) const;
-  // A new measurement (force N, torque N m, sensor axes, wrench on the
-  // robot at the sensor origin); filtered here. No allocation. The string
-  // form throws std::invalid_argument for a frame that is not a contact.
+  int ContactIndex(const std::string& frame) const { return wrenches_.Index(frame); }
+  // A new measurement (force N, torque N m, sensor axes, wrench on the robot
+  // at the sensor origin); filtered here. No allocation. The string form
+  // throws std::invalid_argument for a frame that is not a contact.
   void SetMeasuredWrench(int contact, const Eigen::Vector3d& force_S,
                          const Eigen::Vector3d& torque_S);
   void SetMeasuredWrench(const std::string& frame, const Eigen::Vector3d& force_S,
                          const Eigen::Vector3d& torque_S);
+  // The measured configuration (nq), velocity (nv) and joint torques
+  // (num_joints) the servos act from. No allocation. Until it is first
+  // called the model's state and zero torques are used.
+  void SetMeasuredJointState(const Eigen::Ref<const Eigen::VectorXd>& q,
+                             const Eigen::Ref<const Eigen::VectorXd>& v,
+                             const Eigen::Ref<const Eigen::VectorXd>& tau);
   void ResetFilter();
-  const model::Vector6d& filtered_wrench(int contact) const { return w_S_[contact]; }  // sensor axes
-  const model::Vector6d& contact_wrench_world(int contact) const { return w_W_[contact]; }
+  const model::Vector6d& filtered_wrench(int contact) const { return wrenches_.filtered(contact); }
+  const model::Vector6d& contact_wrench_world(int contact) const { return wrenches_.world()[contact]; }
 
   // Symmetric limit +-tau (N m, > 0) for a joint or an SRDF group. Throws
   // std::invalid_argument listing joints and groups for an unknown name.
   void SetLimit(const model::RobotModel& robot, const std::string& joint_or_group, double tau);
-  const Eigen::VectorXd& tau_min() const { return tau_min_; }  // (num_joints) N m
-  const Eigen::VectorXd& tau_max() const { return tau_max_; }  // (num_joints) N m
+  const Eigen::VectorXd& tau_min() const { return tau_min_; }  // (num_joints) N m, nominal
+  const Eigen::VectorXd& tau_max() const { return tau_max_; }  // (num_joints) N m, nominal
   double sigma() const { return cfg_.sigma; }
-  double alpha() const { return cfg_.alpha; }
+  double alpha() const { return wrenches_.alpha(); }
 
-  // The torques (num_joints) the candidate x implies, for the state and
-  // wrenches of the last Update:
-  //   velocity:      S (M (x - qd)/dT + h - sum J^T w) = (C x - S M qd)/dT - S D
-  //   acceleration:  S (M x + h - sum J^T w)           =  C x - S D
-  // Precondition: Update was called. No allocation.
+  // The last Update's bounds in force on the predicted torque (num_joints,
+  // N m): part 2's [lo, hi], widened to hold a relaxed joint.
+  const Eigen::VectorXd& bound_min() const { return lo_; }
+  const Eigen::VectorXd& bound_max() const { return hi_; }
+  const Eigen::VectorXd& static_torque() const { return tau_s_; }  // (num_joints) N m
+  bool relaxed(int joint) const { return relaxed_[joint] != 0; }
+
+  // The torques (num_joints) that the candidate x implies, for the state of
+  // the last Update. No allocation.
   void PredictedTorques(const Eigen::Ref<const Eigen::VectorXd>& x,
                         Eigen::Ref<Eigen::VectorXd> tau) const;
-  // sum_c J_c^T w_c (nv) and D = -h + sum_c J_c^T w_c (nv), last Update.
-  const Eigen::VectorXd& contact_generalized_force() const { return tau_c_; }
-  const Eigen::VectorXd& D() const { return D_; }
+  // Each joint's rows in the solution x (num_joints entries): binding when
+  // within tol_Nm of a bound. No allocation when `states` has the size.
+  void RowStates(const Eigen::Ref<const Eigen::VectorXd>& x, double tol_Nm,
+                 std::vector<TorqueRowState>& states) const;
 
  private:
+  void UpdateRelaxation();
+  void FillRows(const ControlContext& context);
+
   Config cfg_;
-  std::vector<int> frames_;
+  ContactWrenches wrenches_;
+  model::StaticTorque statics_;
+  ServoTorquePrediction servo_;
+  DynamicsTorquePrediction dynamics_;
   std::vector<int> dof_;
-  std::vector<model::Vector6d> w_S_, w_W_;
-  std::vector<bool> has_measurement_;
-  Eigen::VectorXd tau_min_, tau_max_;  // (num_joints)
-  Eigen::VectorXd tau_c_, D_;          // (nv)
-  Eigen::VectorXd D_a_, Mqd_a_;        // (num_joints)
-  Eigen::VectorXd qd_f_;               // (nv) filtered measured velocity
-  bool has_velocity_ = false;
-  Eigen::MatrixXd J_;                  // (6 x nv) scratch
+  Eigen::VectorXd effort_;             // (num_joints)
+  Eigen::VectorXd tau_min_, tau_max_;  // (num_joints) nominal
+  Eigen::VectorXd lo_t_, hi_t_;        // (num_joints) tighten form's bounds
+  Eigen::VectorXd lo_, hi_;            // (num_joints) in force
+  Eigen::VectorXd tau_s_;              // (num_joints) static torque
+  Eigen::VectorXd tau_s_f_;            // (num_joints) filtered, for the relaxation
+  bool has_static_filter_ = false;
+  Eigen::MatrixXd G_;                  // (num_joints x nv) d tau_s / dq
+  std::vector<model::Vector6d> w_static_;  // the wrenches, balanced (StaticTorque::Balance)
+  std::vector<bool> static_rows_;      // which rows of G to compute
+  std::vector<char> relaxed_;          // (num_joints)
+  Eigen::VectorXd q_meas_, v_meas_, tau_meas_;  // (nq), (nv), (num_joints)
+  bool has_measured_state_ = false;
+  int static_row0_ = 0;                // first static row of C
   double dt_s_ = 0.001;
   ControlLevel level_ = ControlLevel::kVelocity;
+  mutable Eigen::VectorXd tau_scratch_;  // (num_joints)
 };
 
 }  // namespace wbc::controllers

@@ -762,6 +762,8 @@ const StackResult& Stack::SolveUpdated(const Eigen::Ref<const Eigen::VectorXd>& 
 
   result_.relaxed_constraints.clear();
   result_.relaxation_tried = false;
+  result_.infeasible_level = -1;
+  result_.infeasible_rows.clear();
   ResetLevelResult(result_.relaxation);
   result_.relaxation.skipped = true;
 
@@ -776,6 +778,12 @@ const StackResult& Stack::SolveUpdated(const Eigen::Ref<const Eigen::VectorXd>& 
     if (any_relaxable) {
       im.x_normal = im.x_prev;
       result_.relaxation_tried = true;
+      for (int k = 0; k < num_levels(); ++k) {
+        if (result_.levels[k].status != SolverStatus::kInfeasible) continue;
+        result_.infeasible_level = k;
+        result_.infeasible_rows = result_.levels[k].infeasible_rows;
+        break;
+      }
       for (const auto& c : constraints_) {
         if (c->active() && c->relaxable()) result_.relaxed_constraints.push_back(c->name());
       }

@@ -135,6 +135,10 @@ struct StackResult {
   // task and constraint updates included, in microseconds.
   bool relaxation_tried = false;
   LevelResult relaxation;
+  // When relaxation_tried: the level that was infeasible in the first pass
+  // and its infeasible rows (as LevelResult::infeasible_rows).
+  int infeasible_level = -1;
+  std::vector<int> infeasible_rows;
   double time_us = 0.0;
 };
 
@@ -164,6 +168,9 @@ class Stack {
   // Throws std::invalid_argument (a broken invariant, see task_rows.h) if a
   // task's or constraint's matrices have the wrong size.
   const StackResult& Solve(const model::RobotModel& robot, const ControlContext& context);
+
+  // The result of the last Solve or SolveUpdated.
+  const StackResult& result() const { return result_; }
 
   // Solves with the tasks and constraints as they are (no Update calls), for
   // callers that update them themselves (tests, tools). v (nv) is the

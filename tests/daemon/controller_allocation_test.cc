@@ -27,10 +27,9 @@ struct Loop {
       : robot_owner(test::LoadComan(false)),
         stack(controllers::LoadStack(test::SourcePath("controllers/config/coman_squat.yaml"),
                                      *robot_owner)),
-        gains(CommandGainsFor(*robot_owner, stack.command_gains)),
         scene(test::SourcePath("mjcf/coman_scene.xml"), robot_owner->joint_names()),
         servo(&scene, sim::kDefaultServoSubsteps),
-        controller(std::move(robot_owner), std::move(stack), gains) {
+        controller(std::move(robot_owner), std::move(stack)) {
     scene.ResetToHome();
     sim::InitRobotState(scene, &sent);
     state.Resize(controller.robot());
@@ -74,7 +73,6 @@ struct Loop {
 
   std::unique_ptr<model::RobotModel> robot_owner;
   controllers::LoadedStack stack;
-  CommandGains gains;
   sim::SimScene scene;
   sim::JointServo servo;
   Controller controller;

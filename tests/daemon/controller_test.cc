@@ -18,8 +18,7 @@ struct Fixture {
   Fixture() {
     auto robot = test::LoadComan(false);
     auto stack = controllers::LoadStack(test::SourcePath("controllers/config/coman_squat.yaml"), *robot);
-    controller = std::make_unique<Controller>(std::move(robot), std::move(stack),
-                                              DefaultCommandGains(*test::LoadComan(false)));
+    controller = std::make_unique<Controller>(std::move(robot), std::move(stack));
     const model::RobotModel& r = controller->robot();
     state.Resize(r);
     state.q = test::LoadComan(true)->Keyframe("home");
@@ -167,21 +166,6 @@ TEST_CASE("a minimum-jerk trajectory reaches the task with its twist", "[daemon]
     CHECK(wrist->target().translation().z() == Approx(z0 - 0.01 * s));
     CHECK(wrist->feedforward()[2] == Approx(-0.01 * ds).margin(1e-12));
   }
-}
-
-TEST_CASE("command gains: the defaults, then the stack file's overrides in order", "[daemon]") {
-  auto robot = test::LoadComan(false);
-  const auto& d = robot->description();
-  const CommandGains defaults = DefaultCommandGains(*robot);
-  CHECK(defaults.kp[d.JointIndex("LKneeSag")] == 1000.0);
-  CHECK(defaults.kd[d.JointIndex("LKneeSag")] == 10.0);
-  const CommandGains gains =
-      CommandGainsFor(*robot, {{"legs", 500.0, 5.0}, {"LKneeSag", 2000.0, 40.0}});
-  CHECK(gains.kp[d.JointIndex("LKneeSag")] == 2000.0);
-  CHECK(gains.kd[d.JointIndex("LKneeSag")] == 40.0);
-  CHECK(gains.kp[d.JointIndex("RKneeSag")] == 500.0);  // the group
-  CHECK(gains.kd[d.JointIndex("RAnkSag")] == 5.0);
-  CHECK(gains.kp[d.JointIndex("LElbj")] == defaults.kp[d.JointIndex("LElbj")]);  // untouched
 }
 
 TEST_CASE("bad references are refused with a reason", "[daemon]") {

@@ -144,6 +144,12 @@ TEST_CASE("ArraySizeError finds every array that disagrees with its count",
     st.tau_max.pop_back();
     CHECK(ArraySizeError(st) != nullptr);
     st = MakeControllerStatus();
+    st.torque_row.pop_back();
+    CHECK(ArraySizeError(st) != nullptr);
+    st = MakeControllerStatus();
+    st.constraint_binding.push_back(1);
+    CHECK(ArraySizeError(st) != nullptr);
+    st = MakeControllerStatus();
     st.task_error.push_back(0.0);
     CHECK(ArraySizeError(st) != nullptr);
   }

@@ -134,9 +134,17 @@ inline wbc::controller_status_t MakeControllerStatus() {
   for (int i = 0; i < kNumJoints; ++i) {
     st.joint_name.push_back(kJointNames[i]);
     st.tau_predicted.push_back(Sample(14, i) * 30.0);
+    st.tau_limit_min.push_back(-50.0 + i);
+    st.tau_limit_max.push_back(50.0 - i);
     st.tau_min.push_back(-40.0 - i);
     st.tau_max.push_back(40.0 + i);
+    st.torque_row.push_back(static_cast<int8_t>(i % 5));
+    st.torque_fault.push_back(static_cast<int8_t>(i % 4));
   }
+  st.num_constraints = 2;
+  st.constraint_name = {"joint_limits", "torque_limits"};
+  st.constraint_enabled = {true, false};
+  st.constraint_binding = {3, 0};
   st.num_tasks = 2;
   st.task_name = {"left_foot", "com"};
   st.task_error = {Sample(15, 0), Sample(15, 1)};
@@ -232,8 +240,16 @@ inline void RequireEqual(const wbc::controller_status_t& a,
   CHECK(a.num_joints == b.num_joints);
   CHECK(a.joint_name == b.joint_name);
   CHECK(a.tau_predicted == b.tau_predicted);
+  CHECK(a.tau_limit_min == b.tau_limit_min);
+  CHECK(a.tau_limit_max == b.tau_limit_max);
   CHECK(a.tau_min == b.tau_min);
   CHECK(a.tau_max == b.tau_max);
+  CHECK(a.torque_row == b.torque_row);
+  CHECK(a.torque_fault == b.torque_fault);
+  CHECK(a.num_constraints == b.num_constraints);
+  CHECK(a.constraint_name == b.constraint_name);
+  CHECK(a.constraint_enabled == b.constraint_enabled);
+  CHECK(a.constraint_binding == b.constraint_binding);
   CHECK(a.num_tasks == b.num_tasks);
   CHECK(a.task_name == b.task_name);
   CHECK(a.task_error == b.task_error);

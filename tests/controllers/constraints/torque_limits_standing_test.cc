@@ -1,7 +1,8 @@
 // COMAN standing still in MuJoCo (mjcf/coman_scene.xml, keyframe `home`,
-// joint PD to home under gravity): the torques TorqueLimits predicts for
-// "no acceleration" from the simulated state and the simulated F/T sensors
-// equal the actuator torques the simulator applies.
+// joint PD to home under gravity): the torques TorqueLimits' dynamics
+// prediction gives for "no acceleration", and its static torques, from the
+// simulated state and the simulated F/T sensors, equal the actuator torques
+// the simulator applies.
 
 #include <algorithm>
 #include <cmath>
@@ -53,6 +54,7 @@ TEST_CASE("predicted torques of a robot standing still match the simulator's", "
   // the site frame, about the site. The robot (the parent side) receives the
   // opposite: w_S = -sensordata.
   TorqueLimits::Config config;
+  config.prediction = TorquePrediction::kDynamics;
   config.contacts = {"l_leg_ft", "r_leg_ft"};
   TorqueLimits limits("torque_limits", config, *robot);
   robot->Update(qpos, qvel);
@@ -79,9 +81,10 @@ TEST_CASE("predicted torques of a robot standing still match the simulator's", "
     const int jnt = m->actuator_trnid[2 * a];
     const int j = robot->description().JointIndex(mj_id2name(m, mjOBJ_JOINT, jnt));
     const double error = std::abs(tau[j] - d->actuator_force[a]);
-    INFO(robot->joint_names()[j] << ": predicted " << tau[j] << " N m, simulator "
-         << d->actuator_force[a] << " N m");
+    INFO(robot->joint_names()[j] << ": predicted " << tau[j] << " N m, static "
+         << limits.static_torque()[j] << " N m, simulator " << d->actuator_force[a] << " N m");
     CHECK(error < 0.5);
+    CHECK(std::abs(limits.static_torque()[j] - d->actuator_force[a]) < 0.5);
     worst = std::max(worst, error);
   }
   // The knees carry real load, so the comparison is not trivially 0 = 0.

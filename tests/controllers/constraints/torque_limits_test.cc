@@ -92,9 +92,13 @@ class InverseDynamics {
   mjData* d_;
 };
 
-TorqueLimits::Config FeetConfig(double sigma) {
+TorqueLimits::Config FeetConfig(double sigma, TorquePrediction prediction = TorquePrediction::kDynamics,
+                                TorqueForm form = TorqueForm::kTighten) {
   TorqueLimits::Config config;
+  config.prediction = prediction;
+  config.form = form;
   config.sigma = sigma;
+  config.static_gain = 0.0;
   config.contacts = kFeet;
   config.limits = {{"legs", 20.0}};
   return config;
@@ -103,10 +107,37 @@ TorqueLimits::Config FeetConfig(double sigma) {
 void Apply(TorqueLimits& limits, RobotModel& robot, const State& s, const ControlContext& context) {
   robot.Update(s.q, s.qd);
   for (size_t c = 0; c < kFeet.size(); ++c) limits.SetMeasuredWrench(kFeet[c], s.force_S[c], s.torque_S[c]);
+  limits.SetMeasuredJointState(s.q, s.qd, Eigen::VectorXd::Zero(robot.num_joints()));
   limits.Update(robot, context);
 }
 
-TEST_CASE("predicted torques equal MuJoCo's inverse dynamics minus the wrench term",
+// min ||J x - b||^2 + eps ||x||^2 for a random Cartesian target under the
+// constraint's rows and bounds (or none).
+Eigen::VectorXd SolveWithTask(const RobotModel& robot, const Eigen::MatrixXd& J,
+                              const Eigen::VectorXd& b, const TorqueLimits* limits) {
+  const int nv = robot.nv();
+  QpProblem problem;
+  const int m = limits ? static_cast<int>(limits->C().rows()) : 0;
+  problem.Resize(nv, 0, m);
+  problem.H = J.transpose() * J + 1e-6 * Eigen::MatrixXd::Identity(nv, nv);
+  problem.g = -J.transpose() * b;
+  if (limits) {
+    problem.C = limits->C();
+    problem.l = limits->l();
+    problem.u = limits->u();
+    problem.lb = limits->lb();
+    problem.ub = limits->ub();
+  }
+  SolverOptions options;
+  options.tolerance = 1e-10;
+  options.max_iterations = 500;
+  auto solver = MakeQpSolver(options);
+  const QpSolution& solution = solver->Solve(problem);
+  REQUIRE(solution.status == SolverStatus::kSolved);
+  return solution.x;
+}
+
+TEST_CASE("the dynamics prediction equals MuJoCo's inverse dynamics minus the wrench term",
           "[constraints][torque]") {
   auto robot = test::LoadComan();
   InverseDynamics reference(*robot);
@@ -153,83 +184,109 @@ TEST_CASE("torque limits default to the URDF effort and are overridden by group 
   CHECK_THROWS_AS(limits.SetLimit(*robot, "legs", -1.0), std::invalid_argument);
   config.contacts = {"l_foot_ft"};
   CHECK_THROWS_WITH(TorqueLimits("t", config, *robot), Catch::Contains("l_leg_ft"));
-  config = FeetConfig(0.0);
-  CHECK_THROWS_AS(TorqueLimits("t", config, *robot), std::invalid_argument);
+  CHECK_THROWS_AS(TorqueLimits("t", FeetConfig(0.0), *robot), std::invalid_argument);
+  CHECK_THROWS_WITH(TorqueLimits("t", FeetConfig(0.9, TorquePrediction::kServo, TorqueForm::kPaper), *robot),
+                    Catch::Contains("needs prediction dynamics"));
+  config = FeetConfig(1.0);
+  config.static_gain = 1.5;
+  CHECK_THROWS_WITH(TorqueLimits("t", config, *robot), Catch::Contains("static_gain"));
   CHECK(limits.relaxable());
 }
 
-TEST_CASE("the wrench filter is the exponential moving average of eq. (9)", "[constraints][torque]") {
+// The property the constraint promises: for every sigma in (0, 1], a
+// solution that meets its rows implies torques inside the nominal limits,
+// whatever the state, velocities and wrenches; sigma only tightens.
+TEST_CASE("with form tighten the torques allowed lie inside the limits for every sigma",
+          "[constraints][torque]") {
   auto robot = test::LoadComan();
-  TorqueLimits::Config config = FeetConfig(1.0);
-  config.alpha = 0.9;
-  TorqueLimits limits("torque_limits", config, *robot);
-  std::mt19937 rng(22);
-  Vector6d expected = Vector6d::Zero();
-  for (int k = 0; k < 20; ++k) {
-    const Vector6d w = Vector6d(test::RandomVector(6, rng, 100.0));
-    limits.SetMeasuredWrench("r_leg_ft", w.head<3>(), w.tail<3>());
-    expected = k == 0 ? w : Vector6d(expected + 0.9 * (w - expected));
-    CHECK((limits.filtered_wrench(1) - expected).cwiseAbs().maxCoeff() < 1e-12);
+  std::mt19937 rng(24);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int frame = robot->FrameIndex("l_wrist");
+  Eigen::MatrixXd J(6, robot->nv());
+  const int n = robot->num_joints();
+  int binding = 0;
+  for (TorquePrediction prediction : {TorquePrediction::kServo, TorquePrediction::kDynamics}) {
+    for (ControlLevel level : {ControlLevel::kVelocity, ControlLevel::kAcceleration}) {
+      const ControlContext context{0.001, level};
+      for (int trial = 0; trial < 40; ++trial) {
+        const double sigma = std::max(1e-3, unit(rng));
+        const State s = RandomState(*robot, rng);
+        TorqueLimits limits("torque_limits", FeetConfig(sigma, prediction), *robot);
+        Apply(limits, *robot, s, context);
+        INFO(ToString(prediction) << ", trial " << trial << ", sigma " << sigma);
+        for (int j = 0; j < n; ++j) {
+          // A joint relaxed to hold its posture is the one exception, reported.
+          if (limits.relaxed(j)) continue;
+          CHECK(limits.bound_min()[j] >= limits.tau_min()[j]);
+          CHECK(limits.bound_max()[j] <= limits.tau_max()[j]);
+          CHECK(limits.bound_max()[j] - limits.bound_min()[j] ==
+                Approx(sigma * (limits.tau_max()[j] - limits.tau_min()[j])));
+        }
+        robot->FrameJacobian(frame, J);
+        const Eigen::VectorXd b = level == ControlLevel::kVelocity
+                                      ? Eigen::VectorXd(J * s.qd + test::RandomVector(6, rng, 2.0))
+                                      : Eigen::VectorXd(test::RandomVector(6, rng, 500.0));
+        const Eigen::VectorXd x = SolveWithTask(*robot, J, b, &limits);
+        Eigen::VectorXd tau(n);
+        limits.PredictedTorques(x, tau);
+        for (int j = 0; j < n; ++j) {
+          if (limits.relaxed(j)) continue;
+          const double tol = 1e-6 * std::max(1.0, std::abs(limits.tau_max()[j]));
+          CHECK(tau[j] >= limits.bound_min()[j] - tol);
+          CHECK(tau[j] <= limits.bound_max()[j] + tol);
+          binding += tau[j] < limits.bound_min()[j] + 1e-3 || tau[j] > limits.bound_max()[j] - 1e-3;
+        }
+      }
+    }
   }
-  // A step is approached monotonically, never overshot (unlike the literal
-  // reading of the printed eq. 9).
-  limits.ResetFilter();
-  limits.SetMeasuredWrench(0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-  double previous = 0.0;
-  for (int k = 0; k < 10; ++k) {
-    limits.SetMeasuredWrench(0, Eigen::Vector3d(0, 0, 100), Eigen::Vector3d::Zero());
-    const double fz = limits.filtered_wrench(0)[2];
-    CHECK(fz > previous);
-    CHECK(fz <= 100.0);
-    previous = fz;
-  }
-  CHECK(previous == Approx(100.0).epsilon(1e-8));
-  CHECK_THROWS_AS(limits.SetMeasuredWrench("l_sole", Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()),
-                  std::invalid_argument);
+  // The targets need more than the limits: rows bind.
+  CHECK(binding > 100);
 }
 
-// min ||J x - b||^2 + eps ||x||^2 for a random Cartesian target, with or
-// without the torque rows.
-Eigen::VectorXd SolveWithTask(const RobotModel& robot, const Eigen::MatrixXd& J,
-                              const Eigen::VectorXd& b, const TorqueLimits* limits) {
-  const int nv = robot.nv();
-  QpProblem problem;
-  const int m = limits ? static_cast<int>(limits->C().rows()) : 0;
-  problem.Resize(nv, 0, m);
-  problem.H = J.transpose() * J + 1e-6 * Eigen::MatrixXd::Identity(nv, nv);
-  problem.g = -J.transpose() * b;
-  if (limits) {
-    problem.C = limits->C();
-    problem.l = limits->l();
-    problem.u = limits->u();
+TEST_CASE("form paper is eq. 8 as printed, and at 1 ms its bounds leave the limits",
+          "[constraints][torque]") {
+  auto robot = test::LoadComan();
+  InverseDynamics reference(*robot);
+  std::mt19937 rng(25);
+  const ControlContext context{0.001, ControlLevel::kVelocity};
+  const double sigma = 0.85;
+  int outside = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const State s = RandomState(*robot, rng);
+    TorqueLimits limits("torque_limits", FeetConfig(sigma, TorquePrediction::kDynamics, TorqueForm::kPaper),
+                        *robot);
+    Apply(limits, *robot, s, context);
+    const Eigen::VectorXd tau_zero_motion = reference.Torques(s, Eigen::VectorXd::Zero(robot->nv()));
+    for (int j = 0; j < robot->num_joints(); ++j) {
+      if (limits.relaxed(j)) continue;
+      // sigma (dT (D + tau_lim) + M qd) <= M x, with tau = (M x - M qd)/dT - D:
+      // tau >= sigma tau_lim - (1 - sigma)(D + M qd / dT), D = -tau(qdd = 0).
+      const double D = -tau_zero_motion[j];
+      const double Mqd = robot->mass_matrix().row(robot->dof_address(j)).dot(s.qd);
+      const double shift = (1.0 - sigma) * (D + Mqd / context.dt_s);
+      CHECK(limits.bound_min()[j] == Approx(sigma * limits.tau_min()[j] - shift).margin(1e-6));
+      CHECK(limits.bound_max()[j] == Approx(sigma * limits.tau_max()[j] - shift).margin(1e-6));
+      outside += limits.bound_min()[j] < limits.tau_min()[j] || limits.bound_max()[j] > limits.tau_max()[j];
+    }
   }
-  SolverOptions options;
-  options.tolerance = 1e-10;
-  options.max_iterations = 500;
-  auto solver = MakeQpSolver(options);
-  const QpSolution& solution = solver->Solve(problem);
-  REQUIRE(solution.status == SolverStatus::kSolved);
-  return solution.x;
+  // The (1 - sigma) M qd / dT term moves the bounds beyond the limits.
+  CHECK(outside > 30);
 }
 
-TEST_CASE("QP solutions under the torque constraint imply torques within the bounds",
+TEST_CASE("QP solutions under the dynamics rows imply MuJoCo's torques within the bounds",
           "[constraints][torque]") {
   auto robot = test::LoadComan();
   InverseDynamics reference(*robot);
   std::mt19937 rng(23);
   const int frame = robot->FrameIndex("l_wrist");
   Eigen::MatrixXd J(6, robot->nv());
-  int active_trials = 0;
   for (ControlLevel level : {ControlLevel::kVelocity, ControlLevel::kAcceleration}) {
     const ControlContext context{0.001, level};
-    const double sigma = level == ControlLevel::kVelocity ? 0.85 : 1.0;
-    for (int trial = 0; trial < 50; ++trial) {
+    for (int trial = 0; trial < 30; ++trial) {
       const State s = RandomState(*robot, rng);
-      TorqueLimits limits("torque_limits", FeetConfig(sigma), *robot);
+      TorqueLimits limits("torque_limits", FeetConfig(0.85), *robot);
       Apply(limits, *robot, s, context);
       robot->FrameJacobian(frame, J);
-      // A hand twist (velocity level) or acceleration far beyond what 20 N m
-      // at the legs allows in one millisecond.
       const Eigen::VectorXd b = level == ControlLevel::kVelocity
                                     ? Eigen::VectorXd(J * s.qd + test::RandomVector(6, rng, 0.5))
                                     : Eigen::VectorXd(test::RandomVector(6, rng, 200.0));
@@ -237,34 +294,10 @@ TEST_CASE("QP solutions under the torque constraint imply torques within the bou
       const Eigen::VectorXd qdd =
           level == ControlLevel::kVelocity ? Eigen::VectorXd((x - s.qd) / context.dt_s) : x;
       const Eigen::VectorXd tau = reference.Torques(s, qdd);
-      // The bounds on the implied torque: eq. (8) solved for
-      // tau = (M x - M qd)/dT - D, i.e. sigma (D + tau_lim) - D + (sigma - 1) M qd / dT
-      // at velocity level; exactly tau_lim at acceleration level (sigma = 1).
-      const Eigen::VectorXd tau_zero_motion = reference.Torques(s, Eigen::VectorXd::Zero(robot->nv()));
-      Eigen::VectorXd lo(robot->num_joints()), hi(robot->num_joints());
-      bool active = false;
       for (int j = 0; j < robot->num_joints(); ++j) {
-        // -D_j = (h - J^T w)_j = tau at qdd = 0.
-        const double D = -tau_zero_motion[j];
-        const double Mqd = robot->mass_matrix().row(robot->dof_address(j)).dot(s.qd);
-        const double qd_term =
-            level == ControlLevel::kVelocity ? (sigma - 1.0) * Mqd / context.dt_s : 0.0;
-        lo[j] = sigma * (D + limits.tau_min()[j]) - D + qd_term;
-        hi[j] = sigma * (D + limits.tau_max()[j]) - D + qd_term;
-        CHECK(tau[j] >= lo[j] - 1e-6);
-        CHECK(tau[j] <= hi[j] + 1e-6);
-        active = active || tau[j] < lo[j] + 1e-3 || tau[j] > hi[j] - 1e-3;
+        CHECK(tau[j] >= limits.bound_min()[j] - 1e-6);
+        CHECK(tau[j] <= limits.bound_max()[j] + 1e-6);
       }
-      if (level == ControlLevel::kAcceleration) {
-        CHECK((tau - limits.tau_min()).minCoeff() >= -1e-6);
-        CHECK((limits.tau_max() - tau).minCoeff() >= -1e-6);
-      }
-      active_trials += active ? 1 : 0;
-      // The constraint's own prediction agrees.
-      Eigen::VectorXd predicted(robot->num_joints());
-      limits.PredictedTorques(x, predicted);
-      CHECK((predicted - tau).cwiseAbs().maxCoeff() < 1e-6 * std::max(1.0, tau.cwiseAbs().maxCoeff()));
-
       // Loose limits: the constraint is inactive and the solution is the
       // unconstrained one.
       TorqueLimits::Config loose = FeetConfig(1.0);
@@ -277,9 +310,45 @@ TEST_CASE("QP solutions under the torque constraint imply torques within the bou
       CHECK((x_loose - x_free).cwiseAbs().maxCoeff() < 1e-6 * std::max(1.0, x_free.cwiseAbs().maxCoeff()));
     }
   }
-  // The targets were chosen to need more than the limits: most trials end
-  // on a bound.
-  CHECK(active_trials > 50);
+}
+
+TEST_CASE("a joint that cannot hold its posture within its bounds is relaxed to hold it",
+          "[constraints][torque]") {
+  auto robot = test::LoadComan();
+  // Standing at home, each ankle carrying half the weight: the knees need a
+  // few N m to hold the crouch.
+  State s;
+  s.q = robot->Keyframe("home");
+  s.qd = Eigen::VectorXd::Zero(robot->nv());
+  for (size_t c = 0; c < kFeet.size(); ++c) {
+    s.force_S.emplace_back(0, 0, 0.5 * robot->total_mass() * 9.81);
+    s.torque_S.emplace_back(0, 0, 0);
+  }
+  TorqueLimits::Config config = FeetConfig(1.0, TorquePrediction::kServo);
+  config.static_gain = 0.1;
+  TorqueLimits probe("probe", config, *robot);
+  const ControlContext context{0.001, ControlLevel::kVelocity};
+  Apply(probe, *robot, s, context);
+  const int knee = robot->description().JointIndex("LKneeSag");
+  const double hold = probe.static_torque()[knee];
+  REQUIRE(std::abs(hold) > 2.0);
+  CHECK_FALSE(probe.relaxed(knee));
+
+  config.limits = {{"legs", 20.0}, {"LKneeSag", 0.5 * std::abs(hold)}};
+  TorqueLimits limits("torque_limits", config, *robot);
+  Apply(limits, *robot, s, context);
+  REQUIRE(limits.relaxed(knee));
+  // Widened to hold (plus a 5 % reserve), not dropped.
+  const double reserve = 0.05 * limits.tau_max()[knee];
+  CHECK(std::min(limits.bound_min()[knee], -limits.bound_max()[knee]) ==
+        Approx(-std::abs(hold) - reserve).margin(1e-9));
+  std::vector<TorqueRowState> states;
+  limits.RowStates(s.qd, 1e-4, states);
+  CHECK(states[knee] == TorqueRowState::kRelaxed);
+  CHECK(states[robot->description().JointIndex("RHipLat")] != TorqueRowState::kRelaxed);
+  // Its static row forbids making it worse: zero on the exceeded side.
+  const int row = knee;  // servo prediction: C holds the static rows only
+  CHECK((hold > 0 ? limits.u()[row] : limits.l()[row]) == 0.0);
 }
 
 }  // namespace

@@ -63,11 +63,29 @@ struct ComanStack {
     auto v = std::make_unique<JointVelocityLimits>("joint_velocity", vc, *robot);
     speed = v.get();
     stack->AddConstraint(std::move(v));
-    auto t = std::make_unique<TorqueLimits>("torque", TorqueLimits::Config(), *robot);
+    TorqueLimits::Config tc;
+    tc.contacts = {"l_leg_ft", "r_leg_ft"};
+    auto t = std::make_unique<TorqueLimits>("torque", tc, *robot);
     torque = t.get();
     stack->AddConstraint(std::move(t));
+    // Standing: the measured state is the model's, each foot carries half the weight.
+    torque->SetMeasuredJointState(robot->q(), robot->v(), Eigen::VectorXd::Zero(robot->num_joints()));
+    for (const char* ft : {"l_leg_ft", "r_leg_ft"}) {
+      torque->SetMeasuredWrench(ft, Eigen::Vector3d(0, 0, 0.5 * robot->total_mass() * 9.81),
+                                Eigen::Vector3d::Zero());
+    }
   }
 };
+
+// The largest amount by which x violates the constraint's rows or bounds.
+double Violation(const Constraint& c, const Eigen::VectorXd& x) {
+  double v = 0.0;
+  if (c.C().rows() > 0) {
+    const Eigen::VectorXd Cx = c.C() * x;
+    v = std::max({v, (c.l() - Cx).maxCoeff(), (Cx - c.u()).maxCoeff()});
+  }
+  return std::max({v, (c.lb() - x).maxCoeff(), (x - c.ub()).maxCoeff()});
+}
 
 // No level's weighted residual is worse at the final x than at its own
 // solution (rows rebuilt from the tasks as updated by the last Solve).
@@ -99,12 +117,7 @@ TEST_CASE("COMAN: feet above posture under speed and torque limits solves") {
     CHECK(x(i) >= s.speed->lb()(i) - 1e-6);
     CHECK(x(i) <= s.speed->ub()(i) + 1e-6);
   }
-  const Eigen::VectorXd Cx = s.torque->C() * x;
-  const double tol = 1e-6 * std::max(1.0, s.torque->u().cwiseAbs().maxCoeff());
-  for (int i = 0; i < Cx.size(); ++i) {
-    CHECK(Cx(i) >= s.torque->l()(i) - tol);
-    CHECK(Cx(i) <= s.torque->u()(i) + tol);
-  }
+  CHECK(Violation(*s.torque, x) < 1e-6);
   // The predicted torques are within the limits.
   Eigen::VectorXd tau(s.robot->num_joints());
   s.torque->PredictedTorques(x, tau);
@@ -120,10 +133,15 @@ TEST_CASE("COMAN: feet above posture under speed and torque limits solves") {
 
 TEST_CASE("COMAN: torque limits out of reach are relaxed, speed limits still hold") {
   // Base held (a hard, non-relaxable constraint), joints almost frozen
-  // (1e-4 rad/s) and 0.01 N m on the legs: the legs' gravity torques cannot
-  // be met. (With the base free, the free fall qd* = dT g meets any torque
-  // limit with zero torque.)
+  // (1e-4 rad/s), 0.01 N m on the legs, and the legs' servos 0.05 rad behind
+  // their reference: the torque they will apply (some 50 N m) cannot be
+  // brought inside the limits at 1e-4 rad/s.
   ComanStack s(1e-4);
+  Eigen::VectorXd q_meas = s.robot->q();
+  for (const auto& joint : s.robot->description().GroupJoints("legs")) {
+    q_meas[s.robot->qpos_address(s.robot->description().JointIndex(joint))] -= 0.05;
+  }
+  s.torque->SetMeasuredJointState(q_meas, s.robot->v(), Eigen::VectorXd::Zero(s.robot->num_joints()));
   const int nv = s.robot->nv();
   auto base = std::make_unique<test::ConstantConstraint>("base_held", false, nv);
   Eigen::VectorXd lb = Eigen::VectorXd::Constant(nv, -std::numeric_limits<double>::infinity());
@@ -144,9 +162,7 @@ TEST_CASE("COMAN: torque limits out of reach are relaxed, speed limits still hol
     CHECK(result.x(i) <= s.speed->ub()(i) + 1e-6);
   }
   // The relaxation really was needed: some torque row is violated at x.
-  const Eigen::VectorXd Cx = s.torque->C() * result.x;
-  const double violation = std::max((s.torque->l() - Cx).maxCoeff(), (Cx - s.torque->u()).maxCoeff());
-  CHECK(violation > 1e-6);
+  CHECK(Violation(*s.torque, result.x) > 1e-6);
 
   CheckHierarchy(s, result);
 }
