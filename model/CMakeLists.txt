@@ -3,6 +3,7 @@ add_library(wbc_model
   robot_description.cc
   robot_model.cc
   mjcf_writer.cc
+  self_collision_geometry.cc
 )
 target_link_libraries(wbc_model PUBLIC Eigen3::Eigen wbc::mujoco
   PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)
