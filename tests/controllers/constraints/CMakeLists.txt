@@ -7,3 +7,6 @@ wbc_add_test(torque_limits_standing_test SOURCES torque_limits_standing_test.cc
   LIBS wbc_constraints wbc_model LABELS controllers)
 wbc_add_test(constraint_allocation_test SOURCES constraint_allocation_test.cc
   LIBS wbc_constraints wbc_model LABELS controllers)
+# Self-collision avoidance, its closed loop with the MuJoCo scene and daemon::Controller.
+wbc_add_test(self_collision_avoidance_test SOURCES self_collision_avoidance_test.cc
+  LIBS wbc_daemon wbc_sim LABELS controllers)
