@@ -13,6 +13,7 @@
 #include "controllers/constraints/cartesian_velocity_limits.h"
 #include "controllers/constraints/joint_position_limits.h"
 #include "controllers/constraints/joint_velocity_limits.h"
+#include "controllers/constraints/self_collision_avoidance.h"
 #include "controllers/constraints/torque_limits.h"
 #include "controllers/tasks/cartesian_task.h"
 #include "controllers/tasks/com_task.h"
@@ -31,7 +32,8 @@ namespace {
 const std::vector<std::string> kTaskTypes = {"Cartesian", "Com", "Contact", "MinimumVelocity",
                                              "Postural"};
 const std::vector<std::string> kConstraintTypes = {"CartesianVelocityLimits", "JointLimits",
-                                                   "JointVelocityLimits", "TorqueLimits"};
+                                                   "JointVelocityLimits", "SelfCollisionAvoidance",
+                                                   "TorqueLimits"};
 // Constraint names usable without a definition, and their types.
 const std::map<std::string, std::string> kBuiltinConstraints = {
     {"joint_limits", "JointLimits"}, {"velocity_limits", "JointVelocityLimits"}};
@@ -349,6 +351,42 @@ void CheckJointOrGroup(const Scope& s, const std::string& path, const YAML::Node
                    Join(robot.joint_names()) + "; groups are: " + Join(names), key);
 }
 
+// The list `key` of [body, body] pairs, each a self-collision pair of the
+// robot's model (checked against `all`, every pair MuJoCo would collide).
+std::vector<std::pair<std::string, std::string>> BodyPairs(
+    const Scope& s, const std::string& key, const model::SelfCollisionGeometry& all) {
+  std::vector<std::pair<std::string, std::string>> out;
+  if (!s.Has(key)) return out;
+  const YAML::Node n = s.Get(key);
+  const std::string expected = "expected a list of body pairs [body, body]";
+  if (!n.IsSequence()) s.Fail(key, expected + ", got " + Describe(n), n);
+  std::set<std::string> body_set;
+  for (const auto& g : all.geoms()) body_set.insert(g.body_name);
+  const std::vector<std::string> bodies(body_set.begin(), body_set.end());
+  for (size_t i = 0; i < n.size(); ++i) {
+    const std::string path = key + "[" + std::to_string(i) + "]";
+    const YAML::Node p = n[i];
+    if (!p.IsSequence() || p.size() != 2 || !p[0].IsScalar() || !p[1].IsScalar()) {
+      s.Fail(path, expected + ", got " + Describe(p) +
+                       (p.IsSequence() ? " of " + std::to_string(p.size()) : ""), p);
+    }
+    for (size_t j = 0; j < 2; ++j) {
+      if (!body_set.count(p[j].Scalar())) {
+        s.Fail(path + "[" + std::to_string(j) + "]",
+               "body '" + p[j].Scalar() + "' has no self-collision geoms; the bodies with them are: " +
+                   Join(bodies), p[j]);
+      }
+    }
+    if (all.FindPair(p[0].Scalar(), p[1].Scalar()) < 0) {
+      s.Fail(path, "bodies '" + p[0].Scalar() + "' and '" + p[1].Scalar() +
+                       "' are not a self-collision pair: MuJoCo would not collide them (an "
+                       "<exclude> of the MJCF, parent and child, or one weld body)", p);
+    }
+    out.emplace_back(p[0].Scalar(), p[1].Scalar());
+  }
+  return out;
+}
+
 std::unique_ptr<Constraint> BuildConstraint(const Scope& s, const std::string& name,
                                             const std::string& type,
                                             const model::RobotModel& robot) {
@@ -370,6 +408,24 @@ std::unique_ptr<Constraint> BuildConstraint(const Scope& s, const std::string& n
     c.angular_limit = s.Number("angular_limit", c.angular_limit, kPositive);
     c.indices = s.Indices("indices", 6);
     constraint = std::make_unique<CartesianVelocityLimits>(name, c, robot);
+  } else if (type == "SelfCollisionAvoidance") {
+    SelfCollisionAvoidance::Config c;
+    c.safety_distance_m = s.Number("d_safe", c.safety_distance_m, kNonNegative);
+    const Range above_safe{c.safety_distance_m, kInf, true, true,
+                           "> d_safe (" + FormatNumber(c.safety_distance_m) + " m)"};
+    c.detection_distance_m = s.Number("d_detect", c.detection_distance_m, above_safe);
+    if (!(c.detection_distance_m > c.safety_distance_m)) {  // d_detect left at its default
+      s.Fail("d_safe", "expected a distance below d_detect (" +
+                           FormatNumber(c.detection_distance_m) + " m by default), got " +
+                           FormatNumber(c.safety_distance_m) + "; set d_detect above it");
+    }
+    c.gain = s.Number("gain", c.gain, kUnit);
+    c.recovery_velocity = s.Number("recovery_velocity", c.recovery_velocity, kNonNegative);
+    c.max_pairs = s.Integer("max_pairs", c.max_pairs, 1);
+    const model::SelfCollisionGeometry all(robot);
+    c.pairs = BodyPairs(s, "pairs", all);
+    c.exclude = BodyPairs(s, "exclude", all);
+    constraint = std::make_unique<SelfCollisionAvoidance>(name, c, robot);
   } else if (type == "TorqueLimits") {
     TorqueLimits::Config c;
     c.sigma = s.Number("sigma", c.sigma, kUnit);
