@@ -1,6 +1,7 @@
 #include "model/self_collision_geometry.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -680,19 +681,21 @@ void SelfCollisionGeometry::PointJacobian(const RobotModel& robot, int geom,
 void SelfCollisionGeometry::DistanceJacobian(const RobotModel& robot, int pair, RowRef row,
                                              double* bias) const {
   const PairDistance& d = distances_[pair];
+  assert(d.computed && "DistanceJacobian of a pair the last Update did not compute");
   if (bias != nullptr) *bias = 0.0;
   for (int side = 0; side < 2; ++side) {
     const int geom = side == 0 ? pairs_[pair].a : pairs_[pair].b;
     const FrameCache& f = Jacobian(robot, geom);
     const Eigen::Vector3d r = (side == 0 ? d.p_WA : d.p_WB) - f.X_WF.translation();
-    // n . (v + w x r) = n . v + (r x n) . w
-    const Eigen::Vector3d rxn = r.cross(d.n_W);
+    // n . (v + w x r) = n . v + (r x n) . w: one product with the 6 x nv
+    // Jacobian (contiguous columns) per side.
+    Vector6d wrench;
+    wrench << (side == 0 ? 1.0 : -1.0) * d.n_W, (side == 0 ? 1.0 : -1.0) * r.cross(d.n_W);
     if (side == 0) {
-      row.noalias() = d.n_W.transpose() * f.J_WF.topRows<3>();
+      row.noalias() = wrench.transpose() * f.J_WF;
     } else {
-      row.noalias() -= d.n_W.transpose() * f.J_WF.topRows<3>();
+      row.noalias() += wrench.transpose() * f.J_WF;
     }
-    row.noalias() += (side == 0 ? 1.0 : -1.0) * rxn.transpose() * f.J_WF.bottomRows<3>();
     if (bias != nullptr) {
       const FrameCache& fb = Bias(robot, geom);  // [a_o; alpha]
       const Eigen::Vector3d a_p = fb.bias.head<3>() + fb.bias.tail<3>().cross(r) +

@@ -167,9 +167,10 @@ class SelfCollisionGeometry {
   // J_W (3 x nv) of the point p_W (world) fixed to geom i's body: v_p = J_W v.
   void PointJacobian(const RobotModel& robot, int geom, const Eigen::Vector3d& p_W,
                      Eigen::Ref<Eigen::MatrixXd> J_W) const;
-  // The row n^T (J_pA - J_pB) (1 x nv) of a computed pair (d_dot = row v)
-  // at the witness points of the last Update, and, if bias is not null, its
-  // bias n^T (a_pA - a_pB) at the robot's v (see the header comment).
+  // The row n^T (J_pA - J_pB) (1 x nv, d_dot = row v) at the witness points
+  // of a pair the last Update computed (asserted in debug builds), and, if
+  // bias is not null, its bias n^T (a_pA - a_pB) at the robot's v (see the
+  // header comment).
   using RowRef = Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>>;
   void DistanceJacobian(const RobotModel& robot, int pair, RowRef row,
                         double* bias = nullptr) const;
