@@ -48,9 +48,9 @@
 //     JointVelocityLimits      limit > 0 rad/s (absent: URDF limits)
 //     CartesianVelocityLimits  distal_link (required), linear_limit > 0 m/s (1),
 //                              angular_limit > 0 rad/s (1), indices in [0, 6)
-//     SelfCollisionAvoidance   d_safe >= 0 m (0.005), d_detect > d_safe m (0.03),
+//     SelfCollisionAvoidance   d_safe >= 0 m (0.005), d_detect > d_safe m (0.02),
 //                              gain (0, 1] (0.1), recovery_velocity >= 0 m/s
-//                              (0.02), max_pairs: rows, integer >= 1 (16),
+//                              (0.02), max_pairs: rows, integer >= 1 (8),
 //                              pairs, exclude: lists of [body, body] (MuJoCo
 //                              bodies with collision geoms; each a pair MuJoCo
 //                              would collide): only these pairs / not these

@@ -35,9 +35,26 @@
 // are counted in num_dropped_pairs().
 // Choose d_detect so that a row appears before it binds: the damper limits
 // the approach speed to gain (d - d_safe) / dT, which at d = d_detect should
-// exceed any approach speed of the motion (0.1 * 0.025 m / 1 ms = 2.5 m/s
-// with the defaults).
+// exceed any approach speed of the motion (0.1 * 0.015 m / 1 ms = 1.5 m/s
+// with the defaults; a faster pair is braked to it as its row appears).
 //
+// Defaults, for COMAN at 1 kHz:
+//   d_safe = 5 mm: COMAN's capsule fits leave the thighs 9.8 mm apart and
+//     each shank 10.5 mm above its sole box at home (the squat brings a
+//     forearm to 7.9 mm of its thigh), so d_safe must stay below that;
+//   gain = 0.1: OpenSoT's bound scaling, whose default 1 lets the gap to
+//     d_safe close in a single tick (a stop within the last millimetre, no
+//     margin for the linearisation); 0.1 is a time constant dT / gain =
+//     10 ms and keeps 90 % of the gap per tick;
+//   d_detect = 20 mm: 1.5 m/s at entry (above), while only 3 to 5 pairs are
+//     that close during the squat (7 to 9 within 30 mm, the legs' pairs);
+//   max_pairs = 8: each row costs the stack about 0.2 us a tick whether in
+//     use or not (wbc-self-collision-bench); an arm held against both legs
+//     brings about 12 pairs within 20 mm, of which the 8 closest keep rows;
+//   recovery_velocity = 0.02 m/s: a pair found inside d_safe (a measured
+//     state in closed loop, a start-up pose) leaves it slowly, well inside
+//     what the joint velocity limits allow, so that the rows of a squeezed
+//     link rarely conflict.
 // Not relaxable: a hard constraint on every level.
 // Update: allocation-free; its cost is SelfCollisionGeometry::Update plus two
 // frame Jacobians (cached per body) per close pair.
@@ -57,10 +74,10 @@ class SelfCollisionAvoidance : public Constraint {
  public:
   struct Config {
     double safety_distance_m = 0.005;     // d_safe, >= 0
-    double detection_distance_m = 0.03;   // d_detect, > d_safe
+    double detection_distance_m = 0.02;   // d_detect, > d_safe
     double gain = 0.1;                    // fraction of d - d_safe per tick, in (0, 1]
     double recovery_velocity = 0.02;      // m/s, >= 0: separation speed inside d_safe
-    int max_pairs = 16;                   // rows, >= 1
+    int max_pairs = 8;                    // rows, >= 1
     // Body pairs (MuJoCo body names, either order): only these (empty: every
     // pair MuJoCo would collide), and not these.
     std::vector<std::pair<std::string, std::string>> pairs;
