@@ -18,6 +18,10 @@
 #include <mujoco/mujoco.h>
 
 #include "controllers/config/stack_loader.h"
+#include "controllers/constraints/joint_position_limits.h"
+#include "controllers/constraints/joint_velocity_limits.h"
+#include "controllers/stack/stack.h"
+#include "controllers/tasks/postural_task.h"
 #include "daemon/controller.h"
 #include "sim/command_supervisor.h"
 #include "sim/joint_servo.h"
@@ -306,6 +310,83 @@ TEST_CASE("updates allocate nothing while pairs come and go", "[constraints][sel
     CHECK(n == 0);
   }
   CHECK(dropped > 0);
+}
+
+// --- In closed loop. ---
+
+// The stack integrating its own answer (no simulation), a posture into the
+// deep crouch as its one task: x = qd* (q += qd* dT) or x = qdd (v += qdd dT,
+// then q += v dT). Returns the least pair distance over the run and the
+// penetrating pairs at the end.
+struct KinematicRun {
+  double min_distance_m = 1e9;
+  int penetrating_at_end = 0;
+  int unsolved_ticks = 0;
+};
+
+KinematicRun RunKinematicLoop(ControlLevel level, bool avoid, int ticks) {
+  auto robot = test::LoadComan();
+  const int nv = robot->nv();
+  StackOptions options;
+  options.solver.back_end = "active-set";
+  options.regularisation = 1e-2;
+  Stack stack(options, nv);
+  TaskConfig posture_config;
+  posture_config.name = "posture";
+  posture_config.lambda = 0.05;
+  auto posture = std::make_unique<PosturalTask>(posture_config, *robot);
+  const Eigen::VectorXd crouch = Crouch(*robot, 1.0);
+  Eigen::VectorXd target(robot->num_joints());
+  for (int j = 0; j < robot->num_joints(); ++j) target[j] = crouch[robot->qpos_address(j)];
+  posture->SetTarget(target);
+  std::vector<std::unique_ptr<Task>> tasks;
+  tasks.push_back(std::move(posture));
+  stack.AddLevel(std::move(tasks));
+  stack.AddConstraint(std::make_unique<JointPositionLimits>("joint_limits", JointPositionLimits::Config{}, *robot));
+  stack.AddConstraint(std::make_unique<JointVelocityLimits>("velocity_limits", JointVelocityLimits::Config{1.0}, *robot));
+  auto owned = std::make_unique<SelfCollisionAvoidance>("sca", SelfCollisionAvoidance::Config{}, *robot);
+  SelfCollisionAvoidance* sca = owned.get();
+  if (avoid) stack.AddConstraint(std::move(owned));
+  model::SelfCollisionGeometry geometry(*robot);
+  const ControlContext context{0.001, level};
+  Eigen::VectorXd q = robot->Keyframe("home"), v = Eigen::VectorXd::Zero(nv);
+  KinematicRun r;
+  for (int k = 0; k < ticks; ++k) {
+    robot->Update(q, v);
+    const StackResult& result = stack.Solve(*robot, context);
+    r.unsolved_ticks += result.status != StackStatus::kSolved;
+    if (avoid) {
+      for (int p : sca->geometry().computed_pairs()) {
+        r.min_distance_m = std::min(r.min_distance_m, sca->geometry().distances()[p].distance_m);
+      }
+    }
+    if (level == ControlLevel::kAcceleration) {
+      v += result.x * context.dt_s;
+    } else {
+      v = result.x;
+    }
+    robot->Integrate(q, v, context.dt_s, q);
+  }
+  robot->Update(q, v);
+  r.penetrating_at_end = geometry.CountPenetrating(*robot);
+  return r;
+}
+
+TEST_CASE("kinematic closed loop: a posture into the crouch stops at d_safe, at both levels",
+          "[constraints][self_collision]") {
+  const double d_safe = SelfCollisionAvoidance::Config{}.safety_distance_m;
+  for (ControlLevel level : {ControlLevel::kVelocity, ControlLevel::kAcceleration}) {
+    INFO((level == ControlLevel::kVelocity ? "velocity" : "acceleration") << " level");
+    const KinematicRun without = RunKinematicLoop(level, false, 3000);
+    const KinematicRun with = RunKinematicLoop(level, true, 3000);
+    INFO("without: " << without.penetrating_at_end << " penetrating; with: min distance "
+                     << with.min_distance_m << ", " << with.penetrating_at_end << " penetrating");
+    CHECK(without.unsolved_ticks == 0);
+    CHECK(without.penetrating_at_end > 4);  // forearms into thighs, hands into the ankles
+    CHECK(with.unsolved_ticks == 0);
+    CHECK(with.penetrating_at_end == 0);
+    CHECK(with.min_distance_m >= d_safe - 2e-4);
+  }
 }
 
 // --- In closed loop: MuJoCo scene + daemon::Controller, no LCM. ---
