@@ -57,7 +57,10 @@
 //     link rarely conflict.
 // Not relaxable: a hard constraint on every level.
 // Update: allocation-free; its cost is SelfCollisionGeometry::Update plus two
-// frame Jacobians (cached per body) per close pair.
+// frame Jacobians (cached per body) per close pair: on the squat 2.7 us
+// median at velocity level, 3.2 us at acceleration level, and the whole tick
+// 3.3 to 3.9 us more with the stack's work on the rows
+// (wbc-self-collision-bench, bench/README.md).
 
 #include <string>
 #include <utility>
