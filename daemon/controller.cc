@@ -38,6 +38,7 @@ int8_t ToLcmRow(controllers::TorqueRowState state) {
     case controllers::TorqueRowState::kFree: return S::TORQUE_ROW_FREE;
     case controllers::TorqueRowState::kLower: return S::TORQUE_ROW_LOWER;
     case controllers::TorqueRowState::kUpper: return S::TORQUE_ROW_UPPER;
+    case controllers::TorqueRowState::kStatic: return S::TORQUE_ROW_STATIC;
     case controllers::TorqueRowState::kRelaxed: return S::TORQUE_ROW_RELAXED;
   }
   return S::TORQUE_ROW_FREE;
@@ -176,13 +177,7 @@ void Controller::Tick(const MeasuredState& state, wbc::joint_command_t& command,
   }
   const bool wrenches_complete =
       torque_limits_ == nullptr || wrenches_found == torque_limits_->num_contacts();
-  for (Motion& motion : motions_) {
-    TrajectorySequence::Target target;
-    if (!motion.sequence.Sample(t, &target)) continue;
-    motion.task->SetTarget(target.X, target.twist);
-    // Read at acceleration level only (the velocity level has no a_ff).
-    motion.task->SetTargetAcceleration(target.acceleration);
-  }
+  AdvanceTrajectories(t);
 
   const controllers::StackResult& result = stack_.stack->Solve(*robot_, stack_.context);
   const bool usable =
@@ -193,15 +188,21 @@ void Controller::Tick(const MeasuredState& state, wbc::joint_command_t& command,
   command.state_seq = state.seq;
   if (usable) {
     x_ = result.x;
-    v_d_ = x_;
     PredictTorques();
-    // q_d <- q (+) qd* dT, from the model's configuration.
-    robot_->Integrate(q_model_, x_, dt, q_d_);
+    // Velocity level: v_d = qd*; acceleration level: v_d = v + qdd dT (the
+    // semi-implicit Euler step the torque prediction assumes). Then
+    // q_d <- q (+) v_d dT, from the model's configuration.
+    if (stack_.context.level == controllers::ControlLevel::kAcceleration) {
+      v_d_ = robot_->v() + dt * x_;
+    } else {
+      v_d_ = x_;
+    }
+    robot_->Integrate(q_model_, v_d_, dt, q_d_);
     for (int j = 0; j < robot_->num_joints(); ++j) {
       const auto& limits = robot_->description().joints[j].limits;
       const double q = std::clamp(q_d_[robot_->qpos_address(j)], limits.lower, limits.upper);
       command.q_ref[j] = q;
-      command.qd_ref[j] = x_[robot_->dof_address(j)];
+      command.qd_ref[j] = v_d_[robot_->dof_address(j)];
       command.tau_ff[j] = 0.0;
       q_ref_[j] = q;
     }
@@ -225,8 +226,43 @@ void Controller::Tick(const MeasuredState& state, wbc::joint_command_t& command,
     status.fault = std::string("stack ") + controllers::ToString(result.status) + ": holding";
   }
   FillStatus(state, result, status);
+  status.trajectory_rate = trajectory_rate_;
+  UpdateGovernor(status);
   status.tick_time_us =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+}
+
+void Controller::AdvanceTrajectories(double t_s) {
+  // A gap in the state stream does not run the trajectories ahead.
+  const double max_step_s = 10.0 * stack_.context.dt_s;
+  if (!has_clock_) {
+    trajectory_time_s_ = t_s;
+    has_clock_ = true;
+  } else {
+    trajectory_time_s_ += trajectory_rate_ * std::clamp(t_s - last_tick_s_, 0.0, max_step_s);
+  }
+  last_tick_s_ = t_s;
+  const double r = trajectory_rate_;
+  for (Motion& motion : motions_) {
+    TrajectorySequence::Target target;
+    if (!motion.sequence.Sample(trajectory_time_s_, &target)) continue;
+    motion.task->SetTarget(target.X, r * target.twist);
+    // Read at acceleration level only (the velocity level has no a_ff).
+    motion.task->SetTargetAcceleration(r * r * target.acceleration);
+  }
+}
+
+void Controller::UpdateGovernor(const wbc::controller_status_t& status) {
+  const controllers::TrajectoryGovernor& g = stack_.governor;
+  if (!g.enabled) return;
+  bool binding = false;
+  for (const int8_t row : status.torque_row) {
+    binding = binding || row == wbc::controller_status_t::TORQUE_ROW_LOWER ||
+              row == wbc::controller_status_t::TORQUE_ROW_UPPER;
+  }
+  const double dt = stack_.context.dt_s;
+  trajectory_rate_ = binding ? std::max(0.0, trajectory_rate_ - dt / g.slow_down_s)
+                             : std::min(1.0, trajectory_rate_ + dt / g.speed_up_s);
 }
 
 void Controller::PredictTorques() {
@@ -356,7 +392,8 @@ std::string Controller::ApplyReference(const wbc::task_reference_t& reference, d
         motions_.push_back({cartesian, TrajectorySequence()});
         motion = &motions_.back();
       }
-      motion->sequence.Start(X_goal, duration, profile, now_s, stack_.context.dt_s, X_held);
+      const double start_s = has_clock_ ? trajectory_time_s_ : now_s;
+      motion->sequence.Start(X_goal, duration, profile, start_s, stack_.context.dt_s, X_held);
       return "";
     }
     case R::KIND_POSTURE: {

@@ -79,6 +79,10 @@ class Controller {
     TrajectorySequence sequence;
   };
   void SizeMessages(wbc::joint_command_t& command, wbc::controller_status_t& status) const;
+  // The trajectory clock for the tick at t_s, and the targets it gives.
+  void AdvanceTrajectories(double t_s);
+  // The governor's rate for the next tick, from this tick's torque rows.
+  void UpdateGovernor(const wbc::controller_status_t& status);
   void FillStatus(const MeasuredState& state, const controllers::StackResult& result,
                   wbc::controller_status_t& status);
   void FillTorqueStatus(const MeasuredState& state, wbc::controller_status_t& status);
@@ -104,6 +108,11 @@ class Controller {
   Eigen::VectorXd q_ref_;    // (num_joints) last commanded position
   Eigen::VectorXd tau_predicted_;  // (num_joints) tau(x) of the last solution
   bool has_reference_ = false;
+  // The trajectories' clock, s, its rate in [0, 1] and the last tick's time.
+  double trajectory_time_s_ = 0.0;
+  double trajectory_rate_ = 1.0;
+  double last_tick_s_ = 0.0;
+  bool has_clock_ = false;
 };
 
 }  // namespace wbc::daemon

@@ -47,7 +47,8 @@ StaticTorque::StaticTorque(const RobotModel& robot, std::vector<int> frames, boo
   w_dof_.setZero(3, m->nv);
 }
 
-void StaticTorque::Balance(const RobotModel& robot, std::vector<Vector6d>& w_W) {
+void StaticTorque::Balance(const RobotModel& robot, double moment_length_m,
+                           std::vector<Vector6d>& w_W) {
   const mjModel* m = robot.mj_model();
   if (frames_.empty() || m->njnt == 0 || m->jnt_type[0] != mjJNT_FREE) return;
   const int k = static_cast<int>(frames_.size());
@@ -56,16 +57,22 @@ void StaticTorque::Balance(const RobotModel& robot, std::vector<Vector6d>& w_W) 
     A_.middleCols<6>(6 * c) = J_.leftCols<6>().transpose();
     w_.segment<6>(6 * c) = w_W[c];
   }
+  // w <- w - W^-1 A^T (A W^-1 A^T)^-1 (A w - g_base), W^-1 = diag(1, L^2) per contact.
   residual_.noalias() = A_ * w_;
   residual_ -= robot.gravity().head<6>();
-  Eigen::Matrix<double, 6, 6> AAt = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> W_inv;
+  const double L2 = moment_length_m * moment_length_m;
+  W_inv << 1, 1, 1, L2, L2, L2;
+  Eigen::Matrix<double, 6, 6> AWAt = Eigen::Matrix<double, 6, 6>::Zero();
   for (int c = 0; c < k; ++c) {
     const Eigen::Matrix<double, 6, 6> A_c = A_.middleCols<6>(6 * c);
-    AAt.noalias() += A_c * A_c.transpose();
+    AWAt.noalias() += A_c * W_inv.asDiagonal() * A_c.transpose();
   }
-  const Eigen::Matrix<double, 6, 1> y = AAt.ldlt().solve(Eigen::Matrix<double, 6, 1>(residual_));
-  w_.noalias() -= A_.transpose() * y;
-  for (int c = 0; c < k; ++c) w_W[c] = w_.segment<6>(6 * c);
+  const Eigen::Matrix<double, 6, 1> y = AWAt.ldlt().solve(Eigen::Matrix<double, 6, 1>(residual_));
+  for (int c = 0; c < k; ++c) {
+    const Eigen::Matrix<double, 6, 6> A_c = A_.middleCols<6>(6 * c);
+    w_W[c] = w_.segment<6>(6 * c) - W_inv.asDiagonal() * (A_c.transpose() * y);
+  }
 }
 
 void StaticTorque::Compute(const RobotModel& robot, const std::vector<Vector6d>& w_W,

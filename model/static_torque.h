@@ -47,13 +47,15 @@ namespace wbc::model {
 class StaticTorque {
  public:
   // The wrenches w_W (world, one per frame) made statically consistent: the
-  // closest ones (least squares) whose generalised force balances gravity
-  // on the floating base, (sum_c J_c^T w_c)_base = g_base. A measured
-  // wrench carries the robot's accelerations (a squat's bounce loads the
-  // knees through the feet); its static part is what holding the posture
-  // needs. In place; no allocation. Without frames, or with a fixed base,
-  // nothing changes.
-  void Balance(const RobotModel& robot, std::vector<Vector6d>& w_W);
+  // closest ones, in the weighted norm sum_c |f_c|^2 + |n_c|^2 / L^2 (L =
+  // moment_length_m, a contact patch's size), whose generalised force
+  // balances gravity on the floating base, (sum_c J_c^T w_c)_base = g_base.
+  // From zero wrenches this is the posture's own static distribution: the
+  // weight shared between the contacts, a foot's moment only what its
+  // position cannot carry (lateral balance by shifting weight, sagittal by
+  // the ankles when the feet are side by side). In place; no allocation.
+  // Without frames, or with a fixed base, nothing changes.
+  void Balance(const RobotModel& robot, double moment_length_m, std::vector<Vector6d>& w_W);
 
   // `frames` (RobotModel frame indices) are where the wrenches of Compute
   // act. Throws std::invalid_argument for a non-hinge actuated joint.

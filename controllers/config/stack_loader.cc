@@ -76,6 +76,7 @@ const Range kUnit{0.0, 1.0, true, false, "in (0, 1]"};
 const Range kPositive{0.0, kInf, true, true, "> 0"};
 const Range kNonNegative{0.0, kInf, false, true, ">= 0"};
 const Range kClosedUnit{0.0, 1.0, false, false, "in [0, 1]"};
+const Range kFraction{0.0, 1.0, false, true, "in [0, 1)"};
 
 // A map being read: `where` is its key path for messages ("solver_options",
 // "stack[1][0] 'left_wrist'"). Every accessor records the key as known;
@@ -447,6 +448,7 @@ std::unique_ptr<Constraint> BuildConstraint(const Scope& s, const std::string& n
       }
     }
     c.static_gain = s.Number("static_gain", c.static_gain, kClosedUnit);
+    c.static_margin = s.Number("static_margin", c.static_margin, kFraction);
     c.measured_tolerance_Nm = s.Number("measured_tolerance", c.measured_tolerance_Nm, kPositive);
     c.servo = stack.servo;
     c.sigma = s.Number("sigma", c.sigma, kUnit);
@@ -578,6 +580,12 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
         so.Choice("kinematic_state", "open_loop", {"open_loop", "closed_loop"}) == "open_loop"
             ? KinematicState::kOpenLoop
             : KinematicState::kClosedLoop;
+    if (out.kinematic_state == KinematicState::kClosedLoop) {
+      so.Fail("kinematic_state",
+              "closed_loop is not supported: commanded at the measured q, a position-servoed "
+              "robot gets no servo error and so no torque against gravity (COMAN falls within "
+              "1 s); use open_loop");
+    }
     out.options.solver.max_iterations = so.Integer("max_iterations", out.options.solver.max_iterations, 1);
     out.options.solver.tolerance = so.Number("tolerance", out.options.solver.tolerance, kPositive);
     out.options.solver.warm_start = so.Bool("warm_start", out.options.solver.warm_start);
@@ -636,7 +644,7 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();
     if (key == "solver_options" || key == "stack" || key == "constraints" ||
-        key == "command_gains" || key == "servo_rate_hz") {
+        key == "command_gains" || key == "servo_rate_hz" || key == "trajectory_governor") {
       continue;
     }
     if (!used_at.count(key)) {
@@ -651,6 +659,13 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
   }
   if (top.Has("command_gains")) out.command_gains = ReadCommandGains(top, robot);
   out.servo = ServoFor(top, robot, out.command_gains, out.context.dt_s);
+  if (top.Has("trajectory_governor")) {
+    const Scope g(source, "trajectory_governor", top.Get("trajectory_governor"));
+    out.governor.enabled = g.Bool("enabled", out.governor.enabled);
+    out.governor.slow_down_s = g.Number("slow_down_s", out.governor.slow_down_s, kPositive);
+    out.governor.speed_up_s = g.Number("speed_up_s", out.governor.speed_up_s, kPositive);
+    g.CheckUnknown();
+  }
   top.CheckUnknown();
 
   // Tasks, level by level.

@@ -23,7 +23,9 @@
 //     rank_tolerance   QR threshold of optimality rows, > 0   (1e-9)
 //     control_dt       control period dT, s, > 0              (0.001)
 //     level            velocity | acceleration                (velocity)
-//     kinematic_state  open_loop | closed_loop                (open_loop)
+//     kinematic_state  open_loop (closed_loop is refused: a   (open_loop)
+//                      position-servoed robot commanded at its
+//                      measured q gets no torque against gravity)
 //     max_iterations   per level and tick, integer > 0        (200)
 //     tolerance        solver tolerance, > 0                  (1e-9)
 //     warm_start       bool                                   (true)
@@ -54,13 +56,24 @@
 //                              pairs, exclude: lists of [body, body] (MuJoCo
 //                              bodies with collision geoms; each a pair MuJoCo
 //                              would collide): only these pairs / not these
-//     TorqueLimits             sigma (0, 1] (1), alpha (0, 1] (1),
-//                              contacts (F/T frames), limits: {joint or SRDF
+//     TorqueLimits             (torque_limits.h) limits: {joint or SRDF
 //                              group: N m > 0} (absent: URDF effort),
-//                              horizon > 0 s (control_dt), velocity_alpha (0, 1] (1)
+//                              contacts (F/T frames, where the robot stands),
+//                              prediction servo | dynamics (servo),
+//                              form tighten | paper (tighten; paper needs
+//                              dynamics at the velocity level), sigma (0, 1]
+//                              (1), static_gain [0, 1] (0.1), static_margin
+//                              [0, 1) (0.1), measured_tolerance > 0 N m (1),
+//                              alpha (0, 1] (1); dynamics only: horizon > 0 s
+//                              (control_dt), velocity_alpha (0, 1] (1)
+//   trajectory_governor (optional): {enabled: bool (true), slow_down_s > 0
+//     (0.05), speed_up_s > 0 (0.2)}: see TrajectoryGovernor.
 //   command_gains (optional): {joint or SRDF group: {kp: N m/rad >= 0,
 //     kd: N m s/rad >= 0}}, in order, later entries winning: the joint servo
-//     gains sent with every command (absent: the daemon's defaults).
+//     gains sent with every command (absent: model::DefaultServoModel's).
+//   servo_rate_hz (optional): the robot's joint servo rate, a whole multiple
+//     of 1 / control_dt (2 / control_dt: wbc-sim's default 2 substeps); the
+//     torque constraint's servo prediction runs the servo at it.
 //
 // Errors: StackConfigError (a std::runtime_error) whose message names the
 // file, the key path and what was expected, e.g.
@@ -93,6 +106,17 @@ class StackConfigError : public std::runtime_error {
 enum class KinematicState { kOpenLoop, kClosedLoop };
 const char* ToString(KinematicState state);
 
+// While a joint's torque row binds, the daemon's Cartesian trajectories run
+// slower: their clock's rate falls to 0 within slow_down_s and climbs back
+// to 1 over speed_up_s once no row binds. A motion faster than the torque
+// limits allow is stretched in time instead of being pushed against them
+// (with a one-tick constraint and fast task gains the latter limit-cycles).
+struct TrajectoryGovernor {
+  bool enabled = true;
+  double slow_down_s = 0.05;  // s, > 0
+  double speed_up_s = 0.2;    // s, > 0
+};
+
 // Servo gains for a joint or an SRDF group (command_gains).
 struct CommandGain {
   std::string joint_or_group;
@@ -116,6 +140,7 @@ struct LoadedStack {
   // The robot's servos: DefaultServoModel with command_gains applied, and
   // servo_rate_hz; the gains every command carries.
   model::ServoModel servo;
+  TrajectoryGovernor governor;                   // trajectory_governor
 
   // The named task / constraint as T (e.g. CartesianTask, TorqueLimits);
   // nullptr if there is none of that name or it is not a T.

@@ -12,13 +12,19 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // A relaxed joint's rows come back once its static torque is inside the
 // bounds by this fraction of their width (hysteresis).
 constexpr double kRelaxationHysteresis = 0.02;
-// A relaxed joint may apply its static torque plus this fraction of half
-// its bounds' width (to brake and hold).
+// A relaxed joint may apply its static torque plus this fraction of it and
+// kRelaxedReserve of half its bounds' width: the servo keeps enough in hand
+// to stop a sag and hold (measured: with 5 % of the bound alone, a knee
+// limited to a third of its holding torque let the waist sink 3.5 cm in 3 s).
 constexpr double kRelaxedReserve = 0.05;
+constexpr double kRelaxedHoldReserve = 0.2;
 // Time constant of the static torque's filter for the relaxation decision,
 // s: a contact transient or the stance's rocking is not a posture that
 // cannot be held.
 constexpr double kStaticFilter_s = 0.02;
+// The static wrenches' moments weigh as forces at this lever, m (a foot's
+// half-width on COMAN): StaticTorque::Balance.
+constexpr double kContactPatch_m = 0.05;
 
 std::string JoinKeys(const std::vector<std::string>& names) {
   std::string out;
@@ -65,6 +71,10 @@ TorqueLimits::TorqueLimits(std::string name, Config config, const model::RobotMo
   if (!(cfg_.static_gain >= 0.0 && cfg_.static_gain <= 1.0)) {
     throw std::invalid_argument("torque limits '" + name_ + "': static_gain must be in [0, 1], got " +
                                 std::to_string(cfg_.static_gain));
+  }
+  if (!(cfg_.static_margin >= 0.0 && cfg_.static_margin < 1.0)) {
+    throw std::invalid_argument("torque limits '" + name_ + "': static_margin must be in [0, 1), got " +
+                                std::to_string(cfg_.static_margin));
   }
   if (!(cfg_.measured_tolerance_Nm > 0.0)) {
     throw std::invalid_argument("torque limits '" + name_ + "': measured_tolerance must be > 0 N m");
@@ -184,8 +194,11 @@ void TorqueLimits::Update(const model::RobotModel& robot, const ControlContext& 
   const double s = cfg_.sigma;
   lo_t_ = 0.5 * (tau_min_ + tau_max_) - 0.5 * s * (tau_max_ - tau_min_);
   hi_t_ = 0.5 * (tau_min_ + tau_max_) + 0.5 * s * (tau_max_ - tau_min_);
-  w_static_ = wrenches_.world();
-  statics_.Balance(robot, w_static_);
+  // The posture's own static wrenches, from the model alone (the measured
+  // ones carry the stance's rocking and the motion's accelerations; static
+  // rows driven by them feed those back into the command).
+  for (auto& w : w_static_) w.setZero();
+  statics_.Balance(robot, kContactPatch_m, w_static_);
   statics_.Compute(robot, w_static_, static_rows_, tau_s_, G_);
   UpdateRelaxation();
   if (cfg_.prediction == TorquePrediction::kServo) {
@@ -197,7 +210,7 @@ void TorqueLimits::Update(const model::RobotModel& robot, const ControlContext& 
   } else {
     dynamics_.Update(robot, context, wrenches_.generalized_force());
   }
-  FillRows(context);
+  FillRows(robot, context);
 }
 
 void TorqueLimits::UpdateRelaxation() {
@@ -217,12 +230,13 @@ void TorqueLimits::UpdateRelaxation() {
   }
 }
 
-void TorqueLimits::FillRows(const ControlContext& context) {
+void TorqueLimits::FillRows(const model::RobotModel& robot, const ControlContext& context) {
   const int n = static_cast<int>(dof_.size());
   const bool paper = cfg_.form == TorqueForm::kPaper && context.level == ControlLevel::kVelocity;
   for (int j = 0; j < n; ++j) {
     if (relaxed_[j]) {
-      const double reserve = kRelaxedReserve * 0.5 * (hi_t_[j] - lo_t_[j]);
+      const double reserve = kRelaxedHoldReserve * std::abs(tau_s_f_[j]) +
+                             kRelaxedReserve * 0.5 * (hi_t_[j] - lo_t_[j]);
       lo_[j] = std::max(-effort_[j], std::min(lo_t_[j], tau_s_f_[j] - reserve));
       hi_[j] = std::min(effort_[j], std::max(hi_t_[j], tau_s_f_[j] + reserve));
     } else if (paper) {
@@ -256,15 +270,24 @@ void TorqueLimits::FillRows(const ControlContext& context) {
     }
   }
   if (cfg_.static_gain <= 0.0) return;
+  // The posture one tick on: q (+) dT x (velocity level), q (+) dT (v + dT x)
+  // (acceleration level, semi-implicit Euler), so dT G x, resp. dT^2 G x + dT G v.
+  const bool acceleration = context.level == ControlLevel::kAcceleration;
+  const double scale = acceleration ? dt_s_ * dt_s_ : dt_s_;
   const double g = cfg_.static_gain;
+  const double keep = 1.0 - cfg_.static_margin;
   for (int j = 0; j < n; ++j) {
     const int r = static_row0_ + j;
-    C_.row(r) = dt_s_ * G_.row(j);
-    l_[r] = g * (lo_t_[j] - tau_s_[j]);
-    u_[r] = g * (hi_t_[j] - tau_s_[j]);
-    // Outside its bounds: the posture may not get worse on that side.
-    if (tau_s_[j] > hi_t_[j]) u_[r] = 0.0;
-    if (tau_s_[j] < lo_t_[j]) l_[r] = 0.0;
+    const double centre = 0.5 * (lo_t_[j] + hi_t_[j]);
+    const double lo_s = centre - keep * (centre - lo_t_[j]);
+    const double hi_s = centre + keep * (hi_t_[j] - centre);
+    const double drift = acceleration ? dt_s_ * G_.row(j).dot(robot.v()) : 0.0;
+    C_.row(r) = scale * G_.row(j);
+    l_[r] = g * (lo_s - tau_s_[j]) - drift;
+    u_[r] = g * (hi_s - tau_s_[j]) - drift;
+    // Outside: the posture may not get worse on that side.
+    if (tau_s_[j] > hi_s) u_[r] = -drift;
+    if (tau_s_[j] < lo_s) l_[r] = -drift;
   }
 }
 
@@ -287,16 +310,18 @@ void TorqueLimits::RowStates(const Eigen::Ref<const Eigen::VectorXd>& x, double 
       states[j] = TorqueRowState::kRelaxed;
       continue;
     }
-    bool lower = tau_scratch_[j] <= lo_[j] + tol_Nm;
-    bool upper = tau_scratch_[j] >= hi_[j] - tol_Nm;
-    if (cfg_.static_gain > 0.0) {
-      const int r = static_row0_ + j;
-      const double y = C_.row(r).dot(x);
-      lower = lower || y <= l_[r] + tol_Nm;
-      upper = upper || y >= u_[r] - tol_Nm;
+    if (tau_scratch_[j] >= hi_[j] - tol_Nm) {
+      states[j] = TorqueRowState::kUpper;
+    } else if (tau_scratch_[j] <= lo_[j] + tol_Nm) {
+      states[j] = TorqueRowState::kLower;
+    } else {
+      states[j] = TorqueRowState::kFree;
+      if (cfg_.static_gain > 0.0) {
+        const int r = static_row0_ + j;
+        const double y = C_.row(r).dot(x);
+        if (y <= l_[r] + tol_Nm || y >= u_[r] - tol_Nm) states[j] = TorqueRowState::kStatic;
+      }
     }
-    states[j] = upper ? TorqueRowState::kUpper
-                      : lower ? TorqueRowState::kLower : TorqueRowState::kFree;
   }
 }
 

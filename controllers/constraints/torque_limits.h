@@ -31,15 +31,21 @@
 //    their dynamic part, a bounce, is not the posture's); the one-tick prediction cannot see that it grows
 //    with the posture (a squatting knee, a reaching shoulder), so the motion
 //    could walk into a posture the joint cannot hold. With G = d tau_s / dq,
-//      static_gain (lo_t - tau_s) <= dT G x <= static_gain (hi_t - tau_s)
-//    (lo_t, hi_t: the tighten form's bounds) lets tau_s approach its bounds
-//    by at most static_gain of the remaining margin per tick.
+//      static_gain (lo_s - tau_s) <= dT G x <= static_gain (hi_s - tau_s)
+//    (acceleration level: dT^2 G x + dT G v in place of dT G x, the posture
+//    after one semi-implicit Euler step)
+//    lets tau_s approach [lo_s, hi_s] by at most static_gain of the
+//    remaining distance per tick, with [lo_s, hi_s] the tighten form's
+//    bounds [lo_t, hi_t] shrunk by static_margin about their centre: the
+//    reserve left for braking, and for what moves tau_s besides the
+//    commanded motion (the wrenches' distribution between the feet).
 //
 // Relaxation (no motion inside the limits exists): a joint whose tau_s
 // (through a 20 ms low-pass, so that a contact transient or the stance's
 // rocking does not count) is outside [lo_t, hi_t] cannot hold its posture
-// within its bounds. Its torque bounds widen to tau_s plus a reserve of 5 %
-// of the bound (to brake and hold; never beyond the effort), it is reported
+// within its bounds. Its torque bounds widen to tau_s plus a reserve of 20 %
+// of tau_s and 5 % of the bound (to stop a sag and hold; never beyond the
+// effort), it is reported
 // relaxed, and its static row keeps only "no worse" (dT G x <= 0 on the side
 // exceeded): the robot holds rather than sinks, and is not driven harder
 // than holding needs. It is in force again once tau_s is back inside by 2 %
@@ -76,9 +82,10 @@ const char* ToString(TorqueForm form);
 // A joint's torque rows in a solution (TorqueLimits::RowStates).
 enum class TorqueRowState : int8_t {
   kFree = 0,     // in force, not binding
-  kLower = 1,    // binding at its lower bound (the torque or the static row)
-  kUpper = 2,    // binding at its upper bound
-  kRelaxed = 3,  // widened to hold: its posture cannot be held within the bounds
+  kLower = 1,    // the torque row binds at its lower bound
+  kUpper = 2,    // the torque row binds at its upper bound
+  kStatic = 3,   // the static row binds (the posture's holding torque at its bound)
+  kRelaxed = 4,  // widened to hold: its posture cannot be held within the bounds
 };
 
 class TorqueLimits : public Constraint {
@@ -91,6 +98,10 @@ class TorqueLimits : public Constraint {
     double horizon_s = 0.0;       // dynamics: dT of eq. (6)-(8), s; 0 = control period
     double velocity_alpha = 1.0;  // dynamics: filter of qd in eq. (7)-(8), in (0, 1]
     double static_gain = 0.1;     // static rows, in [0, 1]; 0 = none
+    // Static rows keep the holding torque this fraction of the bounds'
+    // half-width inside them, in [0, 1): the reserve for braking and for
+    // what moves the holding torque besides the commanded motion.
+    double static_margin = 0.1;
     // A measured torque outside the nominal limits by more than this is a
     // fault (reported by the daemon), N m, > 0.
     double measured_tolerance_Nm = 1.0;
@@ -150,13 +161,14 @@ class TorqueLimits : public Constraint {
   void PredictedTorques(const Eigen::Ref<const Eigen::VectorXd>& x,
                         Eigen::Ref<Eigen::VectorXd> tau) const;
   // Each joint's rows in the solution x (num_joints entries): binding when
-  // within tol_Nm of a bound. No allocation when `states` has the size.
+  // within tol_Nm of a bound; the torque row before the static one. No
+  // allocation when `states` has the size.
   void RowStates(const Eigen::Ref<const Eigen::VectorXd>& x, double tol_Nm,
                  std::vector<TorqueRowState>& states) const;
 
  private:
   void UpdateRelaxation();
-  void FillRows(const ControlContext& context);
+  void FillRows(const model::RobotModel& robot, const ControlContext& context);
 
   Config cfg_;
   ContactWrenches wrenches_;
@@ -172,7 +184,7 @@ class TorqueLimits : public Constraint {
   Eigen::VectorXd tau_s_f_;            // (num_joints) filtered, for the relaxation
   bool has_static_filter_ = false;
   Eigen::MatrixXd G_;                  // (num_joints x nv) d tau_s / dq
-  std::vector<model::Vector6d> w_static_;  // the wrenches, balanced (StaticTorque::Balance)
+  std::vector<model::Vector6d> w_static_;  // the posture's static wrenches (StaticTorque::Balance)
   std::vector<bool> static_rows_;      // which rows of G to compute
   std::vector<char> relaxed_;          // (num_joints)
   Eigen::VectorXd q_meas_, v_meas_, tau_meas_;  // (nq), (nv), (num_joints)

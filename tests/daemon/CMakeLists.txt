@@ -7,6 +7,8 @@ endforeach()
 # Links the sim library as the test's physics (the daemon itself never does).
 wbc_add_test(controller_allocation_test SOURCES controller_allocation_test.cc
   LIBS wbc_daemon wbc_sim LABELS daemon)
+wbc_add_test(controller_status_test SOURCES controller_status_test.cc
+  LIBS wbc_daemon wbc_sim LABELS daemon)
 
 # wbcd as a process over LCM (ports 7720-7722 and 7750-7754, one per test case).
 wbc_add_test(wbcd_process_test SOURCES wbcd_test.cc LIBS wbc_sim wbc_lcmtypes wbc_model

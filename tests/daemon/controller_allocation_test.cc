@@ -10,45 +10,28 @@
 #include <catch2/catch.hpp>
 
 #include "lcmtypes/lcm_codec.h"
-#include "sim/command_supervisor.h"
-#include "sim/joint_servo.h"
-#include "sim/sim_scene.h"
-#include "sim/state_builder.h"
-#include "tests/support/coman.h"
 #include "tests/support/malloc_counter.h"
+#include "tests/support/sim_loop.h"
 
 namespace wbc::daemon {
 namespace {
 
-// The daemon's loop against the sim, in process: state encoded and decoded,
-// the tick, command and status encoded, the command decoded and applied.
+// The daemon's loop against the sim (tests/support/sim_loop.h), with the
+// LCM round trips of the messages: state encoded and decoded, the tick,
+// command and status encoded, the command decoded and applied.
 struct Loop {
-  Loop()
-      : robot_owner(test::LoadComan(false)),
-        stack(controllers::LoadStack(test::SourcePath("controllers/config/coman_squat.yaml"),
-                                     *robot_owner)),
-        scene(test::SourcePath("mjcf/coman_scene.xml"), robot_owner->joint_names()),
-        servo(&scene, sim::kDefaultServoSubsteps),
-        controller(std::move(robot_owner), std::move(stack)) {
-    scene.ResetToHome();
-    sim::InitRobotState(scene, &sent);
-    state.Resize(controller.robot());
-    reference.Resize(scene.num_joints());
-  }
-
   void Step() {
-    sim::FillRobotState(scene, k++, &sent);
-    const int size = lcmtypes::EncodeMessage(sent, &state_buffer);
+    sim.Measure();
+    const int size = lcmtypes::EncodeMessage(sim.sent, &state_buffer);
     REQUIRE(lcmtypes::DecodeMessage(state_buffer.data(), size, &received) == lcmtypes::DecodeStatus::kOk);
-    REQUIRE(DecodeState(received, controller.robot(), state).empty());
-    controller.Tick(state, command, status);
-    REQUIRE(lcmtypes::EncodeMessage(command, &command_buffer) > 0);
-    REQUIRE(lcmtypes::EncodeMessage(status, &status_buffer) > 0);
-    const int command_size = static_cast<int>(command.getEncodedSize());
+    REQUIRE(DecodeState(received, sim.controller->robot(), sim.state).empty());
+    sim.controller->Tick(sim.state, sim.command, sim.status);
+    REQUIRE(lcmtypes::EncodeMessage(sim.command, &command_buffer) > 0);
+    REQUIRE(lcmtypes::EncodeMessage(sim.status, &status_buffer) > 0);
+    const int command_size = static_cast<int>(sim.command.getEncodedSize());
     REQUIRE(lcmtypes::DecodeMessage(command_buffer.data(), command_size, &command_received) ==
             lcmtypes::DecodeStatus::kOk);
-    sim::CopyCommandToReference(command, &reference);
-    servo.Advance(reference);
+    sim.Actuate();
   }
   void Steps(int count) {
     for (int i = 0; i < count; ++i) Step();
@@ -56,7 +39,7 @@ struct Loop {
 
   // Both wrists to dz_m below where they are now, in 0.5 s.
   void MoveWrists(double dz_m) {
-    const model::RobotModel& robot = controller.robot();
+    const model::RobotModel& robot = sim.controller->robot();
     for (const char* side : {"left", "right"}) {
       wbc::task_reference_t ref{};
       ref.task = std::string(side) + "_wrist";
@@ -67,22 +50,14 @@ struct Loop {
       ref.position[2] -= dz_m;
       ref.orientation[0] = 1.0;
       ref.duration_s = 0.5;
-      REQUIRE(controller.ApplyReference(ref, static_cast<double>(scene.time_us()) * 1e-6).empty());
+      REQUIRE(sim.controller->ApplyReference(ref, sim.now_s()).empty());
     }
   }
 
-  std::unique_ptr<model::RobotModel> robot_owner;
-  controllers::LoadedStack stack;
-  sim::SimScene scene;
-  sim::JointServo servo;
-  Controller controller;
-  int k = 0;
-  wbc::robot_state_t sent{}, received{};
-  MeasuredState state;
-  wbc::joint_command_t command{}, command_received{};
-  wbc::controller_status_t status{};
+  test::SimLoop sim{"controllers/config/coman_squat.yaml"};
+  wbc::robot_state_t received{};
+  wbc::joint_command_t command_received{};
   std::vector<uint8_t> state_buffer, command_buffer, status_buffer;
-  sim::JointReference reference;
 };
 
 TEST_CASE("1000 steady-state ticks, LCM encode and decode included, allocate nothing",
@@ -90,7 +65,7 @@ TEST_CASE("1000 steady-state ticks, LCM encode and decode included, allocate not
   Loop loop;
   loop.Steps(200);  // sizes every buffer, settles
   const long allocations = test::CountAllocations([&] { loop.Steps(1000); });
-  CHECK(loop.command.mode == wbc::joint_command_t::MODE_TRACK);
+  CHECK(loop.sim.command.mode == wbc::joint_command_t::MODE_TRACK);
   CHECK(allocations == 0);
 }
 
@@ -105,8 +80,8 @@ TEST_CASE("1000 ticks of the hands moving down and up allocate nothing", "[daemo
   const long down = test::CountAllocations([&] { loop.Steps(500); });
   loop.MoveWrists(-0.10);
   const long up = test::CountAllocations([&] { loop.Steps(500); });
-  CHECK(loop.command.mode == wbc::joint_command_t::MODE_TRACK);
-  CHECK(loop.status.fault.empty());
+  CHECK(loop.sim.command.mode == wbc::joint_command_t::MODE_TRACK);
+  CHECK(loop.sim.status.fault.empty());
   CHECK(down == 0);
   CHECK(up == 0);
 }

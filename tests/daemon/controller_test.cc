@@ -14,10 +14,16 @@
 namespace wbc::daemon {
 namespace {
 
+// The squat stack ticked on one measured state that never moves: the
+// reference integrates away from it, the servo's predicted error grows, and
+// torque rows bind. The trajectory governor would then slow the
+// trajectories these tests follow tick by tick; it is off unless a test
+// switches it on.
 struct Fixture {
-  Fixture() {
+  explicit Fixture(bool governor = false) {
     auto robot = test::LoadComan(false);
     auto stack = controllers::LoadStack(test::SourcePath("controllers/config/coman_squat.yaml"), *robot);
+    stack.governor.enabled = governor;
     controller = std::make_unique<Controller>(std::move(robot), std::move(stack));
     const model::RobotModel& r = controller->robot();
     state.Resize(r);

@@ -138,9 +138,10 @@ inline wbc::controller_status_t MakeControllerStatus() {
     st.tau_limit_max.push_back(50.0 - i);
     st.tau_min.push_back(-40.0 - i);
     st.tau_max.push_back(40.0 + i);
-    st.torque_row.push_back(static_cast<int8_t>(i % 5));
+    st.torque_row.push_back(static_cast<int8_t>(i % 6));
     st.torque_fault.push_back(static_cast<int8_t>(i % 4));
   }
+  st.trajectory_rate = 0.375;
   st.num_constraints = 2;
   st.constraint_name = {"joint_limits", "torque_limits"};
   st.constraint_enabled = {true, false};
@@ -246,6 +247,7 @@ inline void RequireEqual(const wbc::controller_status_t& a,
   CHECK(a.tau_max == b.tau_max);
   CHECK(a.torque_row == b.torque_row);
   CHECK(a.torque_fault == b.torque_fault);
+  CHECK(a.trajectory_rate == b.trajectory_rate);
   CHECK(a.num_constraints == b.num_constraints);
   CHECK(a.constraint_name == b.constraint_name);
   CHECK(a.constraint_enabled == b.constraint_enabled);

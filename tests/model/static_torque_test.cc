@@ -180,7 +180,7 @@ TEST_CASE("balanced wrenches hold the floating base against gravity and change n
   for (int trial = 0; trial < 10; ++trial) {
     robot->Update(RandomConfiguration(*robot, rng), Eigen::VectorXd::Zero(robot->nv()));
     std::vector<Vector6d> w = {RandomVector(6, rng, 100.0), RandomVector(6, rng, 100.0)};
-    statics.Balance(*robot, w);
+    statics.Balance(*robot, 0.05, w);
     Eigen::VectorXd base = Eigen::VectorXd::Zero(6);
     for (std::size_t c = 0; c < feet.size(); ++c) {
       robot->FrameJacobian(feet[c], J);
@@ -189,7 +189,7 @@ TEST_CASE("balanced wrenches hold the floating base against gravity and change n
     const Eigen::VectorXd g = robot->gravity().head<6>();
     CHECK((base - g).cwiseAbs().maxCoeff() < 1e-9 * (1 + g.cwiseAbs().maxCoeff()));
     std::vector<Vector6d> again = w;
-    statics.Balance(*robot, again);
+    statics.Balance(*robot, 0.05, again);
     for (std::size_t c = 0; c < feet.size(); ++c) CHECK((again[c] - w[c]).cwiseAbs().maxCoeff() < 1e-9);
   }
 }

@@ -62,6 +62,7 @@ class Holder {
     st.level_iterations = {0};
     st.relaxed = false;
     st.num_joints = 0;
+    st.trajectory_rate = 1.0;
     st.num_constraints = 0;
     st.num_tasks = 0;
     // wbcd's order: the command, then the status.

@@ -433,10 +433,9 @@ LoopResult RunPostureLoop(bool avoid, int ticks) {
   target[joint("RShYaw")] = 0.0;
   target[joint("RElbj")] = 0.0;
   LoadedStack stack = LoadStackFromString(PostureStack(target, avoid), "posture", *robot);
-  const daemon::CommandGains gains = daemon::DefaultCommandGains(*robot);
   model::RobotModel measured(robot->description(), test::SourcePath("mjcf/coman.xml"));
   model::SelfCollisionGeometry geometry(measured);
-  daemon::Controller controller(std::move(robot), std::move(stack), gains);
+  daemon::Controller controller(std::move(robot), std::move(stack));
   const auto* sca = controller.stack().constraint<SelfCollisionAvoidance>("self_collision");
   scene.ResetToHome();
   wbc::robot_state_t msg{};

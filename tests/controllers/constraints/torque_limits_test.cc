@@ -338,8 +338,8 @@ TEST_CASE("a joint that cannot hold its posture within its bounds is relaxed to 
   TorqueLimits limits("torque_limits", config, *robot);
   Apply(limits, *robot, s, context);
   REQUIRE(limits.relaxed(knee));
-  // Widened to hold (plus a 5 % reserve), not dropped.
-  const double reserve = 0.05 * limits.tau_max()[knee];
+  // Widened to hold (plus a reserve of 20 % of it and 5 % of the bound), not dropped.
+  const double reserve = 0.2 * std::abs(hold) + 0.05 * limits.tau_max()[knee];
   CHECK(std::min(limits.bound_min()[knee], -limits.bound_max()[knee]) ==
         Approx(-std::abs(hold) - reserve).margin(1e-9));
   std::vector<TorqueRowState> states;
