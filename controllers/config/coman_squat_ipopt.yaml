@@ -27,7 +27,7 @@ stack:
   - [left_wrist, right_wrist, waist_orientation, com_xy]
   - [postural]
 
-constraints: [joint_limits, velocity_limits, torque_limits]
+constraints: [joint_limits, velocity_limits, self_collision, torque_limits]
 
 # The servo gains sent with every command. The leg pitch joints carry the
 # squat: kp 2000 / kd 20 (wbc-sim runs its servos at 2 kHz; measured on the
@@ -49,8 +49,8 @@ right_foot: {type: Contact, distal_link: r_sole, lambda: 0.1}
 
 # Level 1: hand positions in the world (the paper moves them 0.18 m down in
 # world z), the waist kept upright, the CoM kept over the feet.
-left_wrist: {type: Cartesian, distal_link: l_wrist, base_link: world, lambda: 0.1, weight: 1.0, indices: [0, 1, 2]}
-right_wrist: {type: Cartesian, distal_link: r_wrist, base_link: world, lambda: 0.1, weight: 1.0, indices: [0, 1, 2]}
+left_wrist: {type: Cartesian, distal_link: l_wrist, base_link: world, lambda: 0.05, weight: 1.0, indices: [0, 1, 2]}
+right_wrist: {type: Cartesian, distal_link: r_wrist, base_link: world, lambda: 0.05, weight: 1.0, indices: [0, 1, 2]}
 waist_orientation: {type: Cartesian, distal_link: Waist, base_link: world, lambda: 0.1, weight: 1.0, indices: [3, 4, 5]}
 com_xy: {type: Com, lambda: 0.1, weight: 1.0, indices: [0, 1]}
 
@@ -58,6 +58,7 @@ com_xy: {type: Com, lambda: 0.1, weight: 1.0, indices: [0, 1]}
 postural: {type: Postural, lambda: 0.05, target: home}
 
 joint_limits: {type: JointLimits, gain: 1.0}
+self_collision: {type: SelfCollisionAvoidance}
 velocity_limits: {type: JointVelocityLimits, limit: 0.6}
 torque_limits:
   type: TorqueLimits

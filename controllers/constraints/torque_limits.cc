@@ -272,16 +272,18 @@ void TorqueLimits::FillRows(const model::RobotModel& robot, const ControlContext
   if (cfg_.static_gain <= 0.0) return;
   // The posture one tick on: q (+) dT x (velocity level), q (+) dT (v + dT x)
   // (acceleration level, semi-implicit Euler), so dT G x, resp. dT^2 G x + dT G v.
+  // The rows are that divided by dT (N m/s, resp. N m/s per 1/s): rows of dT G
+  // (1e-3 of G) would let a solver's relative tolerance admit x off by 1e-6.
   const bool acceleration = context.level == ControlLevel::kAcceleration;
-  const double scale = acceleration ? dt_s_ * dt_s_ : dt_s_;
-  const double g = cfg_.static_gain;
+  const double scale = acceleration ? dt_s_ : 1.0;
+  const double g = cfg_.static_gain / dt_s_;
   const double keep = 1.0 - cfg_.static_margin;
   for (int j = 0; j < n; ++j) {
     const int r = static_row0_ + j;
     const double centre = 0.5 * (lo_t_[j] + hi_t_[j]);
     const double lo_s = centre - keep * (centre - lo_t_[j]);
     const double hi_s = centre + keep * (hi_t_[j] - centre);
-    const double drift = acceleration ? dt_s_ * G_.row(j).dot(robot.v()) : 0.0;
+    const double drift = acceleration ? G_.row(j).dot(robot.v()) : 0.0;
     C_.row(r) = scale * G_.row(j);
     l_[r] = g * (lo_s - tau_s_[j]) - drift;
     u_[r] = g * (hi_s - tau_s_[j]) - drift;

@@ -33,7 +33,7 @@
 //    could walk into a posture the joint cannot hold. With G = d tau_s / dq,
 //      static_gain (lo_s - tau_s) <= dT G x <= static_gain (hi_s - tau_s)
 //    (acceleration level: dT^2 G x + dT G v in place of dT G x, the posture
-//    after one semi-implicit Euler step)
+//    after one semi-implicit Euler step), as rows divided by dT (N m/s)
 //    lets tau_s approach [lo_s, hi_s] by at most static_gain of the
 //    remaining distance per tick, with [lo_s, hi_s] the tighten form's
 //    bounds [lo_t, hi_t] shrunk by static_margin about their centre: the

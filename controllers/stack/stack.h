@@ -69,7 +69,9 @@
 //   (QpSolver::Reserve) each tick, also while its unconstrained minimum is
 //   enough, so that a back-end that can promise it (active-set) does not
 //   allocate on the first tick that needs it. Ipopt allocates in every
-//   solve, and a relaxation tick copies the relaxed constraints' names.
+//   solve, and a relaxation tick allocates: it stacks the constraints three
+//   ways (all, the hard ones, the hard ones and the relaxed rows), and the
+//   levels' problems change size with them.
 //   Not thread-safe.
 
 #include <functional>

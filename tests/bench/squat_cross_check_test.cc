@@ -58,7 +58,13 @@ TEST_CASE("active-set and ipopt agree on every level of every squat tick", "[ben
   auto observer = [&](int level, const QpProblem& p, const Eigen::VectorXd& y) {
     if (level == 0 && checked > 0) ++tick;
     if (level >= static_cast<int>(ipopt.size())) ipopt.resize(level + 1);
-    if (!ipopt[level]) ipopt[level] = std::make_unique<IpoptSolver>(SolverOptions{});
+    if (!ipopt[level]) {
+      // The reference: Ipopt to 1e-12 (at the stack's 1e-9 its warm start
+      // can stop 1e-6 short of the optimum the active-set finds).
+      SolverOptions reference;
+      reference.tolerance = 1e-12;
+      ipopt[level] = std::make_unique<IpoptSolver>(reference);
+    }
     std::ostringstream at;
     at << "tick " << tick << " level " << level << " (n " << p.num_variables() << ", rows "
        << p.num_inequalities() << ")";
@@ -74,8 +80,12 @@ TEST_CASE("active-set and ipopt agree on every level of every squat tick", "[ben
     std::ostringstream gap_at;
     gap_at << at.str() << ", stack - ipopt " << f_stack - f_ipopt << " of " << f_ipopt << ", "
            << sol.iterations << " ipopt iterations";
-    objective_gap.Update(std::abs(f_stack - f_ipopt) / std::max(1.0, std::abs(f_ipopt)),
-                         gap_at.str());
+    // Relative to the objective's own scale: where the postural level pushes
+    // against a joint's torque bound, the gradient g is large (|g| ~ 700 at
+    // the squat's bottom) and two solutions within the solvers' 1e-9 of that
+    // bound differ by |g| 1e-9 in f.
+    const double scale = std::max({1.0, std::abs(f_ipopt), p.g.norm() * sol.x.norm()});
+    objective_gap.Update(std::abs(f_stack - f_ipopt) / scale, gap_at.str());
     stack_violation.Update(RelativeViolation(p, y), at.str());
     ipopt_violation.Update(RelativeViolation(p, sol.x), at.str());
   };

@@ -37,8 +37,8 @@ struct Loop {
     for (int i = 0; i < count; ++i) Step();
   }
 
-  // Both wrists to dz_m below where they are now, in 0.5 s.
-  void MoveWrists(double dz_m) {
+  // Both wrists to dz_m below where they are now, in duration_s.
+  void MoveWrists(double dz_m, double duration_s) {
     const model::RobotModel& robot = sim.controller->robot();
     for (const char* side : {"left", "right"}) {
       wbc::task_reference_t ref{};
@@ -49,7 +49,7 @@ struct Loop {
       for (int i = 0; i < 3; ++i) ref.position[i] = X.translation()(i);
       ref.position[2] -= dz_m;
       ref.orientation[0] = 1.0;
-      ref.duration_s = 0.5;
+      ref.duration_s = duration_s;
       REQUIRE(sim.controller->ApplyReference(ref, sim.now_s()).empty());
     }
   }
@@ -73,15 +73,30 @@ TEST_CASE("1000 ticks of the hands moving down and up allocate nothing", "[daemo
   // The squat's motion: the torque and velocity limits become active and
   // inactive, the levels switch between the unconstrained minimum and the
   // back-end, warm starts grow and shrink. References are applied between
-  // the counted stretches (a reference is not a tick).
+  // the counted stretches (a reference is not a tick). A tick on which the
+  // stack relaxes the torque rows re-sizes its level problems and allocates
+  // (stack.h); this motion, slow enough for the legs' 17 N m, has none.
   Loop loop;
-  loop.Steps(200);
-  loop.MoveWrists(0.10);
-  const long down = test::CountAllocations([&] { loop.Steps(500); });
-  loop.MoveWrists(-0.10);
-  const long up = test::CountAllocations([&] { loop.Steps(500); });
+  loop.Steps(500);
+  loop.MoveWrists(0.10, 1.0);
+  int binding = 0, relaxed = 0;
+  auto steps = [&](int count) {
+    for (int i = 0; i < count; ++i) {
+      loop.Step();
+      relaxed += loop.sim.status.relaxed ? 1 : 0;
+      for (const int8_t row : loop.sim.status.torque_row) {
+        binding += row == wbc::controller_status_t::TORQUE_ROW_LOWER ||
+                   row == wbc::controller_status_t::TORQUE_ROW_UPPER;
+      }
+    }
+  };
+  const long down = test::CountAllocations([&] { steps(500); });
+  loop.MoveWrists(-0.10, 1.0);
+  const long up = test::CountAllocations([&] { steps(500); });
   CHECK(loop.sim.command.mode == wbc::joint_command_t::MODE_TRACK);
   CHECK(loop.sim.status.fault.empty());
+  REQUIRE(relaxed == 0);
+  CHECK(binding > 0);  // the torque rows did bind
   CHECK(down == 0);
   CHECK(up == 0);
 }

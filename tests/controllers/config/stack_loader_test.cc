@@ -71,7 +71,8 @@ TEST_CASE("the squat stack file loads as the paper's experiment", "[config]") {
   for (int j = 0; j < robot->num_joints(); ++j) {
     CHECK(postural->target()[j] == home.at(robot->joint_names()[j]));
   }
-  CHECK(loaded.constraint_names == std::vector<std::string>{"joint_limits", "velocity_limits", "torque_limits"});
+  CHECK(loaded.constraint_names ==
+        std::vector<std::string>{"joint_limits", "velocity_limits", "self_collision", "torque_limits"});
   REQUIRE(loaded.constraint<JointVelocityLimits>("velocity_limits") != nullptr);
   CHECK(loaded.constraint<JointVelocityLimits>("velocity_limits")->vmax().maxCoeff() == 0.6);
   CHECK(loaded.constraint<JointPositionLimits>("joint_limits") != nullptr);
@@ -79,15 +80,90 @@ TEST_CASE("the squat stack file loads as the paper's experiment", "[config]") {
   REQUIRE(torque != nullptr);
   CHECK(torque->sigma() == 0.85);
   CHECK(torque->alpha() == 0.9);
+  // The defaults: the servo's torque predicted, bounds that only tighten.
+  CHECK(torque->config().prediction == TorquePrediction::kServo);
+  CHECK(torque->config().form == TorqueForm::kTighten);
+  CHECK(torque->config().static_gain == 0.1);
   CHECK(torque->contact_names() == std::vector<std::string>{"l_leg_ft", "r_leg_ft"});
   CHECK(torque->tau_max()[robot->description().JointIndex("LKneeSag")] == 20.0);
   CHECK(torque->tau_max()[robot->description().JointIndex("LElbj")] ==
         robot->description().joints[robot->description().JointIndex("LElbj")].limits.effort);
-  // The leg pitch servos are stiffer than the defaults.
+  // The leg pitch servos are stiffer than the defaults, and run at 2 kHz.
   REQUIRE(loaded.command_gains.size() == 6);
   CHECK(loaded.command_gains[2].joint_or_group == "LKneeSag");
   CHECK(loaded.command_gains[2].kp == 2000.0);
   CHECK(loaded.command_gains[2].kd == 20.0);
+  CHECK(loaded.servo.kp[robot->description().JointIndex("LKneeSag")] == 2000.0);
+  CHECK(loaded.servo.kd[robot->description().JointIndex("LKneeSag")] == 20.0);
+  CHECK(loaded.servo.kp[robot->description().JointIndex("LElbj")] == 1000.0);
+  CHECK(loaded.servo.substeps == 2);
+  CHECK(loaded.governor.enabled);
+}
+
+TEST_CASE("the servo gains are the defaults with command_gains applied in order, at servo_rate_hz",
+          "[config]") {
+  auto robot = test::LoadComan();
+  const auto& d = robot->description();
+  const std::string base = "stack:\n  - [posture]\nposture: {type: Postural}\n";
+  LoadedStack loaded = LoadStackFromString(
+      base + "command_gains:\n  legs: {kp: 500, kd: 5}\n  LKneeSag: {kp: 2000, kd: 40}\n"
+             "servo_rate_hz: 4000\n",
+      "gains.yaml", *robot);
+  CHECK(loaded.servo.kp[d.JointIndex("LKneeSag")] == 2000.0);
+  CHECK(loaded.servo.kd[d.JointIndex("LKneeSag")] == 40.0);
+  CHECK(loaded.servo.kp[d.JointIndex("RKneeSag")] == 500.0);  // the group
+  CHECK(loaded.servo.kd[d.JointIndex("RAnkSag")] == 5.0);
+  CHECK(loaded.servo.kp[d.JointIndex("LElbj")] == 1000.0);     // the default, 20 per N m
+  CHECK(loaded.servo.kd[d.JointIndex("LWrj1")] == 1.0);        // 0.2 per N m of its 5 N m
+  CHECK(loaded.servo.substeps == 4);
+  CHECK_THROWS_WITH(LoadStackFromString(base + "servo_rate_hz: 1500\n", "rate.yaml", *robot),
+                    Catch::Contains("servo_rate_hz: expected a whole multiple of the control rate"));
+}
+
+TEST_CASE("torque constraint and governor keys are read and refused with reasons", "[config]") {
+  auto robot = test::LoadComan();
+  const std::string base = "stack:\n  - [posture]\nposture: {type: Postural}\nconstraints: [torque]\n";
+  const std::string torque = "torque: {type: TorqueLimits, contacts: [l_leg_ft, r_leg_ft], ";
+  LoadedStack loaded = LoadStackFromString(
+      base + torque + "prediction: dynamics, form: paper, sigma: 0.9, static_gain: 0, "
+                      "static_margin: 0.2, measured_tolerance: 2, horizon: 0.01}\n"
+                      "trajectory_governor: {enabled: false, slow_down_s: 0.1, speed_up_s: 1}\n",
+      "keys.yaml", *robot);
+  const auto* t = loaded.constraint<TorqueLimits>("torque");
+  REQUIRE(t != nullptr);
+  CHECK(t->config().prediction == TorquePrediction::kDynamics);
+  CHECK(t->config().form == TorqueForm::kPaper);
+  CHECK(t->config().static_gain == 0.0);
+  CHECK(t->config().static_margin == 0.2);
+  CHECK(t->config().measured_tolerance_Nm == 2.0);
+  CHECK(t->config().horizon_s == 0.01);
+  CHECK_FALSE(loaded.governor.enabled);
+  CHECK(loaded.governor.slow_down_s == 0.1);
+  CHECK(loaded.governor.speed_up_s == 1.0);
+  const std::vector<std::pair<std::string, std::string>> refusals = {
+      {torque + "form: paper}\n", "form: paper (eq. 8 as printed) needs `prediction: dynamics`"},
+      {torque + "horizon: 0.01}\n", "horizon: applies to `prediction: dynamics` only"},
+      {torque + "prediction: servos}\n", "prediction: expected one of servo, dynamics"},
+      {torque + "static_margin: 1}\n", "static_margin: expected a number in [0, 1)"},
+      {torque + "static_gain: 2}\n", "static_gain: expected a number in [0, 1]"},
+      {torque + "measured_tolerance: 0}\n", "measured_tolerance: expected a number > 0"},
+  };
+  for (const auto& [yaml, message] : refusals) {
+    INFO(yaml);
+    CHECK_THROWS_WITH(LoadStackFromString(base + yaml, "bad.yaml", *robot), Catch::Contains(message));
+  }
+  CHECK_THROWS_WITH(
+      LoadStackFromString(base + torque + "}\ntrajectory_governor: {slow_down: 1}\n", "bad.yaml", *robot),
+      Catch::Contains("trajectory_governor: slow_down"));
+  CHECK_THROWS_WITH(
+      LoadStackFromString("solver_options: {kinematic_state: closed_loop}\n" + base + torque + "}\n",
+                          "bad.yaml", *robot),
+      Catch::Contains("closed_loop is not supported"));
+  CHECK_THROWS_WITH(
+      LoadStackFromString("solver_options: {level: acceleration}\n" + base + torque +
+                              "prediction: dynamics, form: paper}\n",
+                          "bad.yaml", *robot),
+      Catch::Contains("paper (eq. 8) is a velocity-level form"));
 }
 
 TEST_CASE("command_gains are read per joint or SRDF group, in order", "[config]") {
