@@ -16,6 +16,12 @@
 //   torque_limits: {type: TorqueLimits, sigma: 0.85, alpha: 0.9,
 //                   contacts: [l_leg_ft, r_leg_ft], limits: {legs: 20.0}}
 //
+// A file may build on another: `extends: other.yaml` (relative to this
+// file) lays this file's keys over the other's (two maps merge key by key,
+// anything else is replaced), e.g. the squat on Ipopt is the squat with
+// `solver_options: {back_end: ipopt}`. The base must be a valid stack on its
+// own.
+//
 // Keys, types and ranges (everything else is refused, to catch typos):
 //   solver_options (optional map):
 //     back_end         ipopt | active-set                     (ipopt)

@@ -362,3 +362,44 @@ TEST_CASE("built-in constraint names need no definition", "[config]") {
 
 }  // namespace
 }  // namespace wbc::controllers
+
+namespace wbc::controllers {
+namespace {
+
+TEST_CASE("a stack file extends another: its keys laid over the other's", "[config]") {
+  auto robot = test::LoadComan();
+  const LoadedStack ipopt = LoadStack(test::SourcePath("controllers/config/coman_squat_ipopt.yaml"), *robot);
+  const LoadedStack active_set = LoadStack(test::SourcePath("controllers/config/coman_squat.yaml"), *robot);
+  CHECK(ipopt.options.solver.back_end == "ipopt");
+  // The rest is the base's: solver_options merged key by key, tasks and constraints whole.
+  CHECK(ipopt.options.regularisation == active_set.options.regularisation);
+  CHECK(ipopt.levels == active_set.levels);
+  CHECK(ipopt.constraint_names == active_set.constraint_names);
+  CHECK(ipopt.constraint<TorqueLimits>("torque_limits")->sigma() == 0.85);
+  CHECK(ipopt.servo.kp == active_set.servo.kp);
+
+  const std::string dir = std::string(WBC_BINARY_DIR) + "/stack_loader_test_extends";
+  std::system(("mkdir -p " + dir).c_str());
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir + "/" + name) << text;
+    return dir + "/" + name;
+  };
+  write("base.yaml", "stack:\n  - [posture]\nposture: {type: Postural, lambda: 0.5}\n");
+  const std::string derived = write("derived.yaml", "extends: base.yaml\nposture: {lambda: 0.25}\n");
+  const LoadedStack d = LoadStack(derived, *robot);
+  CHECK(d.task<PosturalTask>("posture")->config().lambda == 0.25);
+  // Errors of the base name the base; of the merge, the derived file.
+  write("broken.yaml", "stack:\n  - [posture]\nposture: {type: Postural, lambda: 7}\n");
+  CHECK_THROWS_WITH(LoadStack(write("on_broken.yaml", "extends: broken.yaml\n"), *robot),
+                    Catch::Contains("broken.yaml: stack[0][0] 'posture': lambda"));
+  CHECK_THROWS_WITH(LoadStack(write("bad_key.yaml", "extends: base.yaml\nposture: {lambdaa: 1}\n"), *robot),
+                    Catch::Contains("bad_key.yaml") && Catch::Contains("lambdaa"));
+  write("a.yaml", "extends: b.yaml\n");
+  write("b.yaml", "extends: a.yaml\n");
+  CHECK_THROWS_WITH(LoadStack(dir + "/a.yaml", *robot), Catch::Contains("extends itself"));
+  CHECK_THROWS_WITH(LoadStack(write("missing.yaml", "extends: nowhere.yaml\n"), *robot),
+                    Catch::Contains("cannot open the stack file") && Catch::Contains("nowhere.yaml"));
+}
+
+}  // namespace
+}  // namespace wbc::controllers
