@@ -37,25 +37,23 @@ daemon_startup_s: 2     # wbcd listens before the sim publishes its first state
 
 # Tuning knobs (YAML anchors used below). The down and up offsets must be
 # opposite so that the hands return to where they started. The motion has to
-# be aggressive: a quasi-static squat gives only ~19 N m at the knee, so the
-# torque peak without the constraint comes from the push back up after the
-# abrupt reversal at the bottom of the linear down-and-up profile. Chosen:
-# a 4 cm crouch first, then 0.18 m down in 1 s and up in 1 s (the knees run
-# at the 0.6 rad/s velocity limit both ways). Measured (wbc-scenario squat):
-# without the constraint the knee peaks at 23.6 N m, with it at 19.6 N m
-# (hips 19.7 N m).
-# Without the crouch the knee reaches only 21.5 N m unconstrained; a faster
-# way up (0.8 s or less) lets the constrained knee reach 23 N m or more.
+# be fast enough to need more than 20 N m at the knees: the quasi-static
+# squat needs about 17, so the peak without the constraint comes from the
+# push back up after the abrupt reversal at the bottom of the linear
+# down-and-up profile. Chosen: a 4 cm crouch first (its knees carry 12 N m of
+# the 17 the bottom needs, so the squat itself is quick), then 0.18 m down in
+# 0.8 s and up in 0.8 s. The paper gives the distance, not the speed.
 parameters:
-  settle_max_s: &settle_max_s 1.0      # let the robot settle on its feet (up to)
+  settle_max_s: &settle_max_s 3.0      # let the robot settle on its feet (up to)
   crouch_offset: &crouch_offset [0.0, 0.0, -0.04]  # starting crouch before the squat, m
   crouch_s: &crouch_s 0.5
   down_offset: &down_offset [0.0, 0.0, -0.18]    # m, world frame
-  down_s: &down_s 1.0
+  down_s: &down_s 0.8
   up_offset: &up_offset [0.0, 0.0, 0.18]
-  up_s: &up_s 1.0
+  up_s: &up_s 0.8
   after_s: &after_s 1.0                # recorded after the hands are back
   leg_torque_limit_nm: &leg_limit 20.0
+  free_limit_nm: &free_limit 500.0     # a limit no torque row can reach
 
 tracked_tasks:
   - {task: left_wrist, distal: l_wrist, base: world}
@@ -74,6 +72,12 @@ runs:
     steps:
       - torque_limit: {constraint: torque_limits, joints: [legs], value: *leg_limit}
       - activate: {name: torque_limits, active: true}
+  # The torso's and arms' rows out of reach: only the legs' can bind.
+  - name: only_leg_rows
+    steps:
+      - torque_limit: {constraint: torque_limits, joints: [legs], value: *leg_limit}
+      - torque_limit: {constraint: torque_limits, joints: [torso, arms], value: *free_limit}
+      - activate: {name: torque_limits, active: true}
   - name: without_torque_limits
     steps:
       - activate: {name: torque_limits, active: false}
@@ -89,7 +93,7 @@ motion:
 
 checks:
   - name: leg_torques_within_limit
-    runs: [with_torque_limits]
+    runs: [with_torque_limits, only_leg_rows]
     metric: peak_abs_tau
     joints: [legs]
     from: down

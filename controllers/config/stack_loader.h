@@ -69,7 +69,7 @@
 //                              form tighten | paper (tighten; paper needs
 //                              dynamics at the velocity level), sigma (0, 1]
 //                              (1), static_gain [0, 1] (0.1), static_margin
-//                              [0, 1) (0.1), measured_tolerance > 0 N m (1),
+//                              [0, 1) (0.3), measured_tolerance > 0 N m (1),
 //                              alpha (0, 1] (1); dynamics only: horizon > 0 s
 //                              (control_dt), velocity_alpha (0, 1] (1)
 //   trajectory_governor (optional): {enabled: bool (true), slow_down_s > 0

@@ -99,9 +99,12 @@ class TorqueLimits : public Constraint {
     double velocity_alpha = 1.0;  // dynamics: filter of qd in eq. (7)-(8), in (0, 1]
     double static_gain = 0.1;     // static rows, in [0, 1]; 0 = none
     // Static rows keep the holding torque this fraction of the bounds'
-    // half-width inside them, in [0, 1): the reserve for braking and for
-    // what moves the holding torque besides the commanded motion.
-    double static_margin = 0.1;
+    // half-width inside them, in [0, 1): the reserve for braking, for the
+    // stance's rocking and for what moves the holding torque besides the
+    // commanded motion. Measured on the squat at 17 N m: with 0.1 the knees
+    // held 15.3 N m and the rocking drove them into their bounds for 1.7 s
+    // (peaks 22-25 N m through velocity-limit conflicts); with 0.3, 17.6.
+    double static_margin = 0.3;
     // A measured torque outside the nominal limits by more than this is a
     // fault (reported by the daemon), N m, > 0.
     double measured_tolerance_Nm = 1.0;
