@@ -167,7 +167,7 @@ void Controller::Tick(const MeasuredState& state, wbc::joint_command_t& command,
   robot_->Update(q_model_, open_loop ? v_d_ : state.v);
   int wrenches_found = 0;
   if (torque_limits_ != nullptr) {
-    torque_limits_->SetMeasuredJointState(state.q, state.v, state.tau);
+    torque_limits_->SetMeasuredJointState(state.q, state.v);
     for (const MeasuredWrench& w : state.wrenches) {
       const int c = torque_limits_->ContactIndex(w.frame);
       if (c < 0) continue;

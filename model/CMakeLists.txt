@@ -3,7 +3,6 @@ add_library(wbc_model
   robot_description.cc
   robot_model.cc
   static_torque.cc
-  rigid_contact_dynamics.cc
   servo_model.cc
   mjcf_writer.cc
   self_collision_geometry.cc

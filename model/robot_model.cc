@@ -63,7 +63,6 @@ RobotModel::RobotModel(RobotDescription description, const std::string& mjcf_pat
   v_ = Eigen::VectorXd::Zero(nv);
   h_ = Eigen::VectorXd::Zero(nv);
   g_ = Eigen::VectorXd::Zero(nv);
-  solve_in_ = Eigen::VectorXd::Zero(nv);
   M_ = Eigen::MatrixXd::Zero(nv, nv);
   body_acc_.setZero(model_->nbody, 6);
   jac_p_.setZero(3, nv);
@@ -110,18 +109,6 @@ void RobotModel::Update(const Eigen::Ref<const Eigen::VectorXd>& q,
   body_acc_valid_ = false;
   J_com_valid_ = false;
   g_valid_ = false;
-  mass_factored_ = false;
-}
-
-void RobotModel::SolveMassMatrix(Eigen::Ref<Eigen::MatrixXd> X) const {
-  if (!mass_factored_) {
-    mj_factorM(model_, data_);
-    mass_factored_ = true;
-  }
-  for (Eigen::Index c = 0; c < X.cols(); ++c) {
-    solve_in_ = X.col(c);
-    mj_solveM(model_, data_, X.col(c).data(), solve_in_.data(), 1);
-  }
 }
 
 const Eigen::VectorXd& RobotModel::gravity() const {

@@ -72,9 +72,6 @@ class RobotModel {
   const Eigen::VectorXd& v() const { return v_; }
 
   const Eigen::MatrixXd& mass_matrix() const { return M_; }  // (nv x nv)
-  // X <- M^-1 X for X (nv x k), through MuJoCo's sparse (tree) LDL^T of M,
-  // factorised on the first call after an Update. No allocation.
-  void SolveMassMatrix(Eigen::Ref<Eigen::MatrixXd> X) const;
   const Eigen::VectorXd& bias() const { return h_; }         // h (nv x 1)
   // g(q) (nv x 1) = -m J_CoM^T gravity, computed on the first call after
   // an Update (no allocation).
@@ -136,8 +133,6 @@ class RobotModel {
   mutable Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> body_acc_;  // (nbody x 6) com-based
   mutable Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jac_p_, jac_r_;
   mutable bool body_acc_valid_ = false;
-  mutable bool mass_factored_ = false;  // data_->qLD holds M's factor
-  mutable Eigen::VectorXd solve_in_;    // (nv) scratch of SolveMassMatrix
 };
 
 }  // namespace wbc::model

@@ -65,7 +65,7 @@ TorqueLimits::TorqueLimits(std::string name, Config config, const model::RobotMo
       cfg_(std::move(config)),
       wrenches_(robot, cfg_.contacts, cfg_.alpha),
       statics_(robot, wrenches_.frames(), /*cop_follows_com=*/true),
-      servo_(robot, ServoOrDefault(cfg_.servo, robot), wrenches_.frames()),
+      servo_(robot, ServoOrDefault(cfg_.servo, robot)),
       dynamics_(robot, cfg_.horizon_s, cfg_.velocity_alpha) {
   CheckUnit(name_, "sigma", cfg_.sigma);
   if (!(cfg_.static_gain >= 0.0 && cfg_.static_gain <= 1.0)) {
@@ -115,7 +115,6 @@ TorqueLimits::TorqueLimits(std::string name, Config config, const model::RobotMo
   w_static_.assign(wrenches_.size(), model::Vector6d::Zero());
   q_meas_ = Eigen::VectorXd::Zero(robot.nq());
   v_meas_ = Eigen::VectorXd::Zero(nv);
-  tau_meas_ = Eigen::VectorXd::Zero(n);
   const int torque_rows = cfg_.prediction == TorquePrediction::kDynamics ? n : 0;
   const int static_rows = cfg_.static_gain > 0.0 ? n : 0;
   static_row0_ = torque_rows;
@@ -142,11 +141,9 @@ void TorqueLimits::SetMeasuredWrench(const std::string& frame, const Eigen::Vect
 }
 
 void TorqueLimits::SetMeasuredJointState(const Eigen::Ref<const Eigen::VectorXd>& q,
-                                         const Eigen::Ref<const Eigen::VectorXd>& v,
-                                         const Eigen::Ref<const Eigen::VectorXd>& tau) {
+                                         const Eigen::Ref<const Eigen::VectorXd>& v) {
   q_meas_ = q;
   v_meas_ = v;
-  tau_meas_ = tau;
   has_measured_state_ = true;
 }
 
@@ -203,9 +200,9 @@ void TorqueLimits::Update(const model::RobotModel& robot, const ControlContext& 
   UpdateRelaxation();
   if (cfg_.prediction == TorquePrediction::kServo) {
     if (has_measured_state_) {
-      servo_.Update(robot, context, q_meas_, v_meas_, tau_meas_);
+      servo_.Update(robot, context, q_meas_, v_meas_);
     } else {
-      servo_.Update(robot, context, robot.q(), robot.v(), tau_meas_);
+      servo_.Update(robot, context, robot.q(), robot.v());
     }
   } else {
     dynamics_.Update(robot, context, wrenches_.generalized_force());

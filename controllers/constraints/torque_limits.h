@@ -134,12 +134,10 @@ class TorqueLimits : public Constraint {
                          const Eigen::Vector3d& torque_S);
   void SetMeasuredWrench(const std::string& frame, const Eigen::Vector3d& force_S,
                          const Eigen::Vector3d& torque_S);
-  // The measured configuration (nq), velocity (nv) and joint torques
-  // (num_joints) the servos act from. No allocation. Until it is first
-  // called the model's state and zero torques are used.
+  // The measured configuration (nq) and velocity (nv) the servos act from.
+  // No allocation. Until it is first called the model's state is used.
   void SetMeasuredJointState(const Eigen::Ref<const Eigen::VectorXd>& q,
-                             const Eigen::Ref<const Eigen::VectorXd>& v,
-                             const Eigen::Ref<const Eigen::VectorXd>& tau);
+                             const Eigen::Ref<const Eigen::VectorXd>& v);
   void ResetFilter();
   const model::Vector6d& filtered_wrench(int contact) const { return wrenches_.filtered(contact); }
   const model::Vector6d& contact_wrench_world(int contact) const { return wrenches_.world()[contact]; }
@@ -190,7 +188,7 @@ class TorqueLimits : public Constraint {
   std::vector<model::Vector6d> w_static_;  // the posture's static wrenches (StaticTorque::Balance)
   std::vector<bool> static_rows_;      // which rows of G to compute
   std::vector<char> relaxed_;          // (num_joints)
-  Eigen::VectorXd q_meas_, v_meas_, tau_meas_;  // (nq), (nv), (num_joints)
+  Eigen::VectorXd q_meas_, v_meas_;    // (nq), (nv)
   bool has_measured_state_ = false;
   int static_row0_ = 0;                // first static row of C
   double dt_s_ = 0.001;

@@ -58,20 +58,18 @@ TEST_CASE("the servo prediction is the torque the simulated servo reports next",
     Servoed s;
     const model::RobotModel& robot = *s.robot;
     const int n = robot.num_joints();
-    const std::vector<int> feet = {robot.FrameIndex("l_leg_ft"), robot.FrameIndex("r_leg_ft")};
-    ServoTorquePrediction prediction(robot, s.gains, feet);
+    ServoTorquePrediction prediction(robot, s.gains);
     const ControlContext context{T, level};
     // The reference starts where the servo holds the robot (its gravity sag
     // stays in the servo's error).
     Eigen::VectorXd q_d = s.q(), v_d = Eigen::VectorXd::Zero(robot.nv());
     for (int j = 0; j < n; ++j) q_d[robot.qpos_address(j)] = s.ref.q_ref[j];
     std::vector<double> applied(n);
-    s.scene.ReadAppliedTorque(applied.data());
     double worst = 0.0, worst_first_update = 0.0;
     for (int k = 0; k < 500; ++k) {
       const Eigen::VectorXd q = s.q(), v = s.v();
       s.robot->Update(q_d, v_d);
-      prediction.Update(robot, context, q, v, Eigen::Map<const Eigen::VectorXd>(applied.data(), n));
+      prediction.Update(robot, context, q, v);
       // x: the joints' smooth velocity (or its derivative), the base's as measured.
       Eigen::VectorXd x = level == ControlLevel::kVelocity ? v : Eigen::VectorXd::Zero(robot.nv());
       const auto& legs = robot.description().GroupJoints("legs");

@@ -107,7 +107,7 @@ TorqueLimits::Config FeetConfig(double sigma, TorquePrediction prediction = Torq
 void Apply(TorqueLimits& limits, RobotModel& robot, const State& s, const ControlContext& context) {
   robot.Update(s.q, s.qd);
   for (size_t c = 0; c < kFeet.size(); ++c) limits.SetMeasuredWrench(kFeet[c], s.force_S[c], s.torque_S[c]);
-  limits.SetMeasuredJointState(s.q, s.qd, Eigen::VectorXd::Zero(robot.num_joints()));
+  limits.SetMeasuredJointState(s.q, s.qd);
   limits.Update(robot, context);
 }
 

@@ -69,7 +69,7 @@ struct ComanStack {
     torque = t.get();
     stack->AddConstraint(std::move(t));
     // Standing: the measured state is the model's, each foot carries half the weight.
-    torque->SetMeasuredJointState(robot->q(), robot->v(), Eigen::VectorXd::Zero(robot->num_joints()));
+    torque->SetMeasuredJointState(robot->q(), robot->v());
     for (const char* ft : {"l_leg_ft", "r_leg_ft"}) {
       torque->SetMeasuredWrench(ft, Eigen::Vector3d(0, 0, 0.5 * robot->total_mass() * 9.81),
                                 Eigen::Vector3d::Zero());
@@ -141,7 +141,7 @@ TEST_CASE("COMAN: torque limits out of reach are relaxed, speed limits still hol
   for (const auto& joint : s.robot->description().GroupJoints("legs")) {
     q_meas[s.robot->qpos_address(s.robot->description().JointIndex(joint))] -= 0.05;
   }
-  s.torque->SetMeasuredJointState(q_meas, s.robot->v(), Eigen::VectorXd::Zero(s.robot->num_joints()));
+  s.torque->SetMeasuredJointState(q_meas, s.robot->v());
   const int nv = s.robot->nv();
   auto base = std::make_unique<test::ConstantConstraint>("base_held", false, nv);
   Eigen::VectorXd lb = Eigen::VectorXd::Constant(nv, -std::numeric_limits<double>::infinity());
