@@ -2,6 +2,7 @@
 # LCM recording, checks, JUnit / CSV / summary / gnuplot output).
 add_library(wbc_scenario STATIC
   scenario_config.cc
+  stack_names.cc
   csv_writer.cc
   check_evaluator.cc
   scenario_report.cc

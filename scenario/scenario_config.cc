@@ -18,8 +18,12 @@ namespace {
 // A YAML node with where it is (file, line, key path) for error messages.
 class Node {
  public:
-  Node(YAML::Node node, std::string file, std::string key)
-      : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)) {}
+  // lines: where the key paths of the nodes made from this one are written
+  // (ScenarioConfig::key_lines); may be null.
+  Node(YAML::Node node, std::string file, std::string key, std::map<std::string, int>* lines)
+      : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)), lines_(lines) {
+    if (lines_ && !key_.empty() && node_.Mark().line >= 0) (*lines_)[key_] = node_.Mark().line + 1;
+  }
 
   [[noreturn]] void Fail(const std::string& what) const {
     std::ostringstream out;
@@ -43,11 +47,11 @@ class Node {
     if (!node_.IsMap()) Fail("expected a map");
     YAML::Node child = node_[name];
     if (!child) Fail("missing key '" + name + "'");
-    return Node(child, file_, Child(name));
+    return Node(child, file_, Child(name), lines_);
   }
 
   Node At(std::size_t i) const {
-    return Node(node_[i], file_, key_ + "[" + std::to_string(i) + "]");
+    return Node(node_[i], file_, key_ + "[" + std::to_string(i) + "]", lines_);
   }
   std::size_t size() const { return node_.size(); }
 
@@ -61,7 +65,7 @@ class Node {
       if (!ok) {
         std::string list;
         for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-        Node(kv.first, file_, Child(k)).Fail("unknown key; known keys here: " + list);
+        Node(kv.first, file_, Child(k), nullptr).Fail("unknown key; known keys here: " + list);
       }
     }
   }
@@ -123,6 +127,7 @@ class Node {
   YAML::Node node_;
   std::string file_;
   std::string key_;
+  std::map<std::string, int>* lines_;
 };
 
 bool ValidName(const std::string& s) {
@@ -196,11 +201,15 @@ Step ParseStep(const Node& n) {
     s.duration_s = b.Positive();
   } else if (kind == "settle") {
     s.kind = StepKind::kSettle;
-    b.AllowKeys({"max_s", "min_s", "speed_tol"});
+    b.AllowKeys({"max_s", "min_s", "window_s", "speed_tol"});
     s.duration_s = b.Get("max_s").Positive();
     s.min_s = b.Has("min_s") ? b.Get("min_s").NonNegative() : 0.0;
+    if (b.Has("window_s")) s.window_s = b.Get("window_s").NonNegative();
     s.speed_tol = b.Has("speed_tol") ? b.Get("speed_tol").Positive() : 0.01;
-    if (s.min_s > s.duration_s) b.Get("min_s").Fail("must be <= max_s");
+    if (s.min_s + s.window_s > s.duration_s)
+      b.Get("max_s").Fail("the robot can never settle: min_s + window_s (" +
+                          std::to_string(s.min_s) + " + " + std::to_string(s.window_s) +
+                          " s) is more than max_s; make max_s at least their sum");
   } else if (kind == "move") {
     s.kind = StepKind::kMove;
     b.AllowKeys({"tasks", "offset", "duration_s", "wait", "profile"});
@@ -456,14 +465,14 @@ ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& fi
     throw std::runtime_error(file + ":" + std::to_string(e.mark.line + 1) +
                              ": not valid YAML: " + e.msg);
   }
-  const Node top(root, file, "");
+  ScenarioConfig c;
+  const Node top(root, file, "", &c.key_lines);
   if (!top.IsMap()) top.Fail("expected a map with keys name, stack, runs, checks, ...");
   top.AllowKeys({"name", "stack", "model", "channel_prefix", "sim", "daemon", "attach",
                  "timeout_s", "startup_timeout_s", "stop_grace_s", "daemon_startup_s", "foot_frames",
                  "tracked_tasks", "summary_joints", "parameters", "setup", "motion", "runs", "checks", "comparisons",
                  "plots"});
   const std::string dir = Directory(file);
-  ScenarioConfig c;
   c.file = file;
   c.name = top.Get("name").String();
   if (!ValidName(c.name)) top.Get("name").Fail("expected letters, digits, '_' or '-'");
@@ -551,7 +560,7 @@ ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& fi
     std::set<std::string> marks;
     for (const auto& s : RunSteps(c, run))
         if (!s.mark.empty() && !marks.insert(s.mark).second)
-          throw std::runtime_error(file + ": " + s.key + ".mark: mark '" + s.mark +
+          throw std::runtime_error(Where(c, s.key + ".mark") + ": mark '" + s.mark +
                                    "' is used twice in run '" + run.name + "'");
   }
   return c;
@@ -572,6 +581,19 @@ ScenarioConfig LoadScenarioFile(const std::string& path) {
   return ParseScenario(text.str(), path);
 }
 
+std::string Where(const ScenarioConfig& config, const std::string& key) {
+  std::string k = key;
+  while (!k.empty()) {
+    const auto it = config.key_lines.find(k);
+    if (it != config.key_lines.end())
+      return config.file + ":" + std::to_string(it->second) + ": " + key;
+    const auto cut = k.find_last_of(".[");
+    if (cut == std::string::npos) break;
+    k = k.substr(0, cut);
+  }
+  return config.file + ": " + (key.empty() ? "(top level)" : key);
+}
+
 namespace {
 
 std::string Join(const std::vector<std::string>& v) {
@@ -580,8 +602,12 @@ std::string Join(const std::vector<std::string>& v) {
   return out;
 }
 
+[[noreturn]] void FailAt(const ScenarioConfig& c, const std::string& key, const std::string& what) {
+  throw std::runtime_error(Where(c, key) + ": " + what);
+}
+
 // Expands joint and group names in place; fails naming the key.
-void ExpandJoints(const model::RobotDescription& robot, const std::string& file,
+void ExpandJoints(const model::RobotDescription& robot, const ScenarioConfig& c,
                   const std::string& key, std::vector<std::string>* names,
                   std::vector<double>* values = nullptr) {
   std::vector<std::string> out;
@@ -603,9 +629,9 @@ void ExpandJoints(const model::RobotDescription& robot, const std::string& file,
       std::vector<std::string> joints, groups;
       for (const auto& j : robot.joints) joints.push_back(j.name);
       for (const auto& g : robot.groups) groups.push_back(g.first);
-      throw std::runtime_error(file + ": " + key + ": unknown joint or group '" + n +
-                               "'; joints are: " + Join(joints) + "; groups are: " +
-                               Join(groups));
+      const std::string item = names->size() > 1 ? key + "[" + std::to_string(i) + "]" : key;
+      FailAt(c, item, "unknown joint or group '" + n + "'; joints are: " + Join(joints) +
+                          "; groups are: " + Join(groups));
     }
     out.push_back(n);
     out_values.push_back(value);
@@ -614,14 +640,13 @@ void ExpandJoints(const model::RobotDescription& robot, const std::string& file,
   if (values) *values = out_values;
 }
 
-void CheckFrame(const model::RobotDescription& robot, const std::string& file,
+void CheckFrame(const model::RobotDescription& robot, const ScenarioConfig& c,
                 const std::string& key, const std::string& frame) {
   for (const auto& f : robot.frames)
     if (f.name == frame) return;
   std::vector<std::string> names;
   for (const auto& f : robot.frames) names.push_back(f.name);
-  throw std::runtime_error(file + ": " + key + ": unknown frame '" + frame +
-                           "'; frames are: " + Join(names));
+  FailAt(c, key, "unknown frame '" + frame + "'; frames are: " + Join(names));
 }
 
 void CheckRun(const ScenarioConfig& c, const std::string& key, const std::string& run) {
@@ -629,8 +654,7 @@ void CheckRun(const ScenarioConfig& c, const std::string& key, const std::string
     if (r.name == run) return;
   std::vector<std::string> names;
   for (const auto& r : c.runs) names.push_back(r.name);
-  throw std::runtime_error(c.file + ": " + key + ": unknown run '" + run + "'; runs are: " +
-                           Join(names));
+  FailAt(c, key, "unknown run '" + run + "'; runs are: " + Join(names));
 }
 
 void CheckTrackedTask(const ScenarioConfig& c, const std::string& key, const std::string& task) {
@@ -638,68 +662,225 @@ void CheckTrackedTask(const ScenarioConfig& c, const std::string& key, const std
     if (t.task == task) return;
   std::vector<std::string> names;
   for (const auto& t : c.tracked_tasks) names.push_back(t.task);
-  throw std::runtime_error(c.file + ": " + key + ": task '" + task +
-                           "' is not in tracked_tasks (" + Join(names) +
-                           "); add it there with its distal frame");
+  FailAt(c, key, "task '" + task + "' is not in tracked_tasks (" + Join(names) +
+                     "); add it there with its distal frame");
+}
+
+std::string StackLists(const StackNames& s) {
+  return "tasks are: " + Join(s.tasks) + "; constraints are: " + Join(s.constraints);
+}
+
+// `name` is a task of the stack, of `type` unless type is empty; `use`
+// says what needs it ("move").
+void CheckStackTask(const ScenarioConfig& c, const StackNames& s, const std::string& key,
+                    const std::string& name, const std::string& type, const std::string& use) {
+  if (!s.HasTask(name))
+    FailAt(c, key, "unknown task '" + name + "' in the stack file " + s.file +
+                       (s.HasConstraint(name) ? " (it is a constraint)" : "") + "; " +
+                       StackLists(s));
+  if (!type.empty() && s.Type(name) != type)
+    FailAt(c, key, "'" + name + "' is a " + s.Type(name) + " task; " + use + " needs a " + type +
+                       " task of the stack file " + s.file + ": " + Join(s.TasksOfType(type)));
+}
+
+void CheckStackConstraint(const ScenarioConfig& c, const StackNames& s, const std::string& key,
+                          const std::string& name, const std::string& type,
+                          const std::string& use) {
+  if (!s.HasConstraint(name))
+    FailAt(c, key, "unknown constraint '" + name + "' in the stack file " + s.file +
+                       (s.HasTask(name) ? " (it is a task)" : "") + "; " + StackLists(s));
+  if (!type.empty() && s.Type(name) != type)
+    FailAt(c, key, "'" + name + "' is a " + s.Type(name) + " constraint; " + use + " needs a " +
+                       type + " constraint of the stack file " + s.file + ": " +
+                       Join(s.ConstraintsOfType(type)));
+}
+
+// A mark of a run in play order, with the earliest time it can be set.
+struct TimePoint {
+  int order = 0;         // start 0, a step's mark 2i + 1, its .end 2i + 2, end last
+  double earliest_s = 0;  // the sum of the shortest durations of the steps before
+  bool step_mark = false;  // set by a step (not start or end)
+};
+
+// The shortest time a step can take (ticks land at or after due times).
+double ShortestDuration(const Step& s) {
+  switch (s.kind) {
+    case StepKind::kWait: return s.duration_s;
+    case StepKind::kSettle: return s.min_s + s.window_s;
+    case StepKind::kMove:
+    case StepKind::kMoveTo: return s.wait ? s.duration_s : 0.0;
+    default: return 0.0;
+  }
+}
+
+// The marks of a run (start, each step's NAME and NAME.end, end) in play order.
+std::vector<std::pair<std::string, TimePoint>> Timeline(const std::vector<Step>& steps) {
+  std::vector<std::pair<std::string, TimePoint>> out{{"start", {0, 0.0, false}}};
+  double t = 0.0;
+  int order = 0;
+  for (const auto& s : steps) {
+    const double next = t + ShortestDuration(s);
+    if (!s.mark.empty()) {
+      out.push_back({s.mark, {order + 1, t, true}});
+      out.push_back({s.mark + ".end", {order + 2, next, true}});
+    }
+    order += 2;
+    t = next;
+  }
+  out.push_back({"end", {order + 1, t, false}});
+  return out;
+}
+
+std::string Seconds(double s) {
+  std::ostringstream out;
+  out << s << " s";
+  return out.str();
+}
+
+// The window's marks are set in `run`, and the window is not impossible.
+void CheckWindow(const ScenarioConfig& c, const std::string& key, const MetricSpec& spec,
+                 const RunConfig& run) {
+  const auto timeline = Timeline(RunSteps(c, run));
+  auto find = [&](const TimeRef& ref, const std::string& bound) {
+    const std::string mark = ref.mark.empty() ? "start" : ref.mark;
+    for (const auto& [name, point] : timeline)
+      if (name == mark) return point;
+    std::vector<std::string> marks;
+    for (const auto& m : timeline) marks.push_back(m.first);
+    FailAt(c, key + "." + bound,
+           "mark '" + mark + "' is set by no step of run '" + run.name + "' (a step's `mark: NAME` "
+           "sets NAME and NAME.end); marks are: " + Join(marks));
+  };
+  const TimePoint a = find(spec.from, "from");
+  const TimePoint b = find(spec.to, "to");
+  // from - to >= (a.earliest - b.earliest) + offsets when a comes at or after b.
+  const double gap = (a.earliest_s - b.earliest_s) + (spec.from.offset_s - spec.to.offset_s);
+  const bool after = a.order >= b.order && gap > 1e-6;
+  const bool reversed = a.step_mark && b.step_mark && a.order > b.order &&
+                        spec.from.offset_s >= spec.to.offset_s - 1e-9;
+  if (!after && !reversed) return;
+  std::string why;
+  if (a.order == b.order) {
+    why = spec.from.mark.empty() && spec.to.mark.empty() ? "" : " (the same mark, a later offset)";
+  } else {
+    const std::string ma = spec.from.mark.empty() ? "start" : spec.from.mark;
+    const std::string mb = spec.to.mark.empty() ? "start" : spec.to.mark;
+    why = " (steps play in order: '" + ma + "' comes " +
+          (a.earliest_s > b.earliest_s ? "at least " + Seconds(a.earliest_s - b.earliest_s) + " "
+                                       : std::string()) +
+          "after '" + mb + "')";
+  }
+  FailAt(c, key + ".from",
+         "the window is empty in run '" + run.name + "': from " + FormatTimeRef(spec.from) +
+             " comes after to " + FormatTimeRef(spec.to) + why + "; swap them or fix the offsets");
 }
 
 void ValidateSpec(const model::RobotDescription& robot, ScenarioConfig* c, const std::string& key,
                   MetricSpec* spec) {
-  if (spec->metric == Metric::kPeakAbsTau || spec->metric == Metric::kPeakAbsQd) ExpandJoints(robot, c->file, key + ".joints", &spec->joints);
+  if (spec->metric == Metric::kPeakAbsTau || spec->metric == Metric::kPeakAbsQd)
+    ExpandJoints(robot, *c, key + ".joints", &spec->joints);
   if (spec->metric == Metric::kPeakAbsTaskZError) CheckTrackedTask(*c, key + ".task", spec->task);
   if (spec->metric == Metric::kMaxFootSlip) {
     if (spec->frames.empty()) spec->frames = c->foot_frames;
     for (const auto& f : spec->frames) {
       if (std::find(c->foot_frames.begin(), c->foot_frames.end(), f) == c->foot_frames.end())
-        throw std::runtime_error(c->file + ": " + key + ".frames: frame '" + f +
-                                 "' is not in foot_frames (" + Join(c->foot_frames) + ")");
+        FailAt(*c, key + ".frames",
+               "frame '" + f + "' is not in foot_frames (" + Join(c->foot_frames) + ")");
     }
   }
 }
 
-void ValidateSteps(const model::RobotDescription& robot, ScenarioConfig* c,
-                   std::vector<Step>* steps) {
+void ValidateSteps(const model::RobotDescription& robot, const StackNames& stack,
+                   ScenarioConfig* c, std::vector<Step>* steps) {
   for (auto& s : *steps) {
-    if (s.kind == StepKind::kMove || s.kind == StepKind::kMoveTo ||
-        s.kind == StepKind::kSetPose) {
-      for (const auto& t : s.tasks) CheckTrackedTask(*c, s.key + "." + StepKindName(s.kind), t);
-    }
-    if (s.kind == StepKind::kTorqueLimit)
-      ExpandJoints(robot, c->file, s.key + ".torque_limit.joints", &s.joints, &s.values);
-    if (s.kind == StepKind::kPosture) {
-      std::vector<std::string> names = s.joints;
-      ExpandJoints(robot, c->file, s.key + ".posture.joints", &names);
-      if (names.size() != s.joints.size())
-        throw std::runtime_error(c->file + ": " + s.key +
-                                 ".posture.joints: expected joint names, not groups");
+    const std::string key = s.key + "." + StepKindName(s.kind);
+    switch (s.kind) {
+      case StepKind::kMove:
+        for (std::size_t i = 0; i < s.tasks.size(); ++i) {
+          const std::string item = key + ".tasks[" + std::to_string(i) + "]";
+          CheckStackTask(*c, stack, item, s.tasks[i], "Cartesian", "move");
+          CheckTrackedTask(*c, item, s.tasks[i]);
+        }
+        break;
+      case StepKind::kMoveTo:
+      case StepKind::kSetPose:
+        CheckStackTask(*c, stack, key + ".task", s.tasks.at(0), "Cartesian", StepKindName(s.kind));
+        CheckTrackedTask(*c, key + ".task", s.tasks.at(0));
+        break;
+      case StepKind::kActivate:
+        if (!stack.HasTask(s.tasks.at(0)) && !stack.HasConstraint(s.tasks.at(0)))
+          FailAt(*c, key + ".name",
+                 "unknown task or constraint '" + s.tasks.at(0) + "' in the stack file " +
+                     stack.file + "; " + StackLists(stack));
+        break;
+      case StepKind::kTorqueLimit:
+        CheckStackConstraint(*c, stack, key + ".constraint", s.tasks.at(0), "TorqueLimits",
+                             "torque_limit");
+        ExpandJoints(robot, *c, key + ".joints", &s.joints, &s.values);
+        break;
+      case StepKind::kPosture: {
+        CheckStackTask(*c, stack, key + ".task", s.tasks.at(0), "Postural", "posture");
+        std::vector<std::string> names = s.joints;
+        ExpandJoints(robot, *c, key + ".joints", &names);
+        if (names.size() != s.joints.size())
+          FailAt(*c, key + ".joints", "expected joint names, not groups");
+        break;
+      }
+      case StepKind::kGains:
+        CheckStackTask(*c, stack, key + ".task", s.tasks.at(0), "", "gains");
+        break;
+      case StepKind::kWait:
+      case StepKind::kSettle:
+        break;
     }
   }
 }
 
 }  // namespace
 
-void ValidateScenario(const model::RobotDescription& robot, ScenarioConfig* c) {
+void ValidateScenario(const model::RobotDescription& robot, const StackNames& stack,
+                      ScenarioConfig* c) {
+  c->stack_names = stack;
   for (std::size_t i = 0; i < c->foot_frames.size(); ++i)
-    CheckFrame(robot, c->file, "foot_frames[" + std::to_string(i) + "]", c->foot_frames[i]);
+    CheckFrame(robot, *c, "foot_frames[" + std::to_string(i) + "]", c->foot_frames[i]);
   for (std::size_t i = 0; i < c->tracked_tasks.size(); ++i) {
+    const TrackedTask& t = c->tracked_tasks[i];
     const std::string key = "tracked_tasks[" + std::to_string(i) + "]";
-    CheckFrame(robot, c->file, key + ".distal", c->tracked_tasks[i].distal_frame);
-    if (c->tracked_tasks[i].base_frame != "world")
-      CheckFrame(robot, c->file, key + ".base", c->tracked_tasks[i].base_frame);
+    CheckStackTask(*c, stack, key + ".task", t.task, "Cartesian", "tracked_tasks");
+    CheckFrame(robot, *c, key + ".distal", t.distal_frame);
+    if (t.base_frame != "world") CheckFrame(robot, *c, key + ".base", t.base_frame);
+    const auto distal = stack.distal_link.find(t.task);
+    if (distal != stack.distal_link.end() && distal->second != t.distal_frame)
+      FailAt(*c, key + ".distal",
+             "'" + t.distal_frame + "', but the stack's task '" + t.task + "' controls '" +
+                 distal->second + "' (distal_link in " + stack.file +
+                 "): the runner would measure another frame than the daemon moves");
+    const auto base = stack.base_link.find(t.task);
+    if (base != stack.base_link.end() && base->second != t.base_frame)
+      FailAt(*c, key + ".base",
+             "'" + t.base_frame + "', but the stack's task '" + t.task + "' is in '" +
+                 base->second + "' (base_link in " + stack.file + ")");
   }
-  ExpandJoints(robot, c->file, "summary_joints", &c->summary_joints);
-  ValidateSteps(robot, c, &c->setup);
-  ValidateSteps(robot, c, &c->motion);
-  for (auto& run : c->runs) ValidateSteps(robot, c, &run.steps);
+  ExpandJoints(robot, *c, "summary_joints", &c->summary_joints);
+  ValidateSteps(robot, stack, c, &c->setup);
+  ValidateSteps(robot, stack, c, &c->motion);
+  for (auto& run : c->runs) ValidateSteps(robot, stack, c, &run.steps);
   for (auto& check : c->checks) {
     for (std::size_t i = 0; i < check.runs.size(); ++i)
       CheckRun(*c, check.key + ".runs[" + std::to_string(i) + "]", check.runs[i]);
     ValidateSpec(robot, c, check.key, &check.spec);
+    for (const auto& run : c->runs)
+      if (check.runs.empty() ||
+          std::find(check.runs.begin(), check.runs.end(), run.name) != check.runs.end())
+        CheckWindow(*c, check.key, check.spec, run);
   }
   for (auto& cmp : c->comparisons) {
     CheckRun(*c, cmp.key + ".greater", cmp.greater_run);
     CheckRun(*c, cmp.key + ".than", cmp.lesser_run);
     ValidateSpec(robot, c, cmp.key, &cmp.spec);
+    for (const auto& run : c->runs)
+      if (run.name == cmp.greater_run || run.name == cmp.lesser_run)
+        CheckWindow(*c, cmp.key, cmp.spec, run);
   }
   std::vector<std::string> joint_names;
   for (const auto& j : robot.joints) joint_names.push_back(j.name);
@@ -712,9 +893,8 @@ void ValidateScenario(const model::RobotDescription& robot, ScenarioConfig* c) {
     for (std::size_t p = 0; p < plot.panels.size(); ++p)
       for (const auto& col : plot.panels[p].columns)
         if (std::find(columns.begin(), columns.end(), col) == columns.end())
-          throw std::runtime_error(c->file + ": " + plot.key + ".panels[" + std::to_string(p) +
-                                   "].columns: unknown CSV column '" + col + "'; columns are: " +
-                                   Join(columns));
+          FailAt(*c, plot.key + ".panels[" + std::to_string(p) + "].columns",
+                 "unknown CSV column '" + col + "'; columns are: " + Join(columns));
   }
 }
 

@@ -13,6 +13,7 @@
 
 #include "model/robot_description.h"
 #include "lcmtypes/trajectory_profile.h"
+#include "scenario/stack_names.h"
 
 namespace wbc::scenario {
 
@@ -33,8 +34,9 @@ std::string FormatTimeRef(const TimeRef& ref);
 
 enum class StepKind {
   kWait,         // wait duration_s
-  kSettle,       // wait until joint and base speeds < speed_tol (at least
-                 // min_s, at most duration_s)
+  kSettle,       // wait until every joint speed and the base speed have
+                 // stayed < speed_tol for window_s after min_s; not by
+                 // duration_s (max_s): the run aborts
   kMove,         // KIND_TRAJECTORY of each task: current reference + offset
   kMoveTo,       // KIND_TRAJECTORY of one task to an absolute pose
   kSetPose,      // KIND_POSE of one task (absolute)
@@ -52,8 +54,9 @@ struct Step {
   StepKind kind = StepKind::kWait;
   std::string key;   // where it was written: "runs[0].steps[2]" (for errors)
   std::string mark;  // optional name of the step's start time
-  double duration_s = 0.0;  // wait, move, move_to: > 0; settle: max time
-  double min_s = 0.0;       // settle: minimum time, >= 0
+  double duration_s = 0.0;  // wait, move, move_to: > 0; settle: max_s
+  double min_s = 0.0;       // settle: the still window starts at or after it, >= 0
+  double window_s = 0.3;    // settle: how long the speeds stay < speed_tol, >= 0
   double speed_tol = 0.0;   // settle: rad/s (joints) and m/s (base), > 0
   bool wait = true;         // move, move_to: block until the move is over
   // move, move_to: the time scaling of the trajectory (`profile: linear |
@@ -188,7 +191,16 @@ struct ScenarioConfig {
   std::vector<CheckConfig> checks;
   std::vector<ComparisonConfig> comparisons;
   std::vector<PlotConfig> plots;
+  // Where each key was written: key path ("runs[0].steps[2].move.tasks[1]")
+  // -> line (1-based), for messages after parsing (see Where()).
+  std::map<std::string, int> key_lines;
+  // The stack file's names (ValidateScenario fills it).
+  StackNames stack_names;
 };
+
+// "FILE:LINE: KEY" for a key of `config`, the line being that of the key
+// or of its nearest enclosing key that has one ("FILE: KEY" without).
+std::string Where(const ScenarioConfig& config, const std::string& key);
 
 // The steps a run plays: config.setup + run.steps + config.motion.
 std::vector<Step> RunSteps(const ScenarioConfig& config, const RunConfig& run);
@@ -204,12 +216,24 @@ ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& fi
 // be read or is invalid (see ParseScenario).
 ScenarioConfig LoadScenarioFile(const std::string& path);
 
-// Checks every joint, group and frame name of `config` against the robot and
-// expands SRDF group names into joint names (URDF order within a group).
-// Also checks that runs named by checks, comparisons and plots exist, that
-// comparison and check tasks are tracked tasks and that plot columns are CSV
-// columns. Throws std::runtime_error "FILE: KEY: unknown joint 'X'; joints
-// are: ...; groups are: ...".
-void ValidateScenario(const model::RobotDescription& robot, ScenarioConfig* config);
+// Checks `config` against the robot and the stack file before anything
+// runs, and expands SRDF group names into joint names (URDF order within a
+// group):
+//   - every joint, group and frame name against the robot;
+//   - every task and constraint name against the stack: tracked tasks and
+//     the tasks of move / move_to / set_pose are Cartesian tasks of the
+//     stack (tracked with the stack's distal and base frames), posture
+//     names a Postural task, gains a task, torque_limit a TorqueLimits
+//     constraint, activate a task or constraint, checks' `constraint` a
+//     constraint;
+//   - the runs named by checks, comparisons and plots exist, the tasks of
+//     checks are tracked, plot columns are CSV columns;
+//   - every mark of a window bound is start, end, or set by a step of each
+//     run the check applies to, and no window is impossible (from after to)
+//     where that is known before the run: see the README ("Windows").
+// Stores `stack` in config->stack_names. Throws std::runtime_error
+// "FILE:LINE: KEY: what is wrong; the known names".
+void ValidateScenario(const model::RobotDescription& robot, const StackNames& stack,
+                      ScenarioConfig* config);
 
 }  // namespace wbc::scenario

@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
     }
     wbc::model::RobotDescription description =
         wbc::model::LoadRobotDescription(config.urdf, config.srdf);
-    ValidateScenario(description, &config);
+    ValidateScenario(description, LoadStackNames(config.stack), &config);
     for (const auto& r : only_runs) {
       bool found = false;
       for (const auto& run : config.runs) found = found || run.name == r;

@@ -19,6 +19,14 @@ const model::RobotDescription& Coman() {
   return d;
 }
 
+// The squat's stack file's names (tasks left_wrist, right_wrist Cartesian,
+// postural; constraints joint_limits, velocity_limits, self_collision,
+// torque_limits).
+const StackNames& Squat() {
+  static const StackNames s = LoadStackNames(Src("controllers/config/coman_squat.yaml"));
+  return s;
+}
+
 // A small valid scenario; `extra` is appended at top level, `step` is the
 // single step of run r1.
 std::string Minimal(const std::string& step = "{wait: 0.5}", const std::string& extra = "") {
@@ -48,7 +56,7 @@ std::string ErrorOf(F f) {
 
 TEST_CASE("the squat scenario parses and validates against COMAN") {
   ScenarioConfig c = LoadScenarioFile(Src("scenarios/squat.yaml"));
-  ValidateScenario(Coman(), &c);
+  ValidateScenario(Coman(), LoadStackNames(c.stack), &c);
   CHECK(c.name == "squat");
   CHECK(c.sim_mode == "lockstep");
   REQUIRE(c.runs.size() == 2);
@@ -214,7 +222,7 @@ TEST_CASE("validation names unknown joints, groups, frames, runs and columns") {
   SECTION("unknown joint") {
     ScenarioConfig c = ParseScenario(
         Minimal("{torque_limit: {constraint: torque_limits, joints: [LKnee], value: 20}}"), "f.yaml");
-    const std::string e = ErrorOf([&] { ValidateScenario(Coman(), &c); });
+    const std::string e = ErrorOf([&] { ValidateScenario(Coman(), Squat(), &c); });
     CHECK_THAT(e, Catch::Contains("runs[0].steps[0].torque_limit.joints"));
     CHECK_THAT(e, Catch::Contains("'LKnee'"));
     CHECK_THAT(e, Catch::Contains("LKneeSag"));  // the list of joints
@@ -222,21 +230,21 @@ TEST_CASE("validation names unknown joints, groups, frames, runs and columns") {
   }
   SECTION("unknown frame") {
     ScenarioConfig c = ParseScenario(Minimal("{wait: 1}", "foot_frames: [l_sole, r_heel]\n"), "f.yaml");
-    const std::string e = ErrorOf([&] { ValidateScenario(Coman(), &c); });
+    const std::string e = ErrorOf([&] { ValidateScenario(Coman(), Squat(), &c); });
     CHECK_THAT(e, Catch::Contains("foot_frames[1]"));
     CHECK_THAT(e, Catch::Contains("'r_heel'"));
   }
   SECTION("a move of an untracked task") {
     ScenarioConfig c = ParseScenario(
         Minimal("{move: {tasks: [right_wrist], offset: [0, 0, 1], duration_s: 1}}"), "f.yaml");
-    const std::string e = ErrorOf([&] { ValidateScenario(Coman(), &c); });
+    const std::string e = ErrorOf([&] { ValidateScenario(Coman(), Squat(), &c); });
     CHECK_THAT(e, Catch::Contains("'right_wrist' is not in tracked_tasks"));
   }
   SECTION("a check on an unknown run") {
     ScenarioConfig c = ParseScenario(
         Minimal("{wait: 1}", "checks:\n  - {name: c, runs: [r2], metric: min_base_height, min: 0.3}\n"),
         "f.yaml");
-    const std::string e = ErrorOf([&] { ValidateScenario(Coman(), &c); });
+    const std::string e = ErrorOf([&] { ValidateScenario(Coman(), Squat(), &c); });
     CHECK_THAT(e, Catch::Contains("checks[0].runs[0]"));
     CHECK_THAT(e, Catch::Contains("unknown run 'r2'; runs are: r1"));
   }
@@ -244,10 +252,206 @@ TEST_CASE("validation names unknown joints, groups, frames, runs and columns") {
     ScenarioConfig c = ParseScenario(
         Minimal("{wait: 1}", "plots:\n  - {file: a.png, solid: r1, panels: [{columns: [tau_Knee]}]}\n"),
         "f.yaml");
-    const std::string e = ErrorOf([&] { ValidateScenario(Coman(), &c); });
+    const std::string e = ErrorOf([&] { ValidateScenario(Coman(), Squat(), &c); });
     CHECK_THAT(e, Catch::Contains("plots[0].panels[0].columns"));
     CHECK_THAT(e, Catch::Contains("'tau_Knee'"));
   }
+}
+
+TEST_CASE("the stack file's names: tasks, constraints, types and Cartesian frames") {
+  const StackNames& s = Squat();
+  CHECK(s.tasks == std::vector<std::string>{"left_foot", "right_foot", "left_wrist", "right_wrist",
+                                            "waist_orientation", "com_xy", "postural"});
+  CHECK(s.constraints == std::vector<std::string>{"joint_limits", "velocity_limits",
+                                                  "self_collision", "torque_limits"});
+  CHECK(s.Type("left_wrist") == "Cartesian");
+  CHECK(s.Type("postural") == "Postural");
+  CHECK(s.Type("torque_limits") == "TorqueLimits");
+  CHECK(s.distal_link.at("left_wrist") == "l_wrist");
+  CHECK(s.base_link.at("left_wrist") == "world");
+  // The built-ins need no definition.
+  const StackNames b = ParseStackNames("stack: [[a]]\na: {type: Com}\n"
+                                       "constraints: [joint_limits, velocity_limits]\n", "s.yaml");
+  CHECK(b.Type("joint_limits") == "JointLimits");
+  CHECK(b.Type("velocity_limits") == "JointVelocityLimits");
+  CHECK_THROWS_WITH(ParseStackNames("stack: [[a]]\n", "s.yaml"),
+                    Catch::Contains("s.yaml:1: a: used in the stack file but not defined"));
+  CHECK_THROWS_WITH(ParseStackNames("solver_options: {}\n", "s.yaml"),
+                    Catch::Contains("s.yaml:1: stack: expected a list of levels"));
+  CHECK_THROWS_WITH(LoadStackNames("/nonexistent/stack.yaml"),
+                    Catch::Contains("/nonexistent/stack.yaml: cannot read the stack file"));
+}
+
+TEST_CASE("tasks and constraints unknown to the stack file are refused with file, line and names") {
+  auto refusal = [](const std::string& step, const std::string& extra = "") {
+    ScenarioConfig c = ParseScenario(Minimal(step, extra), "f.yaml");
+    return ErrorOf([&] { ValidateScenario(Coman(), Squat(), &c); });
+  };
+  const std::string lists =
+      "tasks are: left_foot, right_foot, left_wrist, right_wrist, waist_orientation, com_xy, "
+      "postural; constraints are: joint_limits, velocity_limits, self_collision, torque_limits";
+  SECTION("activate") {
+    const std::string e = refusal("{activate: {name: torque_limit, active: false}}");
+    CHECK_THAT(e, Catch::StartsWith("f.yaml:9: runs[0].steps[0].activate.name: unknown task or "
+                                    "constraint 'torque_limit' in the stack file "));
+    CHECK_THAT(e, Catch::Contains(lists));
+  }
+  SECTION("torque_limit: unknown, and a constraint of another type") {
+    std::string e = refusal("torque_limit:\n          constraint: torques\n"
+                            "          joints: [legs]\n          value: 20");
+    CHECK_THAT(e, Catch::StartsWith("f.yaml:10: runs[0].steps[0].torque_limit.constraint: "
+                                    "unknown constraint 'torques'"));
+    CHECK_THAT(e, Catch::Contains(lists));
+    e = refusal("{torque_limit: {constraint: joint_limits, joints: [legs], value: 20}}");
+    CHECK_THAT(e, Catch::Contains("f.yaml:9: runs[0].steps[0].torque_limit.constraint: "
+                                  "'joint_limits' is a JointLimits constraint; torque_limit needs "
+                                  "a TorqueLimits constraint"));
+    CHECK_THAT(e, Catch::EndsWith(": torque_limits"));
+  }
+  SECTION("posture on a task that is not postural") {
+    const std::string e = refusal("{posture: {task: left_wrist, joints: {LKneeSag: 0.1}}}");
+    CHECK_THAT(e, Catch::Contains("runs[0].steps[0].posture.task: 'left_wrist' is a Cartesian "
+                                  "task; posture needs a Postural task"));
+    CHECK_THAT(e, Catch::EndsWith(": postural"));
+  }
+  SECTION("gains of a constraint") {
+    const std::string e = refusal("{gains: {task: torque_limits, lambda: 0.5, weight: 1}}");
+    CHECK_THAT(e, Catch::Contains("f.yaml:9: runs[0].steps[0].gains.task: unknown task "
+                                  "'torque_limits'"));
+    CHECK_THAT(e, Catch::Contains("(it is a constraint)"));
+  }
+  SECTION("a move of a task the stack does not have") {
+    const std::string e = refusal("{wait: 1}\n      - move:\n          tasks: [left_wrist, "
+                                  "left_hand]\n          offset: [0, 0, 1]\n          duration_s: 1");
+    CHECK_THAT(e, Catch::StartsWith("f.yaml:11: runs[0].steps[1].move.tasks[1]: unknown task "
+                                    "'left_hand'"));
+    CHECK_THAT(e, Catch::Contains(lists));
+  }
+  SECTION("a move_to of a task that is not Cartesian") {
+    const std::string e = refusal("{move_to: {task: com_xy, position: [0, 0, 1], duration_s: 1}}");
+    CHECK_THAT(e, Catch::Contains("runs[0].steps[0].move_to.task: 'com_xy' is a Com task; "
+                                  "move_to needs a Cartesian task"));
+  }
+  SECTION("a tracked task: unknown, and with another distal frame than the stack's") {
+    ScenarioConfig c = ParseScenario(Minimal("{wait: 1}", "comparisons: []\n"), "f.yaml");
+    c.tracked_tasks[0].task = "left_hand";
+    std::string e = ErrorOf([&] { ValidateScenario(Coman(), Squat(), &c); });
+    CHECK_THAT(e, Catch::StartsWith("f.yaml:5: tracked_tasks[0].task: unknown task 'left_hand'"));
+    ScenarioConfig d = ParseScenario(
+        "name: t\nstack: s.yaml\nmodel: {urdf: a, mjcf: b}\ntracked_tasks:\n"
+        "  - task: left_wrist\n    distal: r_wrist\nruns: [{name: r, steps: [{wait: 1}]}]\n",
+        "f.yaml");
+    e = ErrorOf([&] { ValidateScenario(Coman(), Squat(), &d); });
+    CHECK_THAT(e, Catch::StartsWith("f.yaml:6: tracked_tasks[0].distal: 'r_wrist', but the "
+                                    "stack's task 'left_wrist' controls 'l_wrist'"));
+  }
+  SECTION("the squat scenario against another stack file") {
+    ScenarioConfig c = LoadScenarioFile(Src("scenarios/squat.yaml"));
+    const StackNames other = ParseStackNames(
+        "stack: [[left_wrist, right_wrist]]\n"
+        "left_wrist: {type: Cartesian, distal_link: l_wrist}\n"
+        "right_wrist: {type: Cartesian, distal_link: r_wrist}\n", "other.yaml");
+    const std::string e = ErrorOf([&] { ValidateScenario(Coman(), other, &c); });
+    CHECK_THAT(e, Catch::Contains("squat.yaml:"));
+    CHECK_THAT(e, Catch::Contains("torque_limit.constraint: unknown constraint 'torque_limits' "
+                                  "in the stack file other.yaml; tasks are: left_wrist, "
+                                  "right_wrist; constraints are: "));
+  }
+}
+
+TEST_CASE("window bounds: unknown marks and impossible windows are refused before the run") {
+  // r1: settle (>= 0.5 s) marked s, wait 1 s marked w, an immediate activate
+  // marked a, wait 0.5 s marked v. r2 has only the settle.
+  const std::string runs =
+      "name: t\nstack: s.yaml\nmodel: {urdf: a, mjcf: b}\n"
+      "setup:\n  - {settle: {max_s: 2, min_s: 0.2}, mark: s}\n"
+      "runs:\n"
+      "  - name: r1\n    steps:\n"
+      "      - {wait: 1, mark: w}\n"
+      "      - {activate: {name: torque_limits, active: true}, mark: a}\n"
+      "      - {wait: 0.5, mark: v}\n"
+      "  - name: r2\n    steps: [{wait: 0.1}]\n";
+  // The check is on line 15.
+  auto check = [&](const std::string& window, const std::string& runs_of_check = "[r1]") {
+    ScenarioConfig c = ParseScenario(runs + "checks:\n  - {name: c, runs: " + runs_of_check +
+                                         ", metric: min_base_height, " + window + ", min: 0}\n",
+                                     "f.yaml");
+    return ErrorOf([&] { ValidateScenario(Coman(), Squat(), &c); });
+  };
+  SECTION("possible windows pass") {
+    CHECK(check("from: 0, to: 1") == "(no error)");
+    CHECK(check("from: w, to: w.end") == "(no error)");
+    CHECK(check("from: w.end-1.5, to: w") == "(no error)");  // w lasts 1 s or more
+    CHECK(check("from: v, to: end") == "(no error)");
+    CHECK(check("from: s.end, to: 0.6") == "(no error)");  // s ends at 0.5 s or later
+    CHECK(check("from: w, to: 1.2") == "(no error)");
+    CHECK(check("from: a, to: a.end") == "(no error)");  // an instant
+    CHECK(check("from: s, to: s.end", "[r1, r2]") == "(no error)");
+  }
+  SECTION("an unknown mark lists the run's marks") {
+    const std::string e = check("from: dwn");
+    CHECK_THAT(e, Catch::StartsWith("f.yaml:15: checks[0].from: mark 'dwn' is set by no step of "
+                                    "run 'r1'"));
+    CHECK_THAT(e, Catch::EndsWith("marks are: start, s, s.end, w, w.end, a, a.end, v, v.end, end"));
+  }
+  SECTION("a mark that one of the check's runs does not set") {
+    const std::string e = check("to: w.end", "[r1, r2]");
+    CHECK_THAT(e, Catch::StartsWith("f.yaml:15: checks[0].to: mark 'w.end' is set by no step of "
+                                    "run 'r2'"));
+    CHECK_THAT(e, Catch::EndsWith("marks are: start, s, s.end, end"));
+    CHECK(check("to: w.end", "[r1]") == "(no error)");
+  }
+  SECTION("absolute times") {
+    const std::string e = check("from: 2, to: 1.5");
+    CHECK_THAT(e, Catch::StartsWith("f.yaml:15: checks[0].from: the window is empty in run 'r1': "
+                                    "from 2 s comes after to 1.5 s"));
+    CHECK_THAT(check("to: -1"), Catch::Contains("from start comes after to -1 s"));
+  }
+  SECTION("one mark with offsets") {
+    CHECK_THAT(check("from: w+0.2, to: w+0.1"),
+               Catch::Contains("from w+0.2 comes after to w+0.1 (the same mark, a later offset)"));
+  }
+  SECTION("marks in step order") {
+    CHECK_THAT(check("from: w.end, to: w"),
+               Catch::Contains("from w.end comes after to w (steps play in order: 'w.end' comes "
+                               "at least 1 s after 'w')"));
+    CHECK_THAT(check("from: v, to: w.end-0.1"), Catch::Contains("the window is empty"));
+    CHECK_THAT(check("from: w.end-0.5, to: w"), Catch::Contains("the window is empty"));
+    // Reversed marks of an immediate step: not after in time, still reversed.
+    CHECK_THAT(check("from: v, to: a"), Catch::Contains("from v comes after to a"));
+    CHECK_THAT(check("from: end, to: v"), Catch::Contains("'end' comes at least 0.5 s after 'v'"));
+    CHECK_THAT(check("from: s.end, to: 0.3"), Catch::Contains("'s.end' comes at least 0.5 s "
+                                                              "after 'start'"));
+  }
+  SECTION("comparisons: in both runs") {
+    ScenarioConfig c = ParseScenario(
+        runs + "comparisons:\n  - {name: c, metric: min_base_height, from: w, greater: r1, "
+               "than: r2}\n", "f.yaml");
+    const std::string e = ErrorOf([&] { ValidateScenario(Coman(), Squat(), &c); });
+    CHECK_THAT(e, Catch::StartsWith("f.yaml:15: comparisons[0].from: mark 'w' is set by no step "
+                                    "of run 'r2'"));
+  }
+}
+
+TEST_CASE("a settle that could never complete is refused") {
+  const std::string e = ErrorOf([] {
+    ParseScenario(Minimal("{settle: {max_s: 0.4, min_s: 0.2}}"), "f.yaml");
+  });
+  CHECK_THAT(e, Catch::StartsWith("f.yaml:9: runs[0].steps[0].settle.max_s: the robot can never "
+                                  "settle: min_s + window_s"));
+  ScenarioConfig c = ParseScenario(Minimal("{settle: {max_s: 0.4, min_s: 0.2, window_s: 0.1}}"),
+                                   "f.yaml");
+  CHECK(c.runs[0].steps[0].window_s == 0.1);
+  CHECK(ParseScenario(Minimal("{settle: {max_s: 1}}"), "f.yaml").runs[0].steps[0].window_s == 0.3);
+}
+
+TEST_CASE("Where: the line of a key or of the nearest enclosing key") {
+  const ScenarioConfig c = ParseScenario(Minimal("{move: {tasks: [left_wrist], offset: [0, 0, -0.1], "
+                                                 "duration_s: 1}}"), "f.yaml");
+  CHECK(Where(c, "runs[0].steps[0].move.tasks[0]") == "f.yaml:9: runs[0].steps[0].move.tasks[0]");
+  CHECK(Where(c, "runs[0].name") == "f.yaml:7: runs[0].name");
+  CHECK(Where(c, "runs[0].steps[0].move.nothing[3]") == "f.yaml:9: runs[0].steps[0].move.nothing[3]");
+  CHECK(Where(c, "checks[0].from") == "f.yaml: checks[0].from");
 }
 
 TEST_CASE("time references") {
