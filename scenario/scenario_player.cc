@@ -1,6 +1,7 @@
 #include "scenario/scenario_player.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -137,15 +138,42 @@ void ScenarioPlayer::Start(const Step& step, const Observation& obs,
   }
 }
 
-bool ScenarioPlayer::Completed(const Step& step, const Observation& obs) const {
+bool ScenarioPlayer::Settled(const Step& step, const Observation& obs) {
+  const double elapsed = obs.t_s - step_t0_s_;
+  const bool base = obs.base_speed > obs.max_joint_speed;
+  speeds_.push_back({obs.t_s, base ? obs.base_speed : obs.max_joint_speed,
+                     base ? "the base" : obs.fastest_joint, base});
+  while (speeds_.front().t_s < obs.t_s - step.window_s - kTimeEps) speeds_.pop_front();
+  const bool still = obs.max_joint_speed < step.speed_tol && obs.base_speed < step.speed_tol;
+  if (!still || elapsed < step.min_s - kTimeEps) {
+    still_since_s_ = std::numeric_limits<double>::quiet_NaN();
+  } else if (std::isnan(still_since_s_)) {
+    still_since_s_ = obs.t_s;
+  }
+  if (!std::isnan(still_since_s_) && obs.t_s - still_since_s_ >= step.window_s - kTimeEps)
+    return true;
+  if (elapsed < step.duration_s - kTimeEps) return false;
+  const Speed* top = &speeds_.front();
+  for (const Speed& s : speeds_)
+    if (s.speed > top->speed) top = &s;
+  char line[320];
+  std::snprintf(line, sizeof(line),
+                "%s (settle): did not settle within max_s = %g s: the largest speed over the last "
+                "%g s was %.4g %s at %s (speed_tol %g)",
+                step.key.empty() ? "a step" : step.key.c_str(), step.duration_s, step.window_s,
+                top->speed, top->base ? "m/s" : "rad/s",
+                top->where.empty() ? "a joint" : top->where.c_str(), step.speed_tol);
+  abort_reason_ = line;
+  return false;
+}
+
+bool ScenarioPlayer::Completed(const Step& step, const Observation& obs) {
   const double elapsed = obs.t_s - step_t0_s_;
   switch (step.kind) {
     case StepKind::kWait:
       return elapsed >= step.duration_s - kTimeEps;
     case StepKind::kSettle:
-      if (elapsed >= step.duration_s - kTimeEps) return true;
-      return elapsed >= step.min_s - kTimeEps && obs.max_joint_speed < step.speed_tol &&
-             obs.base_speed < step.speed_tol;
+      return Settled(step, obs);
     case StepKind::kMove:
     case StepKind::kMoveTo:
       return !step.wait || elapsed >= step.duration_s - kTimeEps;
@@ -159,11 +187,13 @@ bool ScenarioPlayer::Advance(const Observation& obs, std::vector<wbc::task_refer
     throw std::invalid_argument("ScenarioPlayer::Advance: " + std::to_string(obs.task_pose.size()) +
                                 " task poses for " + std::to_string(tasks_.size()) +
                                 " tracked tasks");
-  while (!done()) {
+  while (!done() && !aborted()) {
     const Step& step = steps_[static_cast<std::size_t>(next_)];
     if (!started_) {
       started_ = true;
       step_t0_s_ = obs.t_s;
+      still_since_s_ = std::numeric_limits<double>::quiet_NaN();
+      speeds_.clear();
       if (!step.mark.empty()) marks_[step.mark] = obs.t_s;
       Start(step, obs, out);
     }
@@ -173,7 +203,7 @@ bool ScenarioPlayer::Advance(const Observation& obs, std::vector<wbc::task_refer
     ++next_;
   }
   previous_t_s_ = obs.t_s;
-  return done();
+  return done() && !aborted();
 }
 
 }  // namespace wbc::scenario

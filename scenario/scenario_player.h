@@ -17,7 +17,15 @@
 // which ended after the previous tick and by this one starts at that move's
 // end time from its target. Orientation: the step's, or the current
 // reference's, or the measured one.
+//
+// Settle: the step completes at the first tick at which every joint speed
+// and the base speed have been < speed_tol at every tick of the last
+// window_s, all of them at or after min_s into the step (so at the
+// earliest min_s + window_s). If that has not happened by max_s the run
+// aborts: aborted() turns true with the largest speed over the last
+// window_s and where it was.
 
+#include <deque>
 #include <limits>
 #include <map>
 #include <string>
@@ -38,6 +46,7 @@ struct Observation {
   // frame), TrackedTask order.
   std::vector<Eigen::Isometry3d> task_pose;
   double max_joint_speed = 0.0;  // max_j |qd_j|, rad/s
+  std::string fastest_joint;     // the j of max_joint_speed (messages)
   double base_speed = 0.0;       // |base linear velocity|, m/s
 };
 
@@ -50,11 +59,18 @@ class ScenarioPlayer {
   // Starts and completes the steps due at obs.t_s (several immediate steps
   // can run in one tick) and appends the references to publish to *out
   // (utime left 0 for the caller to stamp). Call once per tick with
-  // non-decreasing t_s. Returns true when every step has completed.
+  // non-decreasing t_s. Returns true when every step has completed; false
+  // (and nothing more happens) once aborted.
   // Throws std::invalid_argument when obs.task_pose has the wrong size.
   bool Advance(const Observation& obs, std::vector<wbc::task_reference_t>* out);
 
   bool done() const { return next_ >= static_cast<int>(steps_.size()); }
+  // A step failed (a settle that did not settle by max_s); the run must
+  // stop. abort_reason(): "runs[0].steps[0] (settle): did not settle
+  // within max_s = 1 s: the largest speed over the last 0.3 s was 0.0213
+  // rad/s at LKneeSag (speed_tol 0.01)".
+  bool aborted() const { return !abort_reason_.empty(); }
+  const std::string& abort_reason() const { return abort_reason_; }
   // Marks set so far: NAME at a step's start, NAME.end at its completion.
   const std::map<std::string, double>& marks() const { return marks_; }
   // Index of the step being played (== number of steps when done).
@@ -77,7 +93,9 @@ class ScenarioPlayer {
     lcmtypes::TrajectoryProfile profile = lcmtypes::TrajectoryProfile::kLinear;
   };
   void Start(const Step& step, const Observation& obs, std::vector<wbc::task_reference_t>* out);
-  bool Completed(const Step& step, const Observation& obs) const;
+  bool Completed(const Step& step, const Observation& obs);
+  // Settle: records the tick's speeds; true when still for the window.
+  bool Settled(const Step& step, const Observation& obs);
   int TaskIndex(const std::string& name) const;
   void SetTarget(int task, const Observation& obs, const Eigen::Vector3d* absolute,
                  const Eigen::Vector3d* offset, const Step& step, double duration_s,
@@ -90,6 +108,18 @@ class ScenarioPlayer {
   int next_ = 0;
   bool started_ = false;  // steps_[next_] has started
   double step_t0_s_ = 0.0;
+  // Settle: since when (s) every tick has been still, NaN when the last
+  // was not (or the step is before min_s); the speeds of the step's recent
+  // ticks: t_s, the largest speed, where ("LKneeSag", "the base").
+  double still_since_s_ = std::numeric_limits<double>::quiet_NaN();
+  struct Speed {
+    double t_s;
+    double speed;
+    std::string where;
+    bool base;
+  };
+  std::deque<Speed> speeds_;
+  std::string abort_reason_;
   // t_s of the previous Advance (the tick before the current one).
   double previous_t_s_ = -std::numeric_limits<double>::infinity();
 };

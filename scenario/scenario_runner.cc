@@ -172,12 +172,18 @@ class Recorder {
     obs_.task_pose.resize(static_cast<std::size_t>(n_tasks));
     for (int i = 0; i < n_tasks; ++i) obs_.task_pose[static_cast<std::size_t>(i)] = kinematics_.TaskPose(i);
     obs_.max_joint_speed = 0.0;
-    for (double qd : state_.qd) obs_.max_joint_speed = std::max(obs_.max_joint_speed, std::abs(qd));
+    int fastest = 0;
+    for (std::size_t j = 0; j < state_.qd.size(); ++j) {
+      if (std::abs(state_.qd[j]) > obs_.max_joint_speed) fastest = static_cast<int>(j);
+      obs_.max_joint_speed = std::max(obs_.max_joint_speed, std::abs(state_.qd[j]));
+    }
+    obs_.fastest_joint = record_.joint_names.empty() ? "" : record_.joint_names[fastest];
     obs_.base_speed = std::sqrt(state_.base_linear_velocity[0] * state_.base_linear_velocity[0] +
                                 state_.base_linear_velocity[1] * state_.base_linear_velocity[1] +
                                 state_.base_linear_velocity[2] * state_.base_linear_velocity[2]);
     refs_.clear();
     finished_ = player_.Advance(obs_, &refs_);
+    if (player_.aborted() && error_.empty()) error_ = player_.abort_reason();
     for (auto& ref : refs_) {
       ref.utime = WallMicros();
       if (lcmtypes::EncodeMessage(ref, &buffer_) < 0)

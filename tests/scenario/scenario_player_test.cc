@@ -161,22 +161,100 @@ TEST_CASE("no reference before the first move") {
   CHECK(std::isnan(p.ReferencePosition(1, 0.0).z()));  // right never moved
 }
 
-TEST_CASE("settle ends on low speed after min_s, or at max_s") {
+// Plays a settle step with joint speed speed(t) at joint "J" (base still)
+// on 1 ms ticks until done, aborted or 3 s; returns the player.
+template <class F>
+ScenarioPlayer PlaySettle(const Step& settle, F speed) {
+  ScenarioPlayer p(Tasks(), {settle});
+  for (int i = 0; i <= 3000; ++i) {
+    Observation o = Obs(i * 0.001, 0.0);
+    o.max_joint_speed = speed(i * 0.001);
+    o.fastest_joint = "J";
+    std::vector<Ref> out;
+    if (p.Advance(o, &out) || p.aborted()) break;
+  }
+  return p;
+}
+
+TEST_CASE("settle completes once still for a whole window after min_s, and aborts at max_s") {
   Step settle;
   settle.kind = StepKind::kSettle;
+  settle.key = "setup[0]";
   settle.min_s = 0.2;
+  settle.window_s = 0.3;
   settle.duration_s = 1.0;
   settle.speed_tol = 0.01;
   settle.mark = "settled";
-  {
-    ScenarioPlayer still(Tasks(), {settle});
-    Play(&still, 0.001, 3.0, 0.0);
-    CHECK(still.marks().at("settled.end") == Approx(0.2));
+  SECTION("still from the start: the window begins at min_s") {
+    const ScenarioPlayer p = PlaySettle(settle, [](double) { return 0.0; });
+    CHECK(p.done());
+    CHECK_FALSE(p.aborted());
+    CHECK(p.marks().at("settled.end") == Approx(0.5));
   }
-  {
-    ScenarioPlayer moving(Tasks(), {settle});
-    Play(&moving, 0.001, 3.0, 0.5);
-    CHECK(moving.marks().at("settled.end") == Approx(1.0));
+  SECTION("a tick above speed_tol restarts the window") {
+    const ScenarioPlayer p = PlaySettle(settle, [](double t) { return std::abs(t - 0.4) < 1e-9 ? 0.02 : 0.0; });
+    CHECK(p.marks().at("settled.end") == Approx(0.401 + 0.3));
+  }
+  SECTION("speed_tol is strict: a speed at it is not still") {
+    const ScenarioPlayer p = PlaySettle(settle, [](double t) { return t < 0.6 ? 0.01 : 0.0; });
+    CHECK(p.marks().at("settled.end") == Approx(0.9));
+  }
+  SECTION("the base must be still too") {
+    ScenarioPlayer p(Tasks(), {settle});
+    int i = 0;
+    for (; i <= 3000; ++i) {
+      Observation o = Obs(i * 0.001, 0.0);
+      o.base_speed = i * 0.001 < 0.7 ? 0.05 : 0.0;
+      std::vector<Ref> out;
+      if (p.Advance(o, &out)) break;
+    }
+    CHECK(p.marks().at("settled.end") == Approx(1.0));
+    CHECK_FALSE(p.aborted());
+  }
+  SECTION("window_s 0: the first still tick after min_s") {
+    Step s = settle;
+    s.window_s = 0.0;
+    const ScenarioPlayer p = PlaySettle(s, [](double t) { return t < 0.3 ? 1.0 : 0.0; });
+    CHECK(p.marks().at("settled.end") == Approx(0.3));
+  }
+  SECTION("never still: the run aborts at max_s with the largest speed of the last window") {
+    // 0.5 rad/s until 0.6 s, then 0.02 rad/s falling to 0.011 by 1 s.
+    const ScenarioPlayer p = PlaySettle(settle, [](double t) { return t < 0.6 ? 0.5 : 0.02 - 0.0225 * (t - 0.6); });
+    CHECK_FALSE(p.done());
+    REQUIRE(p.aborted());
+    CHECK(p.marks().count("settled.end") == 0);
+    CHECK(p.marks().at("settled") == 0.0);
+    CHECK(p.abort_reason() ==
+          "setup[0] (settle): did not settle within max_s = 1 s: the largest speed over the last "
+          "0.3 s was 0.01775 rad/s at J (speed_tol 0.01)");
+  }
+  SECTION("an abort stops the script") {
+    Step wait;
+    wait.kind = StepKind::kWait;
+    wait.duration_s = 0.1;
+    wait.mark = "after";
+    ScenarioPlayer p(Tasks(), {settle, wait});
+    std::vector<Ref> out;
+    for (int i = 0; i <= 1500; ++i) {
+      Observation o = Obs(i * 0.001, 1.0);
+      o.fastest_joint = "J";
+      CHECK_FALSE(p.Advance(o, &out));
+    }
+    CHECK(p.aborted());
+    CHECK(p.current_step() == 0);
+    CHECK(p.marks().count("after") == 0);
+    CHECK_THAT(p.abort_reason(), Catch::Contains("1 rad/s at J"));
+  }
+  SECTION("the base's speed is named when it is the largest") {
+    ScenarioPlayer p(Tasks(), {settle});
+    std::vector<Ref> out;
+    for (int i = 0; i <= 1000; ++i) {
+      Observation o = Obs(i * 0.001, 0.0);
+      o.base_speed = 0.03;
+      o.max_joint_speed = 0.001;
+      p.Advance(o, &out);
+    }
+    CHECK_THAT(p.abort_reason(), Catch::Contains("0.03 m/s at the base"));
   }
 }
 
