@@ -21,7 +21,10 @@ summary_joints: [LKneeSag, RKneeSag]
 runs:
   - name: stand
     steps:
-      - settle: {max_s: 0.5, min_s: 0.1, speed_tol: 0.01}
+      # Under the sim's joint PD alone the robot sways (a 0.55 s period,
+      # up to 0.09 rad/s at the ankles after 0.1 s, slowly decaying): still
+      # to 0.15 rad/s, not to 0.01.
+      - settle: {max_s: 0.5, min_s: 0.1, speed_tol: 0.15}
         mark: settled
       - move: {tasks: [left_wrist], offset: [0, 0, -0.05], duration_s: 0.5}
         mark: down

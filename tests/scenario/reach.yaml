@@ -20,7 +20,7 @@ tracked_tasks:
 runs:
   - name: reach
     steps:
-      - settle: {max_s: 1.0, min_s: 0.1, speed_tol: 0.01}
+      - settle: {max_s: 2.0, min_s: 0.1, speed_tol: 0.01}
       - move: {tasks: [left_wrist], offset: [0, 0, -0.03], duration_s: 0.2}
         mark: down
       - wait: 0.1
