@@ -1,6 +1,7 @@
 # scenario/: wbc-scenario, the scripted acceptance-test runner (processes,
 # LCM recording, checks, JUnit / CSV / summary / gnuplot output).
 add_library(wbc_scenario STATIC
+  run_record.cc
   scenario_config.cc
   stack_names.cc
   csv_writer.cc

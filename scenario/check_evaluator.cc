@@ -134,7 +134,7 @@ MetricValue EvaluateMetric(const RunRecord& record, const MetricSpec& spec) {
         for (int j : joints) Extreme(&m, std::abs(s.qd[j]), s.t_s, record.joint_names[j], false);
         break;
       case Metric::kPeakAbsTaskZError:
-        Extreme(&m, std::abs(s.task_z_ref[task] - s.task_z[task]), s.t_s, spec.task, false);
+        Extreme(&m, std::abs(s.tasks[task].p_ref[2] - s.tasks[task].p[2]), s.t_s, spec.task, false);
         break;
       case Metric::kMinBaseHeight:
         Extreme(&m, s.base_position[2], s.t_s, "base", true);

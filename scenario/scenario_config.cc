@@ -886,7 +886,8 @@ void ValidateScenario(const model::RobotDescription& robot, const StackNames& st
   for (const auto& j : robot.joints) joint_names.push_back(j.name);
   std::vector<std::string> tasks;
   for (const auto& t : c->tracked_tasks) tasks.push_back(t.task);
-  const std::vector<std::string> columns = CsvColumns(joint_names, tasks, c->foot_frames, 0);
+  const std::vector<std::string> columns =
+      CsvColumns(joint_names, tasks, c->foot_frames, stack.constraints, 0);
   for (const auto& plot : c->plots) {
     CheckRun(*c, plot.key + ".solid", plot.solid);
     if (!plot.dashed.empty()) CheckRun(*c, plot.key + ".dashed", plot.dashed);

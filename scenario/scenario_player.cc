@@ -48,6 +48,17 @@ Eigen::Vector3d ScenarioPlayer::ReferencePosition(int task, double t_s) const {
   return r.start + s * (r.target - r.start);
 }
 
+Eigen::Quaterniond ScenarioPlayer::ReferenceOrientation(int task, double t_s) const {
+  const TaskReference& r = refs_.at(static_cast<std::size_t>(task));
+  if (!r.valid) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return Eigen::Quaterniond(nan, nan, nan, nan);
+  }
+  if (r.duration_s <= 0.0) return r.orientation;
+  const double s = lcmtypes::SampleProfile(r.profile, (t_s - r.t0_s) / r.duration_s).s;
+  return r.start_orientation.slerp(s, r.orientation);
+}
+
 void ScenarioPlayer::SetTarget(int task, const Observation& obs, const Eigen::Vector3d* absolute,
                                const Eigen::Vector3d* offset, const Step& step,
                                double duration_s, std::vector<wbc::task_reference_t>* out,
@@ -63,7 +74,11 @@ void ScenarioPlayer::SetTarget(int task, const Observation& obs, const Eigen::Ve
   const Eigen::Vector3d current = handover  ? r.target
                                   : r.valid ? ReferencePosition(task, obs.t_s)
                                             : measured.translation();
-  Eigen::Quaterniond orientation = r.valid ? r.orientation : Eigen::Quaterniond(measured.linear());
+  Eigen::Quaterniond current_orientation = handover  ? r.orientation
+                                           : r.valid ? ReferenceOrientation(task, obs.t_s)
+                                                     : Eigen::Quaterniond(measured.linear());
+  current_orientation.normalize();
+  Eigen::Quaterniond orientation = current_orientation;
   if (step.has_orientation)
     orientation = Eigen::Quaterniond(step.orientation[0], step.orientation[1],
                                      step.orientation[2], step.orientation[3]);
@@ -73,6 +88,7 @@ void ScenarioPlayer::SetTarget(int task, const Observation& obs, const Eigen::Ve
   // A pose is set at once (duration 0); a trajectory starts where the
   // reference is now (at a hand-over: where the previous move ended).
   r.start = kind == wbc::task_reference_t::KIND_POSE ? r.target : current;
+  r.start_orientation = kind == wbc::task_reference_t::KIND_POSE ? orientation : current_orientation;
   r.orientation = orientation;
   r.t0_s = handover ? end_s : obs.t_s;
   r.duration_s = duration_s;

@@ -16,7 +16,8 @@
 // (daemon/trajectory_sequence.h), a move that follows a move of the task
 // which ended after the previous tick and by this one starts at that move's
 // end time from its target. Orientation: the step's, or the current
-// reference's, or the measured one.
+// reference's, or the measured one; along a move the reference orientation
+// is the slerp from where the move starts to it.
 //
 // Settle: the step completes at the first tick at which every joint speed
 // and the base speed have been < speed_tol at every tick of the last
@@ -81,13 +82,18 @@ class ScenarioPlayer {
   // move's start: the current tick); NaN components when no reference was
   // set yet.
   Eigen::Vector3d ReferencePosition(int task, double t_s) const;
+  // Its orientation: the slerp from the orientation the move started from
+  // to its target with the move's s(tau), as the daemon's PoseTrajectory;
+  // NaN coefficients when no reference was set yet.
+  Eigen::Quaterniond ReferenceOrientation(int task, double t_s) const;
 
  private:
   struct TaskReference {
     bool valid = false;
     Eigen::Vector3d start = Eigen::Vector3d::Zero();
     Eigen::Vector3d target = Eigen::Vector3d::Zero();
-    Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+    Eigen::Quaterniond start_orientation = Eigen::Quaterniond::Identity();
+    Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // the target's
     double t0_s = 0.0;
     double duration_s = 0.0;
     lcmtypes::TrajectoryProfile profile = lcmtypes::TrajectoryProfile::kLinear;

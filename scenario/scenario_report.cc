@@ -29,7 +29,7 @@ RunSummary Summarize(const ScenarioConfig& config, const RunRecord& record) {
   for (std::size_t t = 0; t < record.task_names.size(); ++t) {
     double peak = nan;
     for (const auto& x : record.samples) {
-      const double e = std::abs(x.task_z_ref[t] - x.task_z[t]);
+      const double e = std::abs(x.tasks[t].p_ref[2] - x.tasks[t].p[2]);
       if (!std::isnan(e) && !(e <= peak)) peak = e;
     }
     s.peak_abs_task_z_error.emplace_back(record.task_names[t], peak);

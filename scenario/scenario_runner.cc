@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <csignal>
+#include <limits>
 #include <memory>
 #include <ostream>
 #include <unordered_map>
@@ -12,6 +13,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "lcmtypes/lcm_codec.h"
+#include "model/self_collision_geometry.h"
 #include "lcmtypes/lcm_url.h"
 #include "scenario/child_process.h"
 #include "scenario/scenario_player.h"
@@ -21,6 +23,12 @@ namespace wbc::scenario {
 
 static_assert(kStatusSolved == wbc::controller_status_t::STATUS_SOLVED, "status constants");
 static_assert(kStatusRelaxed == wbc::controller_status_t::STATUS_RELAXED, "status constants");
+static_assert(kRowOff == wbc::controller_status_t::TORQUE_ROW_OFF, "row constants");
+static_assert(kRowFree == wbc::controller_status_t::TORQUE_ROW_FREE, "row constants");
+static_assert(kRowLower == wbc::controller_status_t::TORQUE_ROW_LOWER, "row constants");
+static_assert(kRowUpper == wbc::controller_status_t::TORQUE_ROW_UPPER, "row constants");
+static_assert(kRowStatic == wbc::controller_status_t::TORQUE_ROW_STATIC, "row constants");
+static_assert(kRowRelaxed == wbc::controller_status_t::TORQUE_ROW_RELAXED, "row constants");
 
 namespace {
 
@@ -35,11 +43,35 @@ int64_t WallMicros() {
       .count();
 }
 
+// What a status says, in the record's joint and constraint order.
 struct StatusInfo {
   std::vector<int8_t> level_status;
   bool relaxed = false;
   int8_t mode = 0;
+  std::string fault;
+  double trajectory_rate = kNaN;
+  std::vector<double> tau_predicted, tau_limit_min, tau_limit_max, tau_min, tau_max;
+  std::vector<int8_t> torque_row, torque_fault;
+  std::vector<int> constraint_binding;
 };
+
+// The entries of `names` as indices into `order` (-1: not there).
+std::vector<int> MapNames(const std::vector<std::string>& names,
+                          const std::vector<std::string>& order) {
+  std::vector<int> out;
+  for (const auto& n : names) out.push_back(IndexOf(order, n));
+  return out;
+}
+
+// Copies a per-joint (or per-constraint) status array into record order:
+// out[map[i]] = in[i] for the listed entries, `fill` elsewhere.
+template <class T, class U>
+void Scatter(const std::vector<U>& in, const std::vector<int>& map, std::size_t n, T fill,
+             std::vector<T>* out) {
+  out->assign(n, fill);
+  for (std::size_t i = 0; i < in.size() && i < map.size(); ++i)
+    if (map[i] >= 0) (*out)[static_cast<std::size_t>(map[i])] = static_cast<T>(in[i]);
+}
 
 // Receives the four channels, logs them, and builds the samples.
 class Recorder {
@@ -49,13 +81,25 @@ class Recorder {
       : config_(config),
         lcm_(lcm),
         log_(log),
+        robot_(robot),
         kinematics_(robot, config.tracked_tasks, config.foot_frames),
+        self_collision_(*robot),
         player_(config.tracked_tasks, RunSteps(config, run)),
         lockstep_(config.sim_mode == "lockstep") {
     record_.name = run.name;
     record_.joint_names = robot->joint_names();
+    for (const auto& j : record_.joint_names) {
+      const auto& joints = robot->description().joints;
+      double effort = kNaN;
+      for (const auto& d : joints)
+        if (d.name == j) effort = d.limits.effort;
+      record_.joint_effort.push_back(effort);
+    }
     for (const auto& t : config.tracked_tasks) record_.task_names.push_back(t.task);
     record_.foot_frames = config.foot_frames;
+    record_.constraint_names = config.stack_names.constraints;
+    for (int p = 0; p < self_collision_.num_pairs(); ++p)
+      record_.self_pairs.push_back(self_collision_.PairName(p));
     state_channel_ = config.channel_prefix + "STATE";
     status_channel_ = config.channel_prefix + "STATUS";
     reference_channel_ = config.channel_prefix + "REFERENCE";
@@ -94,10 +138,21 @@ class Recorder {
     for (auto& s : record_.samples) {
       const auto it = statuses_.find(s.seq);
       if (it == statuses_.end()) continue;
+      StatusInfo& info = it->second;
       s.has_status = true;
-      s.level_status = it->second.level_status;
-      s.relaxed = it->second.relaxed;
-      s.mode = it->second.mode;
+      s.level_status = std::move(info.level_status);
+      s.relaxed = info.relaxed;
+      s.mode = info.mode;
+      s.fault = std::move(info.fault);
+      s.trajectory_rate = info.trajectory_rate;
+      s.tau_predicted = std::move(info.tau_predicted);
+      s.tau_limit_min = std::move(info.tau_limit_min);
+      s.tau_limit_max = std::move(info.tau_limit_max);
+      s.tau_min = std::move(info.tau_min);
+      s.tau_max = std::move(info.tau_max);
+      s.torque_row = std::move(info.torque_row);
+      s.torque_fault = std::move(info.torque_fault);
+      s.constraint_binding = std::move(info.constraint_binding);
     }
     record_.marks = player_.marks();
     return std::move(record_);
@@ -116,10 +171,30 @@ class Recorder {
       return;
     }
     seen_status_ = true;
+    if (status_.joint_name != status_joints_) {
+      status_joints_ = status_.joint_name;
+      joint_map_ = MapNames(status_joints_, record_.joint_names);
+    }
+    if (status_.constraint_name != status_constraints_) {
+      status_constraints_ = status_.constraint_name;
+      constraint_map_ = MapNames(status_constraints_, record_.constraint_names);
+    }
+    const std::size_t n = record_.joint_names.size();
     StatusInfo info;
     info.level_status = status_.level_status;
     info.relaxed = status_.relaxed;
     info.mode = status_.mode;
+    info.fault = status_.fault;
+    info.trajectory_rate = status_.trajectory_rate;
+    Scatter(status_.tau_predicted, joint_map_, n, kNaN, &info.tau_predicted);
+    Scatter(status_.tau_limit_min, joint_map_, n, kNaN, &info.tau_limit_min);
+    Scatter(status_.tau_limit_max, joint_map_, n, kNaN, &info.tau_limit_max);
+    Scatter(status_.tau_min, joint_map_, n, kNaN, &info.tau_min);
+    Scatter(status_.tau_max, joint_map_, n, kNaN, &info.tau_max);
+    Scatter(status_.torque_row, joint_map_, n, kRowOff, &info.torque_row);
+    Scatter(status_.torque_fault, joint_map_, n, int8_t{0}, &info.torque_fault);
+    Scatter(status_.constraint_binding, constraint_map_, record_.constraint_names.size(), -1,
+            &info.constraint_binding);
     statuses_[status_.state_seq] = std::move(info);
     if (pending_ && status_.state_seq == state_.seq) HandleState();
   }
@@ -200,8 +275,33 @@ class Recorder {
     s.tau = state_.tau;
     for (int i = 0; i < 3; ++i) s.base_position[i] = state_.base_position[i];
     for (int i = 0; i < n_tasks; ++i) {
-      s.task_z_ref.push_back(player_.ReferencePosition(i, obs_.t_s).z());
-      s.task_z.push_back(obs_.task_pose[static_cast<std::size_t>(i)].translation().z());
+      TaskSample task;
+      const Eigen::Vector3d p_ref = player_.ReferencePosition(i, obs_.t_s);
+      const Eigen::Quaterniond quat_ref = player_.ReferenceOrientation(i, obs_.t_s);
+      const Eigen::Isometry3d& X = obs_.task_pose[static_cast<std::size_t>(i)];
+      const Eigen::Quaterniond quat(X.linear());
+      for (int k = 0; k < 3; ++k) {
+        task.p_ref[k] = p_ref[k];
+        task.p[k] = X.translation()[k];
+      }
+      const double wxyz_ref[4] = {quat_ref.w(), quat_ref.x(), quat_ref.y(), quat_ref.z()};
+      const double wxyz[4] = {quat.w(), quat.x(), quat.y(), quat.z()};
+      for (int k = 0; k < 4; ++k) {
+        task.quat_ref[k] = wxyz_ref[k];
+        task.quat[k] = wxyz[k];
+      }
+      s.tasks.push_back(task);
+    }
+    // Every pair's exact distance (no cut-off), so that the least is known.
+    self_collision_.Update(*robot_, std::numeric_limits<double>::infinity());
+    const auto& distances = self_collision_.distances();
+    for (int p = 0; p < self_collision_.num_pairs(); ++p) {
+      const double d = distances[static_cast<std::size_t>(p)].distance_m;
+      if (d < 0.0) ++s.self_contacts;
+      if (d < s.self_distance_m) {
+        s.self_distance_m = d;
+        s.self_pair = p;
+      }
     }
     const int n_feet = static_cast<int>(config_.foot_frames.size());
     if (feet0_.empty())
@@ -216,7 +316,9 @@ class Recorder {
   const ScenarioConfig& config_;
   lcm::LCM* lcm_;
   lcm::LogFile* log_;
+  model::RobotModel* robot_;
   StateKinematics kinematics_;
+  model::SelfCollisionGeometry self_collision_;
   ScenarioPlayer player_;
   RunRecord record_;
   const bool lockstep_;
@@ -231,6 +333,10 @@ class Recorder {
   std::vector<uint8_t> buffer_;
   std::vector<Eigen::Vector3d> feet0_;
   std::unordered_map<int64_t, StatusInfo> statuses_;
+  // The last status's joint and constraint names and where they go in the
+  // record (a status may list other joints, or fewer, than the model).
+  std::vector<std::string> status_joints_, status_constraints_;
+  std::vector<int> joint_map_, constraint_map_;
   bool seen_status_ = false, seen_state_ = false, started_ = false, finished_ = false;
   int64_t utime0_ = 0;
   int bad_messages_ = 0;

@@ -198,7 +198,8 @@ int main(int argc, char** argv) {
   if (!config.plots.empty()) {
     std::vector<std::string> tasks;
     for (const auto& t : config.tracked_tasks) tasks.push_back(t.task);
-    const auto columns = CsvColumns(robot->joint_names(), tasks, config.foot_frames, 0);
+    const auto columns = CsvColumns(robot->joint_names(), tasks, config.foot_frames,
+                                    config.stack_names.constraints, 0);
     for (const auto& problem : DrawPlots(config, columns, options.out_dir))
       std::cout << "plot: " << problem << "\n";
   }

@@ -11,6 +11,8 @@
 
 #include <tinyxml2.h>
 
+#include <Eigen/Geometry>
+
 #include "scenario/csv_writer.h"
 #include "scenario/junit_writer.h"
 #include "scenario/scenario_report.h"
@@ -127,7 +129,7 @@ TEST_CASE("CSV: header and rows of equal width, values round-trip, NaN and missi
   std::string line;
   std::getline(in, line);
   const auto header = Split(line, ',');
-  CHECK(header == CsvColumns(r.joint_names, r.task_names, r.foot_frames, 3));
+  CHECK(header == CsvColumns(r.joint_names, r.task_names, r.foot_frames, r.constraint_names, 3));
   const int tau_a = IndexOf(header, "tau_A");
   const int z_ref = IndexOf(header, "T_z_ref");
   const int z_err = IndexOf(header, "T_z_err");
@@ -151,6 +153,101 @@ TEST_CASE("CSV: header and rows of equal width, values round-trip, NaN and missi
   CHECK(rows[2][static_cast<std::size_t>(level2)] == "2");
   CHECK(rows[0][static_cast<std::size_t>(level2)] == "");  // that tick had 2 levels
   CHECK(rows[4][static_cast<std::size_t>(ok)] == "");      // missing status
+}
+
+TEST_CASE("CSV: the status per joint and constraint, the full task pose and its errors") {
+  RunRecord r = test::MakeRecord("r", 3, 0.5);
+  r.constraint_names = {"joint_limits", "torque_limits"};
+  for (auto& s : r.samples) {
+    s.trajectory_rate = 0.25;
+    s.tau_predicted = {1.5, -2.5};
+    s.tau_limit_min = {-20, -50};
+    s.tau_limit_max = {20, 50};
+    s.tau_min = {-17, -42.5};
+    s.tau_max = {17, 42.5};
+    s.torque_row = {kRowLower, kRowFree};
+    s.torque_fault = {0, 3};
+    s.constraint_binding = {0, 4};
+    s.self_contacts = 2;
+    s.self_distance_m = -0.003;
+    TaskSample& t = s.tasks[0];
+    t.p_ref[0] = 0.3;
+    t.p_ref[1] = -0.1;
+    t.p[0] = 0.25;
+    t.p[1] = -0.1;
+    // Reference rotated by 0.2 rad about z from the measured identity.
+    t.quat_ref[0] = std::cos(0.1);
+    t.quat_ref[1] = t.quat_ref[2] = 0.0;
+    t.quat_ref[3] = std::sin(0.1);
+  }
+  r.samples[1].constraint_binding = {-1, 1};  // the status lacked joint_limits
+  r.samples[2].has_status = false;
+  std::ostringstream out;
+  WriteCsv(r, out);
+  std::stringstream in(out.str());
+  std::string line;
+  std::getline(in, line);
+  const auto header = Split(line, ',');
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) rows.push_back(Split(line, ','));
+  REQUIRE(rows.size() == 3);
+  for (const auto& row : rows) CHECK(row.size() == header.size());
+  auto cell = [&](int row, const std::string& column) {
+    const int i = IndexOf(header, column);
+    INFO(column);
+    REQUIRE(i >= 0);
+    return rows[static_cast<std::size_t>(row)][static_cast<std::size_t>(i)];
+  };
+  CHECK(cell(0, "tau_pred_A") == "1.5");
+  CHECK(cell(0, "tau_pred_B") == "-2.5");
+  CHECK(cell(0, "tau_lo_A") == "-17");
+  CHECK(cell(0, "tau_hi_B") == "42.5");
+  CHECK(cell(0, "row_A") == "2");
+  CHECK(cell(0, "row_B") == "1");
+  CHECK(cell(0, "fault_B") == "3");
+  CHECK(cell(0, "trajectory_rate") == "0.25");
+  CHECK(cell(0, "binding_joint_limits") == "0");
+  CHECK(cell(0, "binding_torque_limits") == "4");
+  CHECK(cell(1, "binding_joint_limits") == "");
+  CHECK(cell(0, "self_contacts") == "2");
+  CHECK(cell(0, "self_distance") == "-0.003");
+  // Position: x, y, z of reference, measured and error, and the norm.
+  CHECK(cell(0, "T_x_ref") == "0.3");
+  CHECK(cell(0, "T_x") == "0.25");
+  CHECK(std::stod(cell(0, "T_x_err")) == Approx(0.05));
+  CHECK(std::stod(cell(0, "T_y_err")) == Approx(0.0).margin(1e-12));
+  CHECK(std::stod(cell(1, "T_pos_err")) ==
+        Approx(std::hypot(0.05, r.samples[1].tasks[0].p_ref[2] - r.samples[1].tasks[0].p[2])));
+  CHECK(std::stod(cell(0, "T_qz_ref")) == Approx(std::sin(0.1)));
+  CHECK(cell(0, "T_qw") == "1");
+  CHECK(std::stod(cell(0, "T_rot_err")) == Approx(0.2));
+  // No status: every status column empty, the measured ones still there.
+  for (const char* c : {"status_ok", "trajectory_rate", "tau_pred_A", "row_B", "fault_A",
+                        "binding_torque_limits", "level1_status"})
+    CHECK(cell(2, c) == "");
+  CHECK(cell(2, "self_contacts") == "2");
+  CHECK(cell(2, "T_rot_err") != "");
+}
+
+TEST_CASE("task errors: position difference and rotation angle, NaN without a reference") {
+  TaskSample t;
+  CHECK(std::isnan(PositionError(t).x()));
+  CHECK(std::isnan(OrientationError(t)));
+  const Eigen::Quaterniond ref(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  const Eigen::Quaterniond meas(Eigen::AngleAxisd(-0.4, Eigen::Vector3d(0, 1, 0)));
+  const double wr[4] = {ref.w(), ref.x(), ref.y(), ref.z()};
+  const double wm[4] = {-meas.w(), -meas.x(), -meas.y(), -meas.z()};  // the same rotation
+  for (int k = 0; k < 4; ++k) {
+    t.quat_ref[k] = wr[k];
+    t.quat[k] = wm[k];
+  }
+  const double expected = Eigen::AngleAxisd(ref * meas.inverse()).angle();
+  CHECK(OrientationError(t) == Approx(expected));
+  CHECK(OrientationError(t) <= M_PI);
+  for (int k = 0; k < 4; ++k) t.quat[k] = wr[k];
+  CHECK(OrientationError(t) == Approx(0.0).margin(1e-7));
+  CHECK(std::string(TorqueRowName(kRowStatic)) == "STATIC");
+  CHECK(std::string(TorqueRowName(9)) == "?");
 }
 
 TEST_CASE("summary: per-run numbers and JSON") {

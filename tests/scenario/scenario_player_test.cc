@@ -149,6 +149,35 @@ TEST_CASE("a move following a move that just ended starts at its end, as the dae
   CHECK(q.ReferencePosition(0, 0.039).z() == Approx(0.795));
 }
 
+TEST_CASE("the reference orientation turns along a move_to as the daemon's slerp") {
+  Step to;
+  to.kind = StepKind::kMoveTo;
+  to.tasks = {"right"};
+  to.position[2] = 0.6;
+  to.duration_s = 1.0;
+  const Eigen::Quaterniond goal(Eigen::AngleAxisd(-0.5, Eigen::Vector3d::UnitX()));
+  to.orientation[0] = goal.w();
+  to.orientation[1] = goal.x();
+  to.orientation[2] = goal.y();
+  to.orientation[3] = goal.z();
+  to.has_orientation = true;
+  Step keep = Move({"right"}, 0.1, 1.0, "");
+  ScenarioPlayer p(Tasks(), {to, keep});
+  CHECK(std::isnan(p.ReferenceOrientation(1, 0.0).w()));
+  std::vector<Ref> out;
+  p.Advance(Obs(0.0), &out);
+  // From the measured 0.3 rad about z to the goal, by the linear s = tau.
+  const Eigen::Quaterniond start(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  for (double t : {0.0, 0.25, 0.5, 1.0}) {
+    const Eigen::Quaterniond q = p.ReferenceOrientation(1, t);
+    CHECK(q.angularDistance(start.slerp(t, goal)) < 1e-9);
+  }
+  // The next move keeps the orientation reached.
+  p.Advance(Obs(1.0), &out);
+  CHECK(p.ReferenceOrientation(1, 1.5).angularDistance(goal) < 1e-9);
+  CHECK(std::isnan(p.ReferenceOrientation(0, 1.5).w()));  // left never moved
+}
+
 TEST_CASE("no reference before the first move") {
   ScenarioPlayer p(Tasks(), {Move({"left"}, -0.1, 1.0, "")});
   CHECK(std::isnan(p.ReferencePosition(0, 0.0).z()));

@@ -32,8 +32,10 @@ inline RunRecord MakeRecord(const std::string& name, int n = 1001, double dt_s =
     s.tau = {amp_a * std::sin(M_PI * s.t_s / t_end), -amp_b * s.t_s / t_end};
     s.base_position[2] = 0.5 - 0.1 * s.t_s / t_end;
     const double ref = s.t_s < ref_from_s ? std::numeric_limits<double>::quiet_NaN() : 1.0 - 0.2 * s.t_s;
-    s.task_z_ref = {ref};
-    s.task_z = {1.0 - 0.2 * s.t_s - lag * s.t_s};
+    TaskSample task;
+    task.p_ref[2] = ref;
+    task.p[2] = 1.0 - 0.2 * s.t_s - lag * s.t_s;
+    s.tasks = {task};
     s.foot_slip = {0.001 * s.t_s, 0.0};
     s.has_status = true;
     s.level_status = {kStatusSolved, kStatusSolved};
