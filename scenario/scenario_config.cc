@@ -280,53 +280,150 @@ std::vector<Step> ParseSteps(const Node& n) {
   return steps;
 }
 
-Metric ParseMetric(const Node& n) {
-  const std::string m = n.String();
-  for (Metric k : {Metric::kPeakAbsTau, Metric::kPeakAbsQd, Metric::kPeakAbsTaskZError, Metric::kMinBaseHeight,
-                   Metric::kMaxFootSlip, Metric::kSolverFailures})
-    if (m == MetricName(k)) return k;
-  n.Fail("unknown metric '" + m + "'; metrics are: peak_abs_tau, peak_abs_qd, peak_abs_task_z_error, "
-         "min_base_height, max_foot_slip, solver_failures");
+constexpr Metric kMetrics[] = {
+    Metric::kPeakAbsTau,         Metric::kPeakAbsQd,          Metric::kPeakAbsTaskError,
+    Metric::kMinBaseHeight,      Metric::kMaxFootSlip,        Metric::kSolverFailures,
+    Metric::kTorquePredictionError, Metric::kBindingTicks,    Metric::kRowsBindAtPeak,
+    Metric::kRelaxedTicks,       Metric::kSelfContacts,       Metric::kMinSelfDistance,
+    Metric::kPeakOverLimit,      Metric::kTorqueFaults,       Metric::kMinTrajectoryRate,
+    Metric::kTrajectorySlowedTicks, Metric::kConstraintBindingTicks};
+
+// The metric keys of checks and comparisons.
+constexpr const char* kSpecKeys[] = {"joints", "binding", "task", "axis", "constraint",
+                                     "frames", "allow_relaxed", "statistic", "near_limit", "rows"};
+
+// The keys a metric reads: required, then optional.
+struct MetricKeys {
+  std::vector<std::string> required, optional;
+};
+MetricKeys KeysOf(Metric m, bool z_alias) {
+  switch (m) {
+    case Metric::kPeakAbsTau:
+    case Metric::kPeakAbsQd:
+    case Metric::kPeakOverLimit: return {{"joints"}, {}};
+    case Metric::kPeakAbsTaskError:
+      return z_alias ? MetricKeys{{"task"}, {}} : MetricKeys{{"task", "axis"}, {}};
+    case Metric::kMaxFootSlip: return {{}, {"frames"}};
+    case Metric::kSolverFailures: return {{}, {"allow_relaxed"}};
+    case Metric::kTorquePredictionError: return {{"joints", "statistic"}, {"near_limit"}};
+    case Metric::kBindingTicks: return {{}, {"joints", "rows"}};
+    case Metric::kRowsBindAtPeak: return {{"joints"}, {"binding"}};
+    case Metric::kRelaxedTicks:
+    case Metric::kTorqueFaults: return {{}, {"joints"}};
+    case Metric::kConstraintBindingTicks: return {{"constraint"}, {}};
+    case Metric::kMinBaseHeight:
+    case Metric::kSelfContacts:
+    case Metric::kMinSelfDistance:
+    case Metric::kMinTrajectoryRate:
+    case Metric::kTrajectorySlowedTicks: return {{}, {}};
+  }
+  return {};
+}
+
+// One of `names` (YAML spelling) -> its value; fails listing them.
+template <class E, std::size_t N>
+E Choose(const Node& n, const char* what, const std::pair<const char*, E> (&names)[N]) {
+  const std::string v = n.String();
+  std::string list;
+  for (const auto& [name, value] : names) {
+    if (v == name) return value;
+    list += std::string(list.empty() ? "" : ", ") + name;
+  }
+  n.Fail("unknown " + std::string(what) + " '" + v + "'; expected one of: " + list);
+}
+
+// Joint and group names, or the word `limited` alone.
+std::vector<std::string> ParseJoints(const Node& n, bool allow_limited, bool* limited) {
+  const std::vector<std::string> names = n.Strings();
+  if (names.empty()) n.Fail("expected at least one joint or group");
+  for (const auto& j : names) {
+    if (j != "limited") continue;
+    if (!allow_limited)
+      n.Fail("'limited' is not a joint here; list joints or groups");
+    if (names.size() > 1)
+      n.Fail("'limited' stands alone (the joints whose nominal torque limit in the status is "
+             "below their URDF effort); otherwise list joints or groups");
+    *limited = true;
+    return {};
+  }
+  return names;
 }
 
 // Reads the metric fields of a check or comparison map.
 MetricSpec ParseMetricSpec(const Node& n) {
   MetricSpec spec;
-  spec.metric = ParseMetric(n.Get("metric"));
-  switch (spec.metric) {
-    case Metric::kPeakAbsTau:
-    case Metric::kPeakAbsQd:
-      spec.joints = n.Get("joints").Strings();
-      if (spec.joints.empty()) n.Get("joints").Fail("expected at least one joint or group");
-      break;
-    case Metric::kPeakAbsTaskZError:
-      spec.task = n.Get("task").String();
-      break;
-    case Metric::kMaxFootSlip:
-      if (n.Has("frames")) spec.frames = n.Get("frames").Strings();
-      break;
-    case Metric::kSolverFailures:
-      if (n.Has("allow_relaxed")) spec.allow_relaxed = n.Get("allow_relaxed").Bool();
-      break;
-    case Metric::kMinBaseHeight:
-      break;
+  const Node metric = n.Get("metric");
+  const std::string name = metric.String();
+  // peak_abs_task_z_error: the name before peak_abs_task_error had an axis.
+  const bool z_alias = name == "peak_abs_task_z_error";
+  bool known = z_alias;
+  if (z_alias) spec.metric = Metric::kPeakAbsTaskError;
+  std::string list;
+  for (Metric k : kMetrics) {
+    list += std::string(list.empty() ? "" : ", ") + MetricName(k);
+    if (name == MetricName(k)) {
+      spec.metric = k;
+      known = true;
+    }
   }
-  if (spec.metric != Metric::kPeakAbsTau && spec.metric != Metric::kPeakAbsQd && n.Has("joints"))
-    n.Get("joints").Fail("only metrics peak_abs_tau and peak_abs_qd read 'joints'");
-  if (spec.metric != Metric::kPeakAbsTaskZError && n.Has("task"))
-    n.Get("task").Fail("only metric peak_abs_task_z_error reads 'task'");
-  if (spec.metric != Metric::kMaxFootSlip && n.Has("frames"))
-    n.Get("frames").Fail("only metric max_foot_slip reads 'frames'");
-  if (spec.metric != Metric::kSolverFailures && n.Has("allow_relaxed"))
-    n.Get("allow_relaxed").Fail("only metric solver_failures reads 'allow_relaxed'");
+  if (!known)
+    metric.Fail("unknown metric '" + name + "'; metrics are: " + list +
+                " (and peak_abs_task_z_error = peak_abs_task_error with axis: z)");
+  const MetricKeys keys = KeysOf(spec.metric, z_alias);
+  for (const char* k : kSpecKeys) {
+    if (!n.Has(k)) continue;
+    bool reads = false;
+    for (const auto& r : keys.required) reads = reads || r == k;
+    for (const auto& o : keys.optional) reads = reads || o == k;
+    if (!reads) {
+      std::vector<std::string> all = keys.required;
+      all.insert(all.end(), keys.optional.begin(), keys.optional.end());
+      std::string reads_list;
+      for (const auto& a : all) reads_list += std::string(reads_list.empty() ? "" : ", ") + a;
+      n.Get(k).Fail("metric " + name + " does not read '" + k + "'" +
+                    (all.empty() ? std::string("; it reads no key")
+                                 : "; it reads: " + reads_list) +
+                    (z_alias && std::string(k) == "axis"
+                         ? " (use metric peak_abs_task_error for another axis)"
+                         : ""));
+    }
+  }
+  for (const auto& r : keys.required) n.Get(r);  // fails with "missing key"
+  if (n.Has("joints")) spec.joints = ParseJoints(n.Get("joints"), true, &spec.limited_joints);
+  if (n.Has("binding")) {
+    bool limited = false;
+    spec.binding = ParseJoints(n.Get("binding"), false, &limited);
+  }
+  if (n.Has("task")) spec.task = n.Get("task").String();
+  if (n.Has("axis"))
+    spec.axis = Choose(n.Get("axis"), "axis",
+                       {std::pair{"x", TaskAxis::kX}, std::pair{"y", TaskAxis::kY},
+                        std::pair{"z", TaskAxis::kZ}, std::pair{"position", TaskAxis::kPosition},
+                        std::pair{"orientation", TaskAxis::kOrientation}});
+  if (n.Has("constraint")) spec.constraint = n.Get("constraint").String();
+  if (n.Has("frames")) spec.frames = n.Get("frames").Strings();
+  if (n.Has("allow_relaxed")) spec.allow_relaxed = n.Get("allow_relaxed").Bool();
+  if (n.Has("statistic"))
+    spec.statistic = Choose(n.Get("statistic"), "statistic",
+                            {std::pair{"median", Statistic::kMedian},
+                             std::pair{"p95", Statistic::kP95}, std::pair{"max", Statistic::kMax}});
+  if (n.Has("near_limit")) {
+    spec.near_limit = n.Get("near_limit").NonNegative();
+    if (spec.near_limit > 1.0) n.Get("near_limit").Fail("expected a fraction in [0, 1]");
+  }
+  if (n.Has("rows"))
+    spec.rows = Choose(n.Get("rows"), "rows",
+                       {std::pair{"torque", RowSet::kTorque}, std::pair{"static", RowSet::kStatic},
+                        std::pair{"relaxed", RowSet::kRelaxed}, std::pair{"any", RowSet::kAny}});
   if (n.Has("from")) spec.from = GetTimeRef(n.Get("from"));
   if (n.Has("to")) spec.to = GetTimeRef(n.Get("to"));
   return spec;
 }
 
 CheckConfig ParseCheck(const Node& n) {
-  n.AllowKeys({"name", "runs", "metric", "joints", "task", "frames", "allow_relaxed", "from",
-               "to", "max", "min", "above", "below"});
+  n.AllowKeys({"name", "runs", "metric", "joints", "binding", "task", "axis", "constraint",
+               "frames", "allow_relaxed", "statistic", "near_limit", "rows", "from", "to", "max",
+               "min", "above", "below"});
   CheckConfig c;
   c.key = n.key();
   c.name = n.Get("name").String();
@@ -349,8 +446,9 @@ CheckConfig ParseCheck(const Node& n) {
 }
 
 ComparisonConfig ParseComparison(const Node& n) {
-  n.AllowKeys({"name", "metric", "joints", "task", "frames", "allow_relaxed", "from", "to",
-               "greater", "than", "margin"});
+  n.AllowKeys({"name", "metric", "joints", "binding", "task", "axis", "constraint", "frames",
+               "allow_relaxed", "statistic", "near_limit", "rows", "from", "to", "greater", "than",
+               "margin"});
   ComparisonConfig c;
   c.key = n.key();
   c.name = n.Get("name").String();
@@ -449,10 +547,51 @@ const char* MetricName(Metric metric) {
   switch (metric) {
     case Metric::kPeakAbsTau: return "peak_abs_tau";
     case Metric::kPeakAbsQd: return "peak_abs_qd";
-    case Metric::kPeakAbsTaskZError: return "peak_abs_task_z_error";
+    case Metric::kPeakAbsTaskError: return "peak_abs_task_error";
     case Metric::kMinBaseHeight: return "min_base_height";
     case Metric::kMaxFootSlip: return "max_foot_slip";
     case Metric::kSolverFailures: return "solver_failures";
+    case Metric::kTorquePredictionError: return "torque_prediction_error";
+    case Metric::kBindingTicks: return "binding_ticks";
+    case Metric::kRowsBindAtPeak: return "rows_bind_at_peak";
+    case Metric::kRelaxedTicks: return "relaxed_ticks";
+    case Metric::kSelfContacts: return "self_contacts";
+    case Metric::kMinSelfDistance: return "min_self_distance";
+    case Metric::kPeakOverLimit: return "peak_over_limit";
+    case Metric::kTorqueFaults: return "torque_faults";
+    case Metric::kMinTrajectoryRate: return "min_trajectory_rate";
+    case Metric::kTrajectorySlowedTicks: return "trajectory_slowed_ticks";
+    case Metric::kConstraintBindingTicks: return "constraint_binding_ticks";
+  }
+  return "unknown";
+}
+
+const char* TaskAxisName(TaskAxis axis) {
+  switch (axis) {
+    case TaskAxis::kX: return "x";
+    case TaskAxis::kY: return "y";
+    case TaskAxis::kZ: return "z";
+    case TaskAxis::kPosition: return "position";
+    case TaskAxis::kOrientation: return "orientation";
+  }
+  return "unknown";
+}
+
+const char* StatisticName(Statistic statistic) {
+  switch (statistic) {
+    case Statistic::kMedian: return "median";
+    case Statistic::kP95: return "p95";
+    case Statistic::kMax: return "max";
+  }
+  return "unknown";
+}
+
+const char* RowSetName(RowSet rows) {
+  switch (rows) {
+    case RowSet::kTorque: return "torque";
+    case RowSet::kStatic: return "static";
+    case RowSet::kRelaxed: return "relaxed";
+    case RowSet::kAny: return "any";
   }
   return "unknown";
 }
@@ -775,11 +914,14 @@ void CheckWindow(const ScenarioConfig& c, const std::string& key, const MetricSp
              " comes after to " + FormatTimeRef(spec.to) + why + "; swap them or fix the offsets");
 }
 
-void ValidateSpec(const model::RobotDescription& robot, ScenarioConfig* c, const std::string& key,
-                  MetricSpec* spec) {
-  if (spec->metric == Metric::kPeakAbsTau || spec->metric == Metric::kPeakAbsQd)
-    ExpandJoints(robot, *c, key + ".joints", &spec->joints);
-  if (spec->metric == Metric::kPeakAbsTaskZError) CheckTrackedTask(*c, key + ".task", spec->task);
+void ValidateSpec(const model::RobotDescription& robot, const StackNames& stack,
+                  ScenarioConfig* c, const std::string& key, MetricSpec* spec) {
+  ExpandJoints(robot, *c, key + ".joints", &spec->joints);
+  ExpandJoints(robot, *c, key + ".binding", &spec->binding);
+  if (spec->metric == Metric::kPeakAbsTaskError) CheckTrackedTask(*c, key + ".task", spec->task);
+  if (spec->metric == Metric::kConstraintBindingTicks)
+    CheckStackConstraint(*c, stack, key + ".constraint", spec->constraint, "",
+                         "constraint_binding_ticks");
   if (spec->metric == Metric::kMaxFootSlip) {
     if (spec->frames.empty()) spec->frames = c->foot_frames;
     for (const auto& f : spec->frames) {
@@ -868,7 +1010,7 @@ void ValidateScenario(const model::RobotDescription& robot, const StackNames& st
   for (auto& check : c->checks) {
     for (std::size_t i = 0; i < check.runs.size(); ++i)
       CheckRun(*c, check.key + ".runs[" + std::to_string(i) + "]", check.runs[i]);
-    ValidateSpec(robot, c, check.key, &check.spec);
+    ValidateSpec(robot, stack, c, check.key, &check.spec);
     for (const auto& run : c->runs)
       if (check.runs.empty() ||
           std::find(check.runs.begin(), check.runs.end(), run.name) != check.runs.end())
@@ -877,7 +1019,7 @@ void ValidateScenario(const model::RobotDescription& robot, const StackNames& st
   for (auto& cmp : c->comparisons) {
     CheckRun(*c, cmp.key + ".greater", cmp.greater_run);
     CheckRun(*c, cmp.key + ".than", cmp.lesser_run);
-    ValidateSpec(robot, c, cmp.key, &cmp.spec);
+    ValidateSpec(robot, stack, c, cmp.key, &cmp.spec);
     for (const auto& run : c->runs)
       if (run.name == cmp.greater_run || run.name == cmp.lesser_run)
         CheckWindow(*c, cmp.key, cmp.spec, run);

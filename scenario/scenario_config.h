@@ -86,25 +86,66 @@ struct TrackedTask {
   std::string base_frame;    // "world" or a frame name
 };
 
+// The metrics a check reduces a run's window to (README, "Metrics", gives
+// each one's keys, value and unit).
 enum class Metric {
   kPeakAbsTau,        // max over window and joints of |tau| measured, N m
   kPeakAbsQd,         // max over window and joints of |qd| measured, rad/s
-  kPeakAbsTaskZError, // max over window of |z_ref - z| of `task`, m
+  kPeakAbsTaskError,  // max over window of |error| of `task` along `axis`:
+                      // m (x, y, z, position: the norm), rad (orientation:
+                      // the rotation's angle); also as peak_abs_task_z_error
   kMinBaseHeight,     // min over window of base_position z, m
   kMaxFootSlip,       // max over window and frames of the horizontal
                       // displacement of the frame from t = 0, m
   kSolverFailures,    // ticks in the window whose status is missing or has
                       // a level not SOLVED (RELAXED allowed if allow_relaxed)
+  kTorquePredictionError,  // `statistic` of |tau_predicted(k) - tau(k+1)|
+                           // over the ticks k+1 whose measured |tau| is at
+                           // least near_limit of the nominal limit, N m
+  kBindingTicks,      // ticks with a `rows` row of a listed joint
+  kRowsBindAtPeak,    // 1 when the status before the peak |tau| of `joints`
+                      // has a LOWER / UPPER row of a `binding` joint, else 0
+  kRelaxedTicks,      // ticks with a RELAXED row of a listed joint
+  kSelfContacts,      // ticks with a penetrating robot-robot pair
+  kMinSelfDistance,   // least signed self-collision distance, m
+  kPeakOverLimit,     // max over window and joints of |tau| / nominal limit
+  kTorqueFaults,      // ticks with a torque_fault bit of a listed joint
+  kMinTrajectoryRate,      // lowest trajectory_rate
+  kTrajectorySlowedTicks,  // ticks with trajectory_rate < 1
+  kConstraintBindingTicks, // ticks with constraint_binding > 0 of `constraint`
 };
 const char* MetricName(Metric metric);
 
-// What a metric is computed over.
+// peak_abs_task_error's axis.
+enum class TaskAxis { kX, kY, kZ, kPosition, kOrientation };
+const char* TaskAxisName(TaskAxis axis);
+
+// torque_prediction_error's statistic (p95: linear between order statistics).
+enum class Statistic { kMedian, kP95, kMax };
+const char* StatisticName(Statistic statistic);
+
+// binding_ticks' rows: torque LOWER / UPPER, STATIC, RELAXED, any of them.
+enum class RowSet { kTorque, kStatic, kRelaxed, kAny };
+const char* RowSetName(RowSet rows);
+
+// What a metric is computed over. Joint lists have SRDF groups expanded
+// (ValidateScenario); where a metric reads no joints an empty list means
+// every joint.
 struct MetricSpec {
   Metric metric = Metric::kPeakAbsTau;
-  std::vector<std::string> joints;  // kPeakAbsTau, kPeakAbsQd (groups expanded)
-  std::string task;                 // kPeakAbsTaskZError
-  std::vector<std::string> frames;  // kMaxFootSlip (default: foot_frames)
-  bool allow_relaxed = false;       // kSolverFailures
+  std::vector<std::string> joints;
+  // `joints: limited`: the joints limited in the window (Limited(),
+  // run_record.h: a nominal limit in the status below the URDF effort).
+  bool limited_joints = false;
+  std::vector<std::string> binding;  // kRowsBindAtPeak; empty: the peak joint
+  std::string task;                  // kPeakAbsTaskError
+  TaskAxis axis = TaskAxis::kZ;      // kPeakAbsTaskError
+  std::string constraint;            // kConstraintBindingTicks
+  std::vector<std::string> frames;   // kMaxFootSlip (default: foot_frames)
+  bool allow_relaxed = false;        // kSolverFailures
+  Statistic statistic = Statistic::kMax;  // kTorquePredictionError
+  double near_limit = 0.8;           // kTorquePredictionError, in [0, 1]
+  RowSet rows = RowSet::kTorque;     // kBindingTicks
   TimeRef from{"start", 0.0};
   TimeRef to{"end", 0.0};
 };

@@ -35,7 +35,7 @@ checks:
   - {name: solver_solved_every_tick, metric: solver_failures, max: 0}
   # The hold daemon ignores the move, so the hand lags its reference by the
   # whole 0.05 m at the end of it: this check must fail (ctest WILL_FAIL run).
-  - {name: hand_follows, metric: peak_abs_task_z_error, task: left_wrist, from: down, below: 0.01}
+  - {name: hand_follows, metric: peak_abs_task_error, task: left_wrist, axis: z, from: down, below: 0.01}
 plots:
   - file: knees.png
     solid: stand

@@ -25,4 +25,4 @@ runs:
         mark: down
       - wait: 0.1
 checks:
-  - {name: hand_follows, metric: peak_abs_task_z_error, task: left_wrist, from: down, below: 0.01}
+  - {name: hand_follows, metric: peak_abs_task_error, task: left_wrist, axis: z, from: down, below: 0.01}

@@ -43,7 +43,7 @@ ScenarioConfig TwoRunConfig() {
   c.checks.push_back(height);
   ComparisonConfig cmp;
   cmp.name = "strong_tracks_worse";
-  cmp.spec.metric = Metric::kPeakAbsTaskZError;
+  cmp.spec.metric = Metric::kPeakAbsTaskError;
   cmp.spec.task = "T";
   cmp.greater_run = "strong";
   cmp.lesser_run = "weak";

@@ -454,6 +454,98 @@ TEST_CASE("Where: the line of a key or of the nearest enclosing key") {
   CHECK(Where(c, "checks[0].from") == "f.yaml: checks[0].from");
 }
 
+TEST_CASE("every metric parses with its keys and validates") {
+  ScenarioConfig c = ParseScenario(
+      Minimal("{wait: 1}",
+              "checks:\n"
+              "  - {name: a, metric: peak_abs_task_error, task: left_wrist, axis: orientation, max: 0.1}\n"
+              "  - {name: b, metric: peak_abs_task_z_error, task: left_wrist, max: 0.1}\n"
+              "  - {name: c, metric: torque_prediction_error, joints: [legs], statistic: p95, "
+              "near_limit: 0.9, max: 1}\n"
+              "  - {name: d, metric: binding_ticks, joints: [LKneeSag], rows: static, max: 0}\n"
+              "  - {name: e, metric: rows_bind_at_peak, joints: [legs], binding: [LKneeSag, "
+              "RKneeSag], min: 1}\n"
+              "  - {name: f, metric: relaxed_ticks, max: 0}\n"
+              "  - {name: g, metric: self_contacts, max: 0}\n"
+              "  - {name: h, metric: min_self_distance, min: 0}\n"
+              "  - {name: i, metric: peak_over_limit, joints: limited, max: 1.05}\n"
+              "  - {name: j, metric: torque_faults, joints: [right_leg], max: 0}\n"
+              "  - {name: k, metric: min_trajectory_rate, above: 0}\n"
+              "  - {name: l, metric: trajectory_slowed_ticks, max: 100}\n"
+              "  - {name: m, metric: constraint_binding_ticks, constraint: self_collision, max: 0}\n"
+              "  - {name: n, metric: binding_ticks, max: 10}\n"
+              "  - {name: o, metric: torque_prediction_error, joints: limited, statistic: median, max: 1}\n"),
+      "f.yaml");
+  ValidateScenario(Coman(), Squat(), &c);
+  REQUIRE(c.checks.size() == 15);
+  auto spec = [&](int i) { return c.checks[static_cast<std::size_t>(i)].spec; };
+  CHECK(spec(0).metric == Metric::kPeakAbsTaskError);
+  CHECK(spec(0).axis == TaskAxis::kOrientation);
+  CHECK(spec(1).metric == Metric::kPeakAbsTaskError);  // the alias
+  CHECK(spec(1).axis == TaskAxis::kZ);
+  CHECK(spec(2).metric == Metric::kTorquePredictionError);
+  CHECK(spec(2).statistic == Statistic::kP95);
+  CHECK(spec(2).near_limit == 0.9);
+  CHECK(spec(2).joints.size() == 12);  // legs expanded
+  CHECK(spec(3).rows == RowSet::kStatic);
+  CHECK(spec(4).binding == std::vector<std::string>{"LKneeSag", "RKneeSag"});
+  CHECK(spec(5).joints.empty());  // any joint
+  CHECK(spec(8).limited_joints);
+  CHECK(spec(8).joints.empty());
+  CHECK(spec(9).joints.size() == 6);
+  CHECK(spec(12).constraint == "self_collision");
+  CHECK(spec(13).rows == RowSet::kTorque);  // the default
+  CHECK(spec(14).near_limit == 0.8);        // the default
+  CHECK(spec(14).limited_joints);
+}
+
+TEST_CASE("metric keys: required, refused, and the words they take") {
+  auto error = [](const std::string& check) {
+    return ErrorOf([&] { ParseScenario(Minimal("{wait: 1}", "checks:\n  - " + check + "\n"), "f.yaml"); });
+  };
+  CHECK_THAT(error("{name: c, metric: min_base_height, joints: [legs], min: 0}"),
+             Catch::Contains("f.yaml:11: checks[0].joints: metric min_base_height does not read "
+                             "'joints'; it reads no key"));
+  CHECK_THAT(error("{name: c, metric: peak_abs_task_z_error, task: left_wrist, axis: x, max: 1}"),
+             Catch::Contains("checks[0].axis: metric peak_abs_task_z_error does not read 'axis'; "
+                             "it reads: task (use metric peak_abs_task_error for another axis)"));
+  CHECK_THAT(error("{name: c, metric: peak_abs_task_error, task: left_wrist, max: 1}"),
+             Catch::Contains("checks[0]: missing key 'axis'"));
+  CHECK_THAT(error("{name: c, metric: peak_abs_task_error, task: left_wrist, axis: w, max: 1}"),
+             Catch::Contains("checks[0].axis: unknown axis 'w'; expected one of: x, y, z, "
+                             "position, orientation"));
+  CHECK_THAT(error("{name: c, metric: torque_prediction_error, joints: [legs], max: 1}"),
+             Catch::Contains("missing key 'statistic'"));
+  CHECK_THAT(error("{name: c, metric: torque_prediction_error, joints: [legs], statistic: p99, "
+                   "max: 1}"),
+             Catch::Contains("unknown statistic 'p99'; expected one of: median, p95, max"));
+  CHECK_THAT(error("{name: c, metric: torque_prediction_error, joints: [legs], statistic: max, "
+                   "near_limit: 1.5, max: 1}"),
+             Catch::Contains("checks[0].near_limit: expected a fraction in [0, 1]"));
+  CHECK_THAT(error("{name: c, metric: binding_ticks, rows: lower, max: 1}"),
+             Catch::Contains("unknown rows 'lower'; expected one of: torque, static, relaxed, any"));
+  CHECK_THAT(error("{name: c, metric: peak_over_limit, joints: [limited, legs], max: 1}"),
+             Catch::Contains("checks[0].joints: 'limited' stands alone"));
+  CHECK_THAT(error("{name: c, metric: rows_bind_at_peak, joints: [legs], binding: limited, min: 1}"),
+             Catch::Contains("checks[0].binding: 'limited' is not a joint here"));
+  CHECK_THAT(error("{name: c, metric: peak_over_limit, max: 1}"),
+             Catch::Contains("missing key 'joints'"));
+  CHECK_THAT(error("{name: c, metric: torque_limit, max: 1}"),
+             Catch::Contains("unknown metric 'torque_limit'; metrics are: peak_abs_tau, "));
+  // Validation: names of the stack, joints of the robot.
+  ScenarioConfig c = ParseScenario(
+      Minimal("{wait: 1}", "checks:\n  - {name: c, metric: constraint_binding_ticks, "
+                           "constraint: torque, max: 0}\n"), "f.yaml");
+  CHECK_THAT(ErrorOf([&] { ValidateScenario(Coman(), Squat(), &c); }),
+             Catch::Contains("f.yaml:11: checks[0].constraint: unknown constraint 'torque' in the "
+                             "stack file "));
+  ScenarioConfig d = ParseScenario(
+      Minimal("{wait: 1}", "checks:\n  - {name: c, metric: rows_bind_at_peak, joints: [legs], "
+                           "binding: [LKnee], min: 1}\n"), "f.yaml");
+  CHECK_THAT(ErrorOf([&] { ValidateScenario(Coman(), Squat(), &d); }),
+             Catch::Contains("f.yaml:11: checks[0].binding: unknown joint or group 'LKnee'"));
+}
+
 TEST_CASE("time references") {
   CHECK(ParseTimeRef("1.5").mark.empty());
   CHECK(ParseTimeRef("1.5").offset_s == 1.5);
