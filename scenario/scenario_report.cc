@@ -6,6 +6,82 @@
 
 namespace wbc::scenario {
 
+namespace {
+
+MetricValue Evaluate(const RunRecord& record, Metric metric, const std::vector<std::string>& joints = {}) {
+  MetricSpec spec;
+  spec.metric = metric;
+  spec.joints = joints;
+  return EvaluateMetric(record, spec);
+}
+
+void SummarizeTorques(const ScenarioConfig& config, const RunRecord& record, RunSummary* s) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<std::string> joints = config.summary_joints;
+  s->torques_are_limited = joints.empty();
+  if (joints.empty()) {
+    const double end = record.samples.empty() ? 0.0 : record.samples.back().t_s;
+    for (int j : LimitedJoints(record, 0.0, end))
+      joints.push_back(record.joint_names[static_cast<std::size_t>(j)]);
+  }
+  for (const auto& name : joints) {
+    JointTorqueSummary t;
+    t.joint = name;
+    t.peak_abs_tau = t.t_s = t.limit = t.over_limit = nan;
+    t.prediction_median = t.prediction_p95 = t.prediction_max = nan;
+    const int j = IndexOf(record.joint_names, name);
+    const MetricValue peak = Evaluate(record, Metric::kPeakAbsTau, {name});
+    if (j >= 0 && peak.valid) {
+      t.peak_abs_tau = peak.value;
+      t.t_s = peak.t_s;
+      std::size_t k = 0;
+      while (k < record.samples.size() && record.samples[k].t_s < peak.t_s) ++k;
+      if (k > 0 && k < record.samples.size() && record.samples[k - 1].has_status &&
+          record.samples[k - 1].seq + 1 == record.samples[k].seq) {
+        const Sample& before = record.samples[k - 1];
+        const auto u = static_cast<std::size_t>(j);
+        t.rows_known = true;
+        if (u < before.tau_limit_min.size()) {
+          const double tau = record.samples[k].tau[u];
+          t.limit = tau >= 0 ? before.tau_limit_max[u] : -before.tau_limit_min[u];
+          t.over_limit = OverLimit(tau, before.tau_limit_min[u], before.tau_limit_max[u]);
+        }
+        for (std::size_t b = 0; b < before.torque_row.size(); ++b) {
+          const int8_t row = before.torque_row[b];
+          if (row == kRowLower || row == kRowUpper || row == kRowStatic || row == kRowRelaxed)
+            t.bound_by.push_back(record.joint_names[b] + ":" + TorqueRowName(row));
+        }
+      }
+    }
+    MetricSpec prediction;
+    prediction.metric = Metric::kTorquePredictionError;
+    prediction.joints = {name};
+    prediction.near_limit = t.near_limit;
+    for (Statistic st : {Statistic::kMedian, Statistic::kP95, Statistic::kMax}) {
+      prediction.statistic = st;
+      const MetricValue v = j >= 0 ? EvaluateMetric(record, prediction) : MetricValue{};
+      if (!v.valid) continue;
+      t.prediction_ticks = v.counted;
+      (st == Statistic::kMedian ? t.prediction_median
+       : st == Statistic::kP95  ? t.prediction_p95
+                                : t.prediction_max) = v.value;
+    }
+    s->torques.push_back(t);
+  }
+  s->binding_ticks = static_cast<int>(Evaluate(record, Metric::kBindingTicks).value);
+  s->relaxed_row_ticks = static_cast<int>(Evaluate(record, Metric::kRelaxedTicks).value);
+  s->fault_ticks = static_cast<int>(Evaluate(record, Metric::kTorqueFaults).value);
+  s->self_contact_ticks = static_cast<int>(Evaluate(record, Metric::kSelfContacts).value);
+  s->trajectory_slowed_ticks = static_cast<int>(Evaluate(record, Metric::kTrajectorySlowedTicks).value);
+  const MetricValue d = Evaluate(record, Metric::kMinSelfDistance);
+  s->min_self_distance_m = d.valid ? d.value : nan;
+  s->min_self_pair = d.valid ? d.where : "";
+  const MetricValue rate = Evaluate(record, Metric::kMinTrajectoryRate);
+  s->min_trajectory_rate = rate.valid ? rate.value : nan;
+}
+
+}  // namespace
+
 RunSummary Summarize(const ScenarioConfig& config, const RunRecord& record) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   RunSummary s;
@@ -43,10 +119,20 @@ RunSummary Summarize(const ScenarioConfig& config, const RunRecord& record) {
       if (!(x.foot_slip[f] <= peak)) peak = x.foot_slip[f];
     s.max_foot_slip.emplace_back(record.foot_frames[f], peak);
   }
+  SummarizeTorques(config, record, &s);
   for (const auto& x : record.samples) {
     if (!x.has_status) {
       ++s.missing_status;
       continue;
+    }
+    if (!x.fault.empty()) {
+      auto it = std::find_if(s.faults.begin(), s.faults.end(),
+                             [&](const FaultSummary& f) { return f.fault == x.fault; });
+      if (it == s.faults.end()) {
+        s.faults.push_back({x.fault, x.t_s, 0});
+        it = s.faults.end() - 1;
+      }
+      ++it->ticks;
     }
     bool failed = false, relaxed = false;
     for (int8_t l : x.level_status) {

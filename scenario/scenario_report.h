@@ -13,6 +13,33 @@
 
 namespace wbc::scenario {
 
+// One joint's torque at its peak measured |tau| over the run.
+struct JointTorqueSummary {
+  std::string joint;
+  double peak_abs_tau = 0.0;  // N m (NaN: no tick)
+  double t_s = 0.0;           // when
+  // The nominal limit on the peak's side in the status before the peak,
+  // N m (NaN: none), and the peak over it.
+  double limit = 0.0;
+  double over_limit = 0.0;
+  // The torque rows binding (LOWER, UPPER, STATIC, RELAXED) in the status of
+  // the tick before the peak, whose command produced it: "LKneeSag:LOWER".
+  std::vector<std::string> bound_by;
+  bool rows_known = false;  // that status exists
+  // |tau_predicted(k) - tau(k+1)| over the near-limit ticks (measured |tau|
+  // >= near_limit of the nominal limit), N m (NaN: no such tick).
+  double near_limit = 0.8;
+  int prediction_ticks = 0;
+  double prediction_median = 0.0, prediction_p95 = 0.0, prediction_max = 0.0;
+};
+
+// A fault line of the status: the first tick it appeared, how many had it.
+struct FaultSummary {
+  std::string fault;
+  double first_t_s = 0.0;
+  int ticks = 0;
+};
+
 // Whole-run numbers of one run (over every recorded tick, t >= 0).
 struct RunSummary {
   std::string name;
@@ -29,6 +56,19 @@ struct RunSummary {
   int solver_failures = 0;   // ticks with a level neither SOLVED nor RELAXED
   int relaxed_ticks = 0;     // ticks with a RELAXED level (and no failure)
   int missing_status = 0;    // ticks without a status
+  // The limited joints (LimitedJoints over the run), or summary_joints when
+  // the scenario names them.
+  std::vector<JointTorqueSummary> torques;
+  bool torques_are_limited = true;  // false: summary_joints
+  int binding_ticks = 0;       // ticks with a LOWER / UPPER torque row
+  int relaxed_row_ticks = 0;   // ticks with a RELAXED torque row
+  int fault_ticks = 0;         // ticks with a torque_fault bit
+  int self_contact_ticks = 0;  // ticks with a penetrating self pair
+  double min_self_distance_m = 0.0;  // NaN: no pair
+  std::string min_self_pair;
+  double min_trajectory_rate = 0.0;  // NaN: no status
+  int trajectory_slowed_ticks = 0;
+  std::vector<FaultSummary> faults;  // distinct fault lines, first seen first
 };
 
 RunSummary Summarize(const ScenarioConfig& config, const RunRecord& record);

@@ -52,6 +52,24 @@ void Check(std::ostream& out, const CheckResult& c) {
       << Json(c.measured) << ", \"message\": " << JsonString(c.message) << "}";
 }
 
+void Torques(std::ostream& out, const std::vector<JointTorqueSummary>& torques) {
+  out << "[";
+  for (std::size_t i = 0; i < torques.size(); ++i) {
+    const auto& t = torques[i];
+    out << (i ? ",\n        " : "\n        ") << "{\"joint\": " << JsonString(t.joint)
+        << ", \"peak_abs_tau_nm\": " << Json(t.peak_abs_tau) << ", \"t_s\": " << Json(t.t_s)
+        << ", \"limit_nm\": " << Json(t.limit) << ", \"over_limit\": " << Json(t.over_limit)
+        << ", \"rows_known\": " << (t.rows_known ? "true" : "false") << ", \"bound_by\": [";
+    for (std::size_t b = 0; b < t.bound_by.size(); ++b)
+      out << (b ? ", " : "") << JsonString(t.bound_by[b]);
+    out << "], \"prediction_error_nm\": {\"near_limit\": " << Json(t.near_limit)
+        << ", \"ticks\": " << t.prediction_ticks << ", \"median\": " << Json(t.prediction_median)
+        << ", \"p95\": " << Json(t.prediction_p95) << ", \"max\": " << Json(t.prediction_max)
+        << "}}";
+  }
+  out << (torques.empty() ? "]" : "\n      ]");
+}
+
 }  // namespace
 
 void WriteSummaryTable(const ScenarioReport& report, std::ostream& out) {
@@ -84,6 +102,13 @@ void WriteSummaryTable(const ScenarioReport& report, std::ostream& out) {
   row("solver failures", [](const RunSummary& s) { return std::to_string(s.solver_failures); });
   row("relaxed ticks", [](const RunSummary& s) { return std::to_string(s.relaxed_ticks); });
   row("missing status", [](const RunSummary& s) { return std::to_string(s.missing_status); });
+  row("torque-row binding ticks", [](const RunSummary& s) { return std::to_string(s.binding_ticks); });
+  row("relaxed-row ticks", [](const RunSummary& s) { return std::to_string(s.relaxed_row_ticks); });
+  row("torque-fault ticks", [](const RunSummary& s) { return std::to_string(s.fault_ticks); });
+  row("self-contact ticks", [](const RunSummary& s) { return std::to_string(s.self_contact_ticks); });
+  row("least self distance [m]", [](const RunSummary& s) { return Num(s.min_self_distance_m); });
+  row("lowest trajectory rate", [](const RunSummary& s) { return Num(s.min_trajectory_rate, "%.3f"); });
+  row("slowed ticks", [](const RunSummary& s) { return std::to_string(s.trajectory_slowed_ticks); });
   std::size_t w0 = 0;
   for (const auto& l : labels) w0 = std::max(w0, l.size());
   std::vector<std::size_t> w;
@@ -107,6 +132,30 @@ void WriteSummaryTable(const ScenarioReport& report, std::ostream& out) {
   }
 }
 
+namespace {
+
+std::string TorqueLine(const JointTorqueSummary& t) {
+  std::string out = t.joint + " " + Num(t.peak_abs_tau, "%.2f") + " N m at " + Num(t.t_s, "%.3f") +
+                    " s";
+  if (!std::isnan(t.over_limit))
+    out += " (" + Num(t.over_limit, "%.3f") + " of " + Num(t.limit, "%g") + " N m)";
+  if (!t.rows_known) {
+    out += ", rows unknown (no status before it)";
+  } else if (t.bound_by.empty()) {
+    out += ", no row binding";
+  } else {
+    out += ", bound by";
+    for (std::size_t i = 0; i < t.bound_by.size(); ++i) out += (i ? ", " : " ") + t.bound_by[i];
+  }
+  out += "; predicted vs next measured at >= " + Num(t.near_limit, "%g") + " of the limit: ";
+  if (t.prediction_ticks == 0) return out + "no such tick";
+  return out + "median " + Num(t.prediction_median, "%.3f") + ", p95 " +
+         Num(t.prediction_p95, "%.3f") + ", max " + Num(t.prediction_max, "%.3f") + " N m over " +
+         std::to_string(t.prediction_ticks) + " ticks";
+}
+
+}  // namespace
+
 void WriteSummaryText(const ScenarioReport& report, std::ostream& out) {
   out << "scenario " << report.scenario << ": " << (report.Passed() ? "PASSED" : "FAILED") << "\n";
   for (const auto& s : report.summaries) {
@@ -114,6 +163,18 @@ void WriteSummaryText(const ScenarioReport& report, std::ostream& out) {
         << " s simulated, " << Num(s.wall_time_s, "%.1f") << " s wall";
     if (s.aborted) out << ", ABORTED: " << s.abort_reason;
     out << "\n";
+    if (!s.torques.empty())
+      out << "  peak torques (" << (s.torques_are_limited ? "limited joints" : "summary_joints")
+          << "):\n";
+    for (const auto& t : s.torques) out << "    " << TorqueLine(t) << "\n";
+    out << "  self-contact ticks " << s.self_contact_ticks << " (least distance "
+        << Num(s.min_self_distance_m) << " m" << (s.min_self_pair.empty() ? "" : ", " + s.min_self_pair)
+        << "), relaxed-row ticks " << s.relaxed_row_ticks << ", torque-fault ticks " << s.fault_ticks
+        << ", lowest trajectory rate " << Num(s.min_trajectory_rate, "%.3f") << " ("
+        << s.trajectory_slowed_ticks << " ticks slowed)\n";
+    for (const auto& f : s.faults)
+      out << "  fault from " << Num(f.first_t_s, "%.3f") << " s (" << f.ticks
+          << " ticks): " << f.fault << "\n";
   }
   for (const auto* list : {&report.checks, &report.comparisons})
     for (const auto& c : *list)
@@ -145,7 +206,24 @@ void WriteSummaryJson(const ScenarioReport& report, std::ostream& out) {
     Pairs(out, s.max_foot_slip);
     out << ",\n      \"solver_failures\": " << s.solver_failures;
     out << ",\n      \"relaxed_ticks\": " << s.relaxed_ticks;
-    out << ",\n      \"missing_status\": " << s.missing_status << "\n    }";
+    out << ",\n      \"missing_status\": " << s.missing_status;
+    out << ",\n      \"torques_of\": " << (s.torques_are_limited ? "\"limited\"" : "\"summary_joints\"");
+    out << ",\n      \"torques\": ";
+    Torques(out, s.torques);
+    out << ",\n      \"binding_ticks\": " << s.binding_ticks;
+    out << ",\n      \"relaxed_row_ticks\": " << s.relaxed_row_ticks;
+    out << ",\n      \"torque_fault_ticks\": " << s.fault_ticks;
+    out << ",\n      \"self_contact_ticks\": " << s.self_contact_ticks;
+    out << ",\n      \"min_self_distance_m\": " << Json(s.min_self_distance_m);
+    out << ",\n      \"min_self_pair\": " << JsonString(s.min_self_pair);
+    out << ",\n      \"min_trajectory_rate\": " << Json(s.min_trajectory_rate);
+    out << ",\n      \"trajectory_slowed_ticks\": " << s.trajectory_slowed_ticks;
+    out << ",\n      \"faults\": [";
+    for (std::size_t f = 0; f < s.faults.size(); ++f)
+      out << (f ? ", " : "") << "{\"fault\": " << JsonString(s.faults[f].fault)
+          << ", \"first_t_s\": " << Json(s.faults[f].first_t_s)
+          << ", \"ticks\": " << s.faults[f].ticks << "}";
+    out << "]\n    }";
   }
   out << "\n  },\n  \"checks\": [";
   for (std::size_t i = 0; i < report.checks.size(); ++i) {

@@ -250,6 +250,85 @@ TEST_CASE("task errors: position difference and rotation angle, NaN without a re
   CHECK(std::string(TorqueRowName(9)) == "?");
 }
 
+TEST_CASE("summary: each limited joint's peak, the rows binding there, the prediction error") {
+  ScenarioConfig config;
+  config.name = "demo";
+  config.runs.resize(1);
+  config.runs[0].name = "r";
+  RunRecord r = test::MakeRecord("r");  // A limited (8 N m), peak 10 N m at 0.5 s
+  r.samples[499].torque_row = {kRowLower, kRowStatic};  // the status before the peak
+  r.samples[500].torque_row = {kRowFree, kRowFree};
+  for (std::size_t k = 0; k < r.samples.size(); ++k)
+    r.samples[k].tau_predicted[0] += k % 2 ? 0.1 : -0.3;  // errors 0.1 and 0.3
+  r.samples[10].self_contacts = 1;
+  r.samples[10].self_distance_m = -0.002;
+  r.samples[20].torque_row[1] = kRowRelaxed;
+  r.samples[30].trajectory_rate = 0.5;
+  r.samples[40].fault = "torque: A predicted 9 N m outside [-8, 8]";
+  r.samples[41].fault = r.samples[40].fault;
+  r.samples[41].torque_fault[0] = 1;
+  const ScenarioReport report = EvaluateScenario(config, {r});
+  REQUIRE(report.summaries.size() == 1);
+  const RunSummary& s = report.summaries[0];
+  CHECK(s.torques_are_limited);
+  REQUIRE(s.torques.size() == 1);  // B's limit is its URDF effort
+  const JointTorqueSummary& a = s.torques[0];
+  CHECK(a.joint == "A");
+  CHECK(a.peak_abs_tau == Approx(10.0));
+  CHECK(a.t_s == Approx(0.5));
+  CHECK(a.limit == 8.0);
+  CHECK(a.over_limit == Approx(1.25));
+  CHECK(a.bound_by == std::vector<std::string>{"A:LOWER", "B:STATIC"});
+  CHECK(a.prediction_max == Approx(0.3));
+  CHECK(a.prediction_median >= 0.1 - 1e-12);
+  CHECK(a.prediction_median <= 0.3 + 1e-12);
+  CHECK(a.prediction_ticks > 100);
+  CHECK(s.self_contact_ticks == 1);
+  CHECK(s.min_self_distance_m == Approx(-0.002));
+  CHECK(s.relaxed_row_ticks == 1);
+  CHECK(s.binding_ticks == 1);
+  CHECK(s.fault_ticks == 1);
+  CHECK(s.min_trajectory_rate == Approx(0.5));
+  CHECK(s.trajectory_slowed_ticks == 1);
+  REQUIRE(s.faults.size() == 1);
+  CHECK(s.faults[0].ticks == 2);
+  CHECK(s.faults[0].first_t_s == Approx(0.04));
+  std::ostringstream text, json;
+  WriteSummaryText(report, text);
+  WriteSummaryJson(report, json);
+  CHECK_THAT(text.str(), Catch::Contains("  peak torques (limited joints):\n    A 10.00 N m at 0.500 s "
+                                         "(1.250 of 8 N m), bound by A:LOWER, B:STATIC; predicted "
+                                         "vs next measured at >= 0.8 of the limit: median "));
+  CHECK_THAT(text.str(), Catch::Contains("max 0.300 N m over "));
+  CHECK_THAT(text.str(), Catch::Contains("self-contact ticks 1 (least distance -0.0020 m, L/R), "
+                                         "relaxed-row ticks 1, torque-fault ticks 1, lowest "
+                                         "trajectory rate 0.500 (1 ticks slowed)"));
+  CHECK_THAT(text.str(), Catch::Contains("fault from 0.040 s (2 ticks): torque: A predicted 9 N m"));
+  CHECK_THAT(text.str(), Catch::Contains("self-contact ticks"));
+  CHECK_THAT(json.str(), Catch::Contains("\"torques\": [\n        {\"joint\": \"A\", "
+                                         "\"peak_abs_tau_nm\": 10, \"t_s\": 0.5, \"limit_nm\": 8, "
+                                         "\"over_limit\": 1.25, \"rows_known\": true, "
+                                         "\"bound_by\": [\"A:LOWER\", \"B:STATIC\"], "
+                                         "\"prediction_error_nm\": {\"near_limit\": 0.8, "));
+  CHECK_THAT(json.str(), Catch::Contains("\"self_contact_ticks\": 1"));
+  CHECK_THAT(json.str(), Catch::Contains("\"faults\": [{\"fault\": \"torque: A predicted 9 N m "
+                                         "outside [-8, 8]\", \"first_t_s\": 0.04, \"ticks\": 2}]"));
+  // summary_joints, when given, are the joints summarised; no status
+  // before a peak leaves its rows unknown.
+  config.summary_joints = {"B"};
+  r.samples.back().has_status = false;
+  r.samples[r.samples.size() - 2].has_status = false;  // B peaks at the last tick
+  const ScenarioReport named = EvaluateScenario(config, {r});
+  REQUIRE(named.summaries[0].torques.size() == 1);
+  CHECK_FALSE(named.summaries[0].torques_are_limited);
+  CHECK(named.summaries[0].torques[0].joint == "B");
+  CHECK_FALSE(named.summaries[0].torques[0].rows_known);
+  std::ostringstream named_text;
+  WriteSummaryText(named, named_text);
+  CHECK_THAT(named_text.str(), Catch::Contains("peak torques (summary_joints):\n    B 5.00 N m at "
+                                               "1.000 s, rows unknown (no status before it)"));
+}
+
 TEST_CASE("summary: per-run numbers and JSON") {
   const ScenarioConfig config = TwoRunConfig();
   std::vector<RunRecord> runs{test::MakeRecord("strong", 101, 0.01, 10.0, 5.0, 0.03),
