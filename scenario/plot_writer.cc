@@ -50,26 +50,62 @@ void WriteGnuplotScript(const PlotConfig& plot, const std::vector<std::string>& 
   out << "\n";
   const std::string solid = plot.solid + ".csv";
   const std::string dashed = plot.dashed.empty() ? "" : plot.dashed + ".csv";
+  auto column = [&](const std::string& name) {
+    const int col = IndexOf(columns, name);
+    if (col < 0) throw std::runtime_error("plot " + plot.file + ": unknown CSV column '" + name + "'");
+    return col + 1;  // gnuplot counts from 1
+  };
   for (const auto& panel : plot.panels) {
     out << "set title " << GpQuote(panel.title) << "\n"
         << "set xlabel 't [s]'\n"
         << "set ylabel " << GpQuote(plot.ylabel) << "\n"
         << "plot \\\n";
     bool first = true;
-    for (std::size_t c = 0; c < panel.columns.size(); ++c) {
-      const int col = IndexOf(columns, panel.columns[c]);
-      if (col < 0) throw std::runtime_error("plot " + plot.file + ": unknown CSV column '" +
-                                            panel.columns[c] + "'");
-      const int color = static_cast<int>(c) + 1;
-      std::string label = panel.columns[c];
-      if (label.rfind("tau_", 0) == 0) label = label.substr(4);
-      out << (first ? "  " : ", \\\n  ") << GpQuote(solid) << " using 1:" << col + 1
-          << " every ::1 with lines lc " << color << " lw 2 dt 1 title "
-          << GpQuote(label + " (" + plot.solid + ")");
+    auto next = [&]() -> std::ostream& {
+      out << (first ? "  " : ", \\\n  ");
       first = false;
-      if (!dashed.empty())
-        out << ", \\\n  " << GpQuote(dashed) << " using 1:" << col + 1 << " every ::1 with lines lc "
-            << color << " lw 2 dt 2 title " << GpQuote(label + " (" + plot.dashed + ")");
+      return out;
+    };
+    for (std::size_t c = 0; c < panel.columns.size(); ++c) {
+      const int col = column(panel.columns[c].column);
+      const int color = static_cast<int>(c) + 1;
+      std::string label = panel.columns[c].column;
+      if (label.rfind("tau_", 0) == 0) label = label.substr(4);
+      const PlotStyle style = panel.columns[c].style;
+      // Lines and steps: solid for one run, dashed for the other; points:
+      // filled and open circles.
+      const std::string with = style == PlotStyle::kPoints ? "points" :
+                               style == PlotStyle::kSteps  ? "steps"
+                                                           : "lines";
+      auto draw = [&](const std::string& csv, const std::string& run, bool is_dashed) {
+        next() << GpQuote(csv) << " using 1:" << col << " every ::1 with " << with << " lc " << color;
+        if (style == PlotStyle::kPoints) out << " pt " << (is_dashed ? 6 : 7) << " ps 0.6";
+        else out << " lw " << (style == PlotStyle::kSteps ? 1 : 2) << " dt " << (is_dashed ? 2 : 1);
+        out << " title " << GpQuote(label + " (" + run + ")");
+      };
+      draw(solid, plot.solid, false);
+      if (!dashed.empty()) draw(dashed, plot.dashed, true);
+    }
+    // Binding ticks: a point at the bound in force where the joint's torque
+    // row binds (row_J 2 LOWER at tau_lo_J, 3 UPPER at tau_hi_J), NaN (not
+    // drawn) elsewhere and on ticks without a status.
+    for (std::size_t b = 0; b < panel.binding.size(); ++b) {
+      const std::string& j = panel.binding[b];
+      int color = static_cast<int>(panel.columns.size() + b) + 1;
+      for (std::size_t c = 0; c < panel.columns.size(); ++c)
+        if (panel.columns[c].column == "tau_" + j) color = static_cast<int>(c) + 1;
+      const int row = column("row_" + j), lo = column("tau_lo_" + j), hi = column("tau_hi_" + j);
+      const std::string y = "((valid(" + std::to_string(row) + ") && column(" + std::to_string(row) +
+                            ") == 2) ? column(" + std::to_string(lo) + ") : ((valid(" +
+                            std::to_string(row) + ") && column(" + std::to_string(row) +
+                            ") == 3) ? column(" + std::to_string(hi) + ") : NaN))";
+      auto draw = [&](const std::string& csv, const std::string& run, bool is_dashed) {
+        next() << GpQuote(csv) << " using 1:" << y << " every ::1 with points lc " << color
+               << " pt " << (is_dashed ? 8 : 9) << " ps 0.8 title "
+               << GpQuote(j + " row binds (" + run + ")");
+      };
+      draw(solid, plot.solid, false);
+      if (!dashed.empty()) draw(dashed, plot.dashed, true);
     }
     if (plot.limit > 0)
       out << ", \\\n  " << plot.limit << " with lines lc rgb 'black' lw 1 dt 4 title "

@@ -3,7 +3,10 @@
 // each PlotConfig a script DIR/<name>.gp reading the runs' CSV files
 // (DIR/<run>.csv) that draws DIR/<name>.png. The scripts use paths relative
 // to DIR, so `cd DIR && gnuplot <name>.gp` redraws a figure
-// (scripts/plot-squat does that).
+// (scripts/plot-squat does that). Columns are drawn with lines, steps or
+// points (PlotColumn::style); a panel's binding joints J get, per run, the
+// points (t, tau_lo_J) where row_J is LOWER and (t, tau_hi_J) where it is
+// UPPER (gnuplot's NaN elsewhere: not drawn).
 
 #include <ostream>
 #include <string>

@@ -478,11 +478,33 @@ PlotConfig ParsePlot(const Node& n) {
   if (!panels.IsSequence() || panels.size() == 0) panels.Fail("expected a list of panels");
   for (std::size_t i = 0; i < panels.size(); ++i) {
     const Node pn = panels.At(i);
-    pn.AllowKeys({"title", "columns"});
+    pn.AllowKeys({"title", "columns", "binding"});
     PlotPanel panel;
     if (pn.Has("title")) panel.title = pn.Get("title").String();
-    panel.columns = pn.Get("columns").Strings();
-    if (panel.columns.empty()) pn.Get("columns").Fail("expected at least one CSV column");
+    const Node columns = pn.Get("columns");
+    if (!columns.IsSequence() || columns.size() == 0)
+      columns.Fail("expected a list of CSV columns (a name, or {column: NAME, with: lines | "
+                   "steps | points})");
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const Node col = columns.At(c);
+      PlotColumn pc;
+      if (col.IsMap()) {
+        col.AllowKeys({"column", "with"});
+        pc.column = col.Get("column").String();
+        if (col.Has("with"))
+          pc.style = Choose(col.Get("with"), "style",
+                            {std::pair{"lines", PlotStyle::kLines},
+                             std::pair{"steps", PlotStyle::kSteps},
+                             std::pair{"points", PlotStyle::kPoints}});
+      } else {
+        pc.column = col.String();
+      }
+      panel.columns.push_back(pc);
+    }
+    if (pn.Has("binding")) {
+      panel.binding = pn.Get("binding").Strings();
+      if (panel.binding.empty()) pn.Get("binding").Fail("expected at least one joint or group");
+    }
     p.panels.push_back(panel);
   }
   return p;
@@ -1030,14 +1052,20 @@ void ValidateScenario(const model::RobotDescription& robot, const StackNames& st
   for (const auto& t : c->tracked_tasks) tasks.push_back(t.task);
   const std::vector<std::string> columns =
       CsvColumns(joint_names, tasks, c->foot_frames, stack.constraints, 0);
-  for (const auto& plot : c->plots) {
+  for (auto& plot : c->plots) {
     CheckRun(*c, plot.key + ".solid", plot.solid);
     if (!plot.dashed.empty()) CheckRun(*c, plot.key + ".dashed", plot.dashed);
-    for (std::size_t p = 0; p < plot.panels.size(); ++p)
-      for (const auto& col : plot.panels[p].columns)
+    for (std::size_t p = 0; p < plot.panels.size(); ++p) {
+      const std::string key = plot.key + ".panels[" + std::to_string(p) + "]";
+      PlotPanel& panel = plot.panels[p];
+      for (std::size_t i = 0; i < panel.columns.size(); ++i) {
+        const std::string& col = panel.columns[i].column;
         if (std::find(columns.begin(), columns.end(), col) == columns.end())
-          FailAt(*c, plot.key + ".panels[" + std::to_string(p) + "].columns",
+          FailAt(*c, key + ".columns[" + std::to_string(i) + "]",
                  "unknown CSV column '" + col + "'; columns are: " + Join(columns));
+      }
+      ExpandJoints(robot, *c, key + ".binding", &panel.binding);
+    }
   }
 }
 

@@ -185,9 +185,19 @@ struct RunConfig {
 // A gnuplot figure made from the runs' CSV files: one panel per entry of
 // `panels`, every CSV column of a panel drawn solid for run `solid` and
 // dashed for run `dashed`, and horizontal lines at +-limit when limit > 0.
+// A column is drawn with lines, steps (a value held until the next tick:
+// bounds) or points; a panel's `binding` joints get a point series per run
+// on the ticks their torque row binds, at the bound in force (row_J LOWER:
+// tau_lo_J, UPPER: tau_hi_J).
+enum class PlotStyle { kLines, kSteps, kPoints };
+struct PlotColumn {
+  std::string column;  // CSV column name
+  PlotStyle style = PlotStyle::kLines;
+};
 struct PlotPanel {
   std::string title;
-  std::vector<std::string> columns;  // CSV column names
+  std::vector<PlotColumn> columns;
+  std::vector<std::string> binding;  // joints (groups expanded by ValidateScenario)
 };
 struct PlotConfig {
   std::string file;  // output PNG, relative to the output directory

@@ -13,7 +13,13 @@
 
 #include <Eigen/Geometry>
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
 #include "scenario/csv_writer.h"
+#include "scenario/plot_writer.h"
 #include "scenario/junit_writer.h"
 #include "scenario/scenario_report.h"
 #include "scenario/summary_writer.h"
@@ -327,6 +333,70 @@ TEST_CASE("summary: each limited joint's peak, the rows binding there, the predi
   WriteSummaryText(named, named_text);
   CHECK_THAT(named_text.str(), Catch::Contains("peak torques (summary_joints):\n    B 5.00 N m at "
                                                "1.000 s, rows unknown (no status before it)"));
+}
+
+TEST_CASE("gnuplot: columns as lines, steps or points, and a joint's binding ticks at its bound") {
+  PlotConfig plot;
+  plot.file = "knee.png";
+  plot.title = "knee";
+  plot.ylabel = "tau [N m]";
+  plot.solid = "a";
+  plot.dashed = "b";
+  PlotPanel panel;
+  panel.title = "(a) knee";
+  panel.columns = {{"tau_A", PlotStyle::kLines},
+                   {"tau_lo_A", PlotStyle::kSteps},
+                   {"tau_hi_A", PlotStyle::kSteps},
+                   {"tau_pred_A", PlotStyle::kPoints}};
+  panel.binding = {"A", "B"};
+  plot.panels = {panel};
+  RunRecord r = test::MakeRecord("a", 101, 0.01);
+  for (int k = 40; k < 60; ++k) r.samples[k].torque_row[0] = k < 50 ? kRowUpper : kRowLower;
+  r.samples[45].has_status = false;
+  const auto columns = CsvColumns(r.joint_names, r.task_names, r.foot_frames, r.constraint_names, 0);
+  auto col = [&](const std::string& name) { return std::to_string(IndexOf(columns, name) + 1); };
+  std::ostringstream gp;
+  WriteGnuplotScript(plot, columns, gp);
+  const std::string text = gp.str();
+  CHECK_THAT(text, Catch::Contains("'a.csv' using 1:" + col("tau_A") +
+                                   " every ::1 with lines lc 1 lw 2 dt 1 title 'A (a)'"));
+  CHECK_THAT(text, Catch::Contains("'b.csv' using 1:" + col("tau_A") +
+                                   " every ::1 with lines lc 1 lw 2 dt 2 title 'A (b)'"));
+  CHECK_THAT(text, Catch::Contains("'a.csv' using 1:" + col("tau_lo_A") +
+                                   " every ::1 with steps lc 2 lw 1 dt 1 title 'lo_A (a)'"));
+  CHECK_THAT(text, Catch::Contains("'b.csv' using 1:" + col("tau_pred_A") +
+                                   " every ::1 with points lc 4 pt 6 ps 0.6 title 'pred_A (b)'"));
+  const std::string row = col("row_A");
+  const std::string binding_a =
+      "'a.csv' using 1:((valid(" + row + ") && column(" + row + ") == 2) ? column(" +
+      col("tau_lo_A") + ") : ((valid(" + row + ") && column(" + row + ") == 3) ? column(" +
+      col("tau_hi_A") + ") : NaN)) every ::1 with points lc 1 pt 9 ps 0.8 title 'A row binds (a)'";
+  CHECK_THAT(text, Catch::Contains(binding_a));
+  // B has no tau_B column in the panel: the next colour.
+  CHECK_THAT(text, Catch::Contains("with points lc 6 pt 8 ps 0.8 title 'B row binds (b)'"));
+  CHECK(text.find("unset multiplot") != std::string::npos);
+  // gnuplot draws it, binding series that never bind (b, B) included.
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
+    WARN("gnuplot not installed: the script is not drawn");
+    return;
+  }
+  const std::string dir = std::string(WBC_BINARY_DIR) + "/report-writers-test-plot";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream a(dir + "/a.csv");
+    WriteCsv(r, a);
+    std::ofstream b(dir + "/b.csv");
+    WriteCsv(test::MakeRecord("b", 101, 0.01), b);
+  }
+  ScenarioConfig config;
+  config.plots = {plot};
+  CHECK(DrawPlots(config, columns, dir).empty());
+  CHECK(std::filesystem::file_size(dir + "/knee.png") > 1000);
+  std::ifstream log(dir + "/knee.gnuplot.log");
+  const std::string warnings((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  INFO(warnings);
+  CHECK(warnings.find("rror") == std::string::npos);
 }
 
 TEST_CASE("summary: per-run numbers and JSON") {

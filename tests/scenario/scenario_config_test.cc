@@ -546,6 +546,43 @@ TEST_CASE("metric keys: required, refused, and the words they take") {
              Catch::Contains("f.yaml:11: checks[0].binding: unknown joint or group 'LKnee'"));
 }
 
+TEST_CASE("plot panels: column styles and binding joints") {
+  ScenarioConfig c = ParseScenario(
+      Minimal("{wait: 1}",
+              "plots:\n"
+              "  - file: knee.png\n"
+              "    solid: r1\n"
+              "    panels:\n"
+              "      - title: knee\n"
+              "        columns: [tau_LKneeSag, {column: tau_lo_LKneeSag, with: steps},\n"
+              "                  {column: tau_hi_LKneeSag, with: steps}, {column: tau_pred_LKneeSag, with: points}]\n"
+              "        binding: [LKneeSag, right_leg]\n"),
+      "f.yaml");
+  ValidateScenario(Coman(), Squat(), &c);
+  const PlotPanel& p = c.plots.at(0).panels.at(0);
+  REQUIRE(p.columns.size() == 4);
+  CHECK(p.columns[0].column == "tau_LKneeSag");
+  CHECK(p.columns[0].style == PlotStyle::kLines);
+  CHECK(p.columns[1].style == PlotStyle::kSteps);
+  CHECK(p.columns[3].style == PlotStyle::kPoints);
+  CHECK(p.binding.size() == 7);  // LKneeSag and the right leg's 6
+  auto error = [](const std::string& panel) {
+    return ErrorOf([&] {
+      ScenarioConfig d = ParseScenario(
+          Minimal("{wait: 1}", "plots:\n  - file: a.png\n    solid: r1\n    panels:\n      - " + panel + "\n"),
+          "f.yaml");
+      ValidateScenario(Coman(), Squat(), &d);
+    });
+  };
+  CHECK_THAT(error("{columns: [{column: tau_LKneeSag, with: bars}]}"),
+             Catch::Contains("f.yaml:14: plots[0].panels[0].columns[0].with: unknown style 'bars'; "
+                             "expected one of: lines, steps, points"));
+  CHECK_THAT(error("{columns: [tau_LKneeSag, {column: row_Knee}]}"),
+             Catch::Contains("f.yaml:14: plots[0].panels[0].columns[1]: unknown CSV column 'row_Knee'"));
+  CHECK_THAT(error("{columns: [tau_LKneeSag], binding: [Knee]}"),
+             Catch::Contains("f.yaml:14: plots[0].panels[0].binding: unknown joint or group 'Knee'"));
+}
+
 TEST_CASE("time references") {
   CHECK(ParseTimeRef("1.5").mark.empty());
   CHECK(ParseTimeRef("1.5").offset_s == 1.5);
