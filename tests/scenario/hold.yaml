@@ -2,7 +2,8 @@
 # the real wbc-sim with tests/scenario/hold_daemon (which only holds) in
 # place of wbcd. The robot stands at `home` under the sim's joint PD; the
 # runner records, sends references (which the hold daemon ignores) and
-# evaluates base height, foot slip and solver status.
+# evaluates base height, foot slip, solver status and the daemon's stand-in
+# torque status.
 name: hold
 stack: ../../controllers/config/coman_squat.yaml   # passed to the daemon, unread
 model:
@@ -36,10 +37,18 @@ checks:
   # The hold daemon ignores the move, so the hand lags its reference by the
   # whole 0.05 m at the end of it: this check must fail (ctest WILL_FAIL run).
   - {name: hand_follows, metric: peak_abs_task_error, task: left_wrist, axis: z, from: down, below: 0.01}
+  # The hold daemon's stand-in torque status (knees limited to 15 N m, the
+  # rest at their URDF effort): the knees stand at about 0.8 of it.
+  - {name: knees_within_limit, metric: peak_over_limit, joints: limited, max: 1.05}
+  - {name: no_self_contact, metric: self_contacts, max: 0}
+  - {name: trajectories_as_planned, metric: min_trajectory_rate, min: 1}
 plots:
   - file: knees.png
     solid: stand
     ylabel: "tau [N m]"
     limit: 20
     panels:
-      - {title: knees, columns: [tau_LKneeSag, tau_RKneeSag]}
+      - title: knees
+        columns: [tau_LKneeSag, tau_RKneeSag, {column: tau_hi_LKneeSag, with: steps},
+                  {column: tau_pred_LKneeSag, with: points}]
+        binding: [LKneeSag]

@@ -4,7 +4,14 @@
 // forearm and wrist joints) answering it and a
 // controller_status_t with one SOLVED level, so that wbc-scenario can be
 // tested end to end against the real wbc-sim before (or without) the real
-// daemon. Accepts wbcd's command line (--config, --lcm-url, --rate,
+// daemon. The status also carries a stand-in torque constraint, its joints
+// listed in the reverse of the state's order (the runner matches them by
+// name): tau_predicted the command's PD torque kp (q_hold - q) - kd qd;
+// nominal limits +-15 N m for the knees (LKneeSag, RKneeSag), +-50 (the
+// URDF effort) for the others; bounds in force 0.85 of them; torque_row
+// UPPER / LOWER where the prediction is beyond a bound, FREE otherwise; no
+// faults; one constraint, torque_limits, binding on as many joints;
+// trajectory_rate 1. Accepts wbcd's command line (--config, --lcm-url, --rate,
 // --channel-prefix); --config is ignored. Stops on SIGTERM / SIGINT.
 
 #include <csignal>
@@ -61,9 +68,32 @@ class Holder {
     st.level_status = {wbc::controller_status_t::STATUS_SOLVED};
     st.level_iterations = {0};
     st.relaxed = false;
-    st.num_joints = 0;
+    const int n = state_.num_joints;
+    st.num_joints = n;
+    int binding = 0;
+    for (int i = n - 1; i >= 0; --i) {
+      const auto j = static_cast<std::size_t>(i);
+      const std::string& name = state_.joint_name[j];
+      const double limit = name == "LKneeSag" || name == "RKneeSag" ? 15.0 : 50.0;
+      const double predicted = cmd.kp[j] * (q_hold_[j] - state_.q[j]) - cmd.kd[j] * state_.qd[j];
+      st.joint_name.push_back(name);
+      st.tau_predicted.push_back(predicted);
+      st.tau_limit_min.push_back(-limit);
+      st.tau_limit_max.push_back(limit);
+      st.tau_min.push_back(-0.85 * limit);
+      st.tau_max.push_back(0.85 * limit);
+      const int8_t row = predicted > 0.85 * limit    ? wbc::controller_status_t::TORQUE_ROW_UPPER
+                         : predicted < -0.85 * limit ? wbc::controller_status_t::TORQUE_ROW_LOWER
+                                                     : wbc::controller_status_t::TORQUE_ROW_FREE;
+      binding += row != wbc::controller_status_t::TORQUE_ROW_FREE;
+      st.torque_row.push_back(row);
+      st.torque_fault.push_back(0);
+    }
     st.trajectory_rate = 1.0;
-    st.num_constraints = 0;
+    st.num_constraints = 1;
+    st.constraint_name = {"torque_limits"};
+    st.constraint_enabled = {true};
+    st.constraint_binding = {binding};
     st.num_tasks = 0;
     // wbcd's order: the command, then the status.
     if (wbc::lcmtypes::EncodeMessage(cmd, &buffer_) > 0)

@@ -27,6 +27,35 @@ namespace {
 
 std::string Quote(const std::string& s) { return "'" + s + "'"; }
 
+std::vector<std::string> Split(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const auto comma = line.find(',', start);
+    out.push_back(line.substr(start, comma - start));
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
+}
+
+// hold.yaml with `edit` replacing `what` (once), written into dir, its
+// paths made absolute; *line (if given): the line of the edit.
+std::string EditedHold(const std::string& dir, const std::string& what, const std::string& edit,
+                       int* line = nullptr) {
+  std::ifstream in(std::string(WBC_SOURCE_DIR) + "/tests/scenario/hold.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string root = std::string(WBC_SOURCE_DIR) + "/";
+  for (std::size_t at; (at = text.find("../../")) != std::string::npos;) text.replace(at, 6, root);
+  const auto at = text.find(what);
+  if (at == std::string::npos) return "";
+  text.replace(at, what.size(), edit);
+  if (line) *line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/hold.yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -77,20 +106,45 @@ TEST_CASE("wbc-scenario runs, records and judges a hold scenario with the real s
   CHECK(suite->FirstChildElement("system-err") == nullptr);  // not aborted
   for (auto* c = suite->FirstChildElement("testcase"); c; c = c->NextSiblingElement("testcase"))
     passed[c->Attribute("name")] = c->FirstChildElement("failure") == nullptr;
-  CHECK(passed.size() == 4);
+  CHECK(passed.size() == 7);
   CHECK(passed["waist_above_0_3m"]);
   CHECK(passed["feet_do_not_slip"]);
   CHECK(passed["solver_solved_every_tick"]);
   CHECK_FALSE(passed["hand_follows"]);
+  CHECK(passed["knees_within_limit"]);
+  CHECK(passed["no_self_contact"]);
+  CHECK(passed["trajectories_as_planned"]);
 
-  // CSV: a header and one row per 1 ms tick of the >= 0.8 s script.
+  // CSV: a header and one row per 1 ms tick of the >= 0.8 s script. The
+  // hold daemon's status lists the joints in reverse: matched by name, the
+  // knees' bounds (0.85 x 15 N m) land in the knees' columns.
   std::ifstream csv(out + "/stand.csv");
   REQUIRE(csv.good());
   std::string line;
-  int rows = -1;
-  while (std::getline(csv, line)) ++rows;
+  std::getline(csv, line);
+  const auto header = Split(line);
+  const auto col = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    INFO(name);
+    REQUIRE(it != header.end());
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    const auto row = Split(line);
+    REQUIRE(row.size() == header.size());
+    if (rows++ != 500) continue;
+    CHECK(row[col("tau_hi_LKneeSag")] == "12.75");
+    CHECK(row[col("tau_lo_RKneeSag")] == "-12.75");
+    CHECK(row[col("tau_hi_LHipSag")] == "42.5");
+    CHECK(row[col("binding_joint_limits")] == "");  // not in the hold daemon's status
+    CHECK(row[col("trajectory_rate")] == "1");
+    CHECK(std::abs(std::stod(row[col("tau_pred_LKneeSag")]) - std::stod(row[col("tau_LKneeSag")])) < 0.5);
+    CHECK(row[col("self_contacts")] == "0");
+  }
   CHECK(rows >= 800);
   CHECK(rows < 1500);
+  CHECK_THAT(ReadFile(out + "/summary.json"), Catch::Contains("\"torques_of\": \"summary_joints\""));
 
   // The lcm-logger file holds all four channels.
   lcm::LogFile log(out + "/stand.lcmlog", "r");
@@ -150,8 +204,8 @@ TEST_CASE("a daemon that exits aborts the run and every check fails with the rea
   tinyxml2::XMLDocument doc;
   REQUIRE(doc.LoadFile((out + "/junit.xml").c_str()) == tinyxml2::XML_SUCCESS);
   const auto* root = doc.FirstChildElement("testsuites");
-  CHECK(root->IntAttribute("tests") == 4);
-  CHECK(root->IntAttribute("failures") == 4);
+  CHECK(root->IntAttribute("tests") == 7);
+  CHECK(root->IntAttribute("failures") == 7);
   const auto* suite = root->FirstChildElement("testsuite");
   REQUIRE(suite->FirstChildElement("system-err") != nullptr);
   CHECK_THAT(std::string(suite->FirstChildElement("system-err")->GetText()),
@@ -175,4 +229,60 @@ TEST_CASE("a bad scenario file exits with status 2 and names the key") {
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   CHECK_THAT(text, Catch::Contains("bad.yaml:7: runs[0].steps[0].wait"));
   CHECK_THAT(text, Catch::Contains("'soon'"));
+}
+
+TEST_CASE("a settle that does not settle by max_s aborts the run, naming the speed and joint") {
+  const std::string dir = std::string(WBC_BINARY_DIR) + "/scenario-process-test-settle";
+  std::filesystem::remove_all(dir);
+  const std::string file = EditedHold(dir, "speed_tol: 0.15", "speed_tol: 0.001");
+  REQUIRE_FALSE(file.empty());
+  const std::string out = dir + "/out";
+  const std::string cmd = Quote(WBC_SCENARIO_BIN) + " run " + Quote(file) + " --out " + Quote(out) +
+                          " --lcm-url 'udpm://239.255.76.67:7716?ttl=0' --sim-bin " +
+                          Quote(WBC_SIM_BIN) + " --daemon-bin " + Quote(WBC_HOLD_DAEMON_BIN) +
+                          " > " + Quote(dir + "/stdout") + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  INFO("output in " << dir << "/stdout");
+  REQUIRE(WIFEXITED(rc));
+  CHECK(WEXITSTATUS(rc) == 1);
+  tinyxml2::XMLDocument doc;
+  REQUIRE(doc.LoadFile((out + "/junit.xml").c_str()) == tinyxml2::XML_SUCCESS);
+  const auto* suite = doc.FirstChildElement("testsuites")->FirstChildElement("testsuite");
+  REQUIRE(suite->FirstChildElement("system-err") != nullptr);
+  const std::string reason = suite->FirstChildElement("system-err")->GetText();
+  CHECK_THAT(reason, Catch::Contains("runs[0].steps[0] (settle): did not settle within max_s = "
+                                     "0.5 s: the largest speed over the last 0.3 s was "));
+  CHECK_THAT(reason, Catch::Contains("rad/s at "));
+  // The run stopped at max_s: 0.5 s of ticks.
+  std::ifstream csv(out + "/stand.csv");
+  int rows = -1;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  CHECK(rows == 501);
+}
+
+TEST_CASE("names unknown to the stack and unknown window marks exit 2 before anything runs") {
+  const std::string dir = std::string(WBC_BINARY_DIR) + "/scenario-process-test-names";
+  std::filesystem::remove_all(dir);
+  int line = 0;
+  const auto run = [&](const std::string& what, const std::string& edit) {
+    const std::string file = EditedHold(dir, what, edit, &line);
+    REQUIRE_FALSE(file.empty());
+    // No LCM URL, sim or daemon: validation fails first.
+    const std::string cmd = Quote(WBC_SCENARIO_BIN) + " run " + Quote(file) + " --out " +
+                            Quote(dir + "/out") + " > " + Quote(dir + "/stdout") + " 2>&1";
+    const int rc = std::system(cmd.c_str());
+    REQUIRE(WIFEXITED(rc));
+    CHECK(WEXITSTATUS(rc) == 2);
+    CHECK_FALSE(std::filesystem::exists(dir + "/out"));
+    return ReadFile(dir + "/stdout");
+  };
+  std::string text = run("from: down, below: 0.01", "from: dwn, below: 0.01");
+  CHECK_THAT(text, Catch::Contains("hold.yaml:" + std::to_string(line) +
+                                   ": checks[3].from: mark 'dwn' is set by no step of run 'stand'"));
+  CHECK_THAT(text, Catch::Contains("marks are: start, settled, settled.end, down, down.end, end"));
+  text = run("- {task: left_wrist, distal: l_wrist}", "- {task: left_hand, distal: l_wrist}");
+  CHECK_THAT(text, Catch::Contains("hold.yaml:" + std::to_string(line) +
+                                   ": tracked_tasks[0].task: unknown task 'left_hand' in the stack "
+                                   "file "));
+  CHECK_THAT(text, Catch::Contains("tasks are: left_foot, right_foot, left_wrist"));
 }
