@@ -1,6 +1,7 @@
 #include "scenario/scenario_report.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 
@@ -82,6 +83,23 @@ void SummarizeTorques(const ScenarioConfig& config, const RunRecord& record, Run
 
 }  // namespace
 
+std::string FaultKind(const std::string& fault) {
+  std::string out;
+  for (std::size_t i = 0; i < fault.size();) {
+    if (!std::isdigit(static_cast<unsigned char>(fault[i]))) {
+      out += fault[i++];
+      continue;
+    }
+    while (i < fault.size() &&
+           (std::isdigit(static_cast<unsigned char>(fault[i])) ||
+            (fault[i] == '.' && i + 1 < fault.size() &&
+             std::isdigit(static_cast<unsigned char>(fault[i + 1])))))
+      ++i;
+    out += '#';
+  }
+  return out;
+}
+
 RunSummary Summarize(const ScenarioConfig& config, const RunRecord& record) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   RunSummary s;
@@ -126,12 +144,14 @@ RunSummary Summarize(const ScenarioConfig& config, const RunRecord& record) {
       continue;
     }
     if (!x.fault.empty()) {
+      const std::string kind = FaultKind(x.fault);
       auto it = std::find_if(s.faults.begin(), s.faults.end(),
-                             [&](const FaultSummary& f) { return f.fault == x.fault; });
+                             [&](const FaultSummary& f) { return FaultKind(f.fault) == kind; });
       if (it == s.faults.end()) {
-        s.faults.push_back({x.fault, x.t_s, 0});
+        s.faults.push_back({x.fault, x.t_s, x.t_s, 0});
         it = s.faults.end() - 1;
       }
+      it->last_t_s = x.t_s;
       ++it->ticks;
     }
     bool failed = false, relaxed = false;

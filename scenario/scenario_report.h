@@ -33,12 +33,19 @@ struct JointTorqueSummary {
   double prediction_median = 0.0, prediction_p95 = 0.0, prediction_max = 0.0;
 };
 
-// A fault line of the status: the first tick it appeared, how many had it.
+// A kind of fault line of the status: the lines that differ only in their
+// numbers ("LKneeSag predicted -20.12 N m outside ..." every tick), with
+// the first of them, when the kind first and last appeared, and in how many
+// ticks.
 struct FaultSummary {
-  std::string fault;
+  std::string fault;  // the first line of the kind
   double first_t_s = 0.0;
+  double last_t_s = 0.0;
   int ticks = 0;
 };
+
+// The kind of a fault line: every number replaced by '#'.
+std::string FaultKind(const std::string& fault);
 
 // Whole-run numbers of one run (over every recorded tick, t >= 0).
 struct RunSummary {
@@ -68,7 +75,7 @@ struct RunSummary {
   std::string min_self_pair;
   double min_trajectory_rate = 0.0;  // NaN: no status
   int trajectory_slowed_ticks = 0;
-  std::vector<FaultSummary> faults;  // distinct fault lines, first seen first
+  std::vector<FaultSummary> faults;  // the kinds of fault lines, first seen first
 };
 
 RunSummary Summarize(const ScenarioConfig& config, const RunRecord& record);

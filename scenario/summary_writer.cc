@@ -173,8 +173,8 @@ void WriteSummaryText(const ScenarioReport& report, std::ostream& out) {
         << ", lowest trajectory rate " << Num(s.min_trajectory_rate, "%.3f") << " ("
         << s.trajectory_slowed_ticks << " ticks slowed)\n";
     for (const auto& f : s.faults)
-      out << "  fault from " << Num(f.first_t_s, "%.3f") << " s (" << f.ticks
-          << " ticks): " << f.fault << "\n";
+      out << "  fault in " << f.ticks << " ticks from " << Num(f.first_t_s, "%.3f") << " to "
+          << Num(f.last_t_s, "%.3f") << " s, first: " << f.fault << "\n";
   }
   for (const auto* list : {&report.checks, &report.comparisons})
     for (const auto& c : *list)
@@ -222,6 +222,7 @@ void WriteSummaryJson(const ScenarioReport& report, std::ostream& out) {
     for (std::size_t f = 0; f < s.faults.size(); ++f)
       out << (f ? ", " : "") << "{\"fault\": " << JsonString(s.faults[f].fault)
           << ", \"first_t_s\": " << Json(s.faults[f].first_t_s)
+          << ", \"last_t_s\": " << Json(s.faults[f].last_t_s)
           << ", \"ticks\": " << s.faults[f].ticks << "}";
     out << "]\n    }";
   }

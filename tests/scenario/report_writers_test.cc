@@ -271,7 +271,7 @@ TEST_CASE("summary: each limited joint's peak, the rows binding there, the predi
   r.samples[20].torque_row[1] = kRowRelaxed;
   r.samples[30].trajectory_rate = 0.5;
   r.samples[40].fault = "torque: A predicted 9 N m outside [-8, 8]";
-  r.samples[41].fault = r.samples[40].fault;
+  r.samples[41].fault = "torque: A predicted 8.5 N m outside [-8, 8]";  // the same kind
   r.samples[41].torque_fault[0] = 1;
   const ScenarioReport report = EvaluateScenario(config, {r});
   REQUIRE(report.summaries.size() == 1);
@@ -299,6 +299,9 @@ TEST_CASE("summary: each limited joint's peak, the rows binding there, the predi
   REQUIRE(s.faults.size() == 1);
   CHECK(s.faults[0].ticks == 2);
   CHECK(s.faults[0].first_t_s == Approx(0.04));
+  CHECK(s.faults[0].last_t_s == Approx(0.041));
+  CHECK(FaultKind("torque: LKneeSag predicted -20.12 N m outside its limits [-20.00, 20.00]") ==
+        "torque: LKneeSag predicted -# N m outside its limits [-#, #]");
   std::ostringstream text, json;
   WriteSummaryText(report, text);
   WriteSummaryJson(report, json);
@@ -309,7 +312,8 @@ TEST_CASE("summary: each limited joint's peak, the rows binding there, the predi
   CHECK_THAT(text.str(), Catch::Contains("self-contact ticks 1 (least distance -0.0020 m, L/R), "
                                          "relaxed-row ticks 1, torque-fault ticks 1, lowest "
                                          "trajectory rate 0.500 (1 ticks slowed)"));
-  CHECK_THAT(text.str(), Catch::Contains("fault from 0.040 s (2 ticks): torque: A predicted 9 N m"));
+  CHECK_THAT(text.str(), Catch::Contains("fault in 2 ticks from 0.040 to 0.041 s, first: torque: "
+                                         "A predicted 9 N m"));
   CHECK_THAT(text.str(), Catch::Contains("self-contact ticks"));
   CHECK_THAT(json.str(), Catch::Contains("\"torques\": [\n        {\"joint\": \"A\", "
                                          "\"peak_abs_tau_nm\": 10, \"t_s\": 0.5, \"limit_nm\": 8, "
@@ -318,7 +322,8 @@ TEST_CASE("summary: each limited joint's peak, the rows binding there, the predi
                                          "\"prediction_error_nm\": {\"near_limit\": 0.8, "));
   CHECK_THAT(json.str(), Catch::Contains("\"self_contact_ticks\": 1"));
   CHECK_THAT(json.str(), Catch::Contains("\"faults\": [{\"fault\": \"torque: A predicted 9 N m "
-                                         "outside [-8, 8]\", \"first_t_s\": 0.04, \"ticks\": 2}]"));
+                                         "outside [-8, 8]\", \"first_t_s\": 0.04, "
+                                         "\"last_t_s\": 0.041, \"ticks\": 2}]"));
   // summary_joints, when given, are the joints summarised; no status
   // before a peak leaves its rows unknown.
   config.summary_joints = {"B"};
