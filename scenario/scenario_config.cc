@@ -18,8 +18,12 @@ namespace {
 // A YAML node with where it is (file, line, key path) for error messages.
 class Node {
  public:
-  Node(YAML::Node node, std::string file, std::string key)
-      : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)) {}
+  // lines: where the key paths of the nodes made from this one are written
+  // (ScenarioConfig::key_lines); may be null.
+  Node(YAML::Node node, std::string file, std::string key, std::map<std::string, int>* lines)
+      : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)), lines_(lines) {
+    if (lines_ && !key_.empty() && node_.Mark().line >= 0) (*lines_)[key_] = node_.Mark().line + 1;
+  }
 
   [[noreturn]] void Fail(const std::string& what) const {
     std::ostringstream out;
@@ -43,11 +47,11 @@ class Node {
     if (!node_.IsMap()) Fail("expected a map");
     YAML::Node child = node_[name];
     if (!child) Fail("missing key '" + name + "'");
-    return Node(child, file_, Child(name));
+    return Node(child, file_, Child(name), lines_);
   }
 
   Node At(std::size_t i) const {
-    return Node(node_[i], file_, key_ + "[" + std::to_string(i) + "]");
+    return Node(node_[i], file_, key_ + "[" + std::to_string(i) + "]", lines_);
   }
   std::size_t size() const { return node_.size(); }
 
@@ -61,7 +65,7 @@ class Node {
       if (!ok) {
         std::string list;
         for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-        Node(kv.first, file_, Child(k)).Fail("unknown key; known keys here: " + list);
+        Node(kv.first, file_, Child(k), nullptr).Fail("unknown key; known keys here: " + list);
       }
     }
   }
@@ -123,6 +127,7 @@ class Node {
   YAML::Node node_;
   std::string file_;
   std::string key_;
+  std::map<std::string, int>* lines_;
 };
 
 bool ValidName(const std::string& s) {
@@ -196,11 +201,15 @@ Step ParseStep(const Node& n) {
     s.duration_s = b.Positive();
   } else if (kind == "settle") {
     s.kind = StepKind::kSettle;
-    b.AllowKeys({"max_s", "min_s", "speed_tol"});
+    b.AllowKeys({"max_s", "min_s", "window_s", "speed_tol"});
     s.duration_s = b.Get("max_s").Positive();
     s.min_s = b.Has("min_s") ? b.Get("min_s").NonNegative() : 0.0;
+    if (b.Has("window_s")) s.window_s = b.Get("window_s").NonNegative();
     s.speed_tol = b.Has("speed_tol") ? b.Get("speed_tol").Positive() : 0.01;
-    if (s.min_s > s.duration_s) b.Get("min_s").Fail("must be <= max_s");
+    if (s.min_s + s.window_s > s.duration_s)
+      b.Get("max_s").Fail("the robot can never settle: min_s + window_s (" +
+                          std::to_string(s.min_s) + " + " + std::to_string(s.window_s) +
+                          " s) is more than max_s; make max_s at least their sum");
   } else if (kind == "move") {
     s.kind = StepKind::kMove;
     b.AllowKeys({"tasks", "offset", "duration_s", "wait", "profile"});
@@ -271,53 +280,150 @@ std::vector<Step> ParseSteps(const Node& n) {
   return steps;
 }
 
-Metric ParseMetric(const Node& n) {
-  const std::string m = n.String();
-  for (Metric k : {Metric::kPeakAbsTau, Metric::kPeakAbsQd, Metric::kPeakAbsTaskZError, Metric::kMinBaseHeight,
-                   Metric::kMaxFootSlip, Metric::kSolverFailures})
-    if (m == MetricName(k)) return k;
-  n.Fail("unknown metric '" + m + "'; metrics are: peak_abs_tau, peak_abs_qd, peak_abs_task_z_error, "
-         "min_base_height, max_foot_slip, solver_failures");
+constexpr Metric kMetrics[] = {
+    Metric::kPeakAbsTau,         Metric::kPeakAbsQd,          Metric::kPeakAbsTaskError,
+    Metric::kMinBaseHeight,      Metric::kMaxFootSlip,        Metric::kSolverFailures,
+    Metric::kTorquePredictionError, Metric::kBindingTicks,    Metric::kRowsBindAtPeak,
+    Metric::kRelaxedTicks,       Metric::kSelfContacts,       Metric::kMinSelfDistance,
+    Metric::kPeakOverLimit,      Metric::kTorqueFaults,       Metric::kMinTrajectoryRate,
+    Metric::kTrajectorySlowedTicks, Metric::kConstraintBindingTicks};
+
+// The metric keys of checks and comparisons.
+constexpr const char* kSpecKeys[] = {"joints", "binding", "task", "axis", "constraint",
+                                     "frames", "allow_relaxed", "statistic", "near_limit", "rows"};
+
+// The keys a metric reads: required, then optional.
+struct MetricKeys {
+  std::vector<std::string> required, optional;
+};
+MetricKeys KeysOf(Metric m, bool z_alias) {
+  switch (m) {
+    case Metric::kPeakAbsTau:
+    case Metric::kPeakAbsQd:
+    case Metric::kPeakOverLimit: return {{"joints"}, {}};
+    case Metric::kPeakAbsTaskError:
+      return z_alias ? MetricKeys{{"task"}, {}} : MetricKeys{{"task", "axis"}, {}};
+    case Metric::kMaxFootSlip: return {{}, {"frames"}};
+    case Metric::kSolverFailures: return {{}, {"allow_relaxed"}};
+    case Metric::kTorquePredictionError: return {{"joints", "statistic"}, {"near_limit"}};
+    case Metric::kBindingTicks: return {{}, {"joints", "rows"}};
+    case Metric::kRowsBindAtPeak: return {{"joints"}, {"binding"}};
+    case Metric::kRelaxedTicks:
+    case Metric::kTorqueFaults: return {{}, {"joints"}};
+    case Metric::kConstraintBindingTicks: return {{"constraint"}, {}};
+    case Metric::kMinBaseHeight:
+    case Metric::kSelfContacts:
+    case Metric::kMinSelfDistance:
+    case Metric::kMinTrajectoryRate:
+    case Metric::kTrajectorySlowedTicks: return {{}, {}};
+  }
+  return {};
+}
+
+// One of `names` (YAML spelling) -> its value; fails listing them.
+template <class E, std::size_t N>
+E Choose(const Node& n, const char* what, const std::pair<const char*, E> (&names)[N]) {
+  const std::string v = n.String();
+  std::string list;
+  for (const auto& [name, value] : names) {
+    if (v == name) return value;
+    list += std::string(list.empty() ? "" : ", ") + name;
+  }
+  n.Fail("unknown " + std::string(what) + " '" + v + "'; expected one of: " + list);
+}
+
+// Joint and group names, or the word `limited` alone.
+std::vector<std::string> ParseJoints(const Node& n, bool allow_limited, bool* limited) {
+  const std::vector<std::string> names = n.Strings();
+  if (names.empty()) n.Fail("expected at least one joint or group");
+  for (const auto& j : names) {
+    if (j != "limited") continue;
+    if (!allow_limited)
+      n.Fail("'limited' is not a joint here; list joints or groups");
+    if (names.size() > 1)
+      n.Fail("'limited' stands alone (the joints whose nominal torque limit in the status is "
+             "below their URDF effort); otherwise list joints or groups");
+    *limited = true;
+    return {};
+  }
+  return names;
 }
 
 // Reads the metric fields of a check or comparison map.
 MetricSpec ParseMetricSpec(const Node& n) {
   MetricSpec spec;
-  spec.metric = ParseMetric(n.Get("metric"));
-  switch (spec.metric) {
-    case Metric::kPeakAbsTau:
-    case Metric::kPeakAbsQd:
-      spec.joints = n.Get("joints").Strings();
-      if (spec.joints.empty()) n.Get("joints").Fail("expected at least one joint or group");
-      break;
-    case Metric::kPeakAbsTaskZError:
-      spec.task = n.Get("task").String();
-      break;
-    case Metric::kMaxFootSlip:
-      if (n.Has("frames")) spec.frames = n.Get("frames").Strings();
-      break;
-    case Metric::kSolverFailures:
-      if (n.Has("allow_relaxed")) spec.allow_relaxed = n.Get("allow_relaxed").Bool();
-      break;
-    case Metric::kMinBaseHeight:
-      break;
+  const Node metric = n.Get("metric");
+  const std::string name = metric.String();
+  // peak_abs_task_z_error: the name before peak_abs_task_error had an axis.
+  const bool z_alias = name == "peak_abs_task_z_error";
+  bool known = z_alias;
+  if (z_alias) spec.metric = Metric::kPeakAbsTaskError;
+  std::string list;
+  for (Metric k : kMetrics) {
+    list += std::string(list.empty() ? "" : ", ") + MetricName(k);
+    if (name == MetricName(k)) {
+      spec.metric = k;
+      known = true;
+    }
   }
-  if (spec.metric != Metric::kPeakAbsTau && spec.metric != Metric::kPeakAbsQd && n.Has("joints"))
-    n.Get("joints").Fail("only metrics peak_abs_tau and peak_abs_qd read 'joints'");
-  if (spec.metric != Metric::kPeakAbsTaskZError && n.Has("task"))
-    n.Get("task").Fail("only metric peak_abs_task_z_error reads 'task'");
-  if (spec.metric != Metric::kMaxFootSlip && n.Has("frames"))
-    n.Get("frames").Fail("only metric max_foot_slip reads 'frames'");
-  if (spec.metric != Metric::kSolverFailures && n.Has("allow_relaxed"))
-    n.Get("allow_relaxed").Fail("only metric solver_failures reads 'allow_relaxed'");
+  if (!known)
+    metric.Fail("unknown metric '" + name + "'; metrics are: " + list +
+                " (and peak_abs_task_z_error = peak_abs_task_error with axis: z)");
+  const MetricKeys keys = KeysOf(spec.metric, z_alias);
+  for (const char* k : kSpecKeys) {
+    if (!n.Has(k)) continue;
+    bool reads = false;
+    for (const auto& r : keys.required) reads = reads || r == k;
+    for (const auto& o : keys.optional) reads = reads || o == k;
+    if (!reads) {
+      std::vector<std::string> all = keys.required;
+      all.insert(all.end(), keys.optional.begin(), keys.optional.end());
+      std::string reads_list;
+      for (const auto& a : all) reads_list += std::string(reads_list.empty() ? "" : ", ") + a;
+      n.Get(k).Fail("metric " + name + " does not read '" + k + "'" +
+                    (all.empty() ? std::string("; it reads no key")
+                                 : "; it reads: " + reads_list) +
+                    (z_alias && std::string(k) == "axis"
+                         ? " (use metric peak_abs_task_error for another axis)"
+                         : ""));
+    }
+  }
+  for (const auto& r : keys.required) n.Get(r);  // fails with "missing key"
+  if (n.Has("joints")) spec.joints = ParseJoints(n.Get("joints"), true, &spec.limited_joints);
+  if (n.Has("binding")) {
+    bool limited = false;
+    spec.binding = ParseJoints(n.Get("binding"), false, &limited);
+  }
+  if (n.Has("task")) spec.task = n.Get("task").String();
+  if (n.Has("axis"))
+    spec.axis = Choose(n.Get("axis"), "axis",
+                       {std::pair{"x", TaskAxis::kX}, std::pair{"y", TaskAxis::kY},
+                        std::pair{"z", TaskAxis::kZ}, std::pair{"position", TaskAxis::kPosition},
+                        std::pair{"orientation", TaskAxis::kOrientation}});
+  if (n.Has("constraint")) spec.constraint = n.Get("constraint").String();
+  if (n.Has("frames")) spec.frames = n.Get("frames").Strings();
+  if (n.Has("allow_relaxed")) spec.allow_relaxed = n.Get("allow_relaxed").Bool();
+  if (n.Has("statistic"))
+    spec.statistic = Choose(n.Get("statistic"), "statistic",
+                            {std::pair{"median", Statistic::kMedian},
+                             std::pair{"p95", Statistic::kP95}, std::pair{"max", Statistic::kMax}});
+  if (n.Has("near_limit")) {
+    spec.near_limit = n.Get("near_limit").NonNegative();
+    if (spec.near_limit > 1.0) n.Get("near_limit").Fail("expected a fraction in [0, 1]");
+  }
+  if (n.Has("rows"))
+    spec.rows = Choose(n.Get("rows"), "rows",
+                       {std::pair{"torque", RowSet::kTorque}, std::pair{"static", RowSet::kStatic},
+                        std::pair{"relaxed", RowSet::kRelaxed}, std::pair{"any", RowSet::kAny}});
   if (n.Has("from")) spec.from = GetTimeRef(n.Get("from"));
   if (n.Has("to")) spec.to = GetTimeRef(n.Get("to"));
   return spec;
 }
 
 CheckConfig ParseCheck(const Node& n) {
-  n.AllowKeys({"name", "runs", "metric", "joints", "task", "frames", "allow_relaxed", "from",
-               "to", "max", "min", "above", "below"});
+  n.AllowKeys({"name", "runs", "metric", "joints", "binding", "task", "axis", "constraint",
+               "frames", "allow_relaxed", "statistic", "near_limit", "rows", "from", "to", "max",
+               "min", "above", "below"});
   CheckConfig c;
   c.key = n.key();
   c.name = n.Get("name").String();
@@ -340,8 +446,9 @@ CheckConfig ParseCheck(const Node& n) {
 }
 
 ComparisonConfig ParseComparison(const Node& n) {
-  n.AllowKeys({"name", "metric", "joints", "task", "frames", "allow_relaxed", "from", "to",
-               "greater", "than", "margin"});
+  n.AllowKeys({"name", "metric", "joints", "binding", "task", "axis", "constraint", "frames",
+               "allow_relaxed", "statistic", "near_limit", "rows", "from", "to", "greater", "than",
+               "margin"});
   ComparisonConfig c;
   c.key = n.key();
   c.name = n.Get("name").String();
@@ -371,11 +478,33 @@ PlotConfig ParsePlot(const Node& n) {
   if (!panels.IsSequence() || panels.size() == 0) panels.Fail("expected a list of panels");
   for (std::size_t i = 0; i < panels.size(); ++i) {
     const Node pn = panels.At(i);
-    pn.AllowKeys({"title", "columns"});
+    pn.AllowKeys({"title", "columns", "binding"});
     PlotPanel panel;
     if (pn.Has("title")) panel.title = pn.Get("title").String();
-    panel.columns = pn.Get("columns").Strings();
-    if (panel.columns.empty()) pn.Get("columns").Fail("expected at least one CSV column");
+    const Node columns = pn.Get("columns");
+    if (!columns.IsSequence() || columns.size() == 0)
+      columns.Fail("expected a list of CSV columns (a name, or {column: NAME, with: lines | "
+                   "steps | points})");
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const Node col = columns.At(c);
+      PlotColumn pc;
+      if (col.IsMap()) {
+        col.AllowKeys({"column", "with"});
+        pc.column = col.Get("column").String();
+        if (col.Has("with"))
+          pc.style = Choose(col.Get("with"), "style",
+                            {std::pair{"lines", PlotStyle::kLines},
+                             std::pair{"steps", PlotStyle::kSteps},
+                             std::pair{"points", PlotStyle::kPoints}});
+      } else {
+        pc.column = col.String();
+      }
+      panel.columns.push_back(pc);
+    }
+    if (pn.Has("binding")) {
+      panel.binding = pn.Get("binding").Strings();
+      if (panel.binding.empty()) pn.Get("binding").Fail("expected at least one joint or group");
+    }
     p.panels.push_back(panel);
   }
   return p;
@@ -440,10 +569,51 @@ const char* MetricName(Metric metric) {
   switch (metric) {
     case Metric::kPeakAbsTau: return "peak_abs_tau";
     case Metric::kPeakAbsQd: return "peak_abs_qd";
-    case Metric::kPeakAbsTaskZError: return "peak_abs_task_z_error";
+    case Metric::kPeakAbsTaskError: return "peak_abs_task_error";
     case Metric::kMinBaseHeight: return "min_base_height";
     case Metric::kMaxFootSlip: return "max_foot_slip";
     case Metric::kSolverFailures: return "solver_failures";
+    case Metric::kTorquePredictionError: return "torque_prediction_error";
+    case Metric::kBindingTicks: return "binding_ticks";
+    case Metric::kRowsBindAtPeak: return "rows_bind_at_peak";
+    case Metric::kRelaxedTicks: return "relaxed_ticks";
+    case Metric::kSelfContacts: return "self_contacts";
+    case Metric::kMinSelfDistance: return "min_self_distance";
+    case Metric::kPeakOverLimit: return "peak_over_limit";
+    case Metric::kTorqueFaults: return "torque_faults";
+    case Metric::kMinTrajectoryRate: return "min_trajectory_rate";
+    case Metric::kTrajectorySlowedTicks: return "trajectory_slowed_ticks";
+    case Metric::kConstraintBindingTicks: return "constraint_binding_ticks";
+  }
+  return "unknown";
+}
+
+const char* TaskAxisName(TaskAxis axis) {
+  switch (axis) {
+    case TaskAxis::kX: return "x";
+    case TaskAxis::kY: return "y";
+    case TaskAxis::kZ: return "z";
+    case TaskAxis::kPosition: return "position";
+    case TaskAxis::kOrientation: return "orientation";
+  }
+  return "unknown";
+}
+
+const char* StatisticName(Statistic statistic) {
+  switch (statistic) {
+    case Statistic::kMedian: return "median";
+    case Statistic::kP95: return "p95";
+    case Statistic::kMax: return "max";
+  }
+  return "unknown";
+}
+
+const char* RowSetName(RowSet rows) {
+  switch (rows) {
+    case RowSet::kTorque: return "torque";
+    case RowSet::kStatic: return "static";
+    case RowSet::kRelaxed: return "relaxed";
+    case RowSet::kAny: return "any";
   }
   return "unknown";
 }
@@ -456,14 +626,14 @@ ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& fi
     throw std::runtime_error(file + ":" + std::to_string(e.mark.line + 1) +
                              ": not valid YAML: " + e.msg);
   }
-  const Node top(root, file, "");
+  ScenarioConfig c;
+  const Node top(root, file, "", &c.key_lines);
   if (!top.IsMap()) top.Fail("expected a map with keys name, stack, runs, checks, ...");
   top.AllowKeys({"name", "stack", "model", "channel_prefix", "sim", "daemon", "attach",
                  "timeout_s", "startup_timeout_s", "stop_grace_s", "daemon_startup_s", "foot_frames",
                  "tracked_tasks", "summary_joints", "parameters", "setup", "motion", "runs", "checks", "comparisons",
                  "plots"});
   const std::string dir = Directory(file);
-  ScenarioConfig c;
   c.file = file;
   c.name = top.Get("name").String();
   if (!ValidName(c.name)) top.Get("name").Fail("expected letters, digits, '_' or '-'");
@@ -551,7 +721,7 @@ ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& fi
     std::set<std::string> marks;
     for (const auto& s : RunSteps(c, run))
         if (!s.mark.empty() && !marks.insert(s.mark).second)
-          throw std::runtime_error(file + ": " + s.key + ".mark: mark '" + s.mark +
+          throw std::runtime_error(Where(c, s.key + ".mark") + ": mark '" + s.mark +
                                    "' is used twice in run '" + run.name + "'");
   }
   return c;
@@ -572,6 +742,19 @@ ScenarioConfig LoadScenarioFile(const std::string& path) {
   return ParseScenario(text.str(), path);
 }
 
+std::string Where(const ScenarioConfig& config, const std::string& key) {
+  std::string k = key;
+  while (!k.empty()) {
+    const auto it = config.key_lines.find(k);
+    if (it != config.key_lines.end())
+      return config.file + ":" + std::to_string(it->second) + ": " + key;
+    const auto cut = k.find_last_of(".[");
+    if (cut == std::string::npos) break;
+    k = k.substr(0, cut);
+  }
+  return config.file + ": " + (key.empty() ? "(top level)" : key);
+}
+
 namespace {
 
 std::string Join(const std::vector<std::string>& v) {
@@ -580,8 +763,12 @@ std::string Join(const std::vector<std::string>& v) {
   return out;
 }
 
+[[noreturn]] void FailAt(const ScenarioConfig& c, const std::string& key, const std::string& what) {
+  throw std::runtime_error(Where(c, key) + ": " + what);
+}
+
 // Expands joint and group names in place; fails naming the key.
-void ExpandJoints(const model::RobotDescription& robot, const std::string& file,
+void ExpandJoints(const model::RobotDescription& robot, const ScenarioConfig& c,
                   const std::string& key, std::vector<std::string>* names,
                   std::vector<double>* values = nullptr) {
   std::vector<std::string> out;
@@ -603,9 +790,9 @@ void ExpandJoints(const model::RobotDescription& robot, const std::string& file,
       std::vector<std::string> joints, groups;
       for (const auto& j : robot.joints) joints.push_back(j.name);
       for (const auto& g : robot.groups) groups.push_back(g.first);
-      throw std::runtime_error(file + ": " + key + ": unknown joint or group '" + n +
-                               "'; joints are: " + Join(joints) + "; groups are: " +
-                               Join(groups));
+      const std::string item = names->size() > 1 ? key + "[" + std::to_string(i) + "]" : key;
+      FailAt(c, item, "unknown joint or group '" + n + "'; joints are: " + Join(joints) +
+                          "; groups are: " + Join(groups));
     }
     out.push_back(n);
     out_values.push_back(value);
@@ -614,14 +801,13 @@ void ExpandJoints(const model::RobotDescription& robot, const std::string& file,
   if (values) *values = out_values;
 }
 
-void CheckFrame(const model::RobotDescription& robot, const std::string& file,
+void CheckFrame(const model::RobotDescription& robot, const ScenarioConfig& c,
                 const std::string& key, const std::string& frame) {
   for (const auto& f : robot.frames)
     if (f.name == frame) return;
   std::vector<std::string> names;
   for (const auto& f : robot.frames) names.push_back(f.name);
-  throw std::runtime_error(file + ": " + key + ": unknown frame '" + frame +
-                           "'; frames are: " + Join(names));
+  FailAt(c, key, "unknown frame '" + frame + "'; frames are: " + Join(names));
 }
 
 void CheckRun(const ScenarioConfig& c, const std::string& key, const std::string& run) {
@@ -629,8 +815,7 @@ void CheckRun(const ScenarioConfig& c, const std::string& key, const std::string
     if (r.name == run) return;
   std::vector<std::string> names;
   for (const auto& r : c.runs) names.push_back(r.name);
-  throw std::runtime_error(c.file + ": " + key + ": unknown run '" + run + "'; runs are: " +
-                           Join(names));
+  FailAt(c, key, "unknown run '" + run + "'; runs are: " + Join(names));
 }
 
 void CheckTrackedTask(const ScenarioConfig& c, const std::string& key, const std::string& task) {
@@ -638,83 +823,249 @@ void CheckTrackedTask(const ScenarioConfig& c, const std::string& key, const std
     if (t.task == task) return;
   std::vector<std::string> names;
   for (const auto& t : c.tracked_tasks) names.push_back(t.task);
-  throw std::runtime_error(c.file + ": " + key + ": task '" + task +
-                           "' is not in tracked_tasks (" + Join(names) +
-                           "); add it there with its distal frame");
+  FailAt(c, key, "task '" + task + "' is not in tracked_tasks (" + Join(names) +
+                     "); add it there with its distal frame");
 }
 
-void ValidateSpec(const model::RobotDescription& robot, ScenarioConfig* c, const std::string& key,
-                  MetricSpec* spec) {
-  if (spec->metric == Metric::kPeakAbsTau || spec->metric == Metric::kPeakAbsQd) ExpandJoints(robot, c->file, key + ".joints", &spec->joints);
-  if (spec->metric == Metric::kPeakAbsTaskZError) CheckTrackedTask(*c, key + ".task", spec->task);
+std::string StackLists(const StackNames& s) {
+  return "tasks are: " + Join(s.tasks) + "; constraints are: " + Join(s.constraints);
+}
+
+// `name` is a task of the stack, of `type` unless type is empty; `use`
+// says what needs it ("move").
+void CheckStackTask(const ScenarioConfig& c, const StackNames& s, const std::string& key,
+                    const std::string& name, const std::string& type, const std::string& use) {
+  if (!s.HasTask(name))
+    FailAt(c, key, "unknown task '" + name + "' in the stack file " + s.file +
+                       (s.HasConstraint(name) ? " (it is a constraint)" : "") + "; " +
+                       StackLists(s));
+  if (!type.empty() && s.Type(name) != type)
+    FailAt(c, key, "'" + name + "' is a " + s.Type(name) + " task; " + use + " needs a " + type +
+                       " task of the stack file " + s.file + ": " + Join(s.TasksOfType(type)));
+}
+
+void CheckStackConstraint(const ScenarioConfig& c, const StackNames& s, const std::string& key,
+                          const std::string& name, const std::string& type,
+                          const std::string& use) {
+  if (!s.HasConstraint(name))
+    FailAt(c, key, "unknown constraint '" + name + "' in the stack file " + s.file +
+                       (s.HasTask(name) ? " (it is a task)" : "") + "; " + StackLists(s));
+  if (!type.empty() && s.Type(name) != type)
+    FailAt(c, key, "'" + name + "' is a " + s.Type(name) + " constraint; " + use + " needs a " +
+                       type + " constraint of the stack file " + s.file + ": " +
+                       Join(s.ConstraintsOfType(type)));
+}
+
+// A mark of a run in play order, with the earliest time it can be set.
+struct TimePoint {
+  int order = 0;         // start 0, a step's mark 2i + 1, its .end 2i + 2, end last
+  double earliest_s = 0;  // the sum of the shortest durations of the steps before
+  bool step_mark = false;  // set by a step (not start or end)
+};
+
+// The shortest time a step can take (ticks land at or after due times).
+double ShortestDuration(const Step& s) {
+  switch (s.kind) {
+    case StepKind::kWait: return s.duration_s;
+    case StepKind::kSettle: return s.min_s + s.window_s;
+    case StepKind::kMove:
+    case StepKind::kMoveTo: return s.wait ? s.duration_s : 0.0;
+    default: return 0.0;
+  }
+}
+
+// The marks of a run (start, each step's NAME and NAME.end, end) in play order.
+std::vector<std::pair<std::string, TimePoint>> Timeline(const std::vector<Step>& steps) {
+  std::vector<std::pair<std::string, TimePoint>> out{{"start", {0, 0.0, false}}};
+  double t = 0.0;
+  int order = 0;
+  for (const auto& s : steps) {
+    const double next = t + ShortestDuration(s);
+    if (!s.mark.empty()) {
+      out.push_back({s.mark, {order + 1, t, true}});
+      out.push_back({s.mark + ".end", {order + 2, next, true}});
+    }
+    order += 2;
+    t = next;
+  }
+  out.push_back({"end", {order + 1, t, false}});
+  return out;
+}
+
+std::string Seconds(double s) {
+  std::ostringstream out;
+  out << s << " s";
+  return out.str();
+}
+
+// The window's marks are set in `run`, and the window is not impossible.
+void CheckWindow(const ScenarioConfig& c, const std::string& key, const MetricSpec& spec,
+                 const RunConfig& run) {
+  const auto timeline = Timeline(RunSteps(c, run));
+  auto find = [&](const TimeRef& ref, const std::string& bound) {
+    const std::string mark = ref.mark.empty() ? "start" : ref.mark;
+    for (const auto& [name, point] : timeline)
+      if (name == mark) return point;
+    std::vector<std::string> marks;
+    for (const auto& m : timeline) marks.push_back(m.first);
+    FailAt(c, key + "." + bound,
+           "mark '" + mark + "' is set by no step of run '" + run.name + "' (a step's `mark: NAME` "
+           "sets NAME and NAME.end); marks are: " + Join(marks));
+  };
+  const TimePoint a = find(spec.from, "from");
+  const TimePoint b = find(spec.to, "to");
+  // from - to >= (a.earliest - b.earliest) + offsets when a comes at or after b.
+  const double gap = (a.earliest_s - b.earliest_s) + (spec.from.offset_s - spec.to.offset_s);
+  const bool after = a.order >= b.order && gap > 1e-6;
+  const bool reversed = a.step_mark && b.step_mark && a.order > b.order &&
+                        spec.from.offset_s >= spec.to.offset_s - 1e-9;
+  if (!after && !reversed) return;
+  std::string why;
+  if (a.order == b.order) {
+    why = spec.from.mark.empty() && spec.to.mark.empty() ? "" : " (the same mark, a later offset)";
+  } else {
+    const std::string ma = spec.from.mark.empty() ? "start" : spec.from.mark;
+    const std::string mb = spec.to.mark.empty() ? "start" : spec.to.mark;
+    why = " (steps play in order: '" + ma + "' comes " +
+          (a.earliest_s > b.earliest_s ? "at least " + Seconds(a.earliest_s - b.earliest_s) + " "
+                                       : std::string()) +
+          "after '" + mb + "')";
+  }
+  FailAt(c, key + ".from",
+         "the window is empty in run '" + run.name + "': from " + FormatTimeRef(spec.from) +
+             " comes after to " + FormatTimeRef(spec.to) + why + "; swap them or fix the offsets");
+}
+
+void ValidateSpec(const model::RobotDescription& robot, const StackNames& stack,
+                  ScenarioConfig* c, const std::string& key, MetricSpec* spec) {
+  ExpandJoints(robot, *c, key + ".joints", &spec->joints);
+  ExpandJoints(robot, *c, key + ".binding", &spec->binding);
+  if (spec->metric == Metric::kPeakAbsTaskError) CheckTrackedTask(*c, key + ".task", spec->task);
+  if (spec->metric == Metric::kConstraintBindingTicks)
+    CheckStackConstraint(*c, stack, key + ".constraint", spec->constraint, "",
+                         "constraint_binding_ticks");
   if (spec->metric == Metric::kMaxFootSlip) {
     if (spec->frames.empty()) spec->frames = c->foot_frames;
     for (const auto& f : spec->frames) {
       if (std::find(c->foot_frames.begin(), c->foot_frames.end(), f) == c->foot_frames.end())
-        throw std::runtime_error(c->file + ": " + key + ".frames: frame '" + f +
-                                 "' is not in foot_frames (" + Join(c->foot_frames) + ")");
+        FailAt(*c, key + ".frames",
+               "frame '" + f + "' is not in foot_frames (" + Join(c->foot_frames) + ")");
     }
   }
 }
 
-void ValidateSteps(const model::RobotDescription& robot, ScenarioConfig* c,
-                   std::vector<Step>* steps) {
+void ValidateSteps(const model::RobotDescription& robot, const StackNames& stack,
+                   ScenarioConfig* c, std::vector<Step>* steps) {
   for (auto& s : *steps) {
-    if (s.kind == StepKind::kMove || s.kind == StepKind::kMoveTo ||
-        s.kind == StepKind::kSetPose) {
-      for (const auto& t : s.tasks) CheckTrackedTask(*c, s.key + "." + StepKindName(s.kind), t);
-    }
-    if (s.kind == StepKind::kTorqueLimit)
-      ExpandJoints(robot, c->file, s.key + ".torque_limit.joints", &s.joints, &s.values);
-    if (s.kind == StepKind::kPosture) {
-      std::vector<std::string> names = s.joints;
-      ExpandJoints(robot, c->file, s.key + ".posture.joints", &names);
-      if (names.size() != s.joints.size())
-        throw std::runtime_error(c->file + ": " + s.key +
-                                 ".posture.joints: expected joint names, not groups");
+    const std::string key = s.key + "." + StepKindName(s.kind);
+    switch (s.kind) {
+      case StepKind::kMove:
+        for (std::size_t i = 0; i < s.tasks.size(); ++i) {
+          const std::string item = key + ".tasks[" + std::to_string(i) + "]";
+          CheckStackTask(*c, stack, item, s.tasks[i], "Cartesian", "move");
+          CheckTrackedTask(*c, item, s.tasks[i]);
+        }
+        break;
+      case StepKind::kMoveTo:
+      case StepKind::kSetPose:
+        CheckStackTask(*c, stack, key + ".task", s.tasks.at(0), "Cartesian", StepKindName(s.kind));
+        CheckTrackedTask(*c, key + ".task", s.tasks.at(0));
+        break;
+      case StepKind::kActivate:
+        if (!stack.HasTask(s.tasks.at(0)) && !stack.HasConstraint(s.tasks.at(0)))
+          FailAt(*c, key + ".name",
+                 "unknown task or constraint '" + s.tasks.at(0) + "' in the stack file " +
+                     stack.file + "; " + StackLists(stack));
+        break;
+      case StepKind::kTorqueLimit:
+        CheckStackConstraint(*c, stack, key + ".constraint", s.tasks.at(0), "TorqueLimits",
+                             "torque_limit");
+        ExpandJoints(robot, *c, key + ".joints", &s.joints, &s.values);
+        break;
+      case StepKind::kPosture: {
+        CheckStackTask(*c, stack, key + ".task", s.tasks.at(0), "Postural", "posture");
+        std::vector<std::string> names = s.joints;
+        ExpandJoints(robot, *c, key + ".joints", &names);
+        if (names.size() != s.joints.size())
+          FailAt(*c, key + ".joints", "expected joint names, not groups");
+        break;
+      }
+      case StepKind::kGains:
+        CheckStackTask(*c, stack, key + ".task", s.tasks.at(0), "", "gains");
+        break;
+      case StepKind::kWait:
+      case StepKind::kSettle:
+        break;
     }
   }
 }
 
 }  // namespace
 
-void ValidateScenario(const model::RobotDescription& robot, ScenarioConfig* c) {
+void ValidateScenario(const model::RobotDescription& robot, const StackNames& stack,
+                      ScenarioConfig* c) {
+  c->stack_names = stack;
   for (std::size_t i = 0; i < c->foot_frames.size(); ++i)
-    CheckFrame(robot, c->file, "foot_frames[" + std::to_string(i) + "]", c->foot_frames[i]);
+    CheckFrame(robot, *c, "foot_frames[" + std::to_string(i) + "]", c->foot_frames[i]);
   for (std::size_t i = 0; i < c->tracked_tasks.size(); ++i) {
+    const TrackedTask& t = c->tracked_tasks[i];
     const std::string key = "tracked_tasks[" + std::to_string(i) + "]";
-    CheckFrame(robot, c->file, key + ".distal", c->tracked_tasks[i].distal_frame);
-    if (c->tracked_tasks[i].base_frame != "world")
-      CheckFrame(robot, c->file, key + ".base", c->tracked_tasks[i].base_frame);
+    CheckStackTask(*c, stack, key + ".task", t.task, "Cartesian", "tracked_tasks");
+    CheckFrame(robot, *c, key + ".distal", t.distal_frame);
+    if (t.base_frame != "world") CheckFrame(robot, *c, key + ".base", t.base_frame);
+    const auto distal = stack.distal_link.find(t.task);
+    if (distal != stack.distal_link.end() && distal->second != t.distal_frame)
+      FailAt(*c, key + ".distal",
+             "'" + t.distal_frame + "', but the stack's task '" + t.task + "' controls '" +
+                 distal->second + "' (distal_link in " + stack.file +
+                 "): the runner would measure another frame than the daemon moves");
+    const auto base = stack.base_link.find(t.task);
+    if (base != stack.base_link.end() && base->second != t.base_frame)
+      FailAt(*c, key + ".base",
+             "'" + t.base_frame + "', but the stack's task '" + t.task + "' is in '" +
+                 base->second + "' (base_link in " + stack.file + ")");
   }
-  ExpandJoints(robot, c->file, "summary_joints", &c->summary_joints);
-  ValidateSteps(robot, c, &c->setup);
-  ValidateSteps(robot, c, &c->motion);
-  for (auto& run : c->runs) ValidateSteps(robot, c, &run.steps);
+  ExpandJoints(robot, *c, "summary_joints", &c->summary_joints);
+  ValidateSteps(robot, stack, c, &c->setup);
+  ValidateSteps(robot, stack, c, &c->motion);
+  for (auto& run : c->runs) ValidateSteps(robot, stack, c, &run.steps);
   for (auto& check : c->checks) {
     for (std::size_t i = 0; i < check.runs.size(); ++i)
       CheckRun(*c, check.key + ".runs[" + std::to_string(i) + "]", check.runs[i]);
-    ValidateSpec(robot, c, check.key, &check.spec);
+    ValidateSpec(robot, stack, c, check.key, &check.spec);
+    for (const auto& run : c->runs)
+      if (check.runs.empty() ||
+          std::find(check.runs.begin(), check.runs.end(), run.name) != check.runs.end())
+        CheckWindow(*c, check.key, check.spec, run);
   }
   for (auto& cmp : c->comparisons) {
     CheckRun(*c, cmp.key + ".greater", cmp.greater_run);
     CheckRun(*c, cmp.key + ".than", cmp.lesser_run);
-    ValidateSpec(robot, c, cmp.key, &cmp.spec);
+    ValidateSpec(robot, stack, c, cmp.key, &cmp.spec);
+    for (const auto& run : c->runs)
+      if (run.name == cmp.greater_run || run.name == cmp.lesser_run)
+        CheckWindow(*c, cmp.key, cmp.spec, run);
   }
   std::vector<std::string> joint_names;
   for (const auto& j : robot.joints) joint_names.push_back(j.name);
   std::vector<std::string> tasks;
   for (const auto& t : c->tracked_tasks) tasks.push_back(t.task);
-  const std::vector<std::string> columns = CsvColumns(joint_names, tasks, c->foot_frames, 0);
-  for (const auto& plot : c->plots) {
+  const std::vector<std::string> columns =
+      CsvColumns(joint_names, tasks, c->foot_frames, stack.constraints, 0);
+  for (auto& plot : c->plots) {
     CheckRun(*c, plot.key + ".solid", plot.solid);
     if (!plot.dashed.empty()) CheckRun(*c, plot.key + ".dashed", plot.dashed);
-    for (std::size_t p = 0; p < plot.panels.size(); ++p)
-      for (const auto& col : plot.panels[p].columns)
+    for (std::size_t p = 0; p < plot.panels.size(); ++p) {
+      const std::string key = plot.key + ".panels[" + std::to_string(p) + "]";
+      PlotPanel& panel = plot.panels[p];
+      for (std::size_t i = 0; i < panel.columns.size(); ++i) {
+        const std::string& col = panel.columns[i].column;
         if (std::find(columns.begin(), columns.end(), col) == columns.end())
-          throw std::runtime_error(c->file + ": " + plot.key + ".panels[" + std::to_string(p) +
-                                   "].columns: unknown CSV column '" + col + "'; columns are: " +
-                                   Join(columns));
+          FailAt(*c, key + ".columns[" + std::to_string(i) + "]",
+                 "unknown CSV column '" + col + "'; columns are: " + Join(columns));
+      }
+      ExpandJoints(robot, *c, key + ".binding", &panel.binding);
+    }
   }
 }
 

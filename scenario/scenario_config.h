@@ -13,6 +13,7 @@
 
 #include "model/robot_description.h"
 #include "lcmtypes/trajectory_profile.h"
+#include "scenario/stack_names.h"
 
 namespace wbc::scenario {
 
@@ -33,8 +34,9 @@ std::string FormatTimeRef(const TimeRef& ref);
 
 enum class StepKind {
   kWait,         // wait duration_s
-  kSettle,       // wait until joint and base speeds < speed_tol (at least
-                 // min_s, at most duration_s)
+  kSettle,       // wait until every joint speed and the base speed have
+                 // stayed < speed_tol for window_s after min_s; not by
+                 // duration_s (max_s): the run aborts
   kMove,         // KIND_TRAJECTORY of each task: current reference + offset
   kMoveTo,       // KIND_TRAJECTORY of one task to an absolute pose
   kSetPose,      // KIND_POSE of one task (absolute)
@@ -52,8 +54,9 @@ struct Step {
   StepKind kind = StepKind::kWait;
   std::string key;   // where it was written: "runs[0].steps[2]" (for errors)
   std::string mark;  // optional name of the step's start time
-  double duration_s = 0.0;  // wait, move, move_to: > 0; settle: max time
-  double min_s = 0.0;       // settle: minimum time, >= 0
+  double duration_s = 0.0;  // wait, move, move_to: > 0; settle: max_s
+  double min_s = 0.0;       // settle: the still window starts at or after it, >= 0
+  double window_s = 0.3;    // settle: how long the speeds stay < speed_tol, >= 0
   double speed_tol = 0.0;   // settle: rad/s (joints) and m/s (base), > 0
   bool wait = true;         // move, move_to: block until the move is over
   // move, move_to: the time scaling of the trajectory (`profile: linear |
@@ -83,25 +86,66 @@ struct TrackedTask {
   std::string base_frame;    // "world" or a frame name
 };
 
+// The metrics a check reduces a run's window to (README, "Metrics", gives
+// each one's keys, value and unit).
 enum class Metric {
   kPeakAbsTau,        // max over window and joints of |tau| measured, N m
   kPeakAbsQd,         // max over window and joints of |qd| measured, rad/s
-  kPeakAbsTaskZError, // max over window of |z_ref - z| of `task`, m
+  kPeakAbsTaskError,  // max over window of |error| of `task` along `axis`:
+                      // m (x, y, z, position: the norm), rad (orientation:
+                      // the rotation's angle); also as peak_abs_task_z_error
   kMinBaseHeight,     // min over window of base_position z, m
   kMaxFootSlip,       // max over window and frames of the horizontal
                       // displacement of the frame from t = 0, m
   kSolverFailures,    // ticks in the window whose status is missing or has
                       // a level not SOLVED (RELAXED allowed if allow_relaxed)
+  kTorquePredictionError,  // `statistic` of |tau_predicted(k) - tau(k+1)|
+                           // over the ticks k+1 whose measured |tau| is at
+                           // least near_limit of the nominal limit, N m
+  kBindingTicks,      // ticks with a `rows` row of a listed joint
+  kRowsBindAtPeak,    // 1 when the status before the peak |tau| of `joints`
+                      // has a LOWER / UPPER row of a `binding` joint, else 0
+  kRelaxedTicks,      // ticks with a RELAXED row of a listed joint
+  kSelfContacts,      // ticks with a penetrating robot-robot pair
+  kMinSelfDistance,   // least signed self-collision distance, m
+  kPeakOverLimit,     // max over window and joints of |tau| / nominal limit
+  kTorqueFaults,      // ticks with a torque_fault bit of a listed joint
+  kMinTrajectoryRate,      // lowest trajectory_rate
+  kTrajectorySlowedTicks,  // ticks with trajectory_rate < 1
+  kConstraintBindingTicks, // ticks with constraint_binding > 0 of `constraint`
 };
 const char* MetricName(Metric metric);
 
-// What a metric is computed over.
+// peak_abs_task_error's axis.
+enum class TaskAxis { kX, kY, kZ, kPosition, kOrientation };
+const char* TaskAxisName(TaskAxis axis);
+
+// torque_prediction_error's statistic (p95: linear between order statistics).
+enum class Statistic { kMedian, kP95, kMax };
+const char* StatisticName(Statistic statistic);
+
+// binding_ticks' rows: torque LOWER / UPPER, STATIC, RELAXED, any of them.
+enum class RowSet { kTorque, kStatic, kRelaxed, kAny };
+const char* RowSetName(RowSet rows);
+
+// What a metric is computed over. Joint lists have SRDF groups expanded
+// (ValidateScenario); where a metric reads no joints an empty list means
+// every joint.
 struct MetricSpec {
   Metric metric = Metric::kPeakAbsTau;
-  std::vector<std::string> joints;  // kPeakAbsTau, kPeakAbsQd (groups expanded)
-  std::string task;                 // kPeakAbsTaskZError
-  std::vector<std::string> frames;  // kMaxFootSlip (default: foot_frames)
-  bool allow_relaxed = false;       // kSolverFailures
+  std::vector<std::string> joints;
+  // `joints: limited`: the joints limited in the window (Limited(),
+  // run_record.h: a nominal limit in the status below the URDF effort).
+  bool limited_joints = false;
+  std::vector<std::string> binding;  // kRowsBindAtPeak; empty: the peak joint
+  std::string task;                  // kPeakAbsTaskError
+  TaskAxis axis = TaskAxis::kZ;      // kPeakAbsTaskError
+  std::string constraint;            // kConstraintBindingTicks
+  std::vector<std::string> frames;   // kMaxFootSlip (default: foot_frames)
+  bool allow_relaxed = false;        // kSolverFailures
+  Statistic statistic = Statistic::kMax;  // kTorquePredictionError
+  double near_limit = 0.8;           // kTorquePredictionError, in [0, 1]
+  RowSet rows = RowSet::kTorque;     // kBindingTicks
   TimeRef from{"start", 0.0};
   TimeRef to{"end", 0.0};
 };
@@ -141,9 +185,19 @@ struct RunConfig {
 // A gnuplot figure made from the runs' CSV files: one panel per entry of
 // `panels`, every CSV column of a panel drawn solid for run `solid` and
 // dashed for run `dashed`, and horizontal lines at +-limit when limit > 0.
+// A column is drawn with lines, steps (a value held until the next tick:
+// bounds) or points; a panel's `binding` joints get a point series per run
+// on the ticks their torque row binds, at the bound in force (row_J LOWER:
+// tau_lo_J, UPPER: tau_hi_J).
+enum class PlotStyle { kLines, kSteps, kPoints };
+struct PlotColumn {
+  std::string column;  // CSV column name
+  PlotStyle style = PlotStyle::kLines;
+};
 struct PlotPanel {
   std::string title;
-  std::vector<std::string> columns;  // CSV column names
+  std::vector<PlotColumn> columns;
+  std::vector<std::string> binding;  // joints (groups expanded by ValidateScenario)
 };
 struct PlotConfig {
   std::string file;  // output PNG, relative to the output directory
@@ -188,7 +242,16 @@ struct ScenarioConfig {
   std::vector<CheckConfig> checks;
   std::vector<ComparisonConfig> comparisons;
   std::vector<PlotConfig> plots;
+  // Where each key was written: key path ("runs[0].steps[2].move.tasks[1]")
+  // -> line (1-based), for messages after parsing (see Where()).
+  std::map<std::string, int> key_lines;
+  // The stack file's names (ValidateScenario fills it).
+  StackNames stack_names;
 };
+
+// "FILE:LINE: KEY" for a key of `config`, the line being that of the key
+// or of its nearest enclosing key that has one ("FILE: KEY" without).
+std::string Where(const ScenarioConfig& config, const std::string& key);
 
 // The steps a run plays: config.setup + run.steps + config.motion.
 std::vector<Step> RunSteps(const ScenarioConfig& config, const RunConfig& run);
@@ -204,12 +267,24 @@ ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& fi
 // be read or is invalid (see ParseScenario).
 ScenarioConfig LoadScenarioFile(const std::string& path);
 
-// Checks every joint, group and frame name of `config` against the robot and
-// expands SRDF group names into joint names (URDF order within a group).
-// Also checks that runs named by checks, comparisons and plots exist, that
-// comparison and check tasks are tracked tasks and that plot columns are CSV
-// columns. Throws std::runtime_error "FILE: KEY: unknown joint 'X'; joints
-// are: ...; groups are: ...".
-void ValidateScenario(const model::RobotDescription& robot, ScenarioConfig* config);
+// Checks `config` against the robot and the stack file before anything
+// runs, and expands SRDF group names into joint names (URDF order within a
+// group):
+//   - every joint, group and frame name against the robot;
+//   - every task and constraint name against the stack: tracked tasks and
+//     the tasks of move / move_to / set_pose are Cartesian tasks of the
+//     stack (tracked with the stack's distal and base frames), posture
+//     names a Postural task, gains a task, torque_limit a TorqueLimits
+//     constraint, activate a task or constraint, checks' `constraint` a
+//     constraint;
+//   - the runs named by checks, comparisons and plots exist, the tasks of
+//     checks are tracked, plot columns are CSV columns;
+//   - every mark of a window bound is start, end, or set by a step of each
+//     run the check applies to, and no window is impossible (from after to)
+//     where that is known before the run: see the README ("Windows").
+// Stores `stack` in config->stack_names. Throws std::runtime_error
+// "FILE:LINE: KEY: what is wrong; the known names".
+void ValidateScenario(const model::RobotDescription& robot, const StackNames& stack,
+                      ScenarioConfig* config);
 
 }  // namespace wbc::scenario

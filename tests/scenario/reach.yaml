@@ -20,9 +20,9 @@ tracked_tasks:
 runs:
   - name: reach
     steps:
-      - settle: {max_s: 0.3, min_s: 0.1, speed_tol: 0.01}
+      - settle: {max_s: 2.0, min_s: 0.1, speed_tol: 0.01}
       - move: {tasks: [left_wrist], offset: [0, 0, -0.03], duration_s: 0.2}
         mark: down
       - wait: 0.1
 checks:
-  - {name: hand_follows, metric: peak_abs_task_z_error, task: left_wrist, from: down, below: 0.01}
+  - {name: hand_follows, metric: peak_abs_task_error, task: left_wrist, axis: z, from: down, below: 0.01}

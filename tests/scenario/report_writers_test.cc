@@ -11,7 +11,15 @@
 
 #include <tinyxml2.h>
 
+#include <Eigen/Geometry>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
 #include "scenario/csv_writer.h"
+#include "scenario/plot_writer.h"
 #include "scenario/junit_writer.h"
 #include "scenario/scenario_report.h"
 #include "scenario/summary_writer.h"
@@ -41,7 +49,7 @@ ScenarioConfig TwoRunConfig() {
   c.checks.push_back(height);
   ComparisonConfig cmp;
   cmp.name = "strong_tracks_worse";
-  cmp.spec.metric = Metric::kPeakAbsTaskZError;
+  cmp.spec.metric = Metric::kPeakAbsTaskError;
   cmp.spec.task = "T";
   cmp.greater_run = "strong";
   cmp.lesser_run = "weak";
@@ -127,7 +135,7 @@ TEST_CASE("CSV: header and rows of equal width, values round-trip, NaN and missi
   std::string line;
   std::getline(in, line);
   const auto header = Split(line, ',');
-  CHECK(header == CsvColumns(r.joint_names, r.task_names, r.foot_frames, 3));
+  CHECK(header == CsvColumns(r.joint_names, r.task_names, r.foot_frames, r.constraint_names, 3));
   const int tau_a = IndexOf(header, "tau_A");
   const int z_ref = IndexOf(header, "T_z_ref");
   const int z_err = IndexOf(header, "T_z_err");
@@ -151,6 +159,249 @@ TEST_CASE("CSV: header and rows of equal width, values round-trip, NaN and missi
   CHECK(rows[2][static_cast<std::size_t>(level2)] == "2");
   CHECK(rows[0][static_cast<std::size_t>(level2)] == "");  // that tick had 2 levels
   CHECK(rows[4][static_cast<std::size_t>(ok)] == "");      // missing status
+}
+
+TEST_CASE("CSV: the status per joint and constraint, the full task pose and its errors") {
+  RunRecord r = test::MakeRecord("r", 3, 0.5);
+  r.constraint_names = {"joint_limits", "torque_limits"};
+  for (auto& s : r.samples) {
+    s.trajectory_rate = 0.25;
+    s.tau_predicted = {1.5, -2.5};
+    s.tau_limit_min = {-20, -50};
+    s.tau_limit_max = {20, 50};
+    s.tau_min = {-17, -42.5};
+    s.tau_max = {17, 42.5};
+    s.torque_row = {kRowLower, kRowFree};
+    s.torque_fault = {0, 3};
+    s.constraint_binding = {0, 4};
+    s.self_contacts = 2;
+    s.self_distance_m = -0.003;
+    TaskSample& t = s.tasks[0];
+    t.p_ref[0] = 0.3;
+    t.p_ref[1] = -0.1;
+    t.p[0] = 0.25;
+    t.p[1] = -0.1;
+    // Reference rotated by 0.2 rad about z from the measured identity.
+    t.quat_ref[0] = std::cos(0.1);
+    t.quat_ref[1] = t.quat_ref[2] = 0.0;
+    t.quat_ref[3] = std::sin(0.1);
+  }
+  r.samples[1].constraint_binding = {-1, 1};  // the status lacked joint_limits
+  r.samples[2].has_status = false;
+  std::ostringstream out;
+  WriteCsv(r, out);
+  std::stringstream in(out.str());
+  std::string line;
+  std::getline(in, line);
+  const auto header = Split(line, ',');
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) rows.push_back(Split(line, ','));
+  REQUIRE(rows.size() == 3);
+  for (const auto& row : rows) CHECK(row.size() == header.size());
+  auto cell = [&](int row, const std::string& column) {
+    const int i = IndexOf(header, column);
+    INFO(column);
+    REQUIRE(i >= 0);
+    return rows[static_cast<std::size_t>(row)][static_cast<std::size_t>(i)];
+  };
+  CHECK(cell(0, "tau_pred_A") == "1.5");
+  CHECK(cell(0, "tau_pred_B") == "-2.5");
+  CHECK(cell(0, "tau_lo_A") == "-17");
+  CHECK(cell(0, "tau_hi_B") == "42.5");
+  CHECK(cell(0, "row_A") == "2");
+  CHECK(cell(0, "row_B") == "1");
+  CHECK(cell(0, "fault_B") == "3");
+  CHECK(cell(0, "trajectory_rate") == "0.25");
+  CHECK(cell(0, "binding_joint_limits") == "0");
+  CHECK(cell(0, "binding_torque_limits") == "4");
+  CHECK(cell(1, "binding_joint_limits") == "");
+  CHECK(cell(0, "self_contacts") == "2");
+  CHECK(cell(0, "self_distance") == "-0.003");
+  // Position: x, y, z of reference, measured and error, and the norm.
+  CHECK(cell(0, "T_x_ref") == "0.3");
+  CHECK(cell(0, "T_x") == "0.25");
+  CHECK(std::stod(cell(0, "T_x_err")) == Approx(0.05));
+  CHECK(std::stod(cell(0, "T_y_err")) == Approx(0.0).margin(1e-12));
+  CHECK(std::stod(cell(1, "T_pos_err")) ==
+        Approx(std::hypot(0.05, r.samples[1].tasks[0].p_ref[2] - r.samples[1].tasks[0].p[2])));
+  CHECK(std::stod(cell(0, "T_qz_ref")) == Approx(std::sin(0.1)));
+  CHECK(cell(0, "T_qw") == "1");
+  CHECK(std::stod(cell(0, "T_rot_err")) == Approx(0.2));
+  // No status: every status column empty, the measured ones still there.
+  for (const char* c : {"status_ok", "trajectory_rate", "tau_pred_A", "row_B", "fault_A",
+                        "binding_torque_limits", "level1_status"})
+    CHECK(cell(2, c) == "");
+  CHECK(cell(2, "self_contacts") == "2");
+  CHECK(cell(2, "T_rot_err") != "");
+}
+
+TEST_CASE("task errors: position difference and rotation angle, NaN without a reference") {
+  TaskSample t;
+  CHECK(std::isnan(PositionError(t).x()));
+  CHECK(std::isnan(OrientationError(t)));
+  const Eigen::Quaterniond ref(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  const Eigen::Quaterniond meas(Eigen::AngleAxisd(-0.4, Eigen::Vector3d(0, 1, 0)));
+  const double wr[4] = {ref.w(), ref.x(), ref.y(), ref.z()};
+  const double wm[4] = {-meas.w(), -meas.x(), -meas.y(), -meas.z()};  // the same rotation
+  for (int k = 0; k < 4; ++k) {
+    t.quat_ref[k] = wr[k];
+    t.quat[k] = wm[k];
+  }
+  const double expected = Eigen::AngleAxisd(ref * meas.inverse()).angle();
+  CHECK(OrientationError(t) == Approx(expected));
+  CHECK(OrientationError(t) <= M_PI);
+  for (int k = 0; k < 4; ++k) t.quat[k] = wr[k];
+  CHECK(OrientationError(t) == Approx(0.0).margin(1e-7));
+  CHECK(std::string(TorqueRowName(kRowStatic)) == "STATIC");
+  CHECK(std::string(TorqueRowName(9)) == "?");
+}
+
+TEST_CASE("summary: each limited joint's peak, the rows binding there, the prediction error") {
+  ScenarioConfig config;
+  config.name = "demo";
+  config.runs.resize(1);
+  config.runs[0].name = "r";
+  RunRecord r = test::MakeRecord("r");  // A limited (8 N m), peak 10 N m at 0.5 s
+  r.samples[499].torque_row = {kRowLower, kRowStatic};  // the status before the peak
+  r.samples[500].torque_row = {kRowFree, kRowFree};
+  for (std::size_t k = 0; k < r.samples.size(); ++k)
+    r.samples[k].tau_predicted[0] += k % 2 ? 0.1 : -0.3;  // errors 0.1 and 0.3
+  r.samples[10].self_contacts = 1;
+  r.samples[10].self_distance_m = -0.002;
+  r.samples[20].torque_row[1] = kRowRelaxed;
+  r.samples[30].trajectory_rate = 0.5;
+  r.samples[40].fault = "torque: A predicted 9 N m outside [-8, 8]";
+  r.samples[41].fault = "torque: A predicted 8.5 N m outside [-8, 8]";  // the same kind
+  r.samples[41].torque_fault[0] = 1;
+  const ScenarioReport report = EvaluateScenario(config, {r});
+  REQUIRE(report.summaries.size() == 1);
+  const RunSummary& s = report.summaries[0];
+  CHECK(s.torques_are_limited);
+  REQUIRE(s.torques.size() == 1);  // B's limit is its URDF effort
+  const JointTorqueSummary& a = s.torques[0];
+  CHECK(a.joint == "A");
+  CHECK(a.peak_abs_tau == Approx(10.0));
+  CHECK(a.t_s == Approx(0.5));
+  CHECK(a.limit == 8.0);
+  CHECK(a.over_limit == Approx(1.25));
+  CHECK(a.bound_by == std::vector<std::string>{"A:LOWER", "B:STATIC"});
+  CHECK(a.prediction_max == Approx(0.3));
+  CHECK(a.prediction_median >= 0.1 - 1e-12);
+  CHECK(a.prediction_median <= 0.3 + 1e-12);
+  CHECK(a.prediction_ticks > 100);
+  CHECK(s.self_contact_ticks == 1);
+  CHECK(s.min_self_distance_m == Approx(-0.002));
+  CHECK(s.relaxed_row_ticks == 1);
+  CHECK(s.binding_ticks == 1);
+  CHECK(s.fault_ticks == 1);
+  CHECK(s.min_trajectory_rate == Approx(0.5));
+  CHECK(s.trajectory_slowed_ticks == 1);
+  REQUIRE(s.faults.size() == 1);
+  CHECK(s.faults[0].ticks == 2);
+  CHECK(s.faults[0].first_t_s == Approx(0.04));
+  CHECK(s.faults[0].last_t_s == Approx(0.041));
+  CHECK(FaultKind("torque: LKneeSag predicted -20.12 N m outside its limits [-20.00, 20.00]") ==
+        "torque: LKneeSag predicted -# N m outside its limits [-#, #]");
+  std::ostringstream text, json;
+  WriteSummaryText(report, text);
+  WriteSummaryJson(report, json);
+  CHECK_THAT(text.str(), Catch::Contains("  peak torques (limited joints):\n    A 10.00 N m at 0.500 s "
+                                         "(1.250 of 8 N m), bound by A:LOWER, B:STATIC; predicted "
+                                         "vs next measured at >= 0.8 of the limit: median "));
+  CHECK_THAT(text.str(), Catch::Contains("max 0.300 N m over "));
+  CHECK_THAT(text.str(), Catch::Contains("self-contact ticks 1 (least distance -0.0020 m, L/R), "
+                                         "relaxed-row ticks 1, torque-fault ticks 1, lowest "
+                                         "trajectory rate 0.500 (1 ticks slowed)"));
+  CHECK_THAT(text.str(), Catch::Contains("fault in 2 ticks from 0.040 to 0.041 s, first: torque: "
+                                         "A predicted 9 N m"));
+  CHECK_THAT(text.str(), Catch::Contains("self-contact ticks"));
+  CHECK_THAT(json.str(), Catch::Contains("\"torques\": [\n        {\"joint\": \"A\", "
+                                         "\"peak_abs_tau_nm\": 10, \"t_s\": 0.5, \"limit_nm\": 8, "
+                                         "\"over_limit\": 1.25, \"rows_known\": true, "
+                                         "\"bound_by\": [\"A:LOWER\", \"B:STATIC\"], "
+                                         "\"prediction_error_nm\": {\"near_limit\": 0.8, "));
+  CHECK_THAT(json.str(), Catch::Contains("\"self_contact_ticks\": 1"));
+  CHECK_THAT(json.str(), Catch::Contains("\"faults\": [{\"fault\": \"torque: A predicted 9 N m "
+                                         "outside [-8, 8]\", \"first_t_s\": 0.04, "
+                                         "\"last_t_s\": 0.041, \"ticks\": 2}]"));
+  // summary_joints, when given, are the joints summarised; no status
+  // before a peak leaves its rows unknown.
+  config.summary_joints = {"B"};
+  r.samples.back().has_status = false;
+  r.samples[r.samples.size() - 2].has_status = false;  // B peaks at the last tick
+  const ScenarioReport named = EvaluateScenario(config, {r});
+  REQUIRE(named.summaries[0].torques.size() == 1);
+  CHECK_FALSE(named.summaries[0].torques_are_limited);
+  CHECK(named.summaries[0].torques[0].joint == "B");
+  CHECK_FALSE(named.summaries[0].torques[0].rows_known);
+  std::ostringstream named_text;
+  WriteSummaryText(named, named_text);
+  CHECK_THAT(named_text.str(), Catch::Contains("peak torques (summary_joints):\n    B 5.00 N m at "
+                                               "1.000 s, rows unknown (no status before it)"));
+}
+
+TEST_CASE("gnuplot: columns as lines, steps or points, and a joint's binding ticks at its bound") {
+  PlotConfig plot;
+  plot.file = "knee.png";
+  plot.title = "knee";
+  plot.ylabel = "tau [N m]";
+  plot.solid = "a";
+  plot.dashed = "b";
+  PlotPanel panel;
+  panel.title = "(a) knee";
+  panel.columns = {{"tau_A", PlotStyle::kLines},
+                   {"tau_lo_A", PlotStyle::kSteps},
+                   {"tau_hi_A", PlotStyle::kSteps},
+                   {"tau_pred_A", PlotStyle::kPoints}};
+  panel.binding = {"A", "B"};
+  plot.panels = {panel};
+  RunRecord r = test::MakeRecord("a", 101, 0.01);
+  for (int k = 40; k < 60; ++k) r.samples[k].torque_row[0] = k < 50 ? kRowUpper : kRowLower;
+  r.samples[45].has_status = false;
+  const auto columns = CsvColumns(r.joint_names, r.task_names, r.foot_frames, r.constraint_names, 0);
+  auto col = [&](const std::string& name) { return std::to_string(IndexOf(columns, name) + 1); };
+  std::ostringstream gp;
+  WriteGnuplotScript(plot, columns, gp);
+  const std::string text = gp.str();
+  CHECK_THAT(text, Catch::Contains("'a.csv' using 1:" + col("tau_A") +
+                                   " every ::1 with lines lc 1 lw 2 dt 1 title 'A (a)'"));
+  CHECK_THAT(text, Catch::Contains("'b.csv' using 1:" + col("tau_A") +
+                                   " every ::1 with lines lc 1 lw 2 dt 2 title 'A (b)'"));
+  CHECK_THAT(text, Catch::Contains("'a.csv' using 1:" + col("tau_lo_A") +
+                                   " every ::1 with steps lc 2 lw 1 dt 1 title 'lo_A (a)'"));
+  CHECK_THAT(text, Catch::Contains("'b.csv' using 1:" + col("tau_pred_A") +
+                                   " every ::1 with points lc 4 pt 6 ps 0.6 title 'pred_A (b)'"));
+  const std::string row = col("row_A");
+  const std::string binding_a =
+      "'a.csv' using 1:((valid(" + row + ") && column(" + row + ") == 2) ? column(" +
+      col("tau_lo_A") + ") : ((valid(" + row + ") && column(" + row + ") == 3) ? column(" +
+      col("tau_hi_A") + ") : NaN)) every ::1 with points lc 1 pt 9 ps 0.8 title 'A row binds (a)'";
+  CHECK_THAT(text, Catch::Contains(binding_a));
+  // B has no tau_B column in the panel: the next colour.
+  CHECK_THAT(text, Catch::Contains("with points lc 6 pt 8 ps 0.8 title 'B row binds (b)'"));
+  CHECK(text.find("unset multiplot") != std::string::npos);
+  // gnuplot draws it, binding series that never bind (b, B) included.
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
+    WARN("gnuplot not installed: the script is not drawn");
+    return;
+  }
+  const std::string dir = std::string(WBC_BINARY_DIR) + "/report-writers-test-plot";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream a(dir + "/a.csv");
+    WriteCsv(r, a);
+    std::ofstream b(dir + "/b.csv");
+    WriteCsv(test::MakeRecord("b", 101, 0.01), b);
+  }
+  ScenarioConfig config;
+  config.plots = {plot};
+  CHECK(DrawPlots(config, columns, dir).empty());
+  CHECK(std::filesystem::file_size(dir + "/knee.png") > 1000);
+  std::ifstream log(dir + "/knee.gnuplot.log");
+  const std::string warnings((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  INFO(warnings);
+  CHECK(warnings.find("rror") == std::string::npos);
 }
 
 TEST_CASE("summary: per-run numbers and JSON") {
