@@ -15,7 +15,7 @@ add_library(wbc_scenario STATIC
   child_process.cc
   scenario_runner.cc
 )
-target_link_libraries(wbc_scenario PUBLIC wbc_model wbc_lcmtypes yaml-cpp Eigen3::Eigen)
+target_link_libraries(wbc_scenario PUBLIC wbc_model wbc_lcmtypes wbc_stack_file yaml-cpp Eigen3::Eigen)
 
 add_executable(wbc-scenario wbc_scenario_main.cc)
 target_link_libraries(wbc-scenario PRIVATE wbc_scenario)

@@ -690,10 +690,11 @@ ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& fi
   if (!runs.IsSequence() || runs.size() == 0) runs.Fail("expected a list of runs");
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const Node r = runs.At(i);
-    r.AllowKeys({"name", "steps"});
+    r.AllowKeys({"name", "stack", "steps"});
     RunConfig run;
     run.key = r.key();
     run.name = r.Get("name").String();
+    if (r.Has("stack")) run.stack = Resolve(dir, r.Get("stack").String());
     if (!ValidName(run.name)) r.Get("name").Fail("expected letters, digits, '_' or '-'");
     for (const auto& other : c.runs)
       if (other.name == run.name) r.Get("name").Fail("two runs named '" + run.name + "'");
@@ -1000,11 +1001,39 @@ void ValidateSteps(const model::RobotDescription& robot, const StackNames& stack
   }
 }
 
+// A run's own stack must name what the scenario's does: the steps, checks
+// and CSV columns are checked against the scenario's.
+void CheckRunStack(const ScenarioConfig& c, const StackNames& stack, const RunConfig& run) {
+  if (run.stack.empty()) return;
+  const std::string key = run.key + ".stack";
+  if (c.attach)
+    FailAt(c, key, "a run's own stack needs its own wbcd, but the scenario attaches to a "
+                   "running one (attach: true)");
+  StackNames own;
+  try {
+    own = LoadStackNames(run.stack);
+  } catch (const std::exception& e) {
+    FailAt(c, key, e.what());
+  }
+  if (own.tasks != stack.tasks || own.constraints != stack.constraints ||
+      own.types != stack.types || own.distal_link != stack.distal_link ||
+      own.base_link != stack.base_link)
+    FailAt(c, key,
+           run.stack + " does not name the same tasks and constraints (types, frames) as " +
+               stack.file + "; a run's stack may change settings only (" + StackLists(own) +
+               ")");
+}
+
 }  // namespace
+
+const std::string& RunStack(const ScenarioConfig& config, const RunConfig& run) {
+  return run.stack.empty() ? config.stack : run.stack;
+}
 
 void ValidateScenario(const model::RobotDescription& robot, const StackNames& stack,
                       ScenarioConfig* c) {
   c->stack_names = stack;
+  for (const auto& run : c->runs) CheckRunStack(*c, stack, run);
   for (std::size_t i = 0; i < c->foot_frames.size(); ++i)
     CheckFrame(robot, *c, "foot_frames[" + std::to_string(i) + "]", c->foot_frames[i]);
   for (std::size_t i = 0; i < c->tracked_tasks.size(); ++i) {

@@ -179,6 +179,10 @@ struct ComparisonConfig {
 struct RunConfig {
   std::string name;  // [A-Za-z0-9_-]+, used in file names
   std::string key;
+  // The run's own stack file for wbcd (absolute), "" for the scenario's: a
+  // variant that changes settings (sigma, a back-end) but names the same
+  // tasks and constraints, so the steps, checks and columns hold for it.
+  std::string stack;
   std::vector<Step> steps;
 };
 
@@ -253,6 +257,9 @@ struct ScenarioConfig {
 // or of its nearest enclosing key that has one ("FILE: KEY" without).
 std::string Where(const ScenarioConfig& config, const std::string& key);
 
+// The stack file wbcd runs with in `run`: its own or the scenario's.
+const std::string& RunStack(const ScenarioConfig& config, const RunConfig& run);
+
 // The steps a run plays: config.setup + run.steps + config.motion.
 std::vector<Step> RunSteps(const ScenarioConfig& config, const RunConfig& run);
 
@@ -279,6 +286,8 @@ ScenarioConfig LoadScenarioFile(const std::string& path);
 //     constraint;
 //   - the runs named by checks, comparisons and plots exist, the tasks of
 //     checks are tracked, plot columns are CSV columns;
+//   - a run's own stack names the same tasks and constraints (with their
+//     types and frames) as `stack`, and no run has one when config->attach;
 //   - every mark of a window bound is start, end, or set by a step of each
 //     run the check applies to, and no window is impossible (from after to)
 //     where that is known before the run: see the README ("Windows").

@@ -387,7 +387,7 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
   const bool attach = options.attach || config.attach;
   if (!attach) {
     try {
-      std::vector<std::string> dargs{options.daemon_bin, "--config", config.stack, "--lcm-url",
+      std::vector<std::string> dargs{options.daemon_bin, "--config", RunStack(config, run), "--lcm-url",
                                      options.lcm_url, "--channel-prefix", config.channel_prefix};
       if (config.daemon_rate_hz > 0) {
         dargs.push_back("--rate");

@@ -1,10 +1,11 @@
 #include "scenario/stack_names.h"
 
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include <yaml-cpp/yaml.h>
+
+#include "controllers/config/stack_file.h"
 
 namespace wbc::scenario {
 namespace {
@@ -61,10 +62,9 @@ std::vector<std::string> StackNames::ConstraintsOfType(const std::string& type) 
 StackNames ParseStackNames(const std::string& yaml_text, const std::string& file) {
   YAML::Node root;
   try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(file + ":" + std::to_string(e.mark.line + 1) +
-                             ": not valid YAML: " + e.msg);
+    root = controllers::ResolveStackYaml(yaml_text, file);
+  } catch (const controllers::StackConfigError& e) {
+    throw std::runtime_error(e.what());
   }
   if (!root.IsMap()) Fail(file, root, "(top level)", "expected a stack file (a map with `stack`)");
   StackNames names;
@@ -107,13 +107,14 @@ StackNames ParseStackNames(const std::string& yaml_text, const std::string& file
 }
 
 StackNames LoadStackNames(const std::string& path) {
-  std::ifstream in(path);
-  if (!in)
+  std::string text;
+  try {
+    text = controllers::ReadStackText(path);
+  } catch (const controllers::StackConfigError&) {
     throw std::runtime_error(path + ": cannot read the stack file (the scenario's `stack`, or "
                              "--stack); check the path");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseStackNames(text.str(), path);
+  }
+  return ParseStackNames(text, path);
 }
 
 }  // namespace wbc::scenario

@@ -2,7 +2,8 @@
 // The names a scenario may refer to in the daemon's stack file: its tasks
 // and constraints with their types, and the frames of its Cartesian tasks.
 // Read from the stack file's YAML alone (the format of
-// controllers/config/stack_loader.h): the runner drives wbcd as a black box
+// controllers/config/stack_loader.h, its `extends:` chain resolved by
+// controllers/config/stack_file.h): the runner drives wbcd as a black box
 // over LCM and links none of the controller, so it does not build the stack;
 // wbcd still validates the whole file when it starts.
 //

@@ -43,7 +43,8 @@ options:
   --attach           do not start processes; use a running sim and daemon
   --runs A,B         run only these runs of the file (checks of others fail)
   --stack FILE       the daemon's stack file instead of the scenario's `stack`
-                     (e.g. controllers/config/coman_squat_ipopt.yaml)
+                     (e.g. controllers/config/coman_squat_ipopt.yaml); a run
+                     with its own `stack` keeps it
 )";
 
 std::string ExeDirectory() {
@@ -128,6 +129,7 @@ int main(int argc, char** argv) {
   std::unique_ptr<wbc::model::RobotModel> robot;
   try {
     config = LoadScenarioFile(file);
+    config.attach = config.attach || options.attach;
     if (!stack_override.empty()) {
       if (!std::filesystem::exists(stack_override))
         throw std::runtime_error("--stack: " + stack_override + " does not exist");

@@ -1,3 +1,8 @@
+# wbc_stack_file: a stack file's YAML with its extends chain resolved (also
+# read by the scenario runner, which links no controller code).
+add_library(wbc_stack_file stack_file.cc)
+target_link_libraries(wbc_stack_file PUBLIC yaml-cpp)
+
 # wbc_config: YAML stack files (CartesI/O style) -> a ready Stack.
 add_library(wbc_config stack_loader.cc)
-target_link_libraries(wbc_config PUBLIC wbc_tasks wbc_constraints wbc_stack PRIVATE yaml-cpp)
+target_link_libraries(wbc_config PUBLIC wbc_tasks wbc_constraints wbc_stack wbc_stack_file)

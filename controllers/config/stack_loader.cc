@@ -1,8 +1,9 @@
 #include "controllers/config/stack_loader.h"
 
+#include "controllers/config/stack_file.h"
+
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -732,74 +733,17 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
 
 }  // namespace
 
-namespace {
-
-YAML::Node ParseYaml(const std::string& yaml, const std::string& source) {
-  try {
-    return YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw StackConfigError(source + ": not a valid YAML file: " + e.msg + " (line " +
-                           std::to_string(e.mark.line + 1) + ")");
-  }
-}
-
-std::string ReadFile(const std::string& path, const std::string& for_whom) {
-  std::ifstream file(path);
-  if (!file) throw StackConfigError(for_whom + "cannot open the stack file " + path);
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
-// `over` laid over `base`: a map key of `over` replaces the base's, except
-// that two maps merge key by key; lists and scalars are replaced whole.
-YAML::Node Merge(const YAML::Node& base, const YAML::Node& over) {
-  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
-  YAML::Node out = YAML::Clone(base);
-  for (const auto& kv : over) {
-    const std::string key = kv.first.Scalar();
-    out[key] = out[key].IsDefined() ? Merge(out[key], kv.second) : YAML::Clone(kv.second);
-  }
-  return out;
-}
-
-// The stack description of `root` with its `extends:` chain resolved
-// (relative paths against `source`'s folder). The base is checked as a stack
-// on its own first, so its own errors name its file. `chain` detects cycles.
-YAML::Node ResolveExtends(YAML::Node root, const std::string& source, const model::RobotModel& robot,
-                          std::vector<std::string>& chain) {
-  if (!root.IsMap() || !root["extends"].IsDefined()) return root;
-  const YAML::Node n = root["extends"];
-  const std::string at = source + ": extends (line " + std::to_string(n.Mark().line + 1) + "): ";
-  if (!n.IsScalar()) throw StackConfigError(at + "expected the path of the stack file it extends");
-  std::string path = n.Scalar();
-  const auto slash = source.find_last_of('/');
-  if (!path.empty() && path[0] != '/' && slash != std::string::npos) {
-    path = source.substr(0, slash + 1) + path;
-  }
-  if (std::find(chain.begin(), chain.end(), path) != chain.end()) {
-    throw StackConfigError(at + "'" + path + "' extends itself through " + Join(chain));
-  }
-  chain.push_back(path);
-  const std::string text = ReadFile(path, at);
-  YAML::Node base = ResolveExtends(ParseYaml(text, path), path, robot, chain);
-  try {
-    Build(base, path, robot);
-  } catch (const YAML::Exception& e) {
-    throw StackConfigError(path + ": " + e.msg);
-  }
-  YAML::Node own = YAML::Clone(root);
-  own.remove("extends");
-  return Merge(base, own);
-}
-
-}  // namespace
-
 LoadedStack LoadStackFromString(const std::string& yaml, const std::string& source,
                                 const model::RobotModel& robot) {
-  std::vector<std::string> chain{source};
-  const YAML::Node root = ResolveExtends(ParseYaml(yaml, source), source, robot, chain);
   try {
+    const YAML::Node root = ResolveStackYaml(
+        yaml, source, [&](const YAML::Node& base, const std::string& path) {
+          try {
+            Build(base, path, robot);
+          } catch (const YAML::Exception& e) {
+            throw StackConfigError(path + ": " + e.msg);
+          }
+        });
     return Build(root, source, robot);
   } catch (const YAML::Exception& e) {
     // Anything yaml-cpp itself rejects while reading (should not happen).
@@ -808,7 +752,7 @@ LoadedStack LoadStackFromString(const std::string& yaml, const std::string& sour
 }
 
 LoadedStack LoadStack(const std::string& path, const model::RobotModel& robot) {
-  return LoadStackFromString(ReadFile(path, ""), path, robot);
+  return LoadStackFromString(ReadStackText(path), path, robot);
 }
 
 }  // namespace wbc::controllers

@@ -94,17 +94,13 @@
 #include <string>
 #include <vector>
 
+#include "controllers/config/stack_file.h"
 #include "controllers/control_context.h"
 #include "controllers/stack/stack.h"
 #include "model/robot_model.h"
 #include "model/servo_model.h"
 
 namespace wbc::controllers {
-
-class StackConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Whether the daemon integrates its own command (the paper, eq. 10:
 // q_d += qd* dT; the model is evaluated at (q_d, last qd*), the measured

@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "model/robot_description.h"
@@ -280,6 +282,53 @@ TEST_CASE("the stack file's names: tasks, constraints, types and Cartesian frame
                     Catch::Contains("s.yaml:1: stack: expected a list of levels"));
   CHECK_THROWS_WITH(LoadStackNames("/nonexistent/stack.yaml"),
                     Catch::Contains("/nonexistent/stack.yaml: cannot read the stack file"));
+}
+
+TEST_CASE("a stack file that extends another has the names of the merged file") {
+  const StackNames ipopt = LoadStackNames(Src("controllers/config/coman_squat_ipopt.yaml"));
+  CHECK(ipopt.tasks == Squat().tasks);
+  CHECK(ipopt.constraints == Squat().constraints);
+  CHECK(ipopt.types == Squat().types);
+  CHECK_THROWS_WITH(ParseStackNames("extends: /nonexistent/base.yaml\n", "s.yaml"),
+                    Catch::Contains("cannot open the stack file /nonexistent/base.yaml"));
+}
+
+TEST_CASE("a run's own stack: the same names as the scenario's, never in attach mode") {
+  auto scenario = [](const std::string& run_stack, const std::string& extra = "") {
+    return "name: t\nstack: s.yaml\nmodel: {urdf: a, mjcf: b}\n" + extra +
+           "runs:\n  - name: r\n    stack: " + run_stack + "\n    steps: [{wait: 1}]\n";
+  };
+  const std::string dir = Src("controllers/config/");
+  SECTION("a variant with the same names is accepted and started") {
+    ScenarioConfig c = ParseScenario(scenario("coman_squat_sigma1.yaml"), dir + "f.yaml");
+    ValidateScenario(Coman(), Squat(), &c);
+    CHECK(RunStack(c, c.runs[0]) == dir + "coman_squat_sigma1.yaml");
+  }
+  SECTION("a stack with other names is refused with the run's line") {
+    const std::string other = std::filesystem::temp_directory_path() / "wbc_other_stack.yaml";
+    std::ofstream(other) << "stack: [[left_wrist]]\n"
+                            "left_wrist: {type: Cartesian, distal_link: l_wrist}\n";
+    ScenarioConfig c = ParseScenario(scenario(other), dir + "f.yaml");
+    const std::string e = ErrorOf([&] { ValidateScenario(Coman(), Squat(), &c); });
+    std::filesystem::remove(other);
+    CHECK_THAT(e, Catch::StartsWith(dir + "f.yaml:6: runs[0].stack: "));
+    CHECK_THAT(e, Catch::Contains("does not name the same tasks and constraints"));
+  }
+  SECTION("attach mode shares one daemon") {
+    ScenarioConfig c =
+        ParseScenario(scenario("coman_squat_sigma1.yaml", "attach: true\n"), dir + "f.yaml");
+    CHECK_THAT(ErrorOf([&] { ValidateScenario(Coman(), Squat(), &c); }),
+               Catch::Contains("runs[0].stack: a run's own stack needs its own wbcd"));
+  }
+  SECTION("a missing file") {
+    ScenarioConfig c = ParseScenario(scenario("nonexistent.yaml"), dir + "f.yaml");
+    CHECK_THAT(ErrorOf([&] { ValidateScenario(Coman(), Squat(), &c); }),
+               Catch::Contains("runs[0].stack: " + dir + "nonexistent.yaml: cannot read"));
+  }
+  SECTION("runs without one use the scenario's") {
+    ScenarioConfig c = ParseScenario(Minimal(), "f.yaml");
+    CHECK(RunStack(c, c.runs[0]) == c.stack);
+  }
 }
 
 TEST_CASE("tasks and constraints unknown to the stack file are refused with file, line and names") {
