@@ -12,6 +12,7 @@
 #include <mujoco/mujoco.h>
 
 #include "model/robot_model.h"
+#include "model/servo_model.h"
 
 namespace {
 
@@ -67,8 +68,9 @@ int main(int argc, char** argv) {
                 home[2], com.x(), com.y(), com.z(), eig.eigenvalues().minCoeff(),
                 eig.eigenvalues().maxCoeff());
 
-    // Stand: PD to home, kp 20 and kd 0.2 per Nm of effort (COMAN's XBot
-    // gains, 1000 / 10 on the 50 Nm joints), clamped at the limit.
+    // Stand: PD to home with the default servo gains (model/servo_model.h),
+    // clamped at the limit.
+    const wbc::model::ServoModel gains = wbc::model::DefaultServoModel(robot);
     const mjModel* m = robot.mj_model();
     mjData* data = mj_makeData(m);
     mj_resetDataKeyframe(m, data, mj_name2id(m, mjOBJ_KEY, "home"));
@@ -81,7 +83,10 @@ int main(int argc, char** argv) {
         const int jnt = m->actuator_trnid[2 * a];
         const int qa = m->jnt_qposadr[jnt], va = m->jnt_dofadr[jnt];
         const double effort = m->actuator_ctrlrange[2 * a + 1];
-        const double tau = 20.0 * effort * (home[qa] - data->qpos[qa]) - 0.2 * effort * data->qvel[va];
+        int j = 0;
+        while (j < robot.num_joints() && robot.qpos_address(j) != qa) ++j;
+        if (j == robot.num_joints()) continue;  // an actuator on no URDF joint
+        const double tau = gains.kp[j] * (home[qa] - data->qpos[qa]) - gains.kd[j] * data->qvel[va];
         data->ctrl[a] = std::clamp(tau, -effort, effort);
         if (s > steps / 2) peak_tau = std::max(peak_tau, std::abs(data->actuator_force[a]));
       }

@@ -10,7 +10,7 @@ ServoModel DefaultServoModel(const RobotModel& robot) {
   for (int j = 0; j < n; ++j) {
     const double effort = robot.description().joints[j].limits.effort;
     servo.kp[j] = 20.0 * effort;
-    servo.kd[j] = 0.2 * effort;
+    servo.kd[j] = 0.02 * effort;
   }
   return servo;
 }

@@ -23,10 +23,15 @@ struct ServoModel {
   int substeps = 2;    // servo updates per control period, >= 1
 };
 
-// kp = 20 N m/rad and kd = 0.2 N m s/rad per N m of the joint's URDF effort
-// limit (1000 / 10 on COMAN's 50 N m joints, its XBot gains; 100 / 1 on
-// its 5 N m forearm and wrist joints), 2 substeps (wbc-sim's default: a
-// 2 kHz servo at a 1 kHz control rate).
+// kp = 20 N m/rad and kd = 0.02 N m s/rad per N m of the joint's URDF
+// effort limit (1000 / 1 on COMAN's 50 N m joints, its XBot gains; 100 /
+// 0.1 on its 5 N m forearm and wrist joints), 2 substeps (wbc-sim's
+// default: a 2 kHz servo at a 1 kHz control rate). A servo updated every h
+// s damps explicitly, and is unstable on a joint whose inertia is below
+// kd h / 2: kd 10 (0.2 per N m) went unstable at 2 kHz on COMAN's shoulder
+// yaw with the arm stretched (its inertia about the arm's axis about
+// 0.002 kg m^2), a 1 kHz oscillation growing until the joint saturated.
+// The joints' own damping (the MJCF's) does the rest.
 ServoModel DefaultServoModel(const RobotModel& robot);
 
 }  // namespace wbc::model

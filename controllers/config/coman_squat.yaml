@@ -28,8 +28,8 @@ constraints: [joint_limits, velocity_limits, self_collision, torque_limits]
 # The servo gains sent with every command. The leg pitch joints carry the
 # squat: kp 2000 / kd 20 (wbc-sim runs its servos at 2 kHz; measured on the
 # squat at 4 kHz, kd 15-25 keep the constrained legs within 19.5-19.9 N m,
-# kd 40 let them reach 21 N m). The other joints keep the defaults, 20 / 0.2 per N m
-# of effort (1000 / 10 on the 50 N m joints, XBot's gains).
+# kd 40 let them reach 21 N m). The other joints keep the defaults, 20 / 0.02
+# per N m of effort (1000 / 1 on the 50 N m joints, XBot's gains).
 command_gains:
   LHipSag: {kp: 2000, kd: 20}
   RHipSag: {kp: 2000, kd: 20}

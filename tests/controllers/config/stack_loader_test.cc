@@ -114,7 +114,7 @@ TEST_CASE("the servo gains are the defaults with command_gains applied in order,
   CHECK(loaded.servo.kp[d.JointIndex("RKneeSag")] == 500.0);  // the group
   CHECK(loaded.servo.kd[d.JointIndex("RAnkSag")] == 5.0);
   CHECK(loaded.servo.kp[d.JointIndex("LElbj")] == 1000.0);     // the default, 20 per N m
-  CHECK(loaded.servo.kd[d.JointIndex("LWrj1")] == 1.0);        // 0.2 per N m of its 5 N m
+  CHECK(loaded.servo.kd[d.JointIndex("LWrj1")] == Approx(0.1));  // 0.02 per N m of its 5 N m
   CHECK(loaded.servo.substeps == 4);
   CHECK_THROWS_WITH(LoadStackFromString(base + "servo_rate_hz: 1500\n", "rate.yaml", *robot),
                     Catch::Contains("servo_rate_hz: expected a whole multiple of the control rate"));
