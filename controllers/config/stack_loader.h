@@ -73,7 +73,7 @@
 //                              alpha (0, 1] (1); dynamics only: horizon > 0 s
 //                              (control_dt), velocity_alpha (0, 1] (1)
 //   trajectory_governor (optional): {enabled: bool (true), slow_down_s > 0
-//     (0.05), speed_up_s > 0 (0.2)}: see TrajectoryGovernor.
+//     (0.05), speed_up_s > 0 (0.5)}: see TrajectoryGovernor.
 //   command_gains (optional): {joint or SRDF group: {kp: N m/rad >= 0,
 //     kd: N m s/rad >= 0}}, in order, later entries winning: the joint servo
 //     gains sent with every command (absent: model::DefaultServoModel's).
@@ -113,10 +113,15 @@ const char* ToString(KinematicState state);
 // to 1 over speed_up_s once no row binds. A motion faster than the torque
 // limits allow is stretched in time instead of being pushed against them
 // (with a one-tick constraint and fast task gains the latter limit-cycles).
+// The climb is slower than the fall: a standing humanoid rocks fore and aft
+// on its ankles (COMAN: 2.4 Hz, 0.42 s a period, lightly damped), and a
+// trajectory that resumes its speed within less than a period kicks that
+// mode (the squat resuming over 0.2 s rocked the robot onto its toes, the
+// hips reaching 18 N m against 17 allowed; over 0.5 s they stay at 14).
 struct TrajectoryGovernor {
   bool enabled = true;
   double slow_down_s = 0.05;  // s, > 0
-  double speed_up_s = 0.2;    // s, > 0
+  double speed_up_s = 0.5;    // s, > 0
 };
 
 // Servo gains for a joint or an SRDF group (command_gains).
