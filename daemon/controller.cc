@@ -167,7 +167,7 @@ void Controller::Tick(const MeasuredState& state, wbc::joint_command_t& command,
   robot_->Update(q_model_, open_loop ? v_d_ : state.v);
   int wrenches_found = 0;
   if (torque_limits_ != nullptr) {
-    torque_limits_->SetMeasuredJointState(state.q, state.v);
+    torque_limits_->SetMeasuredJointState(state.q, state.v, state.tau, t);
     for (const MeasuredWrench& w : state.wrenches) {
       const int c = torque_limits_->ContactIndex(w.frame);
       if (c < 0) continue;
@@ -214,6 +214,7 @@ void Controller::Tick(const MeasuredState& state, wbc::joint_command_t& command,
     FillHold(state, command);
     v_d_.setZero();
   }
+  NoteSentReference(command);
 
   status.utime = state.utime;
   status.seq = command.seq;
@@ -342,6 +343,13 @@ void Controller::FillConstraintStatus(const controllers::StackResult& result,
     status.constraint_enabled[k] = c.active();
     status.constraint_binding[k] = c.active() ? CountBinding(c, result.x) : 0;
   }
+}
+
+void Controller::NoteSentReference(const wbc::joint_command_t& command) {
+  if (torque_limits_ == nullptr) return;
+  const int n = robot_->num_joints();
+  torque_limits_->SetSentReference(Eigen::Map<const Eigen::VectorXd>(command.q_ref.data(), n),
+                                   Eigen::Map<const Eigen::VectorXd>(command.qd_ref.data(), n));
 }
 
 void Controller::FillHold(const MeasuredState& state, wbc::joint_command_t& command) const {

@@ -90,6 +90,9 @@ class Controller {
                             wbc::controller_status_t& status) const;
   // tau(x) from the torque constraint's model.
   void PredictTorques();
+  // Tells the torque constraint what the servos were sent (its servo
+  // prediction reads the next reported torque against it).
+  void NoteSentReference(const wbc::joint_command_t& command);
 
   std::unique_ptr<model::RobotModel> robot_;
   controllers::LoadedStack stack_;

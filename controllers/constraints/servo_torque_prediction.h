@@ -15,14 +15,29 @@
 //   tau_0 = kp (q_ref - q) + kd (qd_ref - qd)
 //   qd_{i+1} = qd_i + h a,  q_{i+1} = q_i + h qd_{i+1}
 //   tau_{i+1} = tau_i - kp h qd_{i+1} - kd h a              (i < substeps - 1)
-// with a = (qd - qd_prev) / dT, the joint's measured acceleration over the
-// last period, standing for its acceleration within the next. (The model's
-// response of the accelerations to the change of torque, with the feet held
-// still, was measured to move the squat's predictions by less than 0.05 N m,
-// and cost 12 us a tick. The model's own acceleration is no substitute: it
-// is evaluated at the reference, not where the servo's error puts the robot,
-// and would be off by the gravity of that error, 1 N m on a waving arm's
-// shoulder.)
+// with a the joint's acceleration over the substeps before the last. The
+// servo's own substeps make it alternate: a stiff servo on a light joint
+// accelerates it in the first substep and brakes it in the last (the
+// squat's knee at the bottom: +47 and -42 rad/s^2 around a mean of 2.6,
+// which would put the reported torque 0.47 N m off a prediction at the
+// mean). The reported torque shows it: it is tau_{S-1} of the period that
+// just ended, whose reference (SetSentReference) and start state are
+// known, so a is what makes the recursion above reproduce it,
+//   a = (kp (q_ref' - q' - n h qd') + kd (qd_ref' - qd') - tau_meas)
+//       / (kp h^2 n (n + 1) / 2 + kd n h),        n = substeps - 1,
+// (primes: the last period), taken to repeat in the next period. Without
+// that (a single substep, a clamped or unservoed joint, no measured torque)
+// a is the measured mean acceleration (qd - qd') / dT; and without a last
+// state one period before (the first state, or after a gap of more than
+// 1.5 dT: the servos held something else meanwhile) a is 0.
+// The inference absorbs whatever else makes the last torque differ from
+// the model (the mean acceleration's change, friction a torque sensor
+// sees), one period late. (The model's response of the accelerations to
+// the change of torque, with the feet held still, moved the squat's
+// predictions by less than 0.05 N m and cost 12 us a tick; the model's own
+// acceleration is evaluated at the reference, not where the servo's error
+// puts the robot, and would be off by the gravity of that error, 1 N m on a
+// waving arm's shoulder.)
 //
 // The last tau is affine in x: joint by joint,
 //   tau_j(x) = slope_j x_{dof j} + offset_j,
@@ -50,13 +65,23 @@ class ServoTorquePrediction {
   // long, a gain is negative or substeps < 1.
   ServoTorquePrediction(const model::RobotModel& robot, model::ServoModel servo);
 
-  // For the model's state (robot's last Update) and the measured joint
-  // state q_meas (nq), v_meas (nv). No allocation.
+  // The measured joint state the servos act from: q (nq), v (nv), the
+  // torque the state reports (num_joints; empty when there is none), and
+  // the time it was measured (s, any origin).
+  struct Measured {
+    Eigen::Ref<const Eigen::VectorXd> q, v, tau;
+    double t_s;
+  };
+  // For the model's state (robot's last Update) and the measured state.
+  // No allocation.
   void Update(const model::RobotModel& robot, const ControlContext& context,
-              const Eigen::Ref<const Eigen::VectorXd>& q_meas,
-              const Eigen::Ref<const Eigen::VectorXd>& v_meas);
-  // Forgets the last measured velocity (a new state stream).
-  void Reset() { has_previous_ = false; }
+              const Measured& measured);
+  // The reference the servos were sent after the last Update, with the
+  // gains of the servo model (num_joints, URDF order). No allocation.
+  void SetSentReference(const Eigen::Ref<const Eigen::VectorXd>& q_ref,
+                        const Eigen::Ref<const Eigen::VectorXd>& qd_ref);
+  // Forgets the last state and reference (a new state stream).
+  void Reset() { has_previous_ = has_sent_ = false; }
 
   const model::ServoModel& servo() const { return servo_; }
   const Eigen::VectorXd& slope() const { return slope_; }    // (num_joints) N m per unit of x
@@ -69,8 +94,11 @@ class ServoTorquePrediction {
   std::vector<int> dof_, qpos_;
   Eigen::VectorXd effort_;                  // (num_joints) N m
   Eigen::VectorXd slope_, offset_;          // (num_joints)
-  Eigen::VectorXd qd_previous_;             // (num_joints) the last measured velocity
-  bool has_previous_ = false;
+  // The last measured state (num_joints) and the reference sent after it.
+  Eigen::VectorXd q_previous_, qd_previous_;
+  Eigen::VectorXd q_ref_sent_, qd_ref_sent_;
+  double t_previous_s_ = 0.0;
+  bool has_previous_ = false, has_sent_ = false;
 
 };
 

@@ -32,12 +32,6 @@ std::string JoinKeys(const std::vector<std::string>& names) {
   return out;
 }
 
-std::vector<int> FrameIndices(const model::RobotModel& robot, const std::vector<std::string>& names) {
-  std::vector<int> frames;
-  for (const auto& name : names) frames.push_back(robot.FrameIndex(name));
-  return frames;
-}
-
 model::ServoModel ServoOrDefault(const model::ServoModel& servo, const model::RobotModel& robot) {
   if (servo.kp.size() > 0) return servo;
   model::ServoModel out = model::DefaultServoModel(robot);
@@ -115,6 +109,7 @@ TorqueLimits::TorqueLimits(std::string name, Config config, const model::RobotMo
   w_static_.assign(wrenches_.size(), model::Vector6d::Zero());
   q_meas_ = Eigen::VectorXd::Zero(robot.nq());
   v_meas_ = Eigen::VectorXd::Zero(nv);
+  tau_meas_ = Eigen::VectorXd::Zero(robot.num_joints());
   const int torque_rows = cfg_.prediction == TorquePrediction::kDynamics ? n : 0;
   const int static_rows = cfg_.static_gain > 0.0 ? n : 0;
   static_row0_ = torque_rows;
@@ -141,10 +136,19 @@ void TorqueLimits::SetMeasuredWrench(const std::string& frame, const Eigen::Vect
 }
 
 void TorqueLimits::SetMeasuredJointState(const Eigen::Ref<const Eigen::VectorXd>& q,
-                                         const Eigen::Ref<const Eigen::VectorXd>& v) {
+                                         const Eigen::Ref<const Eigen::VectorXd>& v,
+                                         const Eigen::Ref<const Eigen::VectorXd>& tau,
+                                         double t_s) {
   q_meas_ = q;
   v_meas_ = v;
+  tau_meas_ = tau;
+  t_meas_s_ = t_s;
   has_measured_state_ = true;
+}
+
+void TorqueLimits::SetSentReference(const Eigen::Ref<const Eigen::VectorXd>& q_ref,
+                                    const Eigen::Ref<const Eigen::VectorXd>& qd_ref) {
+  servo_.SetSentReference(q_ref, qd_ref);
 }
 
 void TorqueLimits::ResetFilter() {
@@ -200,9 +204,11 @@ void TorqueLimits::Update(const model::RobotModel& robot, const ControlContext& 
   UpdateRelaxation();
   if (cfg_.prediction == TorquePrediction::kServo) {
     if (has_measured_state_) {
-      servo_.Update(robot, context, q_meas_, v_meas_);
+      servo_.Update(robot, context, {q_meas_, v_meas_, tau_meas_, t_meas_s_});
     } else {
-      servo_.Update(robot, context, robot.q(), robot.v());
+      // No measurement: each Update stands alone (no history, no torque).
+      servo_.Reset();
+      servo_.Update(robot, context, {robot.q(), robot.v(), Eigen::VectorXd(), 0.0});
     }
   } else {
     dynamics_.Update(robot, context, wrenches_.generalized_force());

@@ -56,8 +56,9 @@
 // static_gain = 0); dynamics: C = [torque rows (num_joints); static rows].
 // Inputs before each Update: SetMeasuredWrench per contact (the F/T frames,
 // contact_wrenches.h: filter alpha), and for the servo prediction
-// SetMeasuredJointState. The contacts are also the frames the servo
-// prediction holds still.
+// SetMeasuredJointState; after each solve, SetSentReference with what the
+// servos were sent (the servo prediction reads the next reported torque
+// against it).
 
 #include <string>
 #include <utility>
@@ -134,10 +135,16 @@ class TorqueLimits : public Constraint {
                          const Eigen::Vector3d& torque_S);
   void SetMeasuredWrench(const std::string& frame, const Eigen::Vector3d& force_S,
                          const Eigen::Vector3d& torque_S);
-  // The measured configuration (nq) and velocity (nv) the servos act from.
-  // No allocation. Until it is first called the model's state is used.
+  // The measured configuration (nq), velocity (nv) and joint torques
+  // (num_joints) the servos act from, and when they were measured (s). No
+  // allocation. Until it is first called the model's state is used.
   void SetMeasuredJointState(const Eigen::Ref<const Eigen::VectorXd>& q,
-                             const Eigen::Ref<const Eigen::VectorXd>& v);
+                             const Eigen::Ref<const Eigen::VectorXd>& v,
+                             const Eigen::Ref<const Eigen::VectorXd>& tau, double t_s);
+  // The joint references (num_joints, URDF order) the servos were sent
+  // after the last Update, hold commands included. No allocation.
+  void SetSentReference(const Eigen::Ref<const Eigen::VectorXd>& q_ref,
+                        const Eigen::Ref<const Eigen::VectorXd>& qd_ref);
   void ResetFilter();
   const model::Vector6d& filtered_wrench(int contact) const { return wrenches_.filtered(contact); }
   const model::Vector6d& contact_wrench_world(int contact) const { return wrenches_.world()[contact]; }
@@ -188,7 +195,8 @@ class TorqueLimits : public Constraint {
   std::vector<model::Vector6d> w_static_;  // the posture's static wrenches (StaticTorque::Balance)
   std::vector<bool> static_rows_;      // which rows of G to compute
   std::vector<char> relaxed_;          // (num_joints)
-  Eigen::VectorXd q_meas_, v_meas_;    // (nq), (nv)
+  Eigen::VectorXd q_meas_, v_meas_, tau_meas_;  // (nq), (nv), (num_joints)
+  double t_meas_s_ = 0.0;
   bool has_measured_state_ = false;
   int static_row0_ = 0;                // first static row of C
   double dt_s_ = 0.001;
