@@ -287,6 +287,10 @@ void Controller::FillStatus(const MeasuredState& state, const controllers::Stack
     }
   }
   if (torque_limits_ != nullptr) FillTorqueStatus(state, status);
+  if (status.relaxed && status.fault.empty()) {
+    status.fault = "stack relaxed";
+    for (const auto& name : result.relaxed_constraints) status.fault += " " + name;
+  }
   FillConstraintStatus(result, status);
   int i = 0;
   for (const auto& level : stack_.stack->levels()) {

@@ -24,9 +24,19 @@ class Constraint {
   const std::string& name() const { return name_; }
   bool active() const { return active_; }
   void set_active(bool active) { active_ = active; }
-  // Rows the stack may turn into a top-priority soft task when a level is
-  // infeasible (the torque rows).
-  virtual bool relaxable() const { return false; }
+  // When a level is infeasible the stack may turn a constraint's rows into
+  // a top-priority soft task, stage by stage: first the stage-1
+  // constraints' rows alone, then, if that relaxation is infeasible, the
+  // stage-2 constraints' alone, and so on (stack.h). 0: never relaxed (the
+  // default). The joint velocity limits are stage 1, by at most
+  // relaxation_limit(), and the torque limits stage 2: where the two
+  // conflict, the command exceeds a velocity limit a little rather than a
+  // torque limit.
+  virtual int relaxation_stage() const { return 0; }
+  bool relaxable() const { return relaxation_stage() > 0; }
+  // The most a relaxation may move any of the rows' or bounds' limits, in
+  // their units (> 0; infinite: unbounded, the default).
+  virtual double relaxation_limit() const { return std::numeric_limits<double>::infinity(); }
 
   const Eigen::MatrixXd& C() const { return C_; }   // (m x nv)
   const Eigen::VectorXd& l() const { return l_; }   // (m)

@@ -38,6 +38,7 @@ void JointVelocityLimits::SetJointLimit(const model::RobotModel& robot, const st
 
 void JointVelocityLimits::Update(const model::RobotModel& robot, const ControlContext& context) {
   const bool acceleration = context.level == ControlLevel::kAcceleration;
+  relaxation_limit_ = 0.5 * vmax_.minCoeff() / (acceleration ? context.dt_s : 1.0);
   for (int j = 0; j < static_cast<int>(dof_.size()); ++j) {
     const int i = dof_[j];
     if (acceleration) {

@@ -9,6 +9,14 @@
 //
 // vmax_j is the URDF velocity limit, or Config::limit for every joint when
 // that is > 0 (the paper's squat: 0.6 rad/s), capped by neither.
+//
+// Relaxable, at stage 1 (constraint.h), by at most half the lowest vmax
+// (rad/s; at the acceleration level that over dT): a joint that gravity
+// drags past its limit (its servo lags) while it carries a load near its
+// torque limit cannot be braked back to the limit within the torque rows;
+// the stack then lets its command exceed the velocity limit a little, not
+// the torque. Where half again is not enough, the torque rows relax
+// (stage 2) and the velocity limits hold.
 
 #include <vector>
 
@@ -28,6 +36,8 @@ class JointVelocityLimits : public Constraint {
   JointVelocityLimits(std::string name, Config config, const model::RobotModel& robot);
 
   void Update(const model::RobotModel& robot, const ControlContext& context) override;
+  int relaxation_stage() const override { return 1; }
+  double relaxation_limit() const override { return relaxation_limit_; }
 
   // Sets vmax of one joint (rad/s, > 0); throws std::invalid_argument.
   void SetJointLimit(const model::RobotModel& robot, const std::string& joint, double vmax);
@@ -36,6 +46,7 @@ class JointVelocityLimits : public Constraint {
  private:
   Eigen::VectorXd vmax_;
   std::vector<int> dof_;
+  double relaxation_limit_ = 0.0;  // set by Update
 };
 
 }  // namespace wbc::controllers

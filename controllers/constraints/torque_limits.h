@@ -121,7 +121,7 @@ class TorqueLimits : public Constraint {
   TorqueLimits(std::string name, Config config, const model::RobotModel& robot);
 
   void Update(const model::RobotModel& robot, const ControlContext& context) override;
-  bool relaxable() const override { return true; }
+  int relaxation_stage() const override { return 2; }  // after the velocity limits
   const Config& config() const { return cfg_; }
 
   int num_contacts() const { return wrenches_.size(); }

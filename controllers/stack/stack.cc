@@ -30,8 +30,8 @@ double MicrosecondsSince(Clock::time_point t0) {
 // Which constraints a solve stacks.
 enum class ConstraintMode {
   kAll,              // every active constraint, as given
-  kHardOnly,         // the non-relaxable ones (the relaxation level)
-  kHardPlusRelaxed,  // the non-relaxable ones, then the relaxed rows R
+  kHardOnly,         // the ones not relaxed at this stage (the relaxation level)
+  kHardPlusRelaxed,  // the ones not relaxed, then the relaxed rows R
 };
 
 // How a pass over the levels ended.
@@ -171,8 +171,13 @@ struct Stack::Impl {
   bool SolveUnconstrained(int k);
   void MapInfeasibleRows(const QpSolution& sol, int k, std::vector<int>& rows) const;
   RunEnd RunLevels();
-  // Solves the relaxation level; on success widens rl, ru. Returns the end.
+  // Solves the relaxation level of relax_stage; on success widens rl, ru.
+  // Returns the end.
   RunEnd SolveRelaxation();
+  // Whether c's rows are soft at the current relaxation stage.
+  bool Soft(const Constraint& c) const {
+    return c.active() && c.relaxable() && c.relaxation_stage() == relax_stage;
+  }
   void CheckConstraint(const Constraint& c) const;
 
   Stack* s;
@@ -183,14 +188,16 @@ struct Stack::Impl {
   // The variables with a finite lb or ub, ascending (rows of the reduced
   // problems of levels k > 0, after the C rows).
   std::vector<int> bounded;
-  // The relaxable rows R (m_r x nv) with (widened) bounds rl, ru (m_r).
+  // The relaxed rows R (m_r x nv) with (widened) bounds rl, ru (m_r), and
+  // the most each may be relaxed by (its constraint's relaxation_limit).
   Eigen::MatrixXd R;
-  Eigen::VectorXd rl, ru, y;
+  Eigen::VectorXd rl, ru, rmax, y;
   std::unique_ptr<QpSolver> relax_solver;
   QpProblem relax_problem;
   Eigen::VectorXd x_relax;   // (nv)
   Eigen::VectorXd x_prev;    // (nv) the last level's solution in a pass
   Eigen::VectorXd x_normal;  // (nv) the fallback of the unrelaxed pass
+  int relax_stage = 0;       // the relaxation stage being tried (0: none)
 };
 
 void Stack::Impl::CheckConstraint(const Constraint& c) const {
@@ -214,7 +221,7 @@ void Stack::Impl::StackConstraints(ConstraintMode mode) {
   const int nv = s->nv_;
   Eigen::Index m = 0;
   for (const auto& c : s->constraints_) {
-    if (!c->active() || (mode != ConstraintMode::kAll && c->relaxable())) continue;
+    if (!c->active() || (mode != ConstraintMode::kAll && Soft(*c))) continue;
     CheckConstraint(*c);
     m += c->C().rows();
   }
@@ -226,7 +233,7 @@ void Stack::Impl::StackConstraints(ConstraintMode mode) {
   ub.setConstant(nv, kInf);
   Eigen::Index row = 0;
   for (const auto& c : s->constraints_) {
-    if (!c->active() || (mode != ConstraintMode::kAll && c->relaxable())) continue;
+    if (!c->active() || (mode != ConstraintMode::kAll && Soft(*c))) continue;
     const Eigen::Index mc = c->C().rows();
     if (mc > 0) {
       C.middleRows(row, mc) = c->C();
@@ -252,7 +259,7 @@ void Stack::Impl::BuildRelaxableRows() {
   const int nv = s->nv_;
   Eigen::Index m = 0;
   for (const auto& c : s->constraints_) {
-    if (!c->active() || !c->relaxable()) continue;
+    if (!Soft(*c)) continue;
     CheckConstraint(*c);
     m += c->C().rows();
     if (HasFiniteEntry(c->lb()) || HasFiniteEntry(c->ub())) m += nv;
@@ -260,9 +267,11 @@ void Stack::Impl::BuildRelaxableRows() {
   R.setZero(m, nv);
   rl.setConstant(m, -kInf);
   ru.setConstant(m, kInf);
+  rmax.resize(m);
   Eigen::Index row = 0;
   for (const auto& c : s->constraints_) {
-    if (!c->active() || !c->relaxable()) continue;
+    if (!Soft(*c)) continue;
+    const Eigen::Index first = row;
     const Eigen::Index mc = c->C().rows();
     if (mc > 0) {
       R.middleRows(row, mc) = c->C();
@@ -276,6 +285,7 @@ void Stack::Impl::BuildRelaxableRows() {
       if (c->ub().size() == nv) ru.segment(row, nv) = c->ub();
       row += nv;
     }
+    rmax.segment(first, row - first).setConstant(c->relaxation_limit());
   }
 }
 
@@ -613,6 +623,8 @@ RunEnd Stack::Impl::SolveRelaxation() {
   p.u.tail(m_r) = ru;
   p.lb.head(nv) = lb;
   p.ub.head(nv) = ub;
+  p.lb.tail(m_r) = -rmax;
+  p.ub.tail(m_r) = rmax;
   RunEnd end = RunEnd::kAllSolved;
   if (FindInconsistentBounds(p, lr.infeasible_rows)) {
     lr.status = SolverStatus::kInfeasible;
@@ -773,9 +785,11 @@ const StackResult& Stack::SolveUpdated(const Eigen::Ref<const Eigen::VectorXd>& 
   StackStatus status = ToStackStatus(end, StackStatus::kSolved);
 
   if (end == RunEnd::kInfeasible) {
-    bool any_relaxable = false;
-    for (const auto& c : constraints_) any_relaxable |= c->active() && c->relaxable();
-    if (any_relaxable) {
+    int last_stage = 0;
+    for (const auto& c : constraints_) {
+      if (c->active()) last_stage = std::max(last_stage, c->relaxation_stage());
+    }
+    if (last_stage > 0) {
       im.x_normal = im.x_prev;
       result_.relaxation_tried = true;
       for (int k = 0; k < num_levels(); ++k) {
@@ -784,10 +798,18 @@ const StackResult& Stack::SolveUpdated(const Eigen::Ref<const Eigen::VectorXd>& 
         result_.infeasible_rows = result_.levels[k].infeasible_rows;
         break;
       }
-      for (const auto& c : constraints_) {
-        if (c->active() && c->relaxable()) result_.relaxed_constraints.push_back(c->name());
+      // Stage by stage, until a relaxation is feasible.
+      RunEnd relax_end = RunEnd::kInfeasible;
+      for (int stage = 1; stage <= last_stage && relax_end == RunEnd::kInfeasible; ++stage) {
+        bool any = false;
+        for (const auto& c : constraints_) any |= c->active() && c->relaxation_stage() == stage;
+        if (!any) continue;
+        im.relax_stage = stage;
+        relax_end = im.SolveRelaxation();
       }
-      const RunEnd relax_end = im.SolveRelaxation();
+      for (const auto& c : constraints_) {
+        if (im.Soft(*c)) result_.relaxed_constraints.push_back(c->name());
+      }
       if (relax_end == RunEnd::kAllSolved) {
         im.StackConstraints(ConstraintMode::kHardPlusRelaxed);
         im.x_prev = im.x_relax;
@@ -798,6 +820,7 @@ const StackResult& Stack::SolveUpdated(const Eigen::Ref<const Eigen::VectorXd>& 
         im.x_prev = im.x_normal;
         status = relax_end == RunEnd::kError ? StackStatus::kError : StackStatus::kInfeasible;
       }
+      im.relax_stage = 0;
     }
   }
 

@@ -10,9 +10,13 @@
 // selection, joint mask, weight applied there, in one place).
 //
 // When a level is infeasible the stack applies one defined relaxation: the
-// rows of every relaxable constraint (the torque limits) leave the
-// constraints and become a soft task above level 0, and the stack solves
-// again from level 0. The result says so (kRelaxed) and names the rows.
+// rows of the relaxable constraints leave the constraints and become a soft
+// task above level 0, and the stack solves again from level 0. It goes by
+// stages (Constraint::relaxation_stage): the stage-1 constraints' rows
+// alone first (the joint velocity limits, by at most their
+// relaxation_limit), then, if that relaxation level is infeasible, the
+// stage-2 constraints' alone (the torque limits), and so on. The result
+// says so (kRelaxed) and names the constraints relaxed.
 // The output x is always finite: if even the relaxed stack fails, x is the
 // last finite solution of the highest levels that did solve, or zero.
 //
@@ -52,11 +56,14 @@
 //   constraint stacked in the order they were added, and the intersection of
 //   their bounds (lb = max, ub = min). A row with l > u or a variable with
 //   lb > ub makes the level infeasible without calling the back-end.
-// - The relaxation: the relaxable constraints' rows (their C rows, and one
-//   identity row per variable when they have a finite bound) R, rl, ru
-//   become the soft task of a relaxation level solved first, over (x, s):
+// - The relaxation, at a stage: the rows of the constraints relaxed at it
+//   (their C rows, and one identity row per variable when they have a
+//   finite bound) R, rl, ru become the soft task of a relaxation level
+//   solved first, over (x, s):
 //     min 1/2 ||s||^2 + eps/2 ||x||^2
-//     s.t. rl <= R x - s <= ru,  the non-relaxable constraints.
+//     s.t. rl <= R x - s <= ru,  |s_i| <= the row's relaxation_limit,
+//          the constraints not relaxed at the stage;
+//   an infeasible relaxation level moves on to the next stage.
 //   Its optimality is kept (up to the margin) simply: the levels below see
 //   the rows R with bounds widened just enough to hold y = R x_relax*,
 //   rl' = min(rl, y), ru' = max(ru, y) (plus a margin of
@@ -127,9 +134,9 @@ struct StackResult {
   Eigen::VectorXd x;  // (nv) qd* or qdd
   StackStatus status = StackStatus::kError;
   std::vector<LevelResult> levels;
-  // Names of the constraints whose rows were relaxed this tick (empty if none):
-  // every active relaxable constraint, in the order added, once a relaxation
-  // was tried (also when it then failed: status kInfeasible / kError).
+  // Names of the constraints whose rows were relaxed this tick (empty if
+  // none): those of the stage the relaxation stopped at, in the order added
+  // (also when it then failed: status kInfeasible / kError).
   std::vector<std::string> relaxed_constraints;
   // Added by the stack implementation: the relaxation level (meaningful when
   // relaxation_tried; its x is (nv + m_r): x then the slacks s; levels[]

@@ -116,6 +116,8 @@ TEST_CASE("joint velocity bounds: the configured limit, or the URDF one", "[cons
   squat.SetJointLimit(*robot, "LKneeSag", 0.3);
   CHECK(squat.vmax()[robot->description().JointIndex("LKneeSag")] == 0.3);
   CHECK_THROWS_AS(JointVelocityLimits("bad", {-1.0}, *robot), std::invalid_argument);
+  // Relaxed before the torque limits (stage 2) when the two conflict.
+  CHECK(squat.relaxation_stage() == 1);
 }
 
 TEST_CASE("Cartesian velocity limits bound the frame's twist rows", "[constraints]") {

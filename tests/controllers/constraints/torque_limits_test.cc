@@ -107,7 +107,7 @@ TorqueLimits::Config FeetConfig(double sigma, TorquePrediction prediction = Torq
 void Apply(TorqueLimits& limits, RobotModel& robot, const State& s, const ControlContext& context) {
   robot.Update(s.q, s.qd);
   for (size_t c = 0; c < kFeet.size(); ++c) limits.SetMeasuredWrench(kFeet[c], s.force_S[c], s.torque_S[c]);
-  limits.SetMeasuredJointState(s.q, s.qd);
+  limits.SetMeasuredJointState(s.q, s.qd, Eigen::VectorXd(), 0.0);
   limits.Update(robot, context);
 }
 
@@ -190,7 +190,7 @@ TEST_CASE("torque limits default to the URDF effort and are overridden by group 
   config = FeetConfig(1.0);
   config.static_gain = 1.5;
   CHECK_THROWS_WITH(TorqueLimits("t", config, *robot), Catch::Contains("static_gain"));
-  CHECK(limits.relaxable());
+  CHECK(limits.relaxation_stage() == 2);  // after the velocity limits
 }
 
 // The property the constraint promises: for every sigma in (0, 1], a

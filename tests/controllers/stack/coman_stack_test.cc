@@ -69,7 +69,7 @@ struct ComanStack {
     torque = t.get();
     stack->AddConstraint(std::move(t));
     // Standing: the measured state is the model's, each foot carries half the weight.
-    torque->SetMeasuredJointState(robot->q(), robot->v());
+    torque->SetMeasuredJointState(robot->q(), robot->v(), Eigen::VectorXd(), 0.0);
     for (const char* ft : {"l_leg_ft", "r_leg_ft"}) {
       torque->SetMeasuredWrench(ft, Eigen::Vector3d(0, 0, 0.5 * robot->total_mass() * 9.81),
                                 Eigen::Vector3d::Zero());
@@ -141,7 +141,7 @@ TEST_CASE("COMAN: torque limits out of reach are relaxed, speed limits still hol
   for (const auto& joint : s.robot->description().GroupJoints("legs")) {
     q_meas[s.robot->qpos_address(s.robot->description().JointIndex(joint))] -= 0.05;
   }
-  s.torque->SetMeasuredJointState(q_meas, s.robot->v());
+  s.torque->SetMeasuredJointState(q_meas, s.robot->v(), Eigen::VectorXd(), 0.0);
   const int nv = s.robot->nv();
   auto base = std::make_unique<test::ConstantConstraint>("base_held", false, nv);
   Eigen::VectorXd lb = Eigen::VectorXd::Constant(nv, -std::numeric_limits<double>::infinity());
@@ -154,6 +154,7 @@ TEST_CASE("COMAN: torque limits out of reach are relaxed, speed limits still hol
   s.torque->SetLimit(*s.robot, "right_leg", 0.01);
   const StackResult& result = s.stack->Solve(*s.robot, s.context);
   REQUIRE(result.status == StackStatus::kRelaxed);
+  // Relaxing the speed limits (stage 1, by at most half) is not enough: the torque rows relax.
   REQUIRE(result.relaxed_constraints == std::vector<std::string>{"torque"});
   REQUIRE(result.x.allFinite());
   CHECK(result.x.head(6).cwiseAbs().maxCoeff() <= 1e-6);

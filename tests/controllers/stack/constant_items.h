@@ -30,8 +30,9 @@ class ConstantTask final : public controllers::Task {
 // l <= C x <= u and lb <= x <= ub, fixed by the test.
 class ConstantConstraint final : public controllers::Constraint {
  public:
+  // relaxable: relaxed at stage 1 (set_relaxation_stage for others).
   ConstantConstraint(std::string name, bool relaxable, int nv)
-      : Constraint(std::move(name)), relaxable_(relaxable) {
+      : Constraint(std::move(name)), stage_(relaxable ? 1 : 0) {
     const double inf = std::numeric_limits<double>::infinity();
     C_.resize(0, nv);
     l_.resize(0);
@@ -40,7 +41,10 @@ class ConstantConstraint final : public controllers::Constraint {
     ub_ = Eigen::VectorXd::Constant(nv, inf);
   }
   void Update(const model::RobotModel&, const controllers::ControlContext&) override {}
-  bool relaxable() const override { return relaxable_; }
+  int relaxation_stage() const override { return stage_; }
+  void set_relaxation_stage(int stage) { stage_ = stage; }
+  double relaxation_limit() const override { return limit_; }
+  void set_relaxation_limit(double limit) { limit_ = limit; }
   void SetRows(const Eigen::MatrixXd& C, const Eigen::VectorXd& l, const Eigen::VectorXd& u) {
     C_ = C;
     l_ = l;
@@ -52,7 +56,8 @@ class ConstantConstraint final : public controllers::Constraint {
   }
 
  private:
-  bool relaxable_;
+  int stage_;
+  double limit_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace wbc::test

@@ -331,6 +331,73 @@ TEST_CASE("a relaxable constraint in conflict with the bounds is relaxed") {
   }
 }
 
+TEST_CASE("relaxation goes by stages: the first stage whose relaxation is feasible is relaxed") {
+  std::mt19937 rng(11);
+  LevelData level{{RandomMatrix(rng, 4, kNv), test::RandomVector(4, rng, 0.1)}};
+  // x3 <= 1 (stage 1, "velocity") against x3 >= 2 (stage 2, "torque").
+  auto bound_x3 = [](const std::string& name, int stage, double lb3, double ub3) {
+    auto c = std::make_unique<ConstantConstraint>(name, true, kNv);
+    c->set_relaxation_stage(stage);
+    Eigen::VectorXd lb = Eigen::VectorXd::Constant(kNv, -kInf);
+    Eigen::VectorXd ub = Eigen::VectorXd::Constant(kNv, kInf);
+    lb(3) = lb3;
+    ub(3) = ub3;
+    c->SetBounds(lb, ub);
+    return c;
+  };
+
+  SECTION("stage 1 gives way, stage 2 holds exactly") {
+    Stack stack(StackOptions(), kNv);
+    AddLevels(stack, {level});
+    stack.AddConstraint(bound_x3("velocity", 1, -kInf, 1.0));
+    stack.AddConstraint(bound_x3("torque", 2, 2.0, kInf));
+    const StackResult& result = stack.SolveUpdated(Eigen::VectorXd::Zero(kNv), UnitContext());
+    REQUIRE(result.status == StackStatus::kRelaxed);
+    CHECK(result.relaxed_constraints == std::vector<std::string>{"velocity"});
+    CHECK(result.x(3) >= 2.0 - 1e-9);
+  }
+
+  SECTION("the order added does not matter, the stage does") {
+    Stack stack(StackOptions(), kNv);
+    AddLevels(stack, {level});
+    stack.AddConstraint(bound_x3("torque", 2, 2.0, kInf));
+    stack.AddConstraint(bound_x3("velocity", 1, -kInf, 1.0));
+    const StackResult& result = stack.SolveUpdated(Eigen::VectorXd::Zero(kNv), UnitContext());
+    REQUIRE(result.status == StackStatus::kRelaxed);
+    CHECK(result.relaxed_constraints == std::vector<std::string>{"velocity"});
+    CHECK(result.x(3) >= 2.0 - 1e-9);
+  }
+
+  SECTION("when stage 1 is not enough, stage 2 alone is relaxed") {
+    Stack stack(StackOptions(), kNv);
+    AddLevels(stack, {level});
+    auto hard = std::make_unique<ConstantConstraint>("hard", false, kNv);
+    Eigen::VectorXd ub = Eigen::VectorXd::Constant(kNv, kInf);
+    ub(3) = 0.5;
+    hard->SetBounds(Eigen::VectorXd::Constant(kNv, -kInf), ub);
+    stack.AddConstraint(std::move(hard));
+    stack.AddConstraint(bound_x3("velocity", 1, -kInf, 1.0));
+    stack.AddConstraint(bound_x3("torque", 2, 2.0, kInf));
+    const StackResult& result = stack.SolveUpdated(Eigen::VectorXd::Zero(kNv), UnitContext());
+    REQUIRE(result.status == StackStatus::kRelaxed);
+    CHECK(result.relaxed_constraints == std::vector<std::string>{"torque"});
+    CHECK(result.x(3) == Approx(0.5).margin(1e-6));  // the hard bound holds
+  }
+
+  SECTION("a stage relaxes its rows by at most their relaxation limit") {
+    Stack stack(StackOptions(), kNv);
+    AddLevels(stack, {level});
+    auto velocity = bound_x3("velocity", 1, -kInf, 1.0);
+    velocity->set_relaxation_limit(0.5);  // 1.5 at most: not enough for 2
+    stack.AddConstraint(std::move(velocity));
+    stack.AddConstraint(bound_x3("torque", 2, 2.0, kInf));
+    const StackResult& result = stack.SolveUpdated(Eigen::VectorXd::Zero(kNv), UnitContext());
+    REQUIRE(result.status == StackStatus::kRelaxed);
+    CHECK(result.relaxed_constraints == std::vector<std::string>{"torque"});
+    CHECK(result.x(3) == Approx(1.0).margin(1e-6));  // the velocity limit holds
+  }
+}
+
 TEST_CASE("non-relaxable constraints in conflict give kInfeasible and a finite x") {
   std::mt19937 rng(10);
   LevelData level{{RandomMatrix(rng, 4, kNv), test::RandomVector(4, rng, 1.0)}};
