@@ -1033,7 +1033,6 @@ const std::string& RunStack(const ScenarioConfig& config, const RunConfig& run) 
 void ValidateScenario(const model::RobotDescription& robot, const StackNames& stack,
                       ScenarioConfig* c) {
   c->stack_names = stack;
-  for (const auto& run : c->runs) CheckRunStack(*c, stack, run);
   for (std::size_t i = 0; i < c->foot_frames.size(); ++i)
     CheckFrame(robot, *c, "foot_frames[" + std::to_string(i) + "]", c->foot_frames[i]);
   for (std::size_t i = 0; i < c->tracked_tasks.size(); ++i) {
@@ -1058,6 +1057,7 @@ void ValidateScenario(const model::RobotDescription& robot, const StackNames& st
   ValidateSteps(robot, stack, c, &c->setup);
   ValidateSteps(robot, stack, c, &c->motion);
   for (auto& run : c->runs) ValidateSteps(robot, stack, c, &run.steps);
+  for (const auto& run : c->runs) CheckRunStack(*c, stack, run);
   for (auto& check : c->checks) {
     for (std::size_t i = 0; i < check.runs.size(); ++i)
       CheckRun(*c, check.key + ".runs[" + std::to_string(i) + "]", check.runs[i]);

@@ -1,10 +1,12 @@
 # A motion that no torque inside the limits allows: the knees limited to
 # 5 N m while the home crouch already needs about 10 N m at each to hold the
 # robot up, then both hands 0.05 m down and back. No motion inside the
-# limits exists (the robot can only sink or exceed them), so the constraint
-# reports the knees' rows relaxed, holds the robot where it is (it does not
-# sink) and lets the hands' task give way; without the constraint the knees
-# carry their load, beyond the limit, and nothing is reported.
+# limits exists (the robot could only sink, or exceed them). The constraint
+# relaxes the knees' rows to what holding the posture needs, names them
+# RELAXED in the status (with a fault line saying why) and the robot holds:
+# it follows the hands down and comes back up to where it settled, its
+# knees at 12 N m; without the constraint the knees reach 16 N m and
+# nothing is reported.
 #
 #   wbc-scenario run scenarios/infeasible.yaml
 name: infeasible
@@ -57,20 +59,43 @@ motion:
   - wait: 0.5
 
 checks:
-  # Holding the crouch needs more than the limit: the knees exceed it in
-  # both runs (with the constraint, reported).
-  - name: knees_carry_their_load
-    metric: peak_abs_tau
+  # Reported as infeasible: the knees' rows relaxed (the status names them
+  # RELAXED and says why in its fault line) ...
+  - name: knee_rows_reported_relaxed
+    runs: [with_torque_limits]
+    metric: relaxed_ticks
     joints: [LKneeSag, RKneeSag]
-    from: limited
-    above: 5.0
-  - name: waist_holds
+    min: 1
+  # ... and the knees still carry the robot, beyond their limit, in both
+  # runs: the limit cannot be met.
+  - name: knees_above_their_limit
+    metric: peak_over_limit
+    joints: limited
+    above: 1.0
+  # The robot holds rather than sinks: the base follows the hands down
+  # (about 2 cm) and is back where it settled (0.476 m) at the end.
+  - name: waist_follows_the_hands_only
     metric: min_base_height
     above: 0.45
+  - name: waist_back_up
+    metric: min_base_height
+    from: up.end+0.4
+    above: 0.47
   - name: feet_do_not_slip
     metric: max_foot_slip
     below: 0.01
+  - name: no_self_contact
+    metric: self_contacts
+    max: 0
   - name: solver_solved_every_tick
     metric: solver_failures
-    allow_relaxed: true
     max: 0
+
+comparisons:
+  # Relaxed only as far as holding needs: the knees carry less than they do
+  # unconstrained.
+  - name: knees_relaxed_only_to_hold
+    metric: peak_abs_tau
+    joints: [LKneeSag, RKneeSag]
+    greater: without_torque_limits
+    than: with_torque_limits

@@ -56,25 +56,54 @@ motion:
   - wait: 0.5
 
 checks:
-  - name: torso_within_limit
+  - name: limited_joints_within_5_percent
     runs: [with_torque_limits]
-    metric: peak_abs_tau
-    joints: [torso]
-    from: lean
-    max: 8.4
-  - name: torso_beyond_limit_without
+    metric: peak_over_limit
+    joints: limited
+    max: 1.05
+  - name: limited_joints_above_limit_without
     runs: [without_torque_limits]
-    metric: peak_abs_tau
-    joints: [torso]
-    from: lean
-    above: 8.0
+    metric: peak_over_limit
+    joints: limited
+    above: 1.0
+  - name: no_row_relaxed
+    runs: [with_torque_limits]
+    metric: relaxed_ticks
+    max: 0
+  - name: prediction_p95_near_limits
+    runs: [with_torque_limits]
+    metric: torque_prediction_error
+    joints: limited
+    statistic: p95
+    max: 0.3
+  - name: prediction_max_near_limits
+    runs: [with_torque_limits]
+    metric: torque_prediction_error
+    joints: limited
+    statistic: max
+    max: 1.0
   - name: waist_up
     metric: min_base_height
     above: 0.3
   - name: feet_do_not_slip
     metric: max_foot_slip
     below: 0.01
+  - name: no_self_contact
+    metric: self_contacts
+    max: 0
   - name: solver_solved_every_tick
+    runs: [without_torque_limits]
+    metric: solver_failures
+    max: 0
+  # At the far point the linear profile reverses the hands' velocity at
+  # once. The waist pitches at about its 0.6 rad/s velocity limit (its servo
+  # lags, up to 0.75 measured), and holding it within its torque row would
+  # need a command faster than that limit: on some 60 ticks the stack
+  # relaxes the velocity limits, not the torque (the status says "stack
+  # relaxed velocity_limits"; the waist stays within 0.9 of its limit).
+  # Every level solves.
+  - name: solves_every_tick
+    runs: [with_torque_limits]
     metric: solver_failures
     allow_relaxed: true
     max: 0

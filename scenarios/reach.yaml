@@ -115,37 +115,54 @@ runs:
       - wait: 0.5
 
 checks:
-  - name: left_arm_within_limit
-    runs: [forward_left, side_left]
-    metric: peak_abs_tau
-    joints: [left_arm]
-    from: reach
-    max: 4.2
-  - name: right_arm_within_limit
-    runs: [forward_right, side_right]
-    metric: peak_abs_tau
-    joints: [right_arm]
-    from: reach
-    max: 4.2
-  - name: left_arm_beyond_limit_without
-    runs: [forward_left_free, side_left_free]
-    metric: peak_abs_tau
-    joints: [left_arm]
-    from: reach
-    above: 4.0
-  - name: right_arm_beyond_limit_without
-    runs: [forward_right_free, side_right_free]
-    metric: peak_abs_tau
-    joints: [right_arm]
-    from: reach
-    above: 4.0
+  - name: limited_arm_within_5_percent
+    runs: &constrained [forward_left, forward_right, side_left, side_right]
+    metric: peak_over_limit
+    joints: limited
+    max: 1.05
+  - name: limited_arm_above_limit_without
+    runs: &free [forward_left_free, forward_right_free, side_left_free, side_right_free]
+    metric: peak_over_limit
+    joints: limited
+    above: 1.0
+  - name: no_row_relaxed
+    runs: *constrained
+    metric: relaxed_ticks
+    max: 0
+  - name: prediction_p95_near_limits
+    runs: *constrained
+    metric: torque_prediction_error
+    joints: limited
+    statistic: p95
+    max: 0.3
+  - name: prediction_max_near_limits
+    runs: *constrained
+    metric: torque_prediction_error
+    joints: limited
+    statistic: max
+    max: 1.0
   - name: waist_up
     metric: min_base_height
     above: 0.4
   - name: feet_do_not_slip
     metric: max_foot_slip
     below: 0.01
+  - name: no_self_contact
+    metric: self_contacts
+    max: 0
   - name: solver_solved_every_tick
+    runs: [forward_left, forward_right, forward_left_free, forward_right_free, side_left_free,
+           side_right_free]
+    metric: solver_failures
+    max: 0
+  # Sideways, the arm comes back down with gravity at about its shoulder's
+  # 0.6 rad/s velocity limit while the shoulder holds the arm's weight near
+  # its torque bound; braking the servo's overshoot back to the limit would
+  # need more than the bound. On those ticks (about 45) the stack relaxes
+  # the velocity limits, not the torque (the status says "stack relaxed
+  # velocity_limits"). Every level solves.
+  - name: solves_every_tick
+    runs: [side_left, side_right]
     metric: solver_failures
     allow_relaxed: true
     max: 0

@@ -5,24 +5,15 @@
 #
 #   wbc-scenario run scenarios/squat_fast.yaml [--out DIR] [--lcm-url URL]
 #
-# sigma, the velocity limits and the 20 N m leg limits live in the daemon's
-# stack file (stack: below); the run with the constraint sets the 20 N m
-# again with a torque_limit step so the scenario does not depend on it.
-#
-# Times: simulated seconds, t = 0 at the first WBC_STATE wbcd answered.
-# Marks: a step's `mark: NAME` records NAME (its start) and NAME.end (its
-# completion); checks use them as window bounds.
+# Like squat.yaml (whose comments explain the set-up), every run sets the
+# legs' 20 N m again with a torque_limit step.
 name: squat_fast
 stack: ../controllers/config/coman_squat.yaml
 model:
   urdf: ../model/coman/coman.urdf
   srdf: ../model/coman/coman.srdf
   mjcf: ../mjcf/coman_scene.xml
-# Lockstep: the sim waits for the command answering each state and for the
-# runner's acknowledgement of it (sent after the runner's references), so the
-# result depends neither on how fast the daemon solves nor on machine load.
-# The waits are long so that a slow tick never makes the sim step on without
-# a command, nor the daemon call its state stale (both on the wall clock).
+# Lockstep, as scenarios/squat.yaml explains.
 sim:
   mode: lockstep
   args: [--lockstep-timeout-ms, "5000"]
@@ -33,14 +24,7 @@ startup_timeout_s: 60   # wall clock until t = 0
 stop_grace_s: 3
 daemon_startup_s: 2     # wbcd listens before the sim publishes its first state
 
-# Tuning knobs (YAML anchors used below). The down and up offsets must be
-# opposite so that the hands return to where they started. The motion has to
-# be fast enough to need more than 20 N m at the knees: the quasi-static
-# squat needs about 17, so the peak without the constraint comes from the
-# push back up after the abrupt reversal at the bottom of the linear
-# down-and-up profile. Chosen: a 4 cm crouch first (its knees carry 12 N m of
-# the 17 the bottom needs, so the squat itself is quick), then 0.18 m down in
-# 0.8 s and up in 0.8 s. The paper gives the distance, not the speed.
+# The squat.yaml motion and crouch at 0.6 s a way.
 parameters:
   settle_max_s: &settle_max_s 3.0      # let the robot settle on its feet (up to)
   crouch_offset: &crouch_offset [0.0, 0.0, -0.04]  # starting crouch before the squat, m
@@ -78,6 +62,7 @@ runs:
       - activate: {name: torque_limits, active: true}
   - name: without_torque_limits
     steps:
+      - torque_limit: {constraint: torque_limits, joints: [legs], value: *leg_limit}
       - activate: {name: torque_limits, active: false}
 
 # After each run's own steps.
@@ -90,29 +75,41 @@ motion:
     mark: after
 
 checks:
-  - name: leg_torques_within_limit
+  - name: limited_joints_within_5_percent
     runs: [with_torque_limits, only_leg_rows]
-    metric: peak_abs_tau
-    joints: [legs]
-    from: down
-    max: 21.0
-  - name: knee_torque_exceeds_limit
+    metric: peak_over_limit
+    joints: limited
+    max: 1.05
+  - name: limited_joints_above_limit_without
     runs: [without_torque_limits]
-    metric: peak_abs_tau
-    joints: [LKneeSag, RKneeSag]
-    from: down
-    above: 22.0
-  - name: waist_above_0_3m
+    metric: peak_over_limit
+    joints: limited
+    above: 1.0
+  - name: no_row_relaxed
+    runs: [with_torque_limits, only_leg_rows]
+    metric: relaxed_ticks
+    max: 0
+  - name: prediction_p95_near_limits
+    runs: [with_torque_limits, only_leg_rows]
+    metric: torque_prediction_error
+    joints: limited
+    statistic: p95
+    max: 0.3
+  - name: prediction_max_near_limits
+    runs: [with_torque_limits, only_leg_rows]
+    metric: torque_prediction_error
+    joints: limited
+    statistic: max
+    max: 1.0
+  - name: waist_up
     metric: min_base_height
     above: 0.3
   - name: feet_do_not_slip
     metric: max_foot_slip
     below: 0.01
-  # Relaxed ticks allowed: the torque rows relax on a few ticks of the
-  # reversal (the joints move faster than their velocity limits let the
-  # reference follow them); every tick still solves.
+  - name: no_self_contact
+    metric: self_contacts
+    max: 0
   - name: solver_solved_every_tick
     metric: solver_failures
-    allow_relaxed: true
     max: 0
-

@@ -61,9 +61,14 @@ TEST_CASE("the squat scenario parses and validates against COMAN") {
   ValidateScenario(Coman(), LoadStackNames(c.stack), &c);
   CHECK(c.name == "squat");
   CHECK(c.sim_mode == "lockstep");
-  REQUIRE(c.runs.size() == 2);
+  REQUIRE(c.runs.size() == 6);
   CHECK(c.runs[0].name == "with_torque_limits");
-  CHECK(c.runs[1].name == "without_torque_limits");
+  CHECK(c.runs[5].name == "without_torque_limits");
+  // sigma = 1 and the acceleration level are runs with their own stack files.
+  CHECK(c.runs[2].name == "sigma_1");
+  CHECK(RunStack(c, c.runs[2]) ==
+        Src("scenarios/../controllers/config/coman_squat_sigma1.yaml"));
+  CHECK(RunStack(c, c.runs[0]) == c.stack);
   // Paths are resolved against the scenario file's directory.
   CHECK(c.stack == Src("scenarios/../controllers/config/coman_squat.yaml"));
   CHECK(c.mjcf == Src("scenarios/../mjcf/coman_scene.xml"));
@@ -88,12 +93,11 @@ TEST_CASE("the squat scenario parses and validates against COMAN") {
   CHECK(total_z == Approx(steps[1].offset[2]).margin(1e-12));  // back to the crouch
   CHECK(c.motion[0].offset[2] == Approx(-0.18));
   CHECK(c.motion[0].offset[2] + c.motion[1].offset[2] == Approx(0.0).margin(1e-12));
-  CHECK(c.checks.size() == 5);
+  CHECK(c.checks.size() == 16);
   REQUIRE(c.comparisons.size() == 1);
-  CHECK(c.comparisons[0].spec.from.mark == "down.end");
-  CHECK(c.comparisons[0].spec.from.offset_s == Approx(0.1));
+  CHECK(c.comparisons[0].spec.from.mark == "down");
   CHECK(c.comparisons[0].spec.to.mark == "up.end");
-  CHECK(c.plots.size() == 2);
+  CHECK(c.plots.size() == 3);
 }
 
 TEST_CASE("a minimal scenario parses with defaults") {
