@@ -6,23 +6,28 @@ wbc_add_test(scenario_test
   LIBS wbc_scenario tinyxml2::tinyxml2
   LABELS scenario)
 
-# The paper's squat, with and without the torque constraint, through the real
-# processes over UDP multicast on a port of its own (active-set back-end,
-# lockstep: 9.6 s for both runs in a clean-clone CI run). Every check of
-# scenarios/squat.yaml.
+# Every scenario file, each through the real processes over UDP multicast on
+# a port of its own (active-set back-end, lockstep; each file's header says
+# what it judges). The squat again on the ipopt back-end: its runs that
+# name no stack file of their own take coman_squat_ipopt.yaml.
 if(TARGET wbc-scenario)
-  add_test(NAME squat_acceptance
-    COMMAND $<TARGET_FILE:wbc-scenario> squat
-            --out ${PROJECT_BINARY_DIR}/squat-test
-            --lcm-url "udpm://239.255.76.67:7710?ttl=0")
-  set_tests_properties(squat_acceptance PROPERTIES TIMEOUT 600 LABELS acceptance)
-  # The same on the ipopt back-end (26 s for both runs in the same CI run).
+  set(port 7760)
+  foreach(scenario squat reach lean squat_fast infeasible)
+    add_test(NAME ${scenario}_acceptance
+      COMMAND $<TARGET_FILE:wbc-scenario> run ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml
+              --out ${PROJECT_BINARY_DIR}/${scenario}-test
+              --lcm-url "udpm://239.255.76.67:${port}?ttl=0")
+    set_tests_properties(${scenario}_acceptance PROPERTIES TIMEOUT 600 LABELS acceptance)
+    list(APPEND acceptance_tests ${scenario}_acceptance)
+    math(EXPR port "${port} + 1")
+  endforeach()
   add_test(NAME squat_acceptance_ipopt
     COMMAND $<TARGET_FILE:wbc-scenario> squat
             --stack ${PROJECT_SOURCE_DIR}/controllers/config/coman_squat_ipopt.yaml
             --out ${PROJECT_BINARY_DIR}/squat-test-ipopt
             --lcm-url "udpm://239.255.76.67:7740?ttl=0")
   set_tests_properties(squat_acceptance_ipopt PROPERTIES TIMEOUT 900 LABELS acceptance)
+  list(APPEND acceptance_tests squat_acceptance_ipopt)
 endif()
 
 # The runner end to end against the real wbc-sim, with a hold-only stand-in
@@ -51,7 +56,7 @@ endif()
 # The sanitizer build's run-time options (tests/CMakeLists.txt) on the tests
 # registered here by hand, as wbc_add_test does for the discovered ones.
 if(WBC_SANITIZE)
-  foreach(t squat_acceptance squat_acceptance_ipopt scenario_lockstep_reproducible)
+  foreach(t ${acceptance_tests} scenario_lockstep_reproducible)
     if(TEST ${t})
       set_tests_properties(${t} PROPERTIES ENVIRONMENT "${WBC_SANITIZER_ENV}")
     endif()
