@@ -98,10 +98,11 @@ checks:
   # At the far point the linear profile reverses the hands' velocity at
   # once. The waist pitches at about its 0.6 rad/s velocity limit (its servo
   # lags, up to 0.75 measured), and holding it within its torque row would
-  # need a command faster than that limit: on some 60 ticks the stack
-  # relaxes the velocity limits, not the torque (the status says "stack
-  # relaxed velocity_limits"; the waist stays within 0.9 of its limit).
-  # Every level solves.
+  # need a command faster than that limit: on 40 ticks the stack relaxes
+  # the velocity limits (the status says "stack relaxed velocity_limits"),
+  # and on 4 more, where half of v_max more is not enough, the torque
+  # limits ("stack relaxed torque_limits"); the waist peaks at 0.9 of its
+  # limit. Every level solves.
   - name: solves_every_tick
     runs: [with_torque_limits]
     metric: solver_failures
