@@ -246,8 +246,7 @@ plots:
     limit: 20
     panels:
       - title: LKneeSag
-        columns: [tau_LKneeSag, {column: tau_lo_LKneeSag, with: steps},
-                  {column: tau_pred_LKneeSag, with: points}]
+        columns: [tau_LKneeSag, {column: tau_lo_LKneeSag, with: steps}]
         binding: [LKneeSag]
   - file: cartesian_error.png
     title: "Left hand error (reference - measured): with (solid) and without (dashed)"
