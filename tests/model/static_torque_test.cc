@@ -3,6 +3,7 @@
 
 #include "model/static_torque.h"
 
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -57,6 +58,24 @@ Eigen::VectorXd InverseDynamicsAtRest(const RobotModel& robot, const Eigen::Vect
   return tau;
 }
 
+// G (num_joints x nv) against central differences of tau_at, the static
+// torque at a configuration, along each dof's tangent direction at q.
+void CheckAgainstCentralDifferences(RobotModel& robot, const Eigen::VectorXd& q,
+                                    const Eigen::MatrixXd& G,
+                                    const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& tau_at) {
+  const double eps = 1e-6;
+  const double scale = 1.0 + G.cwiseAbs().maxCoeff();
+  Eigen::VectorXd q_p(robot.nq()), q_m(robot.nq());
+  for (int j = 0; j < robot.nv(); ++j) {
+    const Eigen::VectorXd e = Eigen::VectorXd::Unit(robot.nv(), j);
+    robot.Integrate(q, e, eps, q_p);
+    robot.Integrate(q, e, -eps, q_m);
+    const Eigen::VectorXd fd = (tau_at(q_p) - tau_at(q_m)) / (2 * eps);
+    INFO("dof " << j);
+    CHECK((G.col(j) - fd).cwiseAbs().maxCoeff() < 1e-5 * scale);
+  }
+}
+
 TEST_CASE("static torques equal MuJoCo's inverse dynamics at rest minus the wrench term",
           "[model][static]") {
   auto robot = LoadComan();
@@ -84,10 +103,8 @@ TEST_CASE("the static torques' posture Jacobian matches finite differences on th
   const int n = robot->num_joints();
   const int nv = robot->nv();
   const std::vector<bool> all_rows(n, true), no_rows(n, false);
-  Eigen::VectorXd tau(n), tau_p(n), tau_m(n);
+  Eigen::VectorXd tau(n);
   Eigen::MatrixXd G(n, nv), unused(n, nv);
-  Eigen::VectorXd q_p(robot->nq()), q_m(robot->nq());
-  const double eps = 1e-6;
   for (int trial = 0; trial < 5; ++trial) {
     const Eigen::VectorXd q = RandomConfiguration(*robot, rng);
     const auto w = RandomWrenches(rng);  // held fixed in the world
@@ -95,19 +112,13 @@ TEST_CASE("the static torques' posture Jacobian matches finite differences on th
     G.setConstant(std::nan(""));
     statics.Compute(*robot, w, all_rows, tau, G);
     REQUIRE(G.allFinite());
-    double scale = 1.0 + G.cwiseAbs().maxCoeff();
-    for (int j = 0; j < nv; ++j) {
-      const Eigen::VectorXd e = Eigen::VectorXd::Unit(nv, j);
-      robot->Integrate(q, e, eps, q_p);
-      robot->Integrate(q, e, -eps, q_m);
-      robot->Update(q_p, Eigen::VectorXd::Zero(nv));
-      statics.Compute(*robot, w, no_rows, tau_p, unused);
-      robot->Update(q_m, Eigen::VectorXd::Zero(nv));
-      statics.Compute(*robot, w, no_rows, tau_m, unused);
-      const Eigen::VectorXd fd = (tau_p - tau_m) / (2 * eps);
-      INFO("trial " << trial << ", dof " << j);
-      CHECK((G.col(j) - fd).cwiseAbs().maxCoeff() < 1e-5 * scale);
-    }
+    INFO("trial " << trial);
+    CheckAgainstCentralDifferences(*robot, q, G, [&](const Eigen::VectorXd& q2) {
+      Eigen::VectorXd tau2(n);
+      robot->Update(q2, Eigen::VectorXd::Zero(nv));
+      statics.Compute(*robot, w, no_rows, tau2, unused);
+      return tau2;
+    });
   }
 }
 
@@ -121,38 +132,26 @@ TEST_CASE("with the centre of pressure following the CoM, the Jacobian moves eac
   const int n = robot->num_joints();
   const int nv = robot->nv();
   const std::vector<bool> all_rows(n, true), no_rows(n, false);
-  Eigen::VectorXd tau(n), tau_p(n), tau_m(n);
+  Eigen::VectorXd tau(n);
   Eigen::MatrixXd G(n, nv), unused(n, nv);
-  Eigen::VectorXd q_p(robot->nq()), q_m(robot->nq());
-  const double eps = 1e-6;
   const Eigen::Vector3d vertical(0, 0, 1);
   const Eigen::VectorXd q = RandomConfiguration(*robot, rng);
   const auto w = RandomWrenches(rng);
   robot->Update(q, Eigen::VectorXd::Zero(nv));
   const Eigen::Vector3d com = robot->CenterOfMass();
   follows.Compute(*robot, w, all_rows, tau, G);
-  // The wrenches at q' with their lines of action moved by the CoM's
-  // horizontal displacement.
-  auto moved = [&](const Eigen::VectorXd& q2) {
+  // At q2, the wrenches with their lines of action moved by the CoM's
+  // horizontal displacement, through the fixed-wrench model.
+  CheckAgainstCentralDifferences(*robot, q, G, [&](const Eigen::VectorXd& q2) {
     robot->Update(q2, Eigen::VectorXd::Zero(nv));
     Eigen::Vector3d d = robot->CenterOfMass() - com;
     d -= vertical * vertical.dot(d);
-    std::vector<Vector6d> out = w;
-    for (auto& wc : out) wc.tail<3>() += d.cross(Eigen::Vector3d(wc.head<3>()));
-    return out;
-  };
-  const double scale = 1.0 + G.cwiseAbs().maxCoeff();
-  for (int j = 0; j < nv; ++j) {
-    const Eigen::VectorXd e = Eigen::VectorXd::Unit(nv, j);
-    robot->Integrate(q, e, eps, q_p);
-    robot->Integrate(q, e, -eps, q_m);
-    const auto w_p = moved(q_p);
-    fixed.Compute(*robot, w_p, no_rows, tau_p, unused);
-    const auto w_m = moved(q_m);
-    fixed.Compute(*robot, w_m, no_rows, tau_m, unused);
-    INFO("dof " << j);
-    CHECK((G.col(j) - (tau_p - tau_m) / (2 * eps)).cwiseAbs().maxCoeff() < 1e-5 * scale);
-  }
+    std::vector<Vector6d> moved = w;
+    for (auto& wc : moved) wc.tail<3>() += d.cross(Eigen::Vector3d(wc.head<3>()));
+    Eigen::VectorXd tau2(n);
+    fixed.Compute(*robot, moved, no_rows, tau2, unused);
+    return tau2;
+  });
 }
 
 TEST_CASE("rows not asked for are left untouched", "[model][static]") {

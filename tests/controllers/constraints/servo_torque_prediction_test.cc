@@ -135,6 +135,20 @@ const char* Name(ControlLevel level) {
   return level == ControlLevel::kVelocity ? "velocity" : "acceleration";
 }
 
+// Compare at both levels: the prediction within 0.1 N m of the applied
+// torque, and better than `rival` (another Worst field) by at least 2x.
+void CheckAtBothLevels(const Motion& motion, bool stiff_legs, const char* what, double Worst::*rival) {
+  for (ControlLevel level : {ControlLevel::kVelocity, ControlLevel::kAcceleration}) {
+    const Worst w = Compare(level, motion, stiff_legs);
+    INFO(Name(level) << " level");
+    WARN("servo prediction, " << what << ": worst |predicted - applied| " << w.inferred
+         << " N m over 0.5 s (at the mean acceleration: " << w.mean
+         << ", the first update alone: " << w.first << ")");
+    CHECK(w.inferred < 0.1);
+    CHECK(w.*rival > 2 * w.inferred);
+  }
+}
+
 // The arms and the waist wave (0.3 rad/s peaks at 2 Hz, ramped in over
 // 0.1 s) and shake the whole robot while it stands, the legs held (the feet
 // held by MuJoCo's soft contacts).
@@ -143,14 +157,7 @@ TEST_CASE("the servo prediction is the torque the simulated servo reports next",
     if (InGroup(robot, "legs", j)) return 0.0;
     return 0.3 * std::sin(2 * M_PI * 2.0 * t + 0.3 * j) * std::min(1.0, t / 0.1);
   };
-  for (ControlLevel level : {ControlLevel::kVelocity, ControlLevel::kAcceleration}) {
-    const Worst w = Compare(level, wave, false);
-    INFO(Name(level) << " level");
-    WARN("servo prediction, waving: worst |predicted - applied| " << w.inferred << " N m over 0.5 s "
-         "(at the mean acceleration: " << w.mean << ", the first update alone: " << w.first << ")");
-    CHECK(w.inferred < 0.1);
-    CHECK(w.first > 2 * w.inferred);
-  }
+  CheckAtBothLevels(wave, false, "waving", &Worst::first);
 }
 
 // The legs bend under the robot's weight (knees at up to 0.5 rad/s, hips and
@@ -166,14 +173,7 @@ TEST_CASE("the servo prediction follows the servo's substeps on loaded, moving l
       return -0.5 * v;
     return 0.0;
   };
-  for (ControlLevel level : {ControlLevel::kVelocity, ControlLevel::kAcceleration}) {
-    const Worst w = Compare(level, bend, true);
-    INFO(Name(level) << " level");
-    WARN("servo prediction, bending: worst |predicted - applied| " << w.inferred << " N m over 0.5 s "
-         "(at the mean acceleration: " << w.mean << ", the first update alone: " << w.first << ")");
-    CHECK(w.inferred < 0.1);
-    CHECK(w.mean > 2 * w.inferred);
-  }
+  CheckAtBothLevels(bend, true, "bending", &Worst::mean);
 }
 
 }  // namespace
