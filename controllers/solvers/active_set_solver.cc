@@ -483,15 +483,63 @@ void ActiveSetSolver::Finish(const QpProblem& p, SolverStatus status) {
 
 const QpSolution& ActiveSetSolver::Solve(const QpProblem& p) {
   CheckSizes(p);
-  const int n = p.num_variables();
-  const int m_eq = p.num_equalities();
-  const int m_in = p.num_inequalities();
-  const bool same_sizes = n == n_ && m_eq == m_eq_ && m_in == m_in_;
-  Resize(n, m_eq, m_in);
-  const bool warm = options_.warm_start && same_sizes && warm_valid_;
-  last_warm_ = false;
-  const double tol = options_.tolerance;
+  const bool same_sizes = p.num_variables() == n_ && p.num_equalities() == m_eq_ &&
+                          p.num_inequalities() == m_in_;
+  Resize(p.num_variables(), p.num_equalities(), p.num_inequalities());
+  ClearActiveSet();
+  if (ReportContradictoryBounds(p)) {
+    Finish(p, SolverStatus::kInfeasible);
+    return solution_;
+  }
+  if (!Factorize(p)) {
+    Finish(p, SolverStatus::kNumericalError);
+    return solution_;
+  }
+  StoreNormals(p);
+  StartActiveSet(p, options_.warm_start && same_sizes && warm_valid_);
 
+  // The dual loop: add the most violated constraint until none is. When
+  // none is, x and u are refined once and the constraints checked again.
+  bool refined = false;
+  for (;;) {
+    const Violation v = MostViolated(p);
+    if (v.id < 0) {
+      if (!refined) {
+        Refine(p);
+        refined = true;
+        continue;
+      }
+      int side = 0;
+      const int id = FirstUnsatisfiedSetAside(p, &side);
+      if (id >= 0) {
+        ComputeD(id, side);
+        ComputeStep();
+        FinishInfeasible(p, id);
+      } else {
+        Finish(p, SolverStatus::kSolved);
+      }
+      return solution_;
+    }
+    refined = false;
+    switch (StepUntilActive(p, v.id, v.side)) {
+      case StepResult::kActive:
+      case StepResult::kLeftOut:
+        break;
+      case StepResult::kInfeasible:
+        FinishInfeasible(p, v.id);
+        return solution_;
+      case StepResult::kMaxIterations:
+        Finish(p, SolverStatus::kMaxIterations);
+        return solution_;
+      case StepResult::kNumericalError:
+        Finish(p, SolverStatus::kNumericalError);
+        return solution_;
+    }
+  }
+}
+
+void ActiveSetSolver::ClearActiveSet() {
+  last_warm_ = false;
   solution_.iterations = 0;
   solution_.infeasible_rows.clear();
   solution_.infeasible_bounds.clear();
@@ -504,215 +552,176 @@ const QpSolution& ActiveSetSolver::Solve(const QpProblem& p) {
   left_out_id_.clear();
   left_out_side_.clear();
   x_.setZero();
+}
 
-  // Contradictory bounds of a single row or variable.
-  for (int i = 0; i < m_in; ++i) {
+bool ActiveSetSolver::ReportContradictoryBounds(const QpProblem& p) {
+  const double tol = options_.tolerance;
+  for (int i = 0; i < m_in_; ++i) {
     if (p.l(i) > p.u(i) + tol * std::max(1.0, std::abs(p.u(i)))) {
       solution_.infeasible_rows.push_back(i);
     }
   }
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < n_; ++i) {
     if (p.lb(i) > p.ub(i) + tol * std::max(1.0, std::abs(p.ub(i)))) {
       solution_.infeasible_bounds.push_back(i);
     }
   }
-  if (!solution_.infeasible_rows.empty() ||
-      !solution_.infeasible_bounds.empty()) {
-    Finish(p, SolverStatus::kInfeasible);
-    return solution_;
-  }
+  return !solution_.infeasible_rows.empty() || !solution_.infeasible_bounds.empty();
+}
 
-  if (!Factorize(p)) {
-    Finish(p, SolverStatus::kNumericalError);
-    return solution_;
-  }
-  if (m_eq > 0) At_.noalias() = p.A_eq.transpose();
-  if (m_in > 0) {
+void ActiveSetSolver::StoreNormals(const QpProblem& p) {
+  if (m_eq_ > 0) At_.noalias() = p.A_eq.transpose();
+  if (m_in_ > 0) {
     Ct_.noalias() = p.C.transpose();
-    for (int i = 0; i < m_in; ++i) c_norm_(i) = Ct_.col(i).norm();
+    for (int i = 0; i < m_in_; ++i) c_norm_(i) = Ct_.col(i).norm();
   }
+}
 
-  // Equalities first; dependent ones are checked at the end.
-  for (int i = 0; i < m_eq; ++i) {
+// The equalities first (dependent ones are checked at the end), then, warm,
+// the previous active inequalities, dropping those with a negative
+// multiplier; x is the minimum on the resulting active set.
+void ActiveSetSolver::StartActiveSet(const QpProblem& p, bool warm) {
+  for (int i = 0; i < m_eq_; ++i) {
     ComputeD(i, 1);
     if (!AddToFactor(i, 1, 0.0)) dependent_eq_.push_back(i);
   }
   q_eq_ = q_;
-  // Warm start: the previous active inequalities, then drop those with a
-  // negative multiplier.
-  if (warm) {
-    for (std::size_t k = 0; k < warm_id_.size(); ++k) {
-      const int id = warm_id_[k];
-      const int side = warm_side_[k];
-      if (!std::isfinite(Rhs(p, id, side))) continue;
-      ComputeD(id, side);
-      AddToFactor(id, side, 0.0);
-    }
-    last_warm_ = q_ > q_eq_;
+  if (!warm) {
     ComputeActiveMinimum(p);
     Refine(p);
-    while (q_ > q_eq_) {
-      double u_max = 0.0;
-      int worst = -1;
-      for (int j = q_eq_; j < q_; ++j) {
-        u_max = std::max(u_max, std::abs(u_(j)));
-        if (worst < 0 || u_(j) < u_(worst)) worst = j;
-      }
-      if (u_(worst) >= -tol * std::max(1.0, u_max)) break;
-      DropFromFactor(worst);
-      ++solution_.iterations;
-      ComputeActiveMinimum(p);
-      Refine(p);
+    return;
+  }
+  for (std::size_t k = 0; k < warm_id_.size(); ++k) {
+    const int id = warm_id_[k];
+    const int side = warm_side_[k];
+    if (!std::isfinite(Rhs(p, id, side))) continue;
+    ComputeD(id, side);
+    AddToFactor(id, side, 0.0);
+  }
+  last_warm_ = q_ > q_eq_;
+  ComputeActiveMinimum(p);
+  Refine(p);
+  const double tol = options_.tolerance;
+  while (q_ > q_eq_) {
+    double u_max = 0.0;
+    int worst = -1;
+    for (int j = q_eq_; j < q_; ++j) {
+      u_max = std::max(u_max, std::abs(u_(j)));
+      if (worst < 0 || u_(j) < u_(worst)) worst = j;
     }
-    for (int j = q_eq_; j < q_; ++j) u_(j) = std::max(u_(j), 0.0);
-  } else {
+    if (u_(worst) >= -tol * std::max(1.0, u_max)) break;
+    DropFromFactor(worst);
+    ++solution_.iterations;
     ComputeActiveMinimum(p);
     Refine(p);
   }
+  for (int j = q_eq_; j < q_; ++j) u_(j) = std::max(u_(j), 0.0);
+}
 
-  // The dual loop. When no constraint is violated, x and u are refined once
-  // and the constraints checked again.
-  bool refined = false;
+// Violations beyond the tolerance (relative to the bound), rows' scaled by
+// |n|; the worst of the constraints not active.
+ActiveSetSolver::Violation ActiveSetSolver::MostViolated(const QpProblem& p) {
+  Violation worst;
+  auto consider = [&](double slack, double bound, double scale, int id, int side) {
+    if (slack < -options_.tolerance * std::max(1.0, std::abs(bound)) &&
+        slack / scale < worst.scaled_slack) {
+      worst = {id, side, slack / scale};
+    }
+  };
+  if (m_in_ > 0) cx_.noalias() = p.C * x_;
+  for (int i = 0; i < m_in_; ++i) {
+    if (row_side_[i] != 0) continue;
+    const double scale = c_norm_(i) > 0.0 ? c_norm_(i) : 1.0;
+    consider(cx_(i) - p.l(i), p.l(i), scale, m_eq_ + i, 1);
+    consider(p.u(i) - cx_(i), p.u(i), scale, m_eq_ + i, -1);
+  }
+  for (int i = 0; i < n_; ++i) {
+    if (bound_side_[i] != 0) continue;
+    consider(x_(i) - p.lb(i), p.lb(i), 1.0, m_eq_ + m_in_ + i, 1);
+    consider(p.ub(i) - x_(i), p.ub(i), 1.0, m_eq_ + m_in_ + i, -1);
+  }
+  return worst;
+}
+
+// At a candidate optimum, what was set aside must hold: the left-out
+// degenerate constraints within their tolerance, the dependent equality
+// rows implied by the active ones.
+int ActiveSetSolver::FirstUnsatisfiedSetAside(const QpProblem& p, int* side) const {
+  for (std::size_t j = 0; j < left_out_id_.size(); ++j) {
+    const int id = left_out_id_[j];
+    const double b = Rhs(p, id, left_out_side_[j]);
+    if (NormalDot(id, left_out_side_[j], x_) - b <
+        -config_.degenerate_tolerance * std::max(1.0, std::abs(b))) {
+      *side = left_out_side_[j];
+      return id;
+    }
+  }
+  for (const int i : dependent_eq_) {
+    const double residual = At_.col(i).dot(x_) - p.b_eq(i);
+    if (std::abs(residual) > options_.tolerance * std::max(1.0, std::abs(p.b_eq(i)))) {
+      *side = 1;
+      return i;
+    }
+  }
+  return -1;
+}
+
+// Primal-dual steps along the direction of constraint (id, side), dropping
+// the active constraints whose multipliers reach zero, until it is active
+// (or left out as degenerate, or shown infeasible).
+ActiveSetSolver::StepResult ActiveSetSolver::StepUntilActive(const QpProblem& p, int id,
+                                                             int side) {
+  double u_p = 0.0;
   for (;;) {
-    // The most violated constraint, violation scaled by |n|.
-    if (m_in > 0) cx_.noalias() = p.C * x_;
-    int p_id = -1;
-    int p_side = 0;
-    double worst = 0.0;
-    for (int i = 0; i < m_in; ++i) {
-      if (row_side_[i] != 0) continue;
-      const double scale = c_norm_(i) > 0.0 ? c_norm_(i) : 1.0;
-      const double s_lo = cx_(i) - p.l(i);
-      if (s_lo < -tol * std::max(1.0, std::abs(p.l(i))) &&
-          s_lo / scale < worst) {
-        worst = s_lo / scale;
-        p_id = m_eq + i;
-        p_side = 1;
-      }
-      const double s_hi = p.u(i) - cx_(i);
-      if (s_hi < -tol * std::max(1.0, std::abs(p.u(i))) &&
-          s_hi / scale < worst) {
-        worst = s_hi / scale;
-        p_id = m_eq + i;
-        p_side = -1;
-      }
-    }
-    for (int i = 0; i < n; ++i) {
-      if (bound_side_[i] != 0) continue;
-      const double s_lo = x_(i) - p.lb(i);
-      if (s_lo < -tol * std::max(1.0, std::abs(p.lb(i))) && s_lo < worst) {
-        worst = s_lo;
-        p_id = m_eq + m_in + i;
-        p_side = 1;
-      }
-      const double s_hi = p.ub(i) - x_(i);
-      if (s_hi < -tol * std::max(1.0, std::abs(p.ub(i))) && s_hi < worst) {
-        worst = s_hi;
-        p_id = m_eq + m_in + i;
-        p_side = -1;
-      }
-    }
-    if (p_id < 0) {
-      if (!refined) {
-        Refine(p);
-        refined = true;
-        continue;
-      }
-      // Left-out degenerate constraints must still hold within their
-      // tolerance.
-      for (std::size_t j = 0; j < left_out_id_.size(); ++j) {
-        const int id = left_out_id_[j];
-        const int side = left_out_side_[j];
-        const double b = Rhs(p, id, side);
-        if (NormalDot(id, side, x_) - b <
-            -config_.degenerate_tolerance * std::max(1.0, std::abs(b))) {
-          ComputeD(id, side);
-          ComputeStep();
-          const double r_max =
-              q_ > 0 ? r_.head(q_).cwiseAbs().maxCoeff() : 0.0;
-          ReportCertificate(id, 1e-9 * std::max(1.0, r_max));
-          Finish(p, SolverStatus::kInfeasible);
-          return solution_;
+    ComputeD(id, side);
+    ComputeStep();
+    double t1 = kInf;  // the partial step: an active multiplier reaches 0
+    int k = -1;
+    for (int j = q_eq_; j < q_; ++j) {
+      if (r_(j) > 0.0) {
+        const double t = std::max(0.0, u_(j)) / r_(j);
+        if (t < t1) {
+          t1 = t;
+          k = j;
         }
       }
-      // Dependent equality rows: implied by the active ones if consistent.
-      for (const int i : dependent_eq_) {
-        const double residual = At_.col(i).dot(x_) - p.b_eq(i);
-        if (std::abs(residual) > tol * std::max(1.0, std::abs(p.b_eq(i)))) {
-          ComputeD(i, 1);
-          ComputeStep();
-          const double r_max =
-              q_ > 0 ? r_.head(q_).cwiseAbs().maxCoeff() : 0.0;
-          ReportCertificate(i, 1e-9 * std::max(1.0, r_max));
-          Finish(p, SolverStatus::kInfeasible);
-          return solution_;
-        }
-      }
-      Finish(p, SolverStatus::kSolved);
-      return solution_;
     }
-    refined = false;
-
-    // Steps until p is active.
-    double u_p = 0.0;
-    for (;;) {
-      ComputeD(p_id, p_side);
-      ComputeStep();
-      double t1 = kInf;
-      int k = -1;
-      for (int j = q_eq_; j < q_; ++j) {
-        if (r_(j) > 0.0) {
-          const double t = std::max(0.0, u_(j)) / r_(j);
-          if (t < t1) {
-            t1 = t;
-            k = j;
-          }
-        }
-      }
-      const double d2_norm = q_ < n ? d_.tail(n - q_).norm() : 0.0;
-      const bool addable =
-          d2_norm > config_.dependency_tolerance * d_.norm();
-      const double s = NormalDot(p_id, p_side, x_) - Rhs(p, p_id, p_side);
-      const double t2 = addable ? -s / (d2_norm * d2_norm) : kInf;
-      if (!addable && k < 0 && u_p == 0.0 &&
-          -s <= config_.degenerate_tolerance *
-                    std::max(1.0, std::abs(Rhs(p, p_id, p_side)))) {
-        // Degenerate: p is implied by the active set up to rounding (a
-        // vertex where one more constraint passes through). Left out;
-        // checked again at the end.
-        SetActiveSide(p_id, kLeftOut);
-        left_out_id_.push_back(p_id);
-        left_out_side_.push_back(p_side);
-        break;
-      }
-      if (!addable && k < 0) {
-        const double r_max =
-            q_ > 0 ? r_.head(q_).cwiseAbs().maxCoeff() : 0.0;
-        ReportCertificate(p_id, 1e-9 * std::max(1.0, r_max));
-        Finish(p, SolverStatus::kInfeasible);
-        return solution_;
-      }
-      if (solution_.iterations >= options_.max_iterations) {
-        Finish(p, SolverStatus::kMaxIterations);
-        return solution_;
-      }
-      ++solution_.iterations;
-      const double t = std::min(t1, t2);
-      if (addable) x_.noalias() += t * z_;
-      for (int j = 0; j < q_; ++j) u_(j) -= t * r_(j);
-      u_p += t;
-      if (addable && t2 <= t1) {
-        // d is still J^T n_p: J has not changed since ComputeD.
-        if (!AddToFactor(p_id, p_side, u_p)) {
-          Finish(p, SolverStatus::kNumericalError);
-          return solution_;
-        }
-        break;
-      }
-      u_(k) = 0.0;
-      DropFromFactor(k);
+    const double d2_norm = q_ < n_ ? d_.tail(n_ - q_).norm() : 0.0;
+    const bool addable = d2_norm > config_.dependency_tolerance * d_.norm();
+    const double b = Rhs(p, id, side);
+    const double s = NormalDot(id, side, x_) - b;
+    const double t2 = addable ? -s / (d2_norm * d2_norm) : kInf;  // the full step
+    if (!addable && k < 0 && u_p == 0.0 &&
+        -s <= config_.degenerate_tolerance * std::max(1.0, std::abs(b))) {
+      // Degenerate: implied by the active set up to rounding (a vertex
+      // where one more constraint passes through). Checked again at the end.
+      SetActiveSide(id, kLeftOut);
+      left_out_id_.push_back(id);
+      left_out_side_.push_back(side);
+      return StepResult::kLeftOut;
     }
+    if (!addable && k < 0) return StepResult::kInfeasible;
+    if (solution_.iterations >= options_.max_iterations) return StepResult::kMaxIterations;
+    ++solution_.iterations;
+    const double t = std::min(t1, t2);
+    if (addable) x_.noalias() += t * z_;
+    for (int j = 0; j < q_; ++j) u_(j) -= t * r_(j);
+    u_p += t;
+    if (addable && t2 <= t1) {
+      // d is still J^T n_p: J has not changed since ComputeD.
+      return AddToFactor(id, side, u_p) ? StepResult::kActive : StepResult::kNumericalError;
+    }
+    u_(k) = 0.0;
+    DropFromFactor(k);
   }
+}
+
+// Reports `id` (whose direction and step were just computed) and the active
+// constraints that combine against it.
+void ActiveSetSolver::FinishInfeasible(const QpProblem& p, int id) {
+  const double r_max = q_ > 0 ? r_.head(q_).cwiseAbs().maxCoeff() : 0.0;
+  ReportCertificate(id, 1e-9 * std::max(1.0, r_max));
+  Finish(p, SolverStatus::kInfeasible);
 }
 
 }  // namespace wbc::controllers

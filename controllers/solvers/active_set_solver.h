@@ -194,6 +194,22 @@ class ActiveSetSolver final : public QpSolver {
   void FillMultipliers();
   void Finish(const QpProblem& p, SolverStatus status);
 
+  // The steps of Solve.
+  struct Violation {
+    int id = -1;  // -1: none
+    int side = 0;
+    double scaled_slack = 0.0;
+  };
+  enum class StepResult { kActive, kLeftOut, kInfeasible, kMaxIterations, kNumericalError };
+  void ClearActiveSet();
+  bool ReportContradictoryBounds(const QpProblem& p);
+  void StoreNormals(const QpProblem& p);
+  void StartActiveSet(const QpProblem& p, bool warm);
+  Violation MostViolated(const QpProblem& p);
+  int FirstUnsatisfiedSetAside(const QpProblem& p, int* side) const;
+  StepResult StepUntilActive(const QpProblem& p, int id, int side);
+  void FinishInfeasible(const QpProblem& p, int id);
+
   SolverOptions options_;
   ActiveSetConfig config_;
   QpSolution solution_;
