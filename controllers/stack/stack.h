@@ -4,7 +4,7 @@
 // Level k (0 = highest) solves
 //   min  sum_t w_t ||A_t x - b_t||^2 + eps_k ||x||^2
 //   s.t. A_j x = A_j x_j*  for every higher level j < k  (optimality kept;
-//        eliminated through a null-space basis, see below)
+//        eliminated through a null-space basis)
 //        l <= C x <= u, lb <= x <= ub                       (all constraints)
 // where A_t, b_t come from each task through BuildTaskRows (gains, row
 // selection, joint mask, weight applied there, in one place).
@@ -20,66 +20,21 @@
 // The output x is always finite: if even the relaxed stack fails, x is the
 // last finite solution of the highest levels that did solve, or zero.
 //
-// How the pieces are computed (stack.cc):
-// - Equalities are eliminated before the back-end sees the level (the
-//   null-space method of hierarchical least squares): with Z_k (nv x n_k)
-//   an orthonormal basis of the null space of [A_0; ...; A_{k-1}],
-//   x = x_{k-1}* + Z_k y keeps A_j x = A_j x_j* for every j < k (x_{k-1}*
-//   satisfies them) and is the general such x. Z_k is nested:
-//   Z_{k+1} = Z_k N_k, N_k the null space of A_k Z_k, from a
-//   column-pivoting Householder QR of (A_k Z_k)^T stopped at its numerical
-//   rank (NullSpaceBasis: pivots above rank_tolerance times the largest row
-//   norm of the levels above, as a QR of the stacked rows would count them).
-//   r_k = nv - n_k is the level's equality_rank; when r_k = nv the level is
-//   fully determined: x_k* = x_{k-1}*, no solve.
-// - Level k's problem, in y (n_k variables, level 0: y = x, Z_0 = I):
-//     H = (A Z)^T (A Z) + eps I,  g = -(A Z)^T (b - A x_{k-1}*) + eps Z^T x_{k-1}*
-//   with A, b the level's task rows stacked (A_t, b_t already carry
-//   sqrt(w_t), see task_rows.h), i.e. half the cost above with x = x_{k-1}*
-//   + Z y (Z^T Z = I), no equalities; for k > 0 the constraints become rows
-//     l - C x_{k-1}* <= C Z y <= u - C x_{k-1}*,
-//     lb_i - x_{k-1,i}* <= Z_i y <= ub_i - x_{k-1,i}*  (each bounded i)
-//   and y has no bounds; level 0 keeps its bounds as bounds.
-// - Before the back-end runs, the stack tries the level's unconstrained
-//   minimum y0 = -H^-1 g (through the m_k x m_k matrix A Z (A Z)^T + eps I
-//   when the level has fewer rows than free directions): if it meets every
-//   row and bound within the back-end's tolerance (violation >
-//   tolerance * max(1, |bound|)), it is the optimum of the strictly convex
-//   level and the back-end is not called (iterations 0, kSolved). Any
-//   other case goes to the back-end, and the level's next ticks go there
-//   directly: 3 after a first failed try, twice as many after each further
-//   one in a row, up to 24 (the answer is the same either way).
-// - An infeasible level's rows are reported in terms of C: rows of C as
-//   they are, a variable's bounds (its reduced row, or its bound in the
-//   back-end's certificate) as m_in + i.
-// - The constraints of a level are the rows C, l, u of every active
-//   constraint stacked in the order they were added, and the intersection of
-//   their bounds (lb = max, ub = min). A row with l > u or a variable with
-//   lb > ub makes the level infeasible without calling the back-end.
-// - The relaxation, at a stage: the rows of the constraints relaxed at it
-//   (their C rows, and one identity row per variable when they have a
-//   finite bound) R, rl, ru become the soft task of a relaxation level
-//   solved first, over (x, s):
-//     min 1/2 ||s||^2 + eps/2 ||x||^2
-//     s.t. rl <= R x - s <= ru,  |s_i| <= the row's relaxation_limit,
-//          the constraints not relaxed at the stage;
-//   an infeasible relaxation level moves on to the next stage.
-//   Its optimality is kept (up to the margin) simply: the levels below see
-//   the rows R with bounds widened just enough to hold y = R x_relax*,
-//   rl' = min(rl, y), ru' = max(ru, y) (plus a margin of
-//   10 * solver tolerance * max(1, |y|) on widened rows only), so no lower
-//   level can increase any violation.
-// - Allocation: once task, constraint and level sizes are stable (the
-//   ranks included), the stack's own work (rows, null spaces, H, g,
-//   constraint stacking, the unconstrained minimum, residuals) allocates
-//   nothing; every level reserves its back-end's work arrays
-//   (QpSolver::Reserve) each tick, also while its unconstrained minimum is
-//   enough, so that a back-end that can promise it (active-set) does not
-//   allocate on the first tick that needs it. Ipopt allocates in every
-//   solve, and a relaxation tick allocates: it stacks the constraints three
-//   ways (all, the hard ones, the hard ones and the relaxed rows), and the
-//   levels' problems change size with them.
-//   Not thread-safe.
+// How: each level is a QP over the directions the levels above leave free
+// (null_space_chain.h, level_problem.h); a level whose unconstrained
+// minimum meets its constraints needs no back-end; the relaxation level is
+// described in stack.cc. An infeasible level's rows are reported in terms
+// of C (LevelResult::infeasible_rows).
+//
+// Allocation: once task, constraint and level sizes are stable (the ranks
+// included), the stack's own work allocates nothing; every level reserves
+// its back-end's work arrays (QpSolver::Reserve) each tick, also while its
+// unconstrained minimum is enough, so that a back-end that can promise it
+// (active-set) does not allocate on the first tick that needs it. Ipopt
+// allocates in every solve, and a relaxation tick allocates: it stacks the
+// constraints three ways (all, the hard ones, the hard ones and the relaxed
+// rows), and the levels' problems change size with them.
+// Not thread-safe.
 
 #include <functional>
 #include <memory>
@@ -105,7 +60,7 @@ struct StackOptions {
 
 enum class StackStatus {
   kSolved,      // every level solved with all constraints
-  kRelaxed,     // solved after the torque rows became a soft task
+  kRelaxed,     // solved after a relaxable constraint's rows became a soft task
   kInfeasible,  // even the relaxed stack failed; x is a safe fallback
   kMaxIter,     // a level hit its iteration limit; x is its last iterate
   kError,       // numerical failure; x is a safe fallback
@@ -123,7 +78,6 @@ struct LevelResult {
   // means variable i's bounds: they disagree (lb(i) > ub(i)), or they are in
   // the back-end's infeasibility certificate. Ascending.
   std::vector<int> infeasible_rows;
-  // Added by the stack implementation:
   bool skipped = false;  // a higher level failed, this one was not solved
   Eigen::VectorXd x;     // (nv) x_k*, this level's own solution (if solved)
   int equality_rank = 0;  // rank r of the higher levels' optimality rows
@@ -138,10 +92,10 @@ struct StackResult {
   // none): those of the stage the relaxation stopped at, in the order added
   // (also when it then failed: status kInfeasible / kError).
   std::vector<std::string> relaxed_constraints;
-  // Added by the stack implementation: the relaxation level (meaningful when
-  // relaxation_tried; its x is (nv + m_r): x then the slacks s; levels[]
-  // then describe the relaxed pass), and the wall time of the whole call,
-  // task and constraint updates included, in microseconds.
+  // The relaxation level (meaningful when relaxation_tried; its x is
+  // (nv + m_r): x then the slacks s; levels[] then describe the relaxed
+  // pass), and the wall time of the whole call, task and constraint updates
+  // included, in microseconds.
   bool relaxation_tried = false;
   LevelResult relaxation;
   // When relaxation_tried: the level that was infeasible in the first pass
@@ -168,8 +122,8 @@ class Stack {
   // nullptr when there is no such task / constraint.
   Task* FindTask(const std::string& name);
   Constraint* FindConstraint(const std::string& name);
-  const std::vector<std::vector<std::unique_ptr<Task>>>& levels() const { return levels_; }
-  const std::vector<std::unique_ptr<Constraint>>& constraints() const { return constraints_; }
+  const std::vector<std::vector<std::unique_ptr<Task>>>& levels() const;
+  const std::vector<std::unique_ptr<Constraint>>& constraints() const;
 
   // Updates every task (inactive ones too, so that they can notice being
   // switched off) and every active constraint for the robot's current state,
@@ -179,7 +133,7 @@ class Stack {
   const StackResult& Solve(const model::RobotModel& robot, const ControlContext& context);
 
   // The result of the last Solve or SolveUpdated.
-  const StackResult& result() const { return result_; }
+  const StackResult& result() const;
 
   // Solves with the tasks and constraints as they are (no Update calls), for
   // callers that update them themselves (tests, tools). v (nv) is the
@@ -193,23 +147,17 @@ class Stack {
   // Called for every level whose answer the stack takes (solved, or at its
   // iteration limit), in each pass over the levels (the first and, after a
   // relaxation, the relaxed one; not for the relaxation level itself), with
-  // the level's problem in y (see stack.cc; H filled also when the
+  // the level's problem in y (level_problem.h; H filled also when the
   // unconstrained minimum answered) and the y taken, for cross-checks and
   // tools. It runs inside the level's timed section (LevelResult::time_us).
   // Empty (the default): not called.
   using LevelObserver =
       std::function<void(int level, const QpProblem& problem, const Eigen::VectorXd& y)>;
-  void SetLevelObserver(LevelObserver observer) { level_observer_ = std::move(observer); }
+  void SetLevelObserver(LevelObserver observer);
 
  private:
   struct Impl;
-  StackOptions options_;
-  int nv_;
-  std::vector<std::vector<std::unique_ptr<Task>>> levels_;
-  std::vector<std::unique_ptr<Constraint>> constraints_;
   std::unique_ptr<Impl> impl_;
-  StackResult result_;
-  LevelObserver level_observer_;
 };
 
 }  // namespace wbc::controllers
