@@ -354,7 +354,8 @@ MetricSpec ParseMetricSpec(const Node& n) {
   MetricSpec spec;
   const Node metric = n.Get("metric");
   const std::string name = metric.String();
-  // peak_abs_task_z_error: the name before peak_abs_task_error had an axis.
+  // peak_abs_task_z_error: peak_abs_task_error with axis z, kept for files
+  // that use it.
   const bool z_alias = name == "peak_abs_task_z_error";
   bool known = z_alias;
   if (z_alias) spec.metric = Metric::kPeakAbsTaskError;

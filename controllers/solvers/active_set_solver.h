@@ -135,9 +135,8 @@ struct ActiveSetMultipliers {
 // one 6 n per rotation; C x once per added constraint (m_in n). A warm start
 // saves the dual iterations but still rebuilds the factors of the whole
 // active set (H and the normals change every tick), so the solve is
-// O(n^3) whatever the start. Measured (active_set_solver_bench, this
-// project's 2-core machine, 2026-12-13): n = 35, 12 equalities, 29 two-sided
-// rows, 29 bounds, ~30 active: 43-48 us median warm, 60-108 us cold.
+// O(n^3) whatever the start (active_set_solver_bench times it on the
+// stack's sizes).
 //
 // Numerics: x = x0 + J1 R^-T (b_A - N^T x0) cancels when H is nearly
 // singular (|x0| ~ |g| / lambda_min); the refinement step fixes the active
