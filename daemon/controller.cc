@@ -88,12 +88,16 @@ void AppendTorqueFault(const std::string& joint, int8_t fault, double predicted,
 }  // namespace
 
 Controller::Controller(std::unique_ptr<model::RobotModel> robot, controllers::LoadedStack stack)
-    : robot_(std::move(robot)), stack_(std::move(stack)) {
-  for (const auto& constraint : stack_.stack->constraints()) {
-    if (auto* limits = dynamic_cast<controllers::TorqueLimits*>(constraint.get())) {
-      torque_limits_ = limits;
-    }
-  }
+    : robot_(std::move(robot)), stack_(std::move(stack)), torque_limits_(stack_.torque_limits) {
+  controllers::Measurements& m = measurements_;
+  m.q = Eigen::VectorXd::Zero(robot_->nq());
+  m.v = Eigen::VectorXd::Zero(robot_->nv());
+  m.tau = Eigen::VectorXd::Zero(robot_->num_joints());
+  m.q_ref = Eigen::VectorXd::Zero(robot_->num_joints());
+  m.qd_ref = Eigen::VectorXd::Zero(robot_->num_joints());
+  if (torque_limits_ != nullptr) m.wrench_frames = torque_limits_->contact_frames();
+  m.wrenches.assign(m.wrench_frames.size(), model::Vector6d::Zero());
+  m.wrench_measured.assign(m.wrench_frames.size(), 0);
   q_d_ = Eigen::VectorXd::Zero(robot_->nq());
   q_model_ = q_d_;
   x_ = Eigen::VectorXd::Zero(robot_->nv());
@@ -162,21 +166,10 @@ void Controller::Tick(const MeasuredState& state, wbc::joint_command_t& command,
     q_d_ = state.q;
     synchronised_ = true;
   }
-  const bool open_loop = stack_.kinematic_state == controllers::KinematicState::kOpenLoop;
-  q_model_ = open_loop ? q_d_ : state.q;
-  robot_->Update(q_model_, open_loop ? v_d_ : state.v);
-  int wrenches_found = 0;
-  if (torque_limits_ != nullptr) {
-    torque_limits_->SetMeasuredJointState(state.q, state.v, state.tau, t);
-    for (const MeasuredWrench& w : state.wrenches) {
-      const int c = torque_limits_->ContactIndex(w.frame);
-      if (c < 0) continue;
-      torque_limits_->SetMeasuredWrench(c, w.force_S, w.torque_S);
-      ++wrenches_found;
-    }
-  }
-  const bool wrenches_complete =
-      torque_limits_ == nullptr || wrenches_found == torque_limits_->num_contacts();
+  // Open loop: the model at the last command's state (q_d, v_d).
+  q_model_ = q_d_;
+  robot_->Update(q_model_, v_d_);
+  const bool wrenches_complete = ReadMeasurements(state, t);
   AdvanceTrajectories(t);
 
   const controllers::StackResult& result = stack_.stack->Solve(*robot_, stack_.context);
@@ -267,10 +260,7 @@ void Controller::UpdateGovernor(const wbc::controller_status_t& status) {
 }
 
 void Controller::PredictTorques() {
-  if (torque_limits_ == nullptr) return;
-  // The stack updates only active constraints; the torques are wanted anyway.
-  if (!torque_limits_->active()) torque_limits_->Update(*robot_, stack_.context);
-  torque_limits_->PredictedTorques(x_, tau_predicted_);
+  if (torque_limits_ != nullptr) torque_limits_->PredictedTorques(x_, tau_predicted_);
 }
 
 void Controller::FillStatus(const MeasuredState& state, const controllers::StackResult& result,
@@ -349,11 +339,37 @@ void Controller::FillConstraintStatus(const controllers::StackResult& result,
   }
 }
 
+bool Controller::ReadMeasurements(const MeasuredState& state, double t_s) {
+  controllers::Measurements& m = measurements_;
+  m.q = state.q;
+  m.v = state.v;
+  m.tau = state.tau;
+  m.t_s = t_s;
+  m.has_joint_state = true;
+  std::fill(m.wrench_measured.begin(), m.wrench_measured.end(), 0);
+  wrench_slot_.resize(state.wrenches.size(), -1);
+  for (std::size_t i = 0; i < state.wrenches.size(); ++i) {
+    const MeasuredWrench& w = state.wrenches[i];
+    int& slot = wrench_slot_[i];
+    // The state's wrench order is found once and checked every tick.
+    if (slot < 0 || m.wrench_frames[slot] != w.frame) {
+      const auto it = std::find(m.wrench_frames.begin(), m.wrench_frames.end(), w.frame);
+      slot = it == m.wrench_frames.end() ? -1 : static_cast<int>(it - m.wrench_frames.begin());
+      if (slot < 0) continue;
+    }
+    m.wrenches[slot] << w.force_S, w.torque_S;
+    m.wrench_measured[slot] = 1;
+  }
+  stack_.context.measured = &measurements_;
+  return std::all_of(m.wrench_measured.begin(), m.wrench_measured.end(),
+                     [](char measured) { return measured != 0; });
+}
+
 void Controller::NoteSentReference(const wbc::joint_command_t& command) {
-  if (torque_limits_ == nullptr) return;
   const int n = robot_->num_joints();
-  torque_limits_->SetSentReference(Eigen::Map<const Eigen::VectorXd>(command.q_ref.data(), n),
-                                   Eigen::Map<const Eigen::VectorXd>(command.qd_ref.data(), n));
+  measurements_.q_ref = Eigen::Map<const Eigen::VectorXd>(command.q_ref.data(), n);
+  measurements_.qd_ref = Eigen::Map<const Eigen::VectorXd>(command.qd_ref.data(), n);
+  measurements_.has_sent_reference = true;
 }
 
 void Controller::FillHold(const MeasuredState& state, wbc::joint_command_t& command) const {

@@ -2,13 +2,14 @@
 // The daemon's control loop, without any transport: one Tick per measured
 // state turns the stack's solution into a joint command and a status.
 //
-// Kinematic state (the stack file's solver_options.kinematic_state):
-//   open loop (the paper, eq. 10): q_d <- q_d (+) qd* dT, the model is
-//     evaluated at q_d; measured velocities and wrenches feed the torque
-//     constraint;
-//   closed loop: the model is evaluated at the measured q, q_d = q (+) qd* dT.
-// In both, q_d starts at (and, after a stale or faulty period, restarts
-// from) the measured q, so a resumed stream never makes the command jump.
+// Open loop (the paper, eq. 10; the only kinematic state the stack loader
+// accepts): q_d <- q_d (+) v_d dT, and the model, with the torque
+// constraint's M qd of eq. 7-8, is evaluated at (q_d, v_d), the last
+// command's state; the measured joint state and wrenches reach the torque
+// constraint through the stack's per-tick Measurements (its servo
+// prediction starts from the measured state). q_d starts at (and, after a
+// stale or faulty period, restarts from) the measured q, so a resumed
+// stream never makes the command jump.
 //
 // Trouble never produces a jump: a solver failure or a non-finite solution
 // gives a hold command (the last reference, zero velocity) and a status that
@@ -39,8 +40,8 @@ namespace wbc::daemon {
 // The command carries the stack's servo gains (LoadedStack::servo) and a
 // zero tau_ff: as in the paper, the joints are position controlled and the
 // torque constraint shapes the motion they track. (A feed-forward of the
-// model torques at the measured velocities and wrenches closes a loop
-// through the contact sensors that made the standing robot shake.)
+// model torques at the measured velocities and wrenches would close a loop
+// through the contact sensors, which shakes a standing robot.)
 class Controller {
  public:
   Controller(std::unique_ptr<model::RobotModel> robot, controllers::LoadedStack stack);
@@ -88,23 +89,28 @@ class Controller {
   void FillTorqueStatus(const MeasuredState& state, wbc::controller_status_t& status);
   void FillConstraintStatus(const controllers::StackResult& result,
                             wbc::controller_status_t& status) const;
-  // tau(x) from the torque constraint's model.
+  // tau(x) from the torque constraint's model (updated by the stack).
   void PredictTorques();
-  // Tells the torque constraint what the servos were sent (its servo
+  // The state into the stack's per-tick Measurements; false if a wrench the
+  // torque limits need is missing.
+  bool ReadMeasurements(const MeasuredState& state, double t_s);
+  // What the servos were sent, for the next tick's Measurements (the servo
   // prediction reads the next reported torque against it).
   void NoteSentReference(const wbc::joint_command_t& command);
 
   std::unique_ptr<model::RobotModel> robot_;
   controllers::LoadedStack stack_;
-  controllers::TorqueLimits* torque_limits_ = nullptr;  // nullptr if none
+  controllers::TorqueLimits* torque_limits_;  // stack_'s, nullptr if none
+  controllers::Measurements measurements_;  // the stack's per-tick input
+  std::vector<int> wrench_slot_;  // per wrench of the state: its Measurements slot (-1: unused)
   std::vector<controllers::TorqueRowState> row_states_;  // (num_joints) scratch
   std::vector<Motion> motions_;
 
   bool synchronised_ = false;
   Eigen::VectorXd q_d_;      // (nq) kinematic state: configuration
-  // (nv) kinematic state: velocity, open loop the last command's qd* (0
-  // while holding). The model (and so the torque constraint's M qd of eq. 7-8)
-  // is evaluated at (q_d, v_d) open loop, at the measured (q, v) closed loop.
+  // (nv) kinematic state: velocity, the last command's qd* (0 while
+  // holding). The model (and so the torque constraint's M qd of eq. 7-8) is
+  // evaluated at (q_d, v_d).
   Eigen::VectorXd v_d_;
   Eigen::VectorXd q_model_;  // (nq) where the model was evaluated
   Eigen::VectorXd x_;        // (nv) last solution

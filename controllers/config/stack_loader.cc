@@ -724,6 +724,13 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
       s.Fail("", e.what());
     }
     s.CheckUnknown();
+    if (auto* limits = dynamic_cast<TorqueLimits*>(constraint.get())) {
+      if (out.torque_limits != nullptr) {
+        s.Fail("type", "a second TorqueLimits constraint; a stack has at most one (put every "
+                       "limited joint in the first one's `limits`)");
+      }
+      out.torque_limits = limits;
+    }
     out.constraints[name] = constraint.get();
     out.types[name] = type;
     out.stack->AddConstraint(std::move(constraint));

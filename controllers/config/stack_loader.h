@@ -95,6 +95,7 @@
 #include <vector>
 
 #include "controllers/config/stack_file.h"
+#include "controllers/constraints/torque_limits.h"
 #include "controllers/control_context.h"
 #include "controllers/stack/stack.h"
 #include "model/robot_model.h"
@@ -116,8 +117,7 @@ const char* ToString(KinematicState state);
 // The climb is slower than the fall: a standing humanoid rocks fore and aft
 // on its ankles (COMAN: 2.4 Hz, 0.42 s a period, lightly damped), and a
 // trajectory that resumes its speed within less than a period kicks that
-// mode (the squat resuming over 0.2 s rocked the robot onto its toes, the
-// hips reaching 18 N m against 17 allowed; over 0.5 s they stay at 14).
+// mode, rocking the robot onto its toes and its hips into their bounds.
 struct TrajectoryGovernor {
   bool enabled = true;
   double slow_down_s = 0.05;  // s, > 0
@@ -148,6 +148,9 @@ struct LoadedStack {
   // servo_rate_hz; the gains every command carries.
   model::ServoModel servo;
   TrajectoryGovernor governor;                   // trajectory_governor
+  // The stack's TorqueLimits constraint (at most one), nullptr if none; its
+  // contacts are the force/torque frames the caller measures.
+  TorqueLimits* torque_limits = nullptr;
 
   // The named task / constraint as T (e.g. CartesianTask, TorqueLimits);
   // nullptr if there is none of that name or it is not a T.

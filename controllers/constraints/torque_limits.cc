@@ -14,8 +14,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kRelaxationHysteresis = 0.02;
 // A relaxed joint may apply its static torque plus this fraction of it and
 // kRelaxedReserve of half its bounds' width: the servo keeps enough in hand
-// to stop a sag and hold (measured: with 5 % of the bound alone, a knee
-// limited to a third of its holding torque let the waist sink 3.5 cm in 3 s).
+// to stop a sag and hold (with the fraction of the bound alone, a knee
+// limited far below its holding torque lets the waist sink).
 constexpr double kRelaxedReserve = 0.05;
 constexpr double kRelaxedHoldReserve = 0.2;
 // Time constant of the static torque's filter for the relaxation decision,
@@ -188,7 +188,30 @@ void TorqueLimits::SetLimit(const model::RobotModel& robot, const std::string& j
   }
 }
 
+void TorqueLimits::ReadMeasurements(const Measurements& m) {
+  if (resolved_for_ != &m) {
+    wrench_slot_.assign(wrenches_.size(), -1);
+    for (int c = 0; c < wrenches_.size(); ++c) {
+      const auto it = std::find(m.wrench_frames.begin(), m.wrench_frames.end(), wrenches_.names()[c]);
+      if (it == m.wrench_frames.end()) {
+        throw std::invalid_argument("torque limits '" + name_ + "': contact '" + wrenches_.names()[c] +
+                                    "' is not among the measured frames: " + JoinKeys(m.wrench_frames));
+      }
+      wrench_slot_[c] = static_cast<int>(it - m.wrench_frames.begin());
+    }
+    resolved_for_ = &m;
+  }
+  for (int c = 0; c < wrenches_.size(); ++c) {
+    const int slot = wrench_slot_[c];
+    if (!m.wrench_measured[slot]) continue;
+    wrenches_.SetMeasured(c, m.wrenches[slot].head<3>(), m.wrenches[slot].tail<3>());
+  }
+  if (m.has_joint_state) SetMeasuredJointState(m.q, m.v, m.tau, m.t_s);
+  if (m.has_sent_reference) servo_.SetSentReference(m.q_ref, m.qd_ref);
+}
+
 void TorqueLimits::Update(const model::RobotModel& robot, const ControlContext& context) {
+  if (context.measured != nullptr) ReadMeasurements(*context.measured);
   dt_s_ = context.dt_s;
   level_ = context.level;
   wrenches_.Update(robot);

@@ -21,8 +21,8 @@
 //        lo = sigma tau_min - (1 - sigma) (S D + S M qd / dT)   (hi alike):
 //      limits scaled by sigma and shifted by (1 - sigma) (S D + S M qd / dT).
 //      At small dT the shift is dominated by S M qd / dT, 1000 times the
-//      momentum of the joint's row at 1 ms: on COMAN's squat it moved
-//      WaistSag's bounds by up to 45 N m, beyond the 50 N m limit. Only with
+//      momentum of the joint's row at 1 ms: on a squatting humanoid it
+//      moves the torso's bounds by tens of N m, past the limits. Only with
 //      prediction: dynamics at the velocity level (for reproducing the paper).
 //
 // 3. Static rows (static_gain > 0). tau_s (model/static_torque.h) is the
@@ -54,11 +54,12 @@
 // Rows as the stack sees them: servo: the torque rows are the bounds lb, ub
 // of the joints' dofs and C holds the static rows (num_joints, or none when
 // static_gain = 0); dynamics: C = [torque rows (num_joints); static rows].
-// Inputs before each Update: SetMeasuredWrench per contact (the F/T frames,
-// contact_wrenches.h: filter alpha), and for the servo prediction
-// SetMeasuredJointState; after each solve, SetSentReference with what the
-// servos were sent (the servo prediction reads the next reported torque
-// against it).
+// Inputs of each Update: the context's Measurements (control_context.h):
+// the wrench of each contact (the F/T frames, found among the measured
+// frames once; contact_wrenches.h: filter alpha), and for the servo
+// prediction the measured joint state and what the servos were last sent
+// (it reads the reported torque against it). Without Measurements in the
+// context (tools, tests), the setters below give the same inputs.
 
 #include <string>
 #include <utility>
@@ -102,9 +103,9 @@ class TorqueLimits : public Constraint {
     // Static rows keep the holding torque this fraction of the bounds'
     // half-width inside them, in [0, 1): the reserve for braking, for the
     // stance's rocking and for what moves the holding torque besides the
-    // commanded motion. Measured on the squat at 17 N m: with 0.1 the knees
-    // held 15.3 N m and the rocking drove them into their bounds for 1.7 s
-    // (peaks 22-25 N m through velocity-limit conflicts); with 0.3, 17.6.
+    // commanded motion (too small a reserve lets the stance's rocking drive a
+    // squatting knee into its bounds, where it conflicts with the velocity
+    // limits).
     double static_margin = 0.3;
     // A measured torque outside the nominal limits by more than this is a
     // fault (reported by the daemon), N m, > 0.
@@ -125,6 +126,7 @@ class TorqueLimits : public Constraint {
   const Config& config() const { return cfg_; }
 
   int num_contacts() const { return wrenches_.size(); }
+  const std::vector<std::string>& contact_frames() const { return wrenches_.names(); }
   const std::vector<std::string>& contact_names() const { return wrenches_.names(); }
   // Index of a configured contact frame, -1 if it is not one. No allocation.
   int ContactIndex(const std::string& frame) const { return wrenches_.Index(frame); }
@@ -195,6 +197,12 @@ class TorqueLimits : public Constraint {
   std::vector<model::Vector6d> w_static_;  // the posture's static wrenches (StaticTorque::Balance)
   std::vector<bool> static_rows_;      // which rows of G to compute
   std::vector<char> relaxed_;          // (num_joints)
+  // Reads the context's Measurements (resolving the contacts among its
+  // wrench frames the first time). Throws std::invalid_argument if a contact
+  // is not among them.
+  void ReadMeasurements(const Measurements& m);
+  const Measurements* resolved_for_ = nullptr;  // whose wrench frames wrench_slot_ indexes
+  std::vector<int> wrench_slot_;                // per contact
   Eigen::VectorXd q_meas_, v_meas_, tau_meas_;  // (nq), (nv), (num_joints)
   double t_meas_s_ = 0.0;
   bool has_measured_state_ = false;

@@ -567,13 +567,17 @@ const StackResult& Stack::Solve(const model::RobotModel& robot, const ControlCon
       // need to see its deactivation, e.g. ContactTask re-captures its
       // reference when it is switched on again.
       task.Update(robot, context);
-      MapJointsToDofs(task.config().disabled_joints, robot, lv.dofs[t]);
-      lv.mapped[t] = 1;
+      // disabled_joints are fixed once loaded: their dofs are found once.
+      if (!lv.mapped[t]) {
+        MapJointsToDofs(task.config().disabled_joints, robot, lv.dofs[t]);
+        lv.mapped[t] = 1;
+      }
     }
   }
-  for (auto& c : im.constraints) {
-    if (c->active()) c->Update(robot, context);
-  }
+  // Inactive constraints too: what they predict is reported either way
+  // (the torques of a motion without the torque limits), and their filters
+  // see every tick.
+  for (auto& c : im.constraints) c->Update(robot, context);
   SolveUpdated(robot.v(), context);
   im.result.time_us = MicrosecondsSince(t0);
   return im.result;

@@ -126,8 +126,10 @@ class Stack {
   const std::vector<std::unique_ptr<Constraint>>& constraints() const;
 
   // Updates every task (inactive ones too, so that they can notice being
-  // switched off) and every active constraint for the robot's current state,
-  // maps disabled_joints to dofs, then solves level by level.
+  // switched off) and every constraint (inactive ones too: their
+  // predictions are reported either way) for the robot's current state, maps
+  // disabled_joints to dofs on the first call (they are fixed once loaded),
+  // then solves level by level.
   // Throws std::invalid_argument (a broken invariant, see task_rows.h) if a
   // task's or constraint's matrices have the wrong size.
   const StackResult& Solve(const model::RobotModel& robot, const ControlContext& context);

@@ -152,6 +152,7 @@ TEST_CASE("torque constraint and governor keys are read and refused with reasons
     INFO(yaml);
     CHECK_THROWS_WITH(LoadStackFromString(base + yaml, "bad.yaml", *robot), Catch::Contains(message));
   }
+  CHECK(loaded.torque_limits == t);
   CHECK_THROWS_WITH(
       LoadStackFromString(base + torque + "}\ntrajectory_governor: {slow_down: 1}\n", "bad.yaml", *robot),
       Catch::Contains("trajectory_governor: slow_down"));
@@ -295,6 +296,10 @@ TEST_CASE("broken stack files are refused with the file, the key and what was ex
        {"stack[1][2]", "task 'ghost' is not defined"}},
       {"undefined constraint", Replace(kBase, "[velocity_limits, torque_limits]", "[velocity_limits, torque_limts]"),
        {"constraints[1] 'torque_limts'", "not defined"}},
+      {"two torque constraints",
+       Replace(kBase, "[velocity_limits, torque_limits]", "[velocity_limits, torque_limits, more_torque]") +
+           "more_torque: {type: TorqueLimits, contacts: [l_leg_ft]}\n",
+       {"constraints[2] 'more_torque': type: a second TorqueLimits constraint"}},
       {"not a YAML file", "stack: [left_foot\n  - ]]: {\n", {"not a valid YAML file"}},
       {"not a stack description", "just some words\n", {"expected a stack description"}},
       {"typo in a key", Replace(kBase, "{type: Com, indices", "{type: Com, lamda: 0.1, indices"),

@@ -161,6 +161,51 @@ TEST_CASE("the dynamics prediction equals MuJoCo's inverse dynamics minus the wr
   }
 }
 
+// The per-tick input through the stack: the context's Measurements, its
+// wrench frames in an order of their own and with a frame the constraint
+// does not use, give the rows the setters give.
+TEST_CASE("the constraint reads the context's measurements as it reads its setters",
+          "[constraints][torque]") {
+  auto robot = test::LoadComan();
+  std::mt19937 rng(21);
+  for (const TorquePrediction prediction : {TorquePrediction::kDynamics, TorquePrediction::kServo}) {
+    TorqueLimits by_setters("torque", FeetConfig(0.85, prediction), *robot);
+    TorqueLimits by_context("torque", FeetConfig(0.85, prediction), *robot);
+    Measurements m;
+    m.wrench_frames = {"l_arm_ft", "r_leg_ft", "l_leg_ft"};
+    m.wrenches.assign(3, Vector6d::Zero());
+    m.wrench_measured = {0, 1, 1};
+    ControlContext with_measurements;
+    with_measurements.measured = &m;
+    for (int tick = 0; tick < 3; ++tick) {
+      const State s = RandomState(*robot, rng);
+      Apply(by_setters, *robot, s, ControlContext());
+      m.wrenches[2] << s.force_S[0], s.torque_S[0];
+      m.wrenches[1] << s.force_S[1], s.torque_S[1];
+      m.q = s.q;
+      m.v = s.qd;
+      m.has_joint_state = true;
+      by_context.Update(*robot, with_measurements);
+      INFO("prediction " << static_cast<int>(prediction) << ", tick " << tick);
+      CHECK(by_context.C() == by_setters.C());
+      CHECK(by_context.l() == by_setters.l());
+      CHECK(by_context.u() == by_setters.u());
+      CHECK(by_context.lb() == by_setters.lb());
+      CHECK(by_context.ub() == by_setters.ub());
+    }
+  }
+  TorqueLimits limits("torque", FeetConfig(0.85), *robot);
+  Measurements without_feet;
+  without_feet.wrench_frames = {"l_leg_ft"};
+  without_feet.wrenches.assign(1, Vector6d::Zero());
+  without_feet.wrench_measured = {1};
+  ControlContext context;
+  context.measured = &without_feet;
+  robot->Update(robot->Keyframe("home"), Eigen::VectorXd::Zero(robot->nv()));
+  CHECK_THROWS_WITH(limits.Update(*robot, context),
+                    Catch::Contains("contact 'r_leg_ft' is not among the measured frames: l_leg_ft"));
+}
+
 TEST_CASE("torque limits default to the URDF effort and are overridden by group and joint",
           "[constraints][torque]") {
   auto robot = test::LoadComan();

@@ -40,7 +40,8 @@ class ConstantConstraint final : public controllers::Constraint {
     lb_ = Eigen::VectorXd::Constant(nv, -inf);
     ub_ = Eigen::VectorXd::Constant(nv, inf);
   }
-  void Update(const model::RobotModel&, const controllers::ControlContext&) override {}
+  void Update(const model::RobotModel&, const controllers::ControlContext&) override { ++updates_; }
+  int updates() const { return updates_; }
   int relaxation_stage() const override { return stage_; }
   void set_relaxation_stage(int stage) { stage_ = stage; }
   double relaxation_limit() const override { return limit_; }
@@ -57,6 +58,7 @@ class ConstantConstraint final : public controllers::Constraint {
 
  private:
   int stage_;
+  int updates_ = 0;
   double limit_ = std::numeric_limits<double>::infinity();
 };
 

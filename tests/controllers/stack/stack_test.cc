@@ -554,5 +554,29 @@ TEST_CASE("Solve(robot) maps disabled joints: a masked joint does not move") {
   CHECK(result.x(dof == 0 ? 1 : 0) == Approx(1.0).epsilon(1e-4));
 }
 
+// Their predictions are reported either way (the torques of a motion
+// without the torque limits): an inactive constraint is updated each tick,
+// and still adds no rows.
+TEST_CASE("Solve(robot) updates inactive constraints too") {
+  auto robot = test::LoadComan(false);
+  std::mt19937 rng(17);
+  robot->Update(test::RandomConfiguration(*robot, rng), Eigen::VectorXd::Zero(kNv));
+  Stack stack(StackOptions(), kNv);
+  std::vector<std::unique_ptr<Task>> tasks;
+  tasks.push_back(MakeTask("t", {Eigen::MatrixXd::Identity(kNv, kNv), Eigen::VectorXd::Ones(kNv)}));
+  stack.AddLevel(std::move(tasks));
+  auto off = std::make_unique<ConstantConstraint>("off", false, kNv);
+  off->SetBounds(Eigen::VectorXd::Constant(kNv, 2.0), Eigen::VectorXd::Constant(kNv, 3.0));
+  off->set_active(false);
+  const ConstantConstraint* observed = off.get();
+  stack.AddConstraint(std::move(off));
+  for (int tick = 1; tick <= 3; ++tick) {
+    const StackResult& result = stack.Solve(*robot, UnitContext());
+    REQUIRE(result.status == StackStatus::kSolved);
+    CHECK(observed->updates() == tick);
+    CHECK(result.x.isApprox(Eigen::VectorXd::Ones(kNv), 1e-4));
+  }
+}
+
 }  // namespace
 }  // namespace wbc::controllers
