@@ -1,5 +1,5 @@
 // wbc-sim: the MuJoCo simulation process of the wbc LCM protocol
-// (ARCHITECTURE.md section 5). All LCM traffic is pumped here, in the main
+// (docs/architecture.md, Channels). All LCM traffic is pumped here, in the main
 // loop; the physics, PD law, state building and watchdog live in wbc_sim.
 
 #include <poll.h>

@@ -2,7 +2,7 @@
 // The generalised force of wrenches that the environment applies to the
 // robot. THE one place where the project's contact sign lives:
 //
-//   M qdd + h = S^T tau + sum_c J_c^T w_c       (ARCHITECTURE.md section 3)
+//   M qdd + h = S^T tau + sum_c J_c^T w_c       (docs/architecture.md, Conventions)
 //
 // w_c = [force; torque] (6), world-aligned, taken about the origin of frame
 // c, applied BY the environment (floor, distal side of a sensor) TO the
