@@ -76,9 +76,9 @@
 //
 // Cost. Every pair is first bounded from below with the geoms' bounding
 // spheres (box - box: the separating axes); pairs whose bound exceeds
-// max_distance_m are not computed further. COMAN (32 geoms, 260 pairs):
-// 1.6 us median per Update(0.02 m) on the squat's states, CountPenetrating
-// the same (wbc-self-collision-bench).
+// max_distance_m are not computed further. COMAN has 32 geoms and 260
+// pairs; wbc-self-collision-bench times Update and CountPenetrating on the
+// squat's states.
 //
 // Usage: RobotModel::Update(q, v), then Update(robot, max_distance), then
 // read distances(). Construction allocates; Update, CountPenetrating and the

@@ -28,9 +28,10 @@ struct ServoModel {
 // 0.1 on its 5 N m forearm and wrist joints), 2 substeps (wbc-sim's
 // default: a 2 kHz servo at a 1 kHz control rate). A servo updated every h
 // s damps explicitly, and is unstable on a joint whose inertia is below
-// kd h / 2: kd 10 (0.2 per N m) went unstable at 2 kHz on COMAN's shoulder
+// kd h / 2: kd 10 (0.2 per N m) is unstable at 2 kHz on COMAN's shoulder
 // yaw with the arm stretched (its inertia about the arm's axis about
-// 0.002 kg m^2), a 1 kHz oscillation growing until the joint saturated.
+// 0.002 kg m^2, below 10 * 0.0005 / 2), a 1 kHz oscillation growing until
+// the joint saturates.
 // The joints' own damping (the MJCF's) does the rest.
 ServoModel DefaultServoModel(const RobotModel& robot);
 

@@ -48,8 +48,8 @@ daemon_startup_s: 2     # wbcd listens before the sim publishes its first state
 # the distance, not the speed). It starts from a 4 cm crouch: from the home
 # posture's almost straight knees the same squat drives the knees into
 # their 0.6 rad/s velocity limits, where keeping them within their torque
-# rows is infeasible (measured: 132 relaxed ticks, the knees at 19.1 N m
-# against 17 allowed, the hands 12 cm short at the end).
+# rows is infeasible: the stack relaxes on many ticks, the knees exceed
+# their bounds and the hands end short of their targets.
 parameters:
   settle_max_s: &settle_max_s 3.0      # let the robot settle on its feet (up to)
   crouch_offset: &crouch_offset [0.0, 0.0, -0.04]  # starting crouch before the squat, m

@@ -9,10 +9,9 @@
 // kp 2000 / kd 40 it chatters at the actuator limits even standing, and at
 // the squat's 2000 / 20 the constrained squat collapses), while softer
 // servos lag and overshoot the torques the IK predicts. At 2 substeps
-// (2 kHz) both hold. Lockstep with wbcd, standing, ran at 2.5x real time
-// (1.5x at 4 substeps, 2.75x at 1) before Prepare let the first substep's
-// state-only half (about half of a physics step) overlap the controller's
-// tick; with it, and today's cheaper tick, 4.2-4.6x at 2 substeps (README).
+// (2 kHz) both hold. Prepare lets the first substep's state-only half
+// (about half of a physics step) run while the controller computes its
+// command, so in lockstep it is off the critical path.
 
 #include <vector>
 

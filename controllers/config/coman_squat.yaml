@@ -5,12 +5,11 @@
 # filtered with alpha = 0.9. Velocity level, dT = 1 ms, open-loop integration.
 # Format: controllers/config/stack_loader.h.
 # regularisation is the damping of every level's least squares (eps ||x||^2,
-# damped least squares with lambda^2 = 0.01). At the default 1e-6 the
-# squat's bottom, where the hands' reference is faster than the 0.6 rad/s
-# joints allow, made the shoulders' lateral and yaw joints dither between
-# +-0.6 rad/s from one tick to the next (a period-2 cycle over 1018 of the
-# 4000 ticks of wbc-bench's squat, with 40-50 active-set iterations every
-# other tick); at 1e-3 they still did, at 1e-2 on no tick.
+# damped least squares with lambda^2 = 0.01), 1e-2 because at the default
+# 1e-6 and at 1e-3 the squat's bottom, where the hands' reference is faster
+# than the 0.6 rad/s joints allow, made the shoulders' lateral and yaw
+# joints dither between +-0.6 rad/s from one tick to the next (a period-2
+# cycle, with many active-set iterations every other tick).
 solver_options:
   back_end: active-set
   regularisation: 1.0e-2
@@ -26,10 +25,11 @@ stack:
 constraints: [joint_limits, velocity_limits, self_collision, torque_limits]
 
 # The servo gains sent with every command. The leg pitch joints carry the
-# squat: kp 2000 / kd 20 (wbc-sim runs its servos at 2 kHz; measured on the
-# squat at 4 kHz, kd 15-25 keep the constrained legs within 19.5-19.9 N m,
-# kd 40 let them reach 21 N m). The other joints keep the defaults, 20 / 0.02
-# per N m of effort (1000 / 1 on the 50 N m joints, XBot's gains).
+# squat: kp 2000 / kd 20 (wbc-sim runs its servos at 2 kHz; the constrained
+# legs stay inside their 20 N m, docs/measurements.md). More damping lets
+# them overshoot: with the servos at 4 kHz, kd 40 took them past 20 N m
+# where kd 15-25 did not. The other joints keep the defaults, 20 / 0.02 per
+# N m of effort (1000 / 1 on the 50 N m joints, XBot's gains).
 command_gains:
   LHipSag: {kp: 2000, kd: 20}
   RHipSag: {kp: 2000, kd: 20}

@@ -48,8 +48,8 @@
 //     10 ms and keeps 90 % of the gap per tick;
 //   d_detect = 20 mm: 1.5 m/s at entry (above), while only 3 to 5 pairs are
 //     that close during the squat (7 to 9 within 30 mm, the legs' pairs);
-//   max_pairs = 8: each row costs the stack about 0.2 us a tick whether in
-//     use or not (wbc-self-collision-bench); an arm held against both legs
+//   max_pairs = 8: each row costs the stack work every tick whether in use
+//     or not (wbc-self-collision-bench); an arm held against both legs
 //     brings about 12 pairs within 20 mm, of which the 8 closest keep rows;
 //   recovery_velocity = 0.02 m/s: a pair found inside d_safe (a measured
 //     state in closed loop, a start-up pose) leaves it slowly, well inside
@@ -57,10 +57,8 @@
 //     link rarely conflict.
 // Not relaxable: a hard constraint on every level.
 // Update: allocation-free; its cost is SelfCollisionGeometry::Update plus two
-// frame Jacobians (cached per body) per close pair: on the squat 2.7 us
-// median at velocity level, 3.2 us at acceleration level, and the whole tick
-// 3.3 to 3.9 us more with the stack's work on the rows
-// (wbc-self-collision-bench, bench/README.md).
+// frame Jacobians (cached per body) per close pair; wbc-self-collision-bench
+// (bench/README.md) times it on the squat.
 
 #include <string>
 #include <utility>

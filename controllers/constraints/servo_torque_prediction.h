@@ -33,11 +33,11 @@
 // The inference absorbs whatever else makes the last torque differ from
 // the model (the mean acceleration's change, friction a torque sensor
 // sees), one period late. (The model's response of the accelerations to
-// the change of torque, with the feet held still, moved the squat's
-// predictions by less than 0.05 N m and cost 12 us a tick; the model's own
-// acceleration is evaluated at the reference, not where the servo's error
-// puts the robot, and would be off by the gravity of that error, 1 N m on a
-// waving arm's shoulder.)
+// the change of torque, with the feet held still, is left out: it changes
+// the squat's predictions by less than 0.05 N m and costs time every tick.
+// The model's own acceleration is not used either: it is evaluated at the
+// reference, not where the servo's error puts the robot, and would be off
+// by the gravity of that error, 1 N m on a waving arm's shoulder.)
 //
 // The last tau is affine in x: joint by joint,
 //   tau_j(x) = slope_j x_{dof j} + offset_j,

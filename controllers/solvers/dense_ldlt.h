@@ -56,9 +56,10 @@ struct Inertia {
 // than 1 / alpha), else the row r of that entry as a 1 x 1 or (k, r) as a
 // 2 x 2 pivot; element growth stays bounded, and every 2 x 2 block has one
 // positive and one negative eigenvalue. (A threshold below alpha keeps more
-// structure, but with MA27's u = 1e-8 Ipopt failed on random QPs and with
-// u = 0.1 the squat cross-check's gap grew past its bound; see
-// controllers/solvers/README.md.) A pivot
+// structure, but MA27's threshold rule makes Ipopt stall on some of
+// active_set_solver_test's random QPs at small thresholds, such as Ipopt's
+// 1e-8, and miss the squat cross-check's bound at large ones, such as 0.1;
+// see controllers/solvers/README.md.) A pivot
 // column whose entries have all cancelled to 1e-12 of the largest of its
 // original entries and of the terms its updates subtracted is a zero pivot
 // (rank deficiency). Only the rows from the first to the last nonzero of

@@ -7,13 +7,11 @@
 // "linear_solver ma27" selects them. No HSL code is involved: only the
 // argument lists and the INFO fields Ipopt reads follow MA27's.
 //
-// Why: on the stack's ~100 x 100 KKT systems MUMPS 5.5 costs ~0.5 ms per
-// Ipopt solve (instance, analysis) and ~0.3 ms per factorisation, nearly all
-// of it fixed per-call overhead (controllers/solvers/README.md). Here a
-// solve needs no instance and no analysis worth the name, and a
-// factorisation of the squat's systems (126 rows on average) took 132 us
-// of thread CPU time (mean of 14502 in one wbc-bench run, timed with a
-// temporary probe in one of this machine's slow minutes).
+// Why: on the stack's ~100 x 100 KKT systems MUMPS 5.5's cost is nearly all
+// fixed per-call overhead: an instance and an analysis per Ipopt solve, then
+// each factorisation and back-solve (controllers/solvers/README.md). Here a
+// solve needs no instance and no analysis worth the name, and the
+// factorisation follows the KKT system's structure.
 //
 // Storage (all of it in the arrays Ipopt owns, so the functions keep no
 // state and any number of Ipopt instances can use them):
@@ -30,11 +28,11 @@
 namespace wbc::controllers::ma27_slot {
 
 // The largest N accepted (MA27AD reports IFLAG = -1 beyond); IpoptSolver
-// hands larger systems to MUMPS. Measured on random QPs with 30 variables
-// and m two-sided rows (N = 30 + 2 m), ms per Ipopt solve dense / MUMPS:
-// 27 / 66 at N = 230, 167 / 213 at 430, 423 / 301 at 630, 1931 / 401 at 930.
-// Active constraints give a row a small pivot that Bunch-Kaufman answers
-// by pulling an x row forward, after which the rest is dense (n^3 / 3).
+// hands larger systems to MUMPS, which is faster there: on random QPs with
+// 30 variables and two-sided rows the dense solver is faster below about
+// 500 rows, MUMPS above. Active constraints give a row a
+// small pivot that Bunch-Kaufman answers by pulling an x row forward, after
+// which the rest is dense (n^3 / 3).
 constexpr int kMaxDimension = 500;
 
 // MA27ID: zero controls (ICNTL 30, CNTL 5). None is read: the pivoting is

@@ -291,24 +291,22 @@ IpoptSolver::IpoptSolver(const SolverOptions& options,
   o.SetNumericValue("warm_start_bound_push", 1e-9);
   o.SetNumericValue("warm_start_slack_bound_push", 1e-9);
   o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
-  // Per-tick cost (controllers/solvers/README.md, wbc-bench on the squat),
-  // measured with MUMPS: about two thirds of a solve was MUMPS, and every
-  // MUMPS call has a large fixed overhead on these ~100 x 100 KKT systems
-  // (~120 us a back-solve, ~300 us a factorisation, ~470 us init + analysis
-  // per solve), so the options below cut linear-solver calls; the dense
-  // solver below then halved the tick.
-  // Not min_refinement_steps 0 (no forced refinement back-solve): 2.7 -> 1.9
-  // back-solves per iteration on the squat, but Ipopt then failed with a
-  // numerical error on one of the 1000 random cross-check QPs (trial 112 of
-  // active_set_solver_test: near-singular H with variables it couples to
-  // none, 18 equalities); Ipopt's default (1) is kept.
+  // The options below cut linear-solver calls: on these ~100 x 100 KKT
+  // systems every call has a large fixed cost (with MUMPS most of a solve;
+  // controllers/solvers/README.md).
+  // min_refinement_steps stays at Ipopt's default (1): with 0 (no forced
+  // refinement back-solve) and MUMPS, which systems above the dense
+  // solver's size still get, Ipopt fails with a numerical error on one of
+  // the random cross-check QPs of active_set_solver_test ("active-set agrees
+  // with ipopt on 1000 random stack-sized QPs": a near-singular H with
+  // variables it couples to none, and equality rows).
   // The probing mu oracle (Mehrotra's affine-scaling probe, one back-solve)
-  // instead of the quality function's golden-section search: a few more
+  // rather than the quality function's golden-section search: a few more
   // iterations, fewer back-solves in all. Unlike mehrotra_algorithm it keeps
   // the line search, so the restoration phase still proves infeasibility.
   o.SetStringValue("mu_oracle", "probing");
-  // MUMPS ordering AMD instead of automatic: analysis and factorisation about
-  // 10 % cheaper on these small dense-block KKT systems.
+  // MUMPS ordering AMD rather than automatic: a cheaper analysis and
+  // factorisation on these small dense-block KKT systems, where MUMPS runs.
   o.SetIntegerValue("mumps_pivot_order", 0);
   // For the dense solver in MA27's slot (ipopt_ma27_slot.h, switched on per
   // solve): no scaling by Ipopt (the slot equilibrates; Ipopt's default with
@@ -356,19 +354,18 @@ const QpSolution& IpoptSolver::Solve(const QpProblem& problem) {
                  s.options.warm_start && same_sizes && have_point ? "yes" : "no");
   // Without equality rows, y holds only the inequality rows' multipliers
   // (the bound multipliers of their slacks in disguise), so they take the
-  // bound multipliers' step instead of the primal one: over the squat's 4000
-  // ticks (wbc-bench) level 1 then needs 5243 instead of 5389 iterations and
-  // level 2 6404 instead of 8231, about 0.3 ms off the mean tick
-  // (controllers/solvers/README.md).
-  // With equality rows it is Ipopt's default: bound-mult then failed
-  // (numerical error) on one of the 1000 random cross-check QPs (23 rows).
+  // bound multipliers' step rather than the primal one, which saves
+  // iterations on the squat's levels (all without equality rows).
+  // With equality rows it is Ipopt's default: with bound-mult and MUMPS,
+  // Ipopt failed (numerical error) on one of active_set_solver_test's random
+  // cross-check QPs.
   s.SwitchOption("alpha_for_y", s.alpha_for_y, m_eq == 0 ? "bound-mult" : "primal");
   // Removes linearly dependent equality rows (A_eq, and C rows with l == u,
-  // which Ipopt treats as equalities) before the solve. Without it a repeated
-  // row makes Ipopt crawl (40-110 iterations) to an "acceptable" point 3e-3
-  // away from the optimum (measured). Only when there are such rows: Ipopt
-  // makes the detector's MUMPS instance in every solve that asks for it
-  // (~0.1 ms), rows or not.
+  // which Ipopt treats as equalities) before the solve. Without it, with
+  // MUMPS, a repeated row makes Ipopt crawl to an "acceptable" point far
+  // from the optimum ("ipopt: a repeated (rank-deficient) equality row still
+  // solves"). Only when there are such rows: Ipopt makes the detector's MUMPS
+  // instance in every solve that asks for it, rows or not.
   bool has_equalities = m_eq > 0;
   for (int i = 0; i < m_in && !has_equalities; ++i) {
     has_equalities = problem.l(i) == problem.u(i);

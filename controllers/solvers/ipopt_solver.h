@@ -14,8 +14,9 @@
 namespace wbc::controllers {
 
 // Ipopt-specific switches, kept apart from SolverOptions because the other
-// back-ends have nothing like them. The defaults are the measured best (see
-// controllers/solvers/README.md); the switches exist for that measurement.
+// back-ends have nothing like them. The stack file does not expose them: the
+// daemon runs the defaults, whose reasons controllers/solvers/README.md
+// gives; tests and ipopt_solver_bench set the others.
 struct IpoptConfig {
   // Mehrotra's predictor-corrector ("mehrotra_algorithm yes"), which the
   // Ipopt manual recommends for convex QPs.

@@ -1,6 +1,6 @@
 #pragma once
-// One interface for every back-end (ipopt now, active-set later). A solver is
-// made once per stack level and reused every tick, so it may keep its
+// One interface for every back-end (ipopt, active-set). A solver is made
+// once per stack level and reused every tick, so it may keep its
 // factorisations, problem structure and warm start between calls.
 
 #include <memory>

@@ -10,12 +10,11 @@
 // the first Update after construction or after ResetReference(). With it,
 // numerical drift of an open-loop integration is pulled back at the task's
 // gain instead of accumulating; without it the task only asks for zero twist.
-// Re-activation: the Stack does not Update inactive tasks, so whoever sets
-// config().active back to true for a foot that has moved meanwhile (the
-// daemon, on a KIND_ACTIVATION reference) calls ResetReference() too, or the
-// foot is pulled back to where it was. (If a caller does Update the task
-// while inactive, the false -> true edge is seen and the reference is
-// captured anew by itself.)
+// Re-activation: Update sees the false -> true edge of config().active and
+// captures the reference anew, so a foot that moved while the task was off
+// is not pulled back to where it was. The Stack updates inactive tasks too
+// for this reason; a caller that updates the task itself must do the same,
+// or call ResetReference() when it switches the task back on.
 
 #include <string>
 

@@ -286,9 +286,9 @@ TEST_CASE("ipopt: a repeated (rank-deficient) equality row still solves",
           "[solvers][ipopt]") {
   // The stack compresses its optimality rows; this checks that a
   // consistent duplicate that slips through does not break the solve. With
-  // MUMPS it needs the dependency detector (without it: 37 / 109 iterations
-  // and x 3e-3 off); the dense solver, here without the detector, reports
-  // the rank deficiency and Ipopt regularises.
+  // MUMPS it needs the dependency detector (without it Ipopt takes many
+  // iterations and stops far from the optimum); the dense solver, here
+  // without the detector, reports the rank deficiency and Ipopt regularises.
   IpoptConfig config;
   config.linear_solver = GENERATE(IpoptConfig::LinearSolver::kDense,
                                   IpoptConfig::LinearSolver::kMumps);
