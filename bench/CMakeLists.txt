@@ -22,3 +22,10 @@ add_test(NAME wbc_bench_smoke
   COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:wbc-bench>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_json.cmake)
 set_tests_properties(wbc_bench_smoke PROPERTIES LABELS "bench" TIMEOUT 300)
+
+# Smoke test (no timing assertion): every part runs, through the whole-tick
+# comparison with and without the shipped stack's self-collision constraint.
+add_test(NAME wbc_self_collision_bench_smoke
+  COMMAND wbc-self-collision-bench --repeat 1)
+set_tests_properties(wbc_self_collision_bench_smoke PROPERTIES LABELS "bench" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "with it so configured +median")

@@ -13,8 +13,8 @@
 //     d_detect / max_pairs given), and
 //     SelfCollisionGeometry::CountPenetrating;
 //  3. the full Controller::Tick replayed (bench/tick_replay.h) with the
-//     shipped stack and with the same stack plus that SelfCollisionAvoidance
-//     (a temporary copy of the stack file).
+//     shipped stack without its self-collision constraint and with it set
+//     to that config (temporary copies of the stack file, removed at exit).
 
 #include <unistd.h>
 
@@ -57,24 +57,42 @@ void PrintStats(const char* what, const TickStatistics& s) {
               s.median, s.p90, s.p99, s.max, s.mean);
 }
 
-// The shipped stack file plus a SelfCollisionAvoidance with config's d_detect
-// and max_pairs, written to a temporary file whose path is returned.
-std::string StackWithSelfCollision(const std::string& stack_path,
-                                   const wbc::controllers::SelfCollisionAvoidance::Config& config) {
-  YAML::Node root = YAML::LoadFile(stack_path);
-  root["constraints"].push_back("self_collision");
-  root["self_collision"]["type"] = "SelfCollisionAvoidance";
-  root["self_collision"]["d_detect"] = config.detection_distance_m;
-  root["self_collision"]["max_pairs"] = config.max_pairs;
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() /
-      ("wbc_self_collision_bench_" + std::to_string(::getpid()) + ".yaml");
-  std::ofstream out(path);
-  YAML::Emitter emitter;
-  emitter << root;
-  out << emitter.c_str() << "\n";
-  return path.string();
-}
+constexpr const char* kSelfCollision = "self_collision";
+
+// A copy of the shipped stack file in the temporary directory, removed when
+// this goes out of scope: without its self-collision constraint (config
+// null), or with it set to config's d_detect and max_pairs.
+class StackVariant {
+ public:
+  StackVariant(const std::string& stack_path, const std::string& tag,
+               const wbc::controllers::SelfCollisionAvoidance::Config* config)
+      : path_(std::filesystem::temp_directory_path() /
+              ("wbc_self_collision_bench_" + std::to_string(::getpid()) + "_" + tag + ".yaml")) {
+    YAML::Node root = YAML::LoadFile(stack_path);
+    YAML::Node constraints(YAML::NodeType::Sequence);
+    for (const auto& name : root["constraints"]) {
+      if (name.as<std::string>() != kSelfCollision) constraints.push_back(name);
+    }
+    root.remove(kSelfCollision);
+    if (config != nullptr) {
+      constraints.push_back(kSelfCollision);
+      root[kSelfCollision]["type"] = "SelfCollisionAvoidance";
+      root[kSelfCollision]["d_detect"] = config->detection_distance_m;
+      root[kSelfCollision]["max_pairs"] = config->max_pairs;
+    }
+    root["constraints"] = constraints;
+    YAML::Emitter emitter;
+    emitter << root;
+    std::ofstream(path_) << emitter.c_str() << "\n";
+  }
+  ~StackVariant() { std::filesystem::remove(path_); }
+  StackVariant(const StackVariant&) = delete;
+  StackVariant& operator=(const StackVariant&) = delete;
+  std::string path() const { return path_.string(); }
+
+ private:
+  std::filesystem::path path_;
+};
 
 }  // namespace
 
@@ -188,14 +206,14 @@ int main(int argc, char** argv) {
                 max_rows, config.max_pairs, dropped);
 
     // 3. The whole tick, with and without the constraint.
-    const std::string with = StackWithSelfCollision(stack, config);
-    const auto base = wbc::bench::ReplayTicks(files, stack, "active-set", recording, n);
-    const auto sca = wbc::bench::ReplayTicks(files, with, "active-set", recording, n);
-    std::filesystem::remove(with);
+    const StackVariant without_sca(stack, "without", nullptr);
+    const StackVariant with_sca(stack, "with", &config);
+    const auto base = wbc::bench::ReplayTicks(files, without_sca.path(), "active-set", recording, n);
+    const auto sca = wbc::bench::ReplayTicks(files, with_sca.path(), "active-set", recording, n);
     std::printf("Controller::Tick replayed (active-set; d_detect %.3f m, max_pairs %d):\n",
                 d_detect, config.max_pairs);
-    PrintStats("coman_squat.yaml", Summarize(base.tick_us));
-    PrintStats("coman_squat.yaml + SelfCollisionAvoidance", Summarize(sca.tick_us));
+    PrintStats("coman_squat.yaml without self_collision", Summarize(base.tick_us));
+    PrintStats("coman_squat.yaml with it so configured", Summarize(sca.tick_us));
     std::printf("  hold ticks: %d without, %d with; relaxed ticks: %d without, %d with\n",
                 static_cast<int>(base.hold_ticks.size()), static_cast<int>(sca.hold_ticks.size()),
                 base.relaxed_ticks, sca.relaxed_ticks);
