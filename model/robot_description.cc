@@ -13,6 +13,7 @@
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "model/join.h"
 #include "model/urdf_pose.h"
 
 namespace wbc::model {
@@ -22,20 +23,11 @@ namespace {
 // origin of the link's parent joint (see the F/T rule in mjcf_writer.h).
 constexpr double kCoincidentTolerance_m = 1e-9;
 
-std::string JoinNames(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) {
-    if (!out.empty()) out += ", ";
-    out += n;
-  }
-  return out;
-}
-
 template <typename Map>
 std::string JoinKeys(const Map& map) {
   std::vector<std::string> keys;
   for (const auto& kv : map) keys.push_back(kv.first);
-  return JoinNames(keys);
+  return Join(keys);
 }
 
 bool IsActuated(const urdf::Joint& joint) {
@@ -200,7 +192,7 @@ void ParseSrdf(const SrdfContext& c, RobotDescription* d) {
       if (std::find(c.actuated.begin(), c.actuated.end(), jn) == c.actuated.end()) {
         throw std::runtime_error(SrdfError(c, "group_state '" + name + "': joint '" + jn +
                                                   "' is not an actuated URDF joint; joints are: " +
-                                                  JoinNames(c.actuated)));
+                                                  Join(c.actuated)));
       }
       double v = 0.0;
       if (j->QueryDoubleAttribute("value", &v) != tinyxml2::XML_SUCCESS) {
@@ -236,7 +228,7 @@ int RobotDescription::JointIndex(const std::string& name) const {
   std::vector<std::string> names;
   for (const auto& j : joints) names.push_back(j.name);
   throw std::invalid_argument("joint '" + name + "' is not an actuated joint of '" + this->name +
-                              "'; joints are: " + JoinNames(names));
+                              "'; joints are: " + Join(names));
 }
 
 const std::vector<std::string>& RobotDescription::GroupJoints(const std::string& group) const {

@@ -1,18 +1,13 @@
 #include "model/robot_model.h"
 
-#include <sstream>
 #include <stdexcept>
 
 #include <mujoco/mujoco.h>
 
+#include "model/join.h"
+
 namespace wbc::model {
 namespace {
-
-std::string JoinNames(const std::vector<std::string>& names) {
-  std::ostringstream out;
-  for (size_t i = 0; i < names.size(); ++i) out << (i ? ", " : "") << names[i];
-  return out.str();
-}
 
 mjModel* LoadMjcf(const std::string& path) {
   char error[1024] = "";
@@ -88,7 +83,7 @@ int RobotModel::FrameIndex(const std::string& name) const {
     if (frames_[i].name == name) return static_cast<int>(i);
   }
   throw std::invalid_argument("frame '" + name + "' not found; frames are: " +
-                              JoinNames(frame_names_));
+                              Join(frame_names_));
 }
 
 void RobotModel::Update(const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -10,6 +10,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include "model/join.h"
+
 namespace wbc::model {
 namespace self_collision {
 namespace {
@@ -348,12 +350,6 @@ Witness BoxBox(const Eigen::Isometry3d& X_WA, const Eigen::Vector3d& e_a,
 namespace {
 
 using self_collision::kInf;
-
-std::string Join(const std::vector<std::string>& items) {
-  std::string out;
-  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
-  return out;
-}
 
 Eigen::Isometry3d PoseFrom(const mjtNum* pos, const mjtNum* quat) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();

@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "model/join.h"
 #include "scenario/csv_writer.h"
 
 namespace wbc::scenario {
@@ -759,12 +760,6 @@ std::string Where(const ScenarioConfig& config, const std::string& key) {
 
 namespace {
 
-std::string Join(const std::vector<std::string>& v) {
-  std::string out;
-  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
-  return out;
-}
-
 [[noreturn]] void FailAt(const ScenarioConfig& c, const std::string& key, const std::string& what) {
   throw std::runtime_error(Where(c, key) + ": " + what);
 }
@@ -793,8 +788,8 @@ void ExpandJoints(const model::RobotDescription& robot, const ScenarioConfig& c,
       for (const auto& j : robot.joints) joints.push_back(j.name);
       for (const auto& g : robot.groups) groups.push_back(g.first);
       const std::string item = names->size() > 1 ? key + "[" + std::to_string(i) + "]" : key;
-      FailAt(c, item, "unknown joint or group '" + n + "'; joints are: " + Join(joints) +
-                          "; groups are: " + Join(groups));
+      FailAt(c, item, "unknown joint or group '" + n + "'; joints are: " + model::Join(joints) +
+                          "; groups are: " + model::Join(groups));
     }
     out.push_back(n);
     out_values.push_back(value);
@@ -809,7 +804,7 @@ void CheckFrame(const model::RobotDescription& robot, const ScenarioConfig& c,
     if (f.name == frame) return;
   std::vector<std::string> names;
   for (const auto& f : robot.frames) names.push_back(f.name);
-  FailAt(c, key, "unknown frame '" + frame + "'; frames are: " + Join(names));
+  FailAt(c, key, "unknown frame '" + frame + "'; frames are: " + model::Join(names));
 }
 
 void CheckRun(const ScenarioConfig& c, const std::string& key, const std::string& run) {
@@ -817,7 +812,7 @@ void CheckRun(const ScenarioConfig& c, const std::string& key, const std::string
     if (r.name == run) return;
   std::vector<std::string> names;
   for (const auto& r : c.runs) names.push_back(r.name);
-  FailAt(c, key, "unknown run '" + run + "'; runs are: " + Join(names));
+  FailAt(c, key, "unknown run '" + run + "'; runs are: " + model::Join(names));
 }
 
 void CheckTrackedTask(const ScenarioConfig& c, const std::string& key, const std::string& task) {
@@ -825,12 +820,12 @@ void CheckTrackedTask(const ScenarioConfig& c, const std::string& key, const std
     if (t.task == task) return;
   std::vector<std::string> names;
   for (const auto& t : c.tracked_tasks) names.push_back(t.task);
-  FailAt(c, key, "task '" + task + "' is not in tracked_tasks (" + Join(names) +
+  FailAt(c, key, "task '" + task + "' is not in tracked_tasks (" + model::Join(names) +
                      "); add it there with its distal frame");
 }
 
 std::string StackLists(const StackNames& s) {
-  return "tasks are: " + Join(s.tasks) + "; constraints are: " + Join(s.constraints);
+  return "tasks are: " + model::Join(s.tasks) + "; constraints are: " + model::Join(s.constraints);
 }
 
 // `name` is a task of the stack, of `type` unless type is empty; `use`
@@ -843,7 +838,7 @@ void CheckStackTask(const ScenarioConfig& c, const StackNames& s, const std::str
                        StackLists(s));
   if (!type.empty() && s.Type(name) != type)
     FailAt(c, key, "'" + name + "' is a " + s.Type(name) + " task; " + use + " needs a " + type +
-                       " task of the stack file " + s.file + ": " + Join(s.TasksOfType(type)));
+                       " task of the stack file " + s.file + ": " + model::Join(s.TasksOfType(type)));
 }
 
 void CheckStackConstraint(const ScenarioConfig& c, const StackNames& s, const std::string& key,
@@ -855,7 +850,7 @@ void CheckStackConstraint(const ScenarioConfig& c, const StackNames& s, const st
   if (!type.empty() && s.Type(name) != type)
     FailAt(c, key, "'" + name + "' is a " + s.Type(name) + " constraint; " + use + " needs a " +
                        type + " constraint of the stack file " + s.file + ": " +
-                       Join(s.ConstraintsOfType(type)));
+                       model::Join(s.ConstraintsOfType(type)));
 }
 
 // A mark of a run in play order, with the earliest time it can be set.
@@ -912,7 +907,7 @@ void CheckWindow(const ScenarioConfig& c, const std::string& key, const MetricSp
     for (const auto& m : timeline) marks.push_back(m.first);
     FailAt(c, key + "." + bound,
            "mark '" + mark + "' is set by no step of run '" + run.name + "' (a step's `mark: NAME` "
-           "sets NAME and NAME.end); marks are: " + Join(marks));
+           "sets NAME and NAME.end); marks are: " + model::Join(marks));
   };
   const TimePoint a = find(spec.from, "from");
   const TimePoint b = find(spec.to, "to");
@@ -951,7 +946,7 @@ void ValidateSpec(const model::RobotDescription& robot, const StackNames& stack,
     for (const auto& f : spec->frames) {
       if (std::find(c->foot_frames.begin(), c->foot_frames.end(), f) == c->foot_frames.end())
         FailAt(*c, key + ".frames",
-               "frame '" + f + "' is not in foot_frames (" + Join(c->foot_frames) + ")");
+               "frame '" + f + "' is not in foot_frames (" + model::Join(c->foot_frames) + ")");
     }
   }
 }
@@ -1092,7 +1087,7 @@ void ValidateScenario(const model::RobotDescription& robot, const StackNames& st
         const std::string& col = panel.columns[i].column;
         if (std::find(columns.begin(), columns.end(), col) == columns.end())
           FailAt(*c, key + ".columns[" + std::to_string(i) + "]",
-                 "unknown CSV column '" + col + "'; columns are: " + Join(columns));
+                 "unknown CSV column '" + col + "'; columns are: " + model::Join(columns));
       }
       ExpandJoints(robot, *c, key + ".binding", &panel.binding);
     }

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <vector>
 
+#include "model/join.h"
+
 namespace wbc::controllers {
 namespace {
 
@@ -29,12 +31,6 @@ YAML::Node Merge(const YAML::Node& base, const YAML::Node& over) {
   return out;
 }
 
-std::string Joined(const std::vector<std::string>& chain) {
-  std::string out;
-  for (const auto& c : chain) out += (out.empty() ? "" : " -> ") + c;
-  return out;
-}
-
 YAML::Node Resolve(YAML::Node root, const std::string& source, const CheckBase& check_base,
                    std::vector<std::string>& chain) {
   if (!root.IsMap() || !root["extends"].IsDefined()) return root;
@@ -47,7 +43,7 @@ YAML::Node Resolve(YAML::Node root, const std::string& source, const CheckBase& 
     path = source.substr(0, slash + 1) + path;
   }
   if (std::find(chain.begin(), chain.end(), path) != chain.end()) {
-    throw StackConfigError(at + "'" + path + "' extends itself through " + Joined(chain));
+    throw StackConfigError(at + "'" + path + "' extends itself through " + model::Join(chain, " -> "));
   }
   chain.push_back(path);
   YAML::Node base = Resolve(ParseYaml(ReadStackText(path, at), path), path, check_base, chain);

@@ -21,6 +21,7 @@
 #include "controllers/tasks/contact_task.h"
 #include "controllers/tasks/minimum_velocity_task.h"
 #include "controllers/tasks/postural_task.h"
+#include "model/join.h"
 
 namespace wbc::controllers {
 
@@ -39,12 +40,6 @@ const std::vector<std::string> kConstraintTypes = {"CartesianVelocityLimits", "J
 const std::map<std::string, std::string> kBuiltinConstraints = {
     {"joint_limits", "JointLimits"}, {"velocity_limits", "JointVelocityLimits"}};
 const std::vector<std::string> kBackEnds = {"ipopt", "active-set"};
-
-std::string Join(const std::vector<std::string>& items) {
-  std::string out;
-  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
-  return out;
-}
 
 bool Contains(const std::vector<std::string>& items, const std::string& s) {
   return std::find(items.begin(), items.end(), s) != items.end();
@@ -165,7 +160,7 @@ class Scope {
                      const std::vector<std::string>& choices) const {
     const std::string s = String(key, fallback);
     if (!Contains(choices, s)) {
-      Fail(key, "expected one of " + Join(choices) + ", got '" + s + "'");
+      Fail(key, "expected one of " + model::Join(choices) + ", got '" + s + "'");
     }
     return s;
   }
@@ -215,7 +210,7 @@ class Scope {
       const std::string key = kv.first.Scalar();
       if (!known_.count(key)) {
         std::vector<std::string> keys(known_.begin(), known_.end());
-        Fail(key, "unknown key; the keys here are: " + Join(keys), kv.first);
+        Fail(key, "unknown key; the keys here are: " + model::Join(keys), kv.first);
       }
     }
   }
@@ -240,7 +235,7 @@ int ResolveFrame(const Scope& s, const std::string& key, const std::string& fram
   try {
     return robot.FrameIndex(frame);
   } catch (const std::invalid_argument&) {
-    s.Fail(key, "frame '" + frame + "' not found; frames are: " + Join(robot.frame_names()));
+    s.Fail(key, "frame '" + frame + "' not found; frames are: " + model::Join(robot.frame_names()));
   }
 }
 
@@ -248,7 +243,7 @@ void CheckJoints(const Scope& s, const std::string& key, const std::vector<std::
                  const model::RobotModel& robot) {
   for (size_t i = 0; i < joints.size(); ++i) {
     if (!Contains(robot.joint_names(), joints[i])) {
-      s.Fail(key, "joint '" + joints[i] + "' not found; joints are: " + Join(robot.joint_names()),
+      s.Fail(key, "joint '" + joints[i] + "' not found; joints are: " + model::Join(robot.joint_names()),
              s.Get(key)[i]);
     }
   }
@@ -305,7 +300,7 @@ std::unique_ptr<Task> BuildTask(const Scope& s, const std::string& name, const s
         if (it == states.end()) {
           std::vector<std::string> names;
           for (const auto& st : states) names.push_back(st.first);
-          s.Fail("target", "expected an SRDF group_state name (" + Join(names) + ") or a list of " +
+          s.Fail("target", "expected an SRDF group_state name (" + model::Join(names) + ") or a list of " +
                                std::to_string(nj) + " joint angles, got " + Describe(n), n);
         }
         std::vector<std::string> missing;
@@ -318,7 +313,7 @@ std::unique_ptr<Task> BuildTask(const Scope& s, const std::string& name, const s
           }
         }
         if (!missing.empty()) {
-          s.Fail("target", "group_state '" + n.Scalar() + "' does not set joints " + Join(missing) +
+          s.Fail("target", "group_state '" + n.Scalar() + "' does not set joints " + model::Join(missing) +
                                "; give a group_state covering every joint or a list", n);
         }
       } else if (n.IsSequence() && static_cast<int>(n.size()) == nj) {
@@ -351,7 +346,7 @@ void CheckJointOrGroup(const Scope& s, const std::string& path, const YAML::Node
   std::vector<std::string> names;
   for (const auto& g : groups) names.push_back(g.first);
   s.Fail(path, "'" + key.Scalar() + "' is neither a joint nor an SRDF group; joints are: " +
-                   Join(robot.joint_names()) + "; groups are: " + Join(names), key);
+                   model::Join(robot.joint_names()) + "; groups are: " + model::Join(names), key);
 }
 
 // The list `key` of [body, body] pairs, each a self-collision pair of the
@@ -377,7 +372,7 @@ std::vector<std::pair<std::string, std::string>> BodyPairs(
       if (!body_set.count(p[j].Scalar())) {
         s.Fail(path + "[" + std::to_string(j) + "]",
                "body '" + p[j].Scalar() + "' has no self-collision geoms; the bodies with them are: " +
-                   Join(bodies), p[j]);
+                   model::Join(bodies), p[j]);
       }
     }
     if (all.FindPair(p[0].Scalar(), p[1].Scalar()) < 0) {
@@ -626,7 +621,7 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
       const std::string& name = out.levels[i][j];
       if (!root[name].IsDefined()) {
         top.Fail(used_at[name], "task '" + name + "' is not defined; add a top-level `" + name +
-                                    ": {type: ...}` (types: " + Join(kTaskTypes) + ")",
+                                    ": {type: ...}` (types: " + model::Join(kTaskTypes) + ")",
                  stack_node[i][j]);
       }
     }
@@ -636,7 +631,7 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
     if (!root[name].IsDefined() && !kBuiltinConstraints.count(name)) {
       top.Fail("constraints[" + std::to_string(k) + "] '" + name + "'",
                "constraint '" + name + "' is not defined; add a top-level `" + name +
-                   ": {type: ...}` (types: " + Join(kConstraintTypes) +
+                   ": {type: ...}` (types: " + model::Join(kConstraintTypes) +
                    "; built-in without definition: joint_limits, velocity_limits)",
                top.Get("constraints")[k]);
     }
@@ -653,7 +648,7 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
                     "the names used are: " + [&] {
                       std::vector<std::string> names;
                       for (const auto& u : used_at) names.push_back(u.first);
-                      return Join(names);
+                      return model::Join(names);
                     }(), kv.first);
     }
     top.Allow({key});
@@ -679,7 +674,7 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
       const Scope s(source, where, root[name]);
       const std::string type = s.String("type");
       if (!Contains(kTaskTypes, type)) {
-        s.Fail("type", "unknown task type '" + type + "'; the task types are: " + Join(kTaskTypes) +
+        s.Fail("type", "unknown task type '" + type + "'; the task types are: " + model::Join(kTaskTypes) +
                            (Contains(kConstraintTypes, type) ? " (" + type + " is a constraint: list it under `constraints`)" : ""));
       }
       std::unique_ptr<Task> task;
@@ -714,7 +709,7 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
     const std::string type = s.String("type");
     if (!Contains(kConstraintTypes, type)) {
       s.Fail("type", "unknown constraint type '" + type + "'; the constraint types are: " +
-                         Join(kConstraintTypes) +
+                         model::Join(kConstraintTypes) +
                          (Contains(kTaskTypes, type) ? " (" + type + " is a task: put it in `stack`)" : ""));
     }
     std::unique_ptr<Constraint> constraint;

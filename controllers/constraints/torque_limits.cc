@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "model/join.h"
+
 namespace wbc::controllers {
 namespace {
 
@@ -25,12 +27,6 @@ constexpr double kStaticFilter_s = 0.02;
 // The static wrenches' moments weigh as forces at this lever, m (a foot's
 // half-width on COMAN): StaticTorque::Balance.
 constexpr double kContactPatch_m = 0.05;
-
-std::string JoinKeys(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
 
 model::ServoModel ServoOrDefault(const model::ServoModel& servo, const model::RobotModel& robot) {
   if (servo.kp.size() > 0) return servo;
@@ -130,7 +126,7 @@ void TorqueLimits::SetMeasuredWrench(const std::string& frame, const Eigen::Vect
   const int c = wrenches_.Index(frame);
   if (c < 0) {
     throw std::invalid_argument("torque limits '" + name_ + "': '" + frame +
-                                "' is not one of its contacts: " + JoinKeys(wrenches_.names()));
+                                "' is not one of its contacts: " + model::Join(wrenches_.names()));
   }
   wrenches_.SetMeasured(c, force_S, torque_S);
 }
@@ -179,7 +175,7 @@ void TorqueLimits::SetLimit(const model::RobotModel& robot, const std::string& j
     for (const auto& g : description.groups) groups.push_back(g.first);
     throw std::invalid_argument("'" + joint_or_group +
                                 "' is neither a joint nor an SRDF group; joints are: " +
-                                JoinKeys(robot.joint_names()) + "; groups are: " + JoinKeys(groups));
+                                model::Join(robot.joint_names()) + "; groups are: " + model::Join(groups));
   }
   for (const auto& joint : group->second) {
     const int j = description.JointIndex(joint);
@@ -195,7 +191,7 @@ void TorqueLimits::ReadMeasurements(const Measurements& m) {
       const auto it = std::find(m.wrench_frames.begin(), m.wrench_frames.end(), wrenches_.names()[c]);
       if (it == m.wrench_frames.end()) {
         throw std::invalid_argument("torque limits '" + name_ + "': contact '" + wrenches_.names()[c] +
-                                    "' is not among the measured frames: " + JoinKeys(m.wrench_frames));
+                                    "' is not among the measured frames: " + model::Join(m.wrench_frames));
       }
       wrench_slot_[c] = static_cast<int>(it - m.wrench_frames.begin());
     }

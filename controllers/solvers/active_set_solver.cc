@@ -44,29 +44,6 @@ void RotateColumns(Eigen::MatrixXd* m, int i, int j, const Givens& g) {
   }
 }
 
-void CheckSizes(const QpProblem& p) {
-  const auto n = p.H.rows();
-  const auto m_eq = p.A_eq.rows();
-  const auto m_in = p.C.rows();
-  const bool ok = p.H.cols() == n && p.g.size() == n &&
-                  (m_eq == 0 || p.A_eq.cols() == n) && p.b_eq.size() == m_eq &&
-                  (m_in == 0 || p.C.cols() == n) && p.l.size() == m_in &&
-                  p.u.size() == m_in && p.lb.size() == n && p.ub.size() == n;
-  if (!ok) {
-    throw std::invalid_argument(
-        "ActiveSetSolver::Solve: inconsistent QpProblem sizes (H " +
-        std::to_string(p.H.rows()) + "x" + std::to_string(p.H.cols()) +
-        ", g " + std::to_string(p.g.size()) + ", A_eq " +
-        std::to_string(p.A_eq.rows()) + "x" + std::to_string(p.A_eq.cols()) +
-        ", b_eq " + std::to_string(p.b_eq.size()) + ", C " +
-        std::to_string(p.C.rows()) + "x" + std::to_string(p.C.cols()) +
-        ", l " + std::to_string(p.l.size()) + ", u " +
-        std::to_string(p.u.size()) + ", lb " + std::to_string(p.lb.size()) +
-        ", ub " + std::to_string(p.ub.size()) +
-        "); use QpProblem::Resize(n, m_eq, m_in)");
-  }
-}
-
 }  // namespace
 
 ActiveSetSolver::ActiveSetSolver(const SolverOptions& options,
@@ -482,7 +459,7 @@ void ActiveSetSolver::Finish(const QpProblem& p, SolverStatus status) {
 }
 
 const QpSolution& ActiveSetSolver::Solve(const QpProblem& p) {
-  CheckSizes(p);
+  p.CheckSizes("ActiveSetSolver::Solve");
   const bool same_sizes = p.num_variables() == n_ && p.num_equalities() == m_eq_ &&
                           p.num_inequalities() == m_in_;
   Resize(p.num_variables(), p.num_equalities(), p.num_inequalities());

@@ -38,19 +38,6 @@ struct ActiveSetConfig {
   double regularisation = 1e-10;
 };
 
-// Multipliers of the last solve, in the convention of IpoptMultipliers
-// (ipopt_solver.h), so that both back-ends can be checked the same way:
-//   H x + g + A_eq^T lambda_eq + C^T lambda_in - z_lower + z_upper = 0,
-//   z_lower, z_upper >= 0;  lambda_in(i) <= 0 when row i sits on l(i),
-//   >= 0 when it sits on u(i); zero for inactive constraints. Dependent
-// (dropped) equality rows get 0.
-struct ActiveSetMultipliers {
-  Eigen::VectorXd lambda_eq;  // (m_eq)
-  Eigen::VectorXd lambda_in;  // (m_in)
-  Eigen::VectorXd z_lower;    // (n)
-  Eigen::VectorXd z_upper;    // (n)
-};
-
 // Solves a QpProblem with the dual active-set method of Goldfarb and Idnani
 // ("A numerically stable dual method for solving strictly convex quadratic
 // programs", Math. Programming 27, 1983), one instance per stack level,
@@ -163,9 +150,10 @@ class ActiveSetSolver final : public QpSolver {
   // they differ from the last call's. No allocation when they are the same.
   void Reserve(int n, int m_eq, int m_in) override { Resize(n, m_eq, m_in); }
 
-  // The multipliers of the last Solve (sizes of that problem; meaningful
-  // for kSolved).
-  const ActiveSetMultipliers& multipliers() const { return multipliers_; }
+  // The multipliers of the last Solve (qp_problem.h's convention; sizes of
+  // that problem; meaningful for kSolved; dependent, dropped equality rows
+  // get 0).
+  const QpMultipliers& multipliers() const { return multipliers_; }
   // The delta added to the diagonal of H in the last Solve (0: none).
   double last_regularisation() const { return regularisation_; }
   // True if the last Solve started from the previous active set.
@@ -212,7 +200,7 @@ class ActiveSetSolver final : public QpSolver {
   SolverOptions options_;
   ActiveSetConfig config_;
   QpSolution solution_;
-  ActiveSetMultipliers multipliers_;
+  QpMultipliers multipliers_;
   double regularisation_ = 0.0;
   bool last_warm_ = false;
 

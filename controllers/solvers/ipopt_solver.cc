@@ -200,21 +200,8 @@ class QpTnlp final : public Ipopt::TNLP {
 };
 
 void CheckSizes(const QpProblem& p) {
-  const int n = p.num_variables();
-  const int m_eq = p.num_equalities();
-  const int m_in = p.num_inequalities();
-  const bool ok = p.H.cols() == n && p.g.size() == n &&
-                  (p.A_eq.cols() == n || m_eq == 0) && p.b_eq.size() == m_eq &&
-                  (p.C.cols() == n || m_in == 0) && p.l.size() == m_in &&
-                  p.u.size() == m_in && p.lb.size() == n && p.ub.size() == n;
-  if (!ok) {
-    throw std::invalid_argument(
-        "IpoptSolver::Solve: inconsistent QpProblem sizes (n = " +
-        std::to_string(n) + ", m_eq = " + std::to_string(m_eq) +
-        ", m_in = " + std::to_string(m_in) +
-        "); fill it with QpProblem::Resize(n, m_eq, m_in)");
-  }
-  if (n == 0) {
+  p.CheckSizes("IpoptSolver::Solve");
+  if (p.num_variables() == 0) {
     throw std::invalid_argument("IpoptSolver::Solve: problem has no variables");
   }
 }
@@ -238,7 +225,7 @@ struct IpoptSolver::Impl {
   const char* dependency_detector = "none";
   bool last_reoptimized = false;
   QpSolution solution;
-  IpoptMultipliers multipliers;
+  QpMultipliers multipliers;
 
   // Sets option `name` to `value` unless `current` already says so.
   void SwitchOption(const char* name, const char*& current, const char* value) {
@@ -328,7 +315,7 @@ IpoptSolver::IpoptSolver(const SolverOptions& options,
 
 IpoptSolver::~IpoptSolver() = default;
 
-const IpoptMultipliers& IpoptSolver::multipliers() const {
+const QpMultipliers& IpoptSolver::multipliers() const {
   return impl_->multipliers;
 }
 
@@ -413,7 +400,7 @@ const QpSolution& IpoptSolver::Solve(const QpProblem& problem) {
   Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = s.app->Statistics();
   sol.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
 
-  IpoptMultipliers& mult = s.multipliers;
+  QpMultipliers& mult = s.multipliers;
   const bool usable = sol.status != SolverStatus::kNumericalError &&
                       tnlp.finalized() && AllFinite(tnlp.x()) &&
                       AllFinite(tnlp.z_L()) && AllFinite(tnlp.z_U()) &&

@@ -37,18 +37,9 @@ struct IpoptConfig {
   LinearSolver linear_solver = LinearSolver::kDense;
 };
 
-// Ipopt's multipliers at the returned point, in Ipopt's sign convention:
-//   H x + g + A_eq^T lambda_eq + C^T lambda_in - z_lower + z_upper = 0,
-//   z_lower, z_upper >= 0;  lambda_in(i) <= 0 when row i sits on l(i),
-//   >= 0 when it sits on u(i).
-// Fixed variables (lb(i) == ub(i)) are removed from the NLP by Ipopt; their
-// z entries are recovered from the stationarity equation above.
-struct IpoptMultipliers {
-  Eigen::VectorXd lambda_eq;  // (m_eq)
-  Eigen::VectorXd lambda_in;  // (m_in)
-  Eigen::VectorXd z_lower;    // (n)
-  Eigen::VectorXd z_upper;    // (n)
-};
+// The multipliers at the returned point are in QpMultipliers' convention
+// (qp_problem.h). Fixed variables (lb(i) == ub(i)) are removed from the NLP
+// by Ipopt; their z entries are recovered from the stationarity equation.
 
 // Solves a QpProblem with Ipopt, one instance per stack level, reused every
 // tick.
@@ -98,7 +89,7 @@ class IpoptSolver final : public QpSolver {
   const char* name() const override { return "ipopt"; }
 
   // The multipliers of the last Solve (sizes of that problem).
-  const IpoptMultipliers& multipliers() const;
+  const QpMultipliers& multipliers() const;
   // True if the last Solve reused Ipopt's algorithm objects (ReOptimizeTNLP).
   bool last_solve_reoptimized() const;
 

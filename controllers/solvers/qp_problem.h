@@ -34,6 +34,21 @@ struct QpProblem {
   // (the stack's levels), where Resize's fill would be wasted work.
   // Allocates only when a size changes.
   void ResizeForOverwrite(int n, int m_eq, int m_in);
+  // Throws std::invalid_argument, naming `who` and every size, unless the
+  // members agree (H n x n, g n, A_eq m_eq x n, b_eq m_eq, C m_in x n, l and
+  // u m_in, lb and ub n).
+  void CheckSizes(const char* who) const;
+};
+
+// The multipliers at a solution, in one sign convention for every back-end:
+//   H x + g + A_eq^T lambda_eq + C^T lambda_in - z_lower + z_upper = 0,
+//   z_lower, z_upper >= 0;  lambda_in(i) <= 0 when row i sits on l(i),
+//   >= 0 when it sits on u(i); zero for inactive constraints.
+struct QpMultipliers {
+  Eigen::VectorXd lambda_eq;  // (m_eq)
+  Eigen::VectorXd lambda_in;  // (m_in)
+  Eigen::VectorXd z_lower;    // (n)
+  Eigen::VectorXd z_upper;    // (n)
 };
 
 enum class SolverStatus {

@@ -31,19 +31,10 @@ using testing::SolveEqualityQp;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-IpoptMultipliers AsIpopt(const ActiveSetMultipliers& m) {
-  IpoptMultipliers out;
-  out.lambda_eq = m.lambda_eq;
-  out.lambda_in = m.lambda_in;
-  out.z_lower = m.z_lower;
-  out.z_upper = m.z_upper;
-  return out;
-}
-
 // KKT conditions of p at the active-set solution (multipliers included).
 void CheckKkt(const QpProblem& p, const QpSolution& s,
-              const ActiveSetMultipliers& m) {
-  const KktResiduals r = Kkt(p, s.x, AsIpopt(m));
+              const QpMultipliers& m) {
+  const KktResiduals r = Kkt(p, s.x, m);
   const double scale =
       1.0 + (p.H * s.x).cwiseAbs().maxCoeff() + p.g.cwiseAbs().maxCoeff();
   INFO("stationarity " << r.stationarity << " primal " << r.primal

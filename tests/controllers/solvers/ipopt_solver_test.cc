@@ -30,7 +30,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Checks the KKT conditions of `p` at the solver's x and multipliers.
 // Stationarity is relative to the size of the gradient terms.
 void CheckKkt(const QpProblem& p, const QpSolution& s,
-              const IpoptMultipliers& m) {
+              const QpMultipliers& m) {
   const KktResiduals r = Kkt(p, s.x, m);
   const double scale =
       1.0 + (p.H * s.x).cwiseAbs().maxCoeff() + p.g.cwiseAbs().maxCoeff();

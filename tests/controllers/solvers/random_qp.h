@@ -126,7 +126,7 @@ struct KktResiduals {
 };
 
 inline KktResiduals Kkt(const QpProblem& p, const Eigen::VectorXd& x,
-                        const IpoptMultipliers& m) {
+                        const QpMultipliers& m) {
   KktResiduals r;
   Eigen::VectorXd grad = p.H * x + p.g - m.z_lower + m.z_upper;
   if (p.num_equalities() > 0) grad += p.A_eq.transpose() * m.lambda_eq;
