@@ -5,6 +5,7 @@ add_library(wbc_sim
   command_check.cc
   command_inbox.cc
   command_supervisor.cc
+  fall_detector.cc
   joint_servo.cc
   pd_law.cc
   sim_options.cc

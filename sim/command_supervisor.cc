@@ -13,6 +13,7 @@ const char* SupervisorModeName(SupervisorMode mode) noexcept {
     case SupervisorMode::kDamp: return "damp";
     case SupervisorMode::kExpiredHold: return "expired-hold";
     case SupervisorMode::kExpiredDamp: return "expired-damp";
+    case SupervisorMode::kFallenDamp: return "fallen-damp";
   }
   return "unknown";
 }
@@ -24,9 +25,8 @@ CommandSupervisor::CommandSupervisor(SupervisorConfig config)
     throw std::invalid_argument(
         "CommandSupervisor: home_q, default_kp, default_kd must have one entry "
         "per joint");
-  if (config_.expiry_us <= 0 || config_.damp_after_us < 0)
-    throw std::invalid_argument(
-        "CommandSupervisor: command expiry must be > 0 and damp-after >= 0");
+  if (config_.expiry_us <= 0)
+    throw std::invalid_argument("CommandSupervisor: command expiry must be > 0");
   for (std::size_t i = 0; i < n; ++i) {
     if (!(config_.default_kp[i] >= 0.0) || !(config_.default_kd[i] >= 0.0))
       throw std::invalid_argument("CommandSupervisor: default gains must be >= 0");
@@ -55,6 +55,10 @@ void CopyCommandToReference(const wbc::joint_command_t& cmd, JointReference* ref
 
 void CommandSupervisor::Accept(const wbc::joint_command_t& cmd, int64_t now_us,
                                const double* q_measured) noexcept {
+  if (mode_ == SupervisorMode::kFallenDamp) {
+    ++ignored_after_fall_;
+    return;
+  }
   const int n = reference_.size();
   last_accept_us_ = now_us;
   if (mode_ == SupervisorMode::kStartup) have_position_ref_ = false;
@@ -90,7 +94,7 @@ void CommandSupervisor::Accept(const wbc::joint_command_t& cmd, int64_t now_us,
 
 const JointReference& CommandSupervisor::Update(int64_t now_us,
                                                 const double* q_measured) noexcept {
-  if (mode_ == SupervisorMode::kStartup) return reference_;
+  if (mode_ == SupervisorMode::kStartup || mode_ == SupervisorMode::kFallenDamp) return reference_;
   const int n = reference_.size();
   const int64_t age_us = now_us - last_accept_us_;
   if (age_us <= config_.expiry_us) return reference_;
@@ -111,12 +115,20 @@ const JointReference& CommandSupervisor::Update(int64_t now_us,
       for (int i = 0; i < n; ++i) reference_.kp[i] = 0.0;
     }
   }
-  if (mode_ == SupervisorMode::kExpiredHold &&
-      age_us > config_.expiry_us + config_.damp_after_us) {
-    mode_ = SupervisorMode::kExpiredDamp;
-    for (int i = 0; i < n; ++i) reference_.kp[i] = 0.0;
-  }
   return reference_;
+}
+
+void CommandSupervisor::SetFallen(const double* q_measured) noexcept {
+  if (mode_ == SupervisorMode::kFallenDamp) return;
+  mode_ = SupervisorMode::kFallenDamp;
+  for (int i = 0; i < reference_.size(); ++i) {
+    reference_.q_ref[i] = q_measured[i];
+    reference_.qd_ref[i] = 0.0;
+    reference_.tau_ff[i] = 0.0;
+    reference_.kp[i] = 0.0;
+    if (reference_.kd[i] == 0.0) reference_.kd[i] = config_.default_kd[i];
+  }
+  have_position_ref_ = false;
 }
 
 }  // namespace wbc::sim

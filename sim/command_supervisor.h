@@ -11,9 +11,14 @@
 //   age > expiry .......... kExpiredHold: PD to the position reference in
 //                           force (measured position if none), qd_ref 0,
 //                           tau_ff 0, the last gains (default gains for a
-//                           joint whose last kp, kd was 0)
-//   age > expiry + damp ... kExpiredDamp: kp 0, kd as in kExpiredHold
-// A command that expires while in kDamp stays damping (it never re-stiffens).
+//                           joint whose last kp, kd was 0), for as long as
+//                           no command comes: a position-controlled humanoid
+//                           stands while it holds, and falls if it damps
+//   kDamp, then expiry .... kExpiredDamp: kp 0 (it never re-stiffens)
+//   fallen ................ kFallenDamp: kp 0, qd_ref 0, tau_ff 0, the last
+//                           kd (default where 0), latched: commands are
+//                           ignored from then on (SetFallen, from a
+//                           FallDetector)
 // A new accepted command ends an expired period. Age = now - the sim time at
 // which the last command was accepted.
 
@@ -27,7 +32,6 @@ namespace wbc::sim {
 
 struct SupervisorConfig {
   int64_t expiry_us = 50000;       // command expiry, simulated us, > 0
-  int64_t damp_after_us = 500000;  // hold time after expiry before damping, us, >= 0
   std::vector<double> home_q;      // startup position reference, rad (n x 1)
   std::vector<double> default_kp;  // startup / fallback gains, N m/rad (n x 1)
   std::vector<double> default_kd;  // N m s/rad (n x 1)
@@ -40,6 +44,7 @@ enum class SupervisorMode {
   kDamp,
   kExpiredHold,
   kExpiredDamp,
+  kFallenDamp,
 };
 
 const char* SupervisorModeName(SupervisorMode mode) noexcept;
@@ -65,6 +70,11 @@ class CommandSupervisor {
   // reference to apply this step. No allocation.
   const JointReference& Update(int64_t now_us, const double* q_measured) noexcept;
 
+  // The robot has fallen: damp from now on, whatever comes. No allocation.
+  void SetFallen(const double* q_measured) noexcept;
+  // Commands that arrived after the fall (ignored).
+  int64_t ignored_after_fall() const { return ignored_after_fall_; }
+
   SupervisorMode mode() const { return mode_; }
   const JointReference& reference() const { return reference_; }
   // Number of times a command expired (entries into kExpiredHold/Damp).
@@ -79,6 +89,7 @@ class CommandSupervisor {
   bool have_position_ref_ = false;  // reference_.q_ref is a position to hold
   int64_t last_accept_us_ = 0;
   int64_t expired_periods_ = 0;
+  int64_t ignored_after_fall_ = 0;
 };
 
 }  // namespace wbc::sim

@@ -85,7 +85,17 @@ SimOptions ParseSimOptions(const std::vector<std::string>& args) {
     } else if (option == "--command-expiry-ms") {
       o.command_expiry_ms = ParseNumber(option, next(), 0.0, false);
     } else if (option == "--damp-after-ms") {
-      o.damp_after_ms = ParseNumber(option, next(), 0.0, true);
+      throw UsageError("--damp-after-ms is gone: an expired command holds the last position "
+                       "until a command comes or the robot falls (--fall-tilt-deg, "
+                       "--fall-height-fraction); only a fall damps");
+    } else if (option == "--fall-tilt-deg") {
+      const double deg = ParseNumber(option, next(), 0.0, false);
+      if (deg > 180.0) throw UsageError(option + ": expected degrees in (0, 180]");
+      o.fall.max_tilt_rad = deg * M_PI / 180.0;
+    } else if (option == "--fall-height-fraction") {
+      o.fall.min_height_fraction = ParseNumber(option, next(), 0.0, true);
+      if (o.fall.min_height_fraction >= 1.0)
+        throw UsageError(option + ": expected a fraction in [0, 1)");
     } else if (option == "--hold-kp") {
       o.hold_kp_large = ParseNumber(option, next(), 0.0, true);
     } else if (option == "--hold-kd") {
@@ -131,8 +141,12 @@ std::string SimUsage() {
       "                            (default 2)\n"
       "  --command-expiry-ms MS    a command older than this (sim time) is\n"
       "                            replaced by a position hold (default 50)\n"
-      "  --damp-after-ms MS        hold this long after expiry, then damp (kp = 0)\n"
-      "                            (default 500)\n"
+      "                            for as long as no command comes\n"
+      "  --fall-tilt-deg DEG       the robot has fallen when its base tilts more than\n"
+      "                            this from upright (default 45) ...\n"
+      "  --fall-height-fraction F  ... or sinks below F times its starting height\n"
+      "                            (default 0.6); fallen, it is damped (kp = 0) and\n"
+      "                            commands are ignored until the sim restarts\n"
       "  --hold-kp, --hold-kd      default gains of joints above 10 N m (300, 5)\n"
       "  --hold-kp-small, --hold-kd-small\n"
       "                            default gains of the other joints (20, 0.5)\n"

@@ -21,6 +21,7 @@
 #include "model/robot_description.h"
 #include "sim/command_inbox.h"
 #include "sim/command_supervisor.h"
+#include "sim/fall_detector.h"
 #include "sim/joint_servo.h"
 #include "sim/pd_law.h"
 #include "sim/sim_options.h"
@@ -96,11 +97,11 @@ int Run(const wbc::sim::SimOptions& options) {
 
   wbc::sim::SupervisorConfig config;
   config.expiry_us = std::llround(options.command_expiry_ms * 1000.0);
-  config.damp_after_us = std::llround(options.damp_after_ms * 1000.0);
   config.home_q = scene.home_q();
   config.default_kp = DefaultGains(scene, options.hold_kp_large, options.hold_kp_small);
   config.default_kd = DefaultGains(scene, options.hold_kd_large, options.hold_kd_small);
   wbc::sim::CommandSupervisor supervisor(config);
+  wbc::sim::FallDetector fall(options.fall);
 
   lcm::LCM lcm(wbc::lcmtypes::WithReceiveBuffer(options.lcm_url));
   if (!lcm.good()) {
@@ -143,6 +144,13 @@ int Run(const wbc::sim::SimOptions& options) {
     inbox.SetNow(now_us, q.data());
 
     wbc::sim::FillRobotState(scene, steps, &state);
+    if (!fall.fallen() && fall.Update(state.base_position, state.base_orientation)) {
+      supervisor.SetFallen(q.data());
+      std::fprintf(stderr,
+                   "wbc-sim: the robot fell at t = %.3f s (base at %.3f m, started at %.3f m): "
+                   "damping, commands ignored from now on\n",
+                   static_cast<double>(now_us) * 1e-6, state.base_position[2], fall.start_height_m());
+    }
     if (wbc::lcmtypes::EncodeMessage(state, &buffer) > 0)
       lcm.publish(state_channel, buffer.data(), static_cast<unsigned>(buffer.size()));
     // The state-only half of the next physics step runs while wbcd computes
@@ -183,11 +191,11 @@ int Run(const wbc::sim::SimOptions& options) {
   const double sim_s = static_cast<double>(scene.time_us()) * 1e-6;
   std::printf(
       "wbc-sim: sim_time=%.3f s steps=%lld commands=%lld rejected=%lld "
-      "expired_periods=%lld lockstep_timeouts=%lld acks=%lld ack_timeouts=%lld wall=%.3f s "
-      "real_time_factor=%.2f\n",
+      "expired_periods=%lld fallen=%d lockstep_timeouts=%lld acks=%lld ack_timeouts=%lld "
+      "wall=%.3f s real_time_factor=%.2f\n",
       sim_s, static_cast<long long>(steps), static_cast<long long>(inbox.received()),
       static_cast<long long>(inbox.rejected()),
-      static_cast<long long>(supervisor.expired_periods()),
+      static_cast<long long>(supervisor.expired_periods()), fall.fallen() ? 1 : 0,
       static_cast<long long>(lockstep_timeouts), static_cast<long long>(acks.received()),
       static_cast<long long>(ack_timeouts), wall_s, wall_s > 0 ? sim_s / wall_s : 0.0);
   std::fflush(stdout);

@@ -6,6 +6,7 @@ wbc_add_test(sim_options_test SOURCES sim_options_test.cc LIBS wbc_sim LABELS si
 wbc_add_test(sim_state_builder_test SOURCES state_builder_test.cc LIBS wbc_sim LABELS sim)
 wbc_add_test(sim_joint_servo_test SOURCES joint_servo_test.cc LIBS wbc_sim LABELS sim)
 wbc_add_test(sim_state_ack_inbox_test SOURCES state_ack_inbox_test.cc LIBS wbc_sim LABELS sim)
+wbc_add_test(sim_fall_detector_test SOURCES fall_detector_test.cc LIBS wbc_sim LABELS sim)
 
 # Starts the real executable as a child process; uses its own LCM port (7701).
 wbc_add_test(wbc_sim_process_test SOURCES wbc_sim_process_test.cc LIBS wbc_sim LABELS sim)

@@ -17,7 +17,6 @@ const std::vector<std::string> kNames = {"a", "b", "c"};
 SupervisorConfig Config() {
   SupervisorConfig c;
   c.expiry_us = 50000;
-  c.damp_after_us = 500000;
   c.home_q = {0.1, 0.2, 0.3};
   c.default_kp = {300.0, 300.0, 20.0};
   c.default_kd = {5.0, 5.0, 0.5};
@@ -37,7 +36,7 @@ TEST_CASE("Supervisor holds home with default gains before any command", "[sim][
   CHECK(s.expired_periods() == 0);
 }
 
-TEST_CASE("Supervisor: track, then expiry -> hold -> damp in sim time", "[sim][watchdog]") {
+TEST_CASE("Supervisor: track, then expiry -> hold for as long as no command comes", "[sim][watchdog]") {
   CommandSupervisor s(Config());
   const std::vector<double> q = {0.05, 0.06, 0.07};
   auto cmd = test::MakeCommand(kNames, 0.5, 100.0, 2.0);
@@ -62,17 +61,13 @@ TEST_CASE("Supervisor: track, then expiry -> hold -> damp in sim time", "[sim][w
   CHECK(hold.kp == cmd.kp);
   CHECK(hold.kd == cmd.kd);
   CHECK(s.expired_periods() == 1);
-  // Still holding until expiry + damp_after.
-  s.Update(1550000, q.data());
-  CHECK(s.mode() == SupervisorMode::kExpiredHold);
-  // Then damping only.
-  const JointReference& damp = s.Update(1550001, q.data());
-  CHECK(s.mode() == SupervisorMode::kExpiredDamp);
-  CHECK(damp.kp == std::vector<double>(3, 0.0));
-  CHECK(damp.kd == cmd.kd);
-  CHECK(damp.tau_ff == std::vector<double>(3, 0.0));
-  s.Update(9000000, q.data());
-  CHECK(s.mode() == SupervisorMode::kExpiredDamp);
+  // Still holding, stiff, long after: a held humanoid stands, a damped one falls.
+  for (int64_t t : {int64_t{1550001}, int64_t{9000000}}) {
+    const JointReference& held = s.Update(t, q.data());
+    CHECK(s.mode() == SupervisorMode::kExpiredHold);
+    CHECK(held.q_ref == cmd.q_ref);
+    CHECK(held.kp == cmd.kp);
+  }
   CHECK(s.expired_periods() == 1);
 
   // A new command ends the expired period; a second expiry counts again.
@@ -133,6 +128,34 @@ TEST_CASE("Supervisor: MODE_HOLD keeps the last position, MODE_DAMP zeroes kp",
     CHECK(s.mode() == SupervisorMode::kExpiredDamp);
     CHECK(s.reference().kp == std::vector<double>(3, 0.0));
     CHECK(s.expired_periods() == 1);
+  }
+}
+
+TEST_CASE("Supervisor: a fall damps, latched, whatever the mode and whatever comes after",
+          "[sim][watchdog]") {
+  const std::vector<double> q = {0.05, 0.06, 0.07};
+  const auto track = test::MakeCommand(kNames, 0.5, 100.0, 0.0);  // kd 0: default kd when fallen
+  SECTION("while tracking") {
+    CommandSupervisor s(Config());
+    s.Accept(track, 0, q.data());
+    s.SetFallen(q.data());
+    const JointReference& r = s.Update(1000, q.data());
+    CHECK(s.mode() == SupervisorMode::kFallenDamp);
+    CHECK(r.kp == std::vector<double>(3, 0.0));
+    CHECK(r.kd == Config().default_kd);
+    CHECK(r.q_ref == q);
+    CHECK(r.tau_ff == std::vector<double>(3, 0.0));
+    // Commands no longer stiffen it, however long it lies there.
+    s.Accept(track, 2000, q.data());
+    CHECK(s.Update(10000000, q.data()).kp == std::vector<double>(3, 0.0));
+    CHECK(s.mode() == SupervisorMode::kFallenDamp);
+    CHECK(s.ignored_after_fall() == 1);
+  }
+  SECTION("before any command") {
+    CommandSupervisor s(Config());
+    s.SetFallen(q.data());
+    CHECK(s.Update(0, q.data()).kp == std::vector<double>(3, 0.0));
+    CHECK(s.mode() == SupervisorMode::kFallenDamp);
   }
 }
 

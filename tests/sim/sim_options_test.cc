@@ -14,7 +14,8 @@ TEST_CASE("Options: defaults", "[sim][options]") {
   CHECK(o.lockstep_timeout_ms == 100.0);
   CHECK_FALSE(o.lockstep_ack);
   CHECK(o.command_expiry_ms == 50.0);
-  CHECK(o.damp_after_ms == 500.0);
+  CHECK(o.fall.max_tilt_rad == Approx(M_PI / 4));
+  CHECK(o.fall.min_height_fraction == 0.6);
   CHECK(o.hold_kp_large == 300.0);
   CHECK(o.hold_kd_small == 0.5);
   CHECK(o.model_path.find("mjcf/coman_scene.xml") != std::string::npos);
@@ -24,7 +25,8 @@ TEST_CASE("Options: defaults", "[sim][options]") {
 TEST_CASE("Options: values, both spellings", "[sim][options]") {
   const SimOptions o = ParseSimOptions(
       {"--lockstep", "--duration", "0.2", "--lcm-url=memq://", "--channel-prefix", "X_",
-       "--lockstep-timeout-ms", "30", "--command-expiry-ms=20", "--damp-after-ms", "0",
+       "--lockstep-timeout-ms", "30", "--command-expiry-ms=20", "--fall-tilt-deg", "30",
+       "--fall-height-fraction=0.5",
        "--hold-kp", "100", "--hold-kd-small", "0.1", "--model", "/tmp/a.xml"});
   CHECK(o.mode == StepMode::kLockstep);
   CHECK(o.duration_s == 0.2);
@@ -32,7 +34,8 @@ TEST_CASE("Options: values, both spellings", "[sim][options]") {
   CHECK(o.channel_prefix == "X_");
   CHECK(o.lockstep_timeout_ms == 30.0);
   CHECK(o.command_expiry_ms == 20.0);
-  CHECK(o.damp_after_ms == 0.0);
+  CHECK(o.fall.max_tilt_rad == Approx(M_PI / 6));
+  CHECK(o.fall.min_height_fraction == 0.5);
   CHECK(o.hold_kp_large == 100.0);
   CHECK(o.hold_kd_small == 0.1);
   CHECK(o.model_path == "/tmp/a.xml");
@@ -53,7 +56,11 @@ TEST_CASE("Options: bad command lines throw UsageError", "[sim][options]") {
   CHECK_THROWS_AS(ParseSimOptions({"--command-expiry-ms", "0"}), UsageError);
   CHECK_THROWS_AS(ParseSimOptions({"--hold-kp", "nan"}), UsageError);
   CHECK_THROWS_AS(ParseSimOptions({"--fast=1"}), UsageError);
+  CHECK_THROWS_AS(ParseSimOptions({"--fall-tilt-deg", "181"}), UsageError);
+  CHECK_THROWS_AS(ParseSimOptions({"--fall-height-fraction", "1"}), UsageError);
   CHECK_THROWS_WITH(ParseSimOptions({"--bogus"}), Catch::Contains("--bogus"));
+  CHECK_THROWS_WITH(ParseSimOptions({"--damp-after-ms", "500"}),
+                    Catch::Contains("only a fall damps"));
 }
 
 }  // namespace

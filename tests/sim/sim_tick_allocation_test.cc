@@ -27,7 +27,6 @@ TEST_CASE("A sim step allocates nothing after set-up", "[sim][allocation]") {
   config.home_q = scene.home_q();
   config.default_kp.assign(n, 300.0);
   config.default_kd.assign(n, 5.0);
-  config.damp_after_us = 20000;
   CommandSupervisor supervisor(config);
   CommandInbox inbox(scene.joint_names(), &supervisor);
   wbc::robot_state_t state;
@@ -53,11 +52,15 @@ TEST_CASE("A sim step allocates nothing after set-up", "[sim][allocation]") {
   };
   for (int64_t k = 0; k < 5; ++k) step(k, true);  // warm-up: buffers reach size
 
-  // Commands, then none: track, expiry -> hold -> damp, all inside the window.
+  // Commands, then none, then a fall: track, expiry -> hold, fallen -> damp,
+  // all inside the window.
   const long allocations = wbc::test::CountAllocations([&] {
     for (int64_t k = 5; k < 100; ++k) step(k, k < 20);
+    CHECK(supervisor.mode() == SupervisorMode::kExpiredHold);
+    supervisor.SetFallen(q.data());
+    for (int64_t k = 100; k < 110; ++k) step(k, false);
   });
-  CHECK(supervisor.mode() == SupervisorMode::kExpiredDamp);
+  CHECK(supervisor.mode() == SupervisorMode::kFallenDamp);
   CHECK(allocations == 0);
 }
 

@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <deque>
 #include <fstream>
@@ -114,7 +115,7 @@ bool Decode(const lcm::ReceiveBuffer* rbuf, wbc::robot_state_t* state) {
 }
 
 // Answers every state on `lcm` with a MODE_TRACK command holding the
-// measured pose.
+// measured pose (or the first one, hold_first_pose), up to answer_until_us.
 struct Answerer {
   explicit Answerer(lcm::LCM* lcm) : lcm(lcm), names(wbc::sim::test::UrdfJointNames()) {
     lcm->subscribe("WBC_STATE", &Answerer::OnState, this);
@@ -128,17 +129,22 @@ struct Answerer {
   int64_t last_utime = -1;
   wbc::joint_command_t cmd;
   const std::vector<std::string> names;
+  int64_t answer_until_us = -1;  // >= 0: no answer to states from this sim time on
+  bool hold_first_pose = false;   // command the first state's pose, not each state's
+  std::vector<double> first_q;
 
   void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     wbc::robot_state_t state;
     if (!Decode(rbuf, &state)) return;
+    if (answer_until_us >= 0 && state.utime >= answer_until_us) return;
     ++states;
     if (state.seq != next_seq) in_order = false;
     next_seq = state.seq + 1;
     if (state.joint_name != names) names_ok = false;
     last_utime = state.utime;
     cmd = wbc::sim::test::MakeCommand(names, 0.0, 300.0, 5.0);
-    cmd.q_ref = state.q;
+    if (first_q.empty()) first_q = state.q;
+    cmd.q_ref = hold_first_pose ? first_q : state.q;
     cmd.seq = states;
     cmd.state_seq = state.seq;
     cmd.utime = state.utime;
@@ -258,6 +264,46 @@ TEST_CASE("wbc-sim --lockstep --lockstep-ack waits for each state's acknowledgem
   CHECK(out.find("lockstep_timeouts=0 ") != std::string::npos);
   CHECK(out.find("acks=99 ") != std::string::npos);
   CHECK(out.find("ack_timeouts=1 ") != std::string::npos);
+}
+
+// The controller dies: commands stop at 0.5 s of simulated time and never
+// come back. The sim holds the last commanded position with its stiffness
+// (it used to damp 0.5 s later, and the robot fell: waist 0.476 -> 0.229 m),
+// so the robot still stands 10 s later.
+TEST_CASE("wbc-sim holds the robot up when the commands stop for good", "[sim][process]") {
+  const std::string url = "udpm://239.255.76.67:7703?ttl=0";
+  lcm::LCM lcm(url);
+  REQUIRE(lcm.good());
+  Answerer answerer(&lcm);
+  struct Heights {
+    double start = -1.0, lowest_late = 1e9;
+    int late_states = 0;
+    void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+      wbc::robot_state_t state;
+      if (!Decode(rbuf, &state)) return;
+      if (start < 0) start = state.base_position[2];
+      if (state.utime >= 1000000) {
+        lowest_late = std::min(lowest_late, state.base_position[2]);
+        ++late_states;
+      }
+    }
+  } heights;
+  lcm.subscribe("WBC_STATE", &Heights::OnState, &heights);
+  answerer.answer_until_us = 500000;
+  answerer.hold_first_pose = true;  // a controller keeping the robot standing
+  Child child({WBC_SIM_EXE, "--fast", "--duration", "10.5", "--lcm-url", url, "--model",
+               wbc::sim::test::ScenePath()},
+              LogBase("commands_stop"));
+  REQUIRE(child.started());
+  const bool exited = PumpUntilExit(child, lcm, 1, [] {});
+  INFO("stdout: " << child.Out() << "\nstderr: " << child.Err());
+  REQUIRE(exited);
+  CHECK(child.exit_code() == 0);
+  REQUIRE(heights.late_states > 1000);  // most of the 9500 late states were received
+  CHECK(heights.lowest_late > 0.9 * heights.start);
+  const std::string out = child.Out();
+  CHECK(out.find("expired_periods=1 ") != std::string::npos);
+  CHECK(out.find("fallen=0 ") != std::string::npos);
 }
 
 }  // namespace
