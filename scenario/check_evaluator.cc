@@ -495,6 +495,7 @@ CheckResult EvaluateCheck(const CheckConfig& check, const RunRecord& record) {
   r.name = check.name;
   r.run = record.name;
   if (record.aborted) {
+    r.error = true;
     r.message = "run aborted: " + record.abort_reason;
     return r;
   }
@@ -525,6 +526,7 @@ CheckResult EvaluateComparison(const ComparisonConfig& cmp, const RunRecord& gre
   r.run = greater.name + " vs " + lesser.name;
   for (const RunRecord* rec : {&greater, &lesser}) {
     if (rec->aborted) {
+      r.error = true;
       r.message = "run '" + rec->name + "' aborted: " + rec->abort_reason;
       return r;
     }

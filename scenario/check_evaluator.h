@@ -55,8 +55,14 @@ struct CheckResult {
   std::string name;     // check name
   std::string run;      // run name, or "greater vs than" for comparisons
   bool passed = false;
+  // Neither passed nor failed: the run aborted (a child died, a timeout:
+  // an error, which fails the scenario) or was not selected (--runs:
+  // skipped, which does not).
+  bool error = false;
+  bool skipped = false;
   double measured = 0.0;
   std::string message;  // "peak |tau| 23.1 N m (LKneeSag at 1.02 s), expected <= 21"
+  double time_s = 0.0;  // wall time evaluating it
 };
 
 // Evaluates a check on one run. An aborted run fails every check with the

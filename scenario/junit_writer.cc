@@ -25,22 +25,47 @@ std::string XmlEscape(const std::string& text) {
 
 namespace {
 
+std::string Seconds(double s) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.9f", s);
+  return text;
+}
+
+struct Counts {
+  int tests = 0, failures = 0, errors = 0, skipped = 0;
+  void Add(const CheckResult& c) {
+    ++tests;
+    if (c.passed) return;
+    if (c.skipped) ++skipped;
+    else if (c.error) ++errors;
+    else ++failures;
+  }
+};
+
+std::string CountAttributes(const Counts& n) {
+  return "tests=\"" + std::to_string(n.tests) + "\" failures=\"" + std::to_string(n.failures) +
+         "\" errors=\"" + std::to_string(n.errors) + "\" skipped=\"" + std::to_string(n.skipped) +
+         "\"";
+}
+
 void Suite(std::ostream& out, const std::string& name, const std::vector<const CheckResult*>& cases,
            double time_s, const std::string& system_err) {
-  int failures = 0;
-  for (const auto* c : cases) failures += c->passed ? 0 : 1;
-  char time[32];
-  std::snprintf(time, sizeof(time), "%.3f", time_s);
-  out << "  <testsuite name=\"" << XmlEscape(name) << "\" tests=\"" << cases.size()
-      << "\" failures=\"" << failures << "\" errors=\"0\" time=\"" << time << "\">\n";
+  Counts n;
+  for (const auto* c : cases) n.Add(*c);
+  out << "  <testsuite name=\"" << XmlEscape(name) << "\" " << CountAttributes(n) << " time=\""
+      << Seconds(time_s) << "\">\n";
   for (const auto* c : cases) {
     out << "    <testcase classname=\"" << XmlEscape(name) << "\" name=\"" << XmlEscape(c->name)
-        << "\" time=\"0\"";
+        << "\" time=\"" << Seconds(c->time_s) << "\">\n";
+    const std::string message = XmlEscape(c->message);
     if (c->passed) {
-      out << ">\n      <system-out>" << XmlEscape(c->message) << "</system-out>\n";
+      out << "      <system-out>" << message << "</system-out>\n";
+    } else if (c->skipped) {
+      out << "      <skipped message=\"" << message << "\"/>\n";
+    } else if (c->error) {
+      out << "      <error message=\"" << message << "\">" << message << "</error>\n";
     } else {
-      out << ">\n      <failure message=\"" << XmlEscape(c->message) << "\">"
-          << XmlEscape(c->message) << "</failure>\n";
+      out << "      <failure message=\"" << message << "\">" << message << "</failure>\n";
     }
     out << "    </testcase>\n";
   }
@@ -51,15 +76,11 @@ void Suite(std::ostream& out, const std::string& name, const std::vector<const C
 }  // namespace
 
 void WriteJUnit(const ScenarioReport& report, std::ostream& out) {
-  int tests = 0, failures = 0;
+  Counts n;
   for (const auto* list : {&report.checks, &report.comparisons})
-    for (const auto& c : *list) {
-      ++tests;
-      failures += c.passed ? 0 : 1;
-    }
+    for (const auto& c : *list) n.Add(c);
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out << "<testsuites name=\"" << XmlEscape(report.scenario) << "\" tests=\"" << tests
-      << "\" failures=\"" << failures << "\" errors=\"0\">\n";
+  out << "<testsuites name=\"" << XmlEscape(report.scenario) << "\" " << CountAttributes(n) << ">\n";
   // Runs in report order, then runs that have checks but no record.
   std::vector<std::string> names;
   for (const auto& r : report.runs) names.push_back(r.name);

@@ -1,9 +1,10 @@
 #pragma once
 // JUnit XML of a scenario report, as CI systems read it: <testsuites> with
 // one <testsuite> per run ("SCENARIO.RUN") holding one <testcase> per check,
-// and a testsuite "SCENARIO.comparisons" for the cross-run checks. A failed
-// check has <failure message="measured vs expected">; an aborted run also
-// carries the reason in <system-err>.
+// and a testsuite "SCENARIO.comparisons" for the cross-run checks, each with
+// its time. A failed check has <failure message="measured vs expected">, a
+// check of an aborted run <error> (the reason also in <system-err>), a check
+// of a run not selected (--runs) <skipped>.
 
 #include <ostream>
 #include <string>

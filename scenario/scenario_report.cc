@@ -1,6 +1,7 @@
 #include "scenario/scenario_report.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cctype>
 #include <cmath>
 #include <limits>
@@ -168,13 +169,23 @@ RunSummary Summarize(const ScenarioConfig& config, const RunRecord& record) {
 bool ScenarioReport::Passed() const {
   for (const auto* list : {&checks, &comparisons})
     for (const auto& c : *list)
-      if (!c.passed) return false;
+      if (!c.passed && !c.skipped) return false;
   for (const auto& r : runs)
     if (r.aborted) return false;
   return true;
 }
 
-ScenarioReport EvaluateScenario(const ScenarioConfig& config, std::vector<RunRecord> runs) {
+ScenarioReport EvaluateScenario(const ScenarioConfig& config, std::vector<RunRecord> runs,
+                                const std::vector<std::string>& selected) {
+  auto is_selected = [&](const std::string& run) {
+    return selected.empty() || std::find(selected.begin(), selected.end(), run) != selected.end();
+  };
+  auto timed = [](auto evaluate) {
+    const auto t0 = std::chrono::steady_clock::now();
+    CheckResult r = evaluate();
+    r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+  };
   ScenarioReport report;
   report.scenario = config.name;
   report.runs = std::move(runs);
@@ -194,11 +205,13 @@ ScenarioReport EvaluateScenario(const ScenarioConfig& config, std::vector<RunRec
         CheckResult r;
         r.name = check.name;
         r.run = run.name;
-        r.message = "run '" + run.name + "' was not run";
+        r.skipped = !is_selected(run.name);
+        r.message = r.skipped ? "run '" + run.name + "' not selected (--runs)"
+                              : "run '" + run.name + "' was not run";
         report.checks.push_back(r);
         continue;
       }
-      report.checks.push_back(EvaluateCheck(check, *rec));
+      report.checks.push_back(timed([&] { return EvaluateCheck(check, *rec); }));
     }
   }
   for (const auto& cmp : config.comparisons) {
@@ -208,11 +221,13 @@ ScenarioReport EvaluateScenario(const ScenarioConfig& config, std::vector<RunRec
       CheckResult r;
       r.name = cmp.name;
       r.run = cmp.greater_run + " vs " + cmp.lesser_run;
-      r.message = "run '" + (g ? cmp.lesser_run : cmp.greater_run) + "' was not run";
+      const std::string& missing = g ? cmp.lesser_run : cmp.greater_run;
+      r.skipped = !is_selected(missing);
+      r.message = "run '" + missing + (r.skipped ? "' not selected (--runs)" : "' was not run");
       report.comparisons.push_back(r);
       continue;
     }
-    report.comparisons.push_back(EvaluateComparison(cmp, *g, *l));
+    report.comparisons.push_back(timed([&] { return EvaluateComparison(cmp, *g, *l); }));
   }
   return report;
 }

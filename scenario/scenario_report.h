@@ -90,7 +90,10 @@ struct ScenarioReport {
 };
 
 // Evaluates every check and comparison of `config` on `runs` (named as in
-// config.runs; a missing run fails its checks).
-ScenarioReport EvaluateScenario(const ScenarioConfig& config, std::vector<RunRecord> runs);
+// config.runs). The checks of a run not in `selected` (when it is not empty:
+// --runs) are skipped; a selected run without a record (the scenario was
+// stopped) fails its checks.
+ScenarioReport EvaluateScenario(const ScenarioConfig& config, std::vector<RunRecord> runs,
+                                const std::vector<std::string>& selected = {});
 
 }  // namespace wbc::scenario

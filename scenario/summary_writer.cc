@@ -46,9 +46,14 @@ void Pairs(std::ostream& out, const std::vector<std::pair<std::string, double>>&
   out << "}";
 }
 
+const char* Outcome(const CheckResult& c) {
+  return c.passed ? "PASS" : c.skipped ? "SKIP" : c.error ? "ERROR" : "FAIL";
+}
+
 void Check(std::ostream& out, const CheckResult& c) {
   out << "{\"name\": " << JsonString(c.name) << ", \"run\": " << JsonString(c.run)
-      << ", \"passed\": " << (c.passed ? "true" : "false") << ", \"measured\": "
+      << ", \"passed\": " << (c.passed ? "true" : "false")
+      << ", \"outcome\": \"" << Outcome(c) << "\", \"measured\": "
       << Json(c.measured) << ", \"message\": " << JsonString(c.message) << "}";
 }
 
@@ -178,8 +183,7 @@ void WriteSummaryText(const ScenarioReport& report, std::ostream& out) {
   }
   for (const auto* list : {&report.checks, &report.comparisons})
     for (const auto& c : *list)
-      out << (c.passed ? "  PASS " : "  FAIL ") << c.run << " / " << c.name << ": " << c.message
-          << "\n";
+      out << "  " << Outcome(c) << " " << c.run << " / " << c.name << ": " << c.message << "\n";
   out << "\n";
   WriteSummaryTable(report, out);
 }

@@ -41,7 +41,7 @@ options:
   --sim-bin PATH     wbc-sim to start (default: <build>/sim/wbc-sim)
   --daemon-bin PATH  wbcd to start (default: <build>/daemon/wbcd)
   --attach           do not start processes; use a running sim and daemon
-  --runs A,B         run only these runs of the file (checks of others fail)
+  --runs A,B         run only these runs of the file (the others' checks are skipped)
   --stack FILE       the daemon's stack file instead of the scenario's `stack`
                      (e.g. controllers/config/coman_squat_ipopt.yaml); a run
                      with its own `stack` keeps it
@@ -186,7 +186,7 @@ int main(int argc, char** argv) {
     records.push_back(std::move(record));
   }
 
-  const ScenarioReport report = EvaluateScenario(config, std::move(records));
+  const ScenarioReport report = EvaluateScenario(config, std::move(records), only_runs);
   {
     std::ofstream junit(options.out_dir + "/junit.xml");
     WriteJUnit(report, junit);

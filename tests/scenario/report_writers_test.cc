@@ -115,13 +115,49 @@ TEST_CASE("JUnit XML escapes markup and reports aborted runs") {
   WriteJUnit(report, xml);
   tinyxml2::XMLDocument doc;
   REQUIRE(doc.Parse(xml.str().c_str()) == tinyxml2::XML_SUCCESS);
-  const auto* suite = doc.FirstChildElement("testsuites")->FirstChildElement("testsuite");
-  const auto* failure = suite->FirstChildElement("testcase")->FirstChildElement("failure");
-  REQUIRE(failure != nullptr);
-  CHECK_THAT(std::string(failure->Attribute("message")),
+  const auto* root = doc.FirstChildElement("testsuites");
+  const auto* suite = root->FirstChildElement("testsuite");
+  // An aborted run is an error of each of its checks, not a failure.
+  const auto* testcase = suite->FirstChildElement("testcase");
+  CHECK(testcase->FirstChildElement("failure") == nullptr);
+  const auto* error = testcase->FirstChildElement("error");
+  REQUIRE(error != nullptr);
+  CHECK_THAT(std::string(error->Attribute("message")),
              Catch::Contains("wbcd said <\"bad\" & 'worse'>"));
+  CHECK(root->IntAttribute("errors") == 2);  // its check and the comparison
   REQUIRE(suite->FirstChildElement("system-err") != nullptr);
+  CHECK_FALSE(report.Passed());
   CHECK(XmlEscape("a<b>&\"'") == "a&lt;b&gt;&amp;&quot;&apos;");
+}
+
+TEST_CASE("JUnit XML: the checks of runs not selected are skipped, and do not fail the scenario") {
+  const ScenarioConfig config = TwoRunConfig();
+  // Only "weak" ran (--runs weak): its checks pass; strong's and the
+  // comparison are skipped.
+  const std::vector<RunRecord> runs{test::MakeRecord("weak", 101, 0.01, 6.0, 5.0, 0.01)};
+  const ScenarioReport report = EvaluateScenario(config, runs, {"weak"});
+  CHECK(report.Passed());
+  std::ostringstream xml;
+  WriteJUnit(report, xml);
+  tinyxml2::XMLDocument doc;
+  REQUIRE(doc.Parse(xml.str().c_str()) == tinyxml2::XML_SUCCESS);
+  const auto* root = doc.FirstChildElement("testsuites");
+  CHECK(root->IntAttribute("tests") == 4);
+  CHECK(root->IntAttribute("skipped") == 2);
+  CHECK(root->IntAttribute("failures") == 0);
+  int timed = 0;
+  for (auto* s = root->FirstChildElement("testsuite"); s; s = s->NextSiblingElement("testsuite")) {
+    for (auto* c = s->FirstChildElement("testcase"); c; c = c->NextSiblingElement("testcase")) {
+      CHECK(c->Attribute("time") != nullptr);
+      timed += c->DoubleAttribute("time") > 0.0;
+      if (std::string(s->Attribute("name")) != "demo.weak") {
+        CHECK(c->FirstChildElement("skipped") != nullptr);
+      }
+    }
+  }
+  CHECK(timed == 2);  // the evaluated ones
+  // Without the selection, the same missing run fails its checks.
+  CHECK_FALSE(EvaluateScenario(config, runs).Passed());
 }
 
 TEST_CASE("CSV: header and rows of equal width, values round-trip, NaN and missing status") {

@@ -190,7 +190,7 @@ TEST_CASE("a lockstep run with the real wbcd records the same numbers on a busy 
   CHECK(busy == idle);
 }
 
-TEST_CASE("a daemon that exits aborts the run and every check fails with the reason") {
+TEST_CASE("a daemon that exits aborts the run and every check is an error with the reason") {
   const std::string out = std::string(WBC_BINARY_DIR) + "/scenario-process-test-abort";
   std::filesystem::remove_all(out);
   const std::string cmd = Quote(WBC_SCENARIO_BIN) + " run " +
@@ -205,7 +205,8 @@ TEST_CASE("a daemon that exits aborts the run and every check fails with the rea
   REQUIRE(doc.LoadFile((out + "/junit.xml").c_str()) == tinyxml2::XML_SUCCESS);
   const auto* root = doc.FirstChildElement("testsuites");
   CHECK(root->IntAttribute("tests") == 7);
-  CHECK(root->IntAttribute("failures") == 7);
+  CHECK(root->IntAttribute("errors") == 7);  // the run could not be judged: not failures
+  CHECK(root->IntAttribute("failures") == 0);
   const auto* suite = root->FirstChildElement("testsuite");
   REQUIRE(suite->FirstChildElement("system-err") != nullptr);
   CHECK_THAT(std::string(suite->FirstChildElement("system-err")->GetText()),
