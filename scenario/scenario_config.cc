@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "controllers/config/yaml_values.h"
 #include "model/join.h"
 #include "scenario/csv_writer.h"
 
@@ -27,11 +28,8 @@ class Node {
   }
 
   [[noreturn]] void Fail(const std::string& what) const {
-    std::ostringstream out;
-    out << file_;
-    if (node_.Mark().line >= 0) out << ":" << node_.Mark().line + 1;
-    out << ": " << (key_.empty() ? "(top level)" : key_) << ": " << what;
-    throw std::runtime_error(out.str());
+    throw std::runtime_error(
+        controllers::ConfigErrorText(file_, node_, key_.empty() ? "(top level)" : key_, what));
   }
 
   const std::string& key() const { return key_; }
@@ -78,12 +76,9 @@ class Node {
 
   double Number() const {
     if (!node_.IsScalar()) Fail("expected a number");
-    const std::string s = node_.as<std::string>();
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || !std::isfinite(v))
-      Fail("expected a finite number, got '" + s + "'");
-    return v;
+    const std::optional<double> v = controllers::ReadNumber(node_);
+    if (!v) Fail("expected a finite number, got " + controllers::DescribeNode(node_));
+    return *v;
   }
 
   double Positive() const {
@@ -99,11 +94,9 @@ class Node {
   }
 
   bool Bool() const {
-    if (!node_.IsScalar()) Fail("expected true or false");
-    const std::string s = node_.as<std::string>();
-    if (s == "true" || s == "True" || s == "yes") return true;
-    if (s == "false" || s == "False" || s == "no") return false;
-    Fail("expected true or false, got '" + s + "'");
+    const std::optional<bool> b = controllers::ReadBool(node_);
+    if (!b) Fail("expected true or false, got " + controllers::DescribeNode(node_));
+    return *b;
   }
 
   std::vector<std::string> Strings() const {

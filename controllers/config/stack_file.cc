@@ -5,6 +5,7 @@
 #include <sstream>
 #include <vector>
 
+#include "controllers/config/yaml_values.h"
 #include "model/join.h"
 
 namespace wbc::controllers {
@@ -14,8 +15,8 @@ YAML::Node ParseYaml(const std::string& yaml, const std::string& source) {
   try {
     return YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
-    throw StackConfigError(source + ": not a valid YAML file: " + e.msg + " (line " +
-                           std::to_string(e.mark.line + 1) + ")");
+    throw StackConfigError(source + ":" + std::to_string(e.mark.line + 1) +
+                           ": not a valid YAML file: " + e.msg);
   }
 }
 
@@ -35,7 +36,7 @@ YAML::Node Resolve(YAML::Node root, const std::string& source, const CheckBase& 
                    std::vector<std::string>& chain) {
   if (!root.IsMap() || !root["extends"].IsDefined()) return root;
   const YAML::Node n = root["extends"];
-  const std::string at = source + ": extends (line " + std::to_string(n.Mark().line + 1) + "): ";
+  const std::string at = ConfigErrorText(source, n, "extends", "");
   if (!n.IsScalar()) throw StackConfigError(at + "expected the path of the stack file it extends");
   std::string path = n.Scalar();
   const auto slash = source.find_last_of('/');

@@ -1,6 +1,7 @@
 #include "controllers/config/stack_loader.h"
 
 #include "controllers/config/stack_file.h"
+#include "controllers/config/yaml_values.h"
 
 #include <algorithm>
 #include <cmath>
@@ -45,18 +46,7 @@ bool Contains(const std::vector<std::string>& items, const std::string& s) {
   return std::find(items.begin(), items.end(), s) != items.end();
 }
 
-std::string Describe(const YAML::Node& node) {
-  if (!node.IsDefined() || node.IsNull()) return "nothing";
-  if (node.IsSequence()) return "a list";
-  if (node.IsMap()) return "a map";
-  return "'" + node.Scalar() + "'";
-}
-
-std::string FormatNumber(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
+std::string Describe(const YAML::Node& node) { return DescribeNode(node); }
 
 // A numeric range and its wording in messages.
 struct Range {
@@ -86,11 +76,8 @@ class Scope {
 
   [[noreturn]] void Fail(const std::string& key, const std::string& what,
                          const YAML::Node& at) const {
-    std::string msg = source_ + ": " + where_;
-    if (!key.empty()) msg += (where_.empty() ? "" : ": ") + key;
-    msg += ": " + what;
-    if (at.IsDefined() && at.Mark().line >= 0) msg += " (line " + std::to_string(at.Mark().line + 1) + ")";
-    throw StackConfigError(msg);
+    const std::string path = where_.empty() ? key : key.empty() ? where_ : where_ + ": " + key;
+    throw StackConfigError(ConfigErrorText(source_, at, path, what));
   }
   [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
     Fail(key, what, Has(key) ? node_[key] : node_);
@@ -110,41 +97,29 @@ class Scope {
   double Number(const std::string& key, double fallback, const Range& range) const {
     if (!Has(key)) return fallback;
     const YAML::Node n = Get(key);
-    double x = 0.0;
-    bool ok = n.IsScalar();
-    if (ok) {
-      try {
-        x = n.as<double>();
-      } catch (const YAML::Exception&) {
-        ok = false;
-      }
+    const std::optional<double> x = ReadNumber(n);
+    if (!x || !range.Contains(*x)) {
+      Fail(key, "expected a number " + range.text + ", got " + (x ? FormatNumber(*x) : Describe(n)), n);
     }
-    if (!ok || !range.Contains(x)) {
-      Fail(key, "expected a number " + range.text + ", got " +
-                    (ok ? FormatNumber(x) : Describe(n)), n);
-    }
-    return x;
+    return *x;
   }
 
   int Integer(const std::string& key, int fallback, int lo) const {
     if (!Has(key)) return fallback;
     const YAML::Node n = Get(key);
-    try {
-      const int i = n.as<int>();
-      if (i >= lo) return i;
-    } catch (const YAML::Exception&) {
+    const std::optional<int> i = ReadInteger(n);
+    if (!i || *i < lo) {
+      Fail(key, "expected an integer >= " + std::to_string(lo) + ", got " + Describe(n), n);
     }
-    Fail(key, "expected an integer >= " + std::to_string(lo) + ", got " + Describe(n), n);
+    return *i;
   }
 
   bool Bool(const std::string& key, bool fallback) const {
     if (!Has(key)) return fallback;
     const YAML::Node n = Get(key);
-    try {
-      if (n.IsScalar()) return n.as<bool>();
-    } catch (const YAML::Exception&) {
-    }
-    Fail(key, "expected true or false, got " + Describe(n), n);
+    const std::optional<bool> b = ReadBool(n);
+    if (!b) Fail(key, "expected true or false, got " + Describe(n), n);
+    return *b;
   }
 
   std::string String(const std::string& key) const {
@@ -188,19 +163,11 @@ class Scope {
                                  std::to_string(dim) + ")";
     if (!n.IsSequence() || n.size() == 0) Fail(key, expected + ", got " + Describe(n), n);
     for (size_t i = 0; i < n.size(); ++i) {
-      int v = -1;
-      bool ok = n[i].IsScalar();
-      if (ok) {
-        try {
-          v = n[i].as<int>();
-        } catch (const YAML::Exception&) {
-          ok = false;
-        }
-      }
-      if (!ok || v < 0 || v >= dim || (!out.empty() && v <= out.back())) {
+      const std::optional<int> v = ReadInteger(n[i]);
+      if (!v || *v < 0 || *v >= dim || (!out.empty() && *v <= out.back())) {
         Fail(key + "[" + std::to_string(i) + "]", expected + ", got " + Describe(n[i]), n[i]);
       }
-      out.push_back(v);
+      out.push_back(*v);
     }
     return out;
   }
@@ -318,12 +285,12 @@ std::unique_ptr<Task> BuildTask(const Scope& s, const std::string& name, const s
         }
       } else if (n.IsSequence() && static_cast<int>(n.size()) == nj) {
         for (int j = 0; j < nj; ++j) {
-          try {
-            q[j] = n[j].as<double>();
-          } catch (const YAML::Exception&) {
+          const std::optional<double> angle = ReadNumber(n[j]);
+          if (!angle) {
             s.Fail("target[" + std::to_string(j) + "]", "expected an angle in rad, got " +
                                                           Describe(n[j]), n[j]);
           }
+          q[j] = *angle;
         }
       } else {
         s.Fail("target", "expected an SRDF group_state name or a list of " + std::to_string(nj) +
@@ -464,20 +431,12 @@ std::unique_ptr<Constraint> BuildConstraint(const Scope& s, const std::string& n
         const std::string key = kv.first.Scalar();
         const std::string path = "limits: " + key;
         CheckJointOrGroup(s, path, kv.first, robot);
-        double tau = 0.0;
-        bool ok = kv.second.IsScalar();
-        if (ok) {
-          try {
-            tau = kv.second.as<double>();
-          } catch (const YAML::Exception&) {
-            ok = false;
-          }
-        }
-        if (!ok || !kPositive.Contains(tau)) {
+        const std::optional<double> tau = ReadNumber(kv.second);
+        if (!tau || !kPositive.Contains(*tau)) {
           s.Fail(path, "expected a torque limit in N m > 0, got " +
-                           (ok ? FormatNumber(tau) : Describe(kv.second)), kv.second);
+                           (tau ? FormatNumber(*tau) : Describe(kv.second)), kv.second);
         }
-        c.limits.emplace_back(key, tau);
+        c.limits.emplace_back(key, *tau);
       }
     }
     constraint = std::make_unique<TorqueLimits>(name, c, robot);

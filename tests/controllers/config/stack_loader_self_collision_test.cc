@@ -84,7 +84,7 @@ TEST_CASE("broken SelfCollisionAvoidance definitions are refused", "[config][sel
     std::string definition;
     std::vector<std::string> message;
   };
-  const std::string where = "base.yaml: constraints[1] 'self_collision': ";
+  const std::string where = "base.yaml:9: constraints[1] 'self_collision': ";
   const std::vector<Broken> cases = {
       {"negative d_safe", "{type: SelfCollisionAvoidance, d_safe: -0.01}",
        {where + "d_safe: expected a number >= 0, got -0.01"}},
@@ -106,7 +106,7 @@ TEST_CASE("broken SelfCollisionAvoidance definitions are refused", "[config][sel
       {"a pair of three", "{type: SelfCollisionAvoidance, pairs: [[RForearm, RThighLowLeg, Waist]]}",
        {where + "pairs[0]: expected a list of body pairs [body, body], got a list of 3"}},
       {"unknown body", "{type: SelfCollisionAvoidance, pairs: [[RForearm, RThigh]]}",
-       {where + "pairs[0][1]: body 'RThigh' has no self-collision geoms", "RThighLowLeg", "(line 9)"}},
+       {where + "pairs[0][1]: body 'RThigh' has no self-collision geoms", "RThighLowLeg"}},
       {"a body without geoms", "{type: SelfCollisionAvoidance, exclude: [[RFoot, LFoot]]}",
        {where + "exclude[0][0]: body 'RFoot' has no self-collision geoms", "r_leg_ft"}},
       {"a pair MuJoCo excludes", "{type: SelfCollisionAvoidance, pairs: [[RForearm, RThighUpLeg]]}",

@@ -282,7 +282,7 @@ TEST_CASE("broken stack files are refused with the file, the key and what was ex
       {"wrong type", Replace(kBase, "lambda: 0.1, indices: [0, 1, 2]", "lambda: fast, indices: [0, 1, 2]"),
        {"stack[1][0] 'left_wrist': lambda: expected a number in (0, 1], got 'fast'"}},
       {"lambda out of range", Replace(kBase, "lambda: 0.1, indices: [0, 1, 2]", "lambda: -2, indices: [0, 1, 2]"),
-       {"stack[1][0] 'left_wrist': lambda: expected a number in (0, 1], got -2", "(line 7)"}},
+       {"stack[1][0] 'left_wrist': lambda: expected a number in (0, 1], got -2", ".yaml:7: stack[1][0] 'left_wrist': lambda"}},
       {"unknown task type", Replace(kBase, "type: Com,", "type: CoM,"),
        {"stack[1][1] 'com_xy': type: unknown task type 'CoM'", "Cartesian, Com, Contact"}},
       {"unknown frame", Replace(kBase, "distal_link: l_wrist", "distal_link: l_hand"),
@@ -396,7 +396,7 @@ TEST_CASE("a stack file extends another: its keys laid over the other's", "[conf
   // Errors of the base name the base; of the merge, the derived file.
   write("broken.yaml", "stack:\n  - [posture]\nposture: {type: Postural, lambda: 7}\n");
   CHECK_THROWS_WITH(LoadStack(write("on_broken.yaml", "extends: broken.yaml\n"), *robot),
-                    Catch::Contains("broken.yaml: stack[0][0] 'posture': lambda"));
+                    Catch::Contains("broken.yaml:3: stack[0][0] 'posture': lambda"));
   CHECK_THROWS_WITH(LoadStack(write("bad_key.yaml", "extends: base.yaml\nposture: {lambdaa: 1}\n"), *robot),
                     Catch::Contains("bad_key.yaml") && Catch::Contains("lambdaa"));
   write("a.yaml", "extends: b.yaml\n");
