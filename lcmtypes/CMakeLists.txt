@@ -15,6 +15,7 @@ set(WBC_LCM_TYPES
   task_reference_t
   controller_status_t
   state_ack_t
+  estop_t
 )
 
 set(wbc_lcm_files "")

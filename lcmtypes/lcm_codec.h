@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "wbc/controller_status_t.hpp"
+#include "wbc/estop_t.hpp"
 #include "wbc/joint_command_t.hpp"
 #include "wbc/robot_state_t.hpp"
 #include "wbc/state_ack_t.hpp"
@@ -131,6 +132,7 @@ inline const char* ArraySizeError(const wbc::controller_status_t& m) noexcept {
 }
 
 inline const char* ArraySizeError(const wbc::state_ack_t&) noexcept { return nullptr; }
+inline const char* ArraySizeError(const wbc::estop_t&) noexcept { return nullptr; }
 
 // Encodes msg (a generated wbc type) into *buffer, resized to the encoded
 // length: buffer->size() == the returned byte count.

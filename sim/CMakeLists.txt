@@ -19,3 +19,7 @@ target_compile_definitions(wbc_sim PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}
 
 add_executable(wbc-sim wbc_sim_main.cc)
 target_link_libraries(wbc-sim PRIVATE wbc_sim)
+
+# wbc-estop: sends a soft e-stop or its reset on <prefix>ESTOP.
+add_executable(wbc-estop wbc_estop_main.cc)
+target_link_libraries(wbc-estop PRIVATE wbc_lcmtypes)

@@ -14,6 +14,7 @@ const char* SupervisorModeName(SupervisorMode mode) noexcept {
     case SupervisorMode::kExpiredHold: return "expired-hold";
     case SupervisorMode::kExpiredDamp: return "expired-damp";
     case SupervisorMode::kFallenDamp: return "fallen-damp";
+    case SupervisorMode::kEstopDamp: return "estop-damp";
   }
   return "unknown";
 }
@@ -55,8 +56,8 @@ void CopyCommandToReference(const wbc::joint_command_t& cmd, JointReference* ref
 
 void CommandSupervisor::Accept(const wbc::joint_command_t& cmd, int64_t now_us,
                                const double* q_measured) noexcept {
-  if (mode_ == SupervisorMode::kFallenDamp) {
-    ++ignored_after_fall_;
+  if (mode_ == SupervisorMode::kFallenDamp || mode_ == SupervisorMode::kEstopDamp) {
+    ++ignored_commands_;
     return;
   }
   const int n = reference_.size();
@@ -94,7 +95,10 @@ void CommandSupervisor::Accept(const wbc::joint_command_t& cmd, int64_t now_us,
 
 const JointReference& CommandSupervisor::Update(int64_t now_us,
                                                 const double* q_measured) noexcept {
-  if (mode_ == SupervisorMode::kStartup || mode_ == SupervisorMode::kFallenDamp) return reference_;
+  if (mode_ == SupervisorMode::kStartup || mode_ == SupervisorMode::kFallenDamp ||
+      mode_ == SupervisorMode::kEstopDamp) {
+    return reference_;
+  }
   const int n = reference_.size();
   const int64_t age_us = now_us - last_accept_us_;
   if (age_us <= config_.expiry_us) return reference_;
@@ -118,9 +122,8 @@ const JointReference& CommandSupervisor::Update(int64_t now_us,
   return reference_;
 }
 
-void CommandSupervisor::SetFallen(const double* q_measured) noexcept {
-  if (mode_ == SupervisorMode::kFallenDamp) return;
-  mode_ = SupervisorMode::kFallenDamp;
+void CommandSupervisor::Damp(SupervisorMode mode, const double* q_measured) noexcept {
+  mode_ = mode;
   for (int i = 0; i < reference_.size(); ++i) {
     reference_.q_ref[i] = q_measured[i];
     reference_.qd_ref[i] = 0.0;
@@ -129,6 +132,24 @@ void CommandSupervisor::SetFallen(const double* q_measured) noexcept {
     if (reference_.kd[i] == 0.0) reference_.kd[i] = config_.default_kd[i];
   }
   have_position_ref_ = false;
+}
+
+void CommandSupervisor::SetFallen(const double* q_measured) noexcept {
+  if (mode_ != SupervisorMode::kFallenDamp) Damp(SupervisorMode::kFallenDamp, q_measured);
+}
+
+void CommandSupervisor::SetEstop(const double* q_measured) noexcept {
+  if (mode_ == SupervisorMode::kFallenDamp || mode_ == SupervisorMode::kEstopDamp) return;
+  ++estops_;
+  Damp(SupervisorMode::kEstopDamp, q_measured);
+}
+
+void CommandSupervisor::ResetEstop(const double* q_measured) noexcept {
+  if (mode_ != SupervisorMode::kEstopDamp) return;
+  mode_ = SupervisorMode::kStartup;
+  SetPositionReference(q_measured);
+  reference_.kp = config_.default_kp;
+  reference_.kd = config_.default_kd;
 }
 
 }  // namespace wbc::sim

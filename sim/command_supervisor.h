@@ -19,6 +19,10 @@
 //                           kd (default where 0), latched: commands are
 //                           ignored from then on (SetFallen, from a
 //                           FallDetector)
+//   e-stop ................ kEstopDamp: as kFallenDamp, latched until
+//                           ResetEstop, which holds the measured position
+//                           with the default gains (kStartup's rule) until
+//                           the next command; a fall outranks both
 // A new accepted command ends an expired period. Age = now - the sim time at
 // which the last command was accepted.
 
@@ -45,6 +49,7 @@ enum class SupervisorMode {
   kExpiredHold,
   kExpiredDamp,
   kFallenDamp,
+  kEstopDamp,
 };
 
 const char* SupervisorModeName(SupervisorMode mode) noexcept;
@@ -72,8 +77,14 @@ class CommandSupervisor {
 
   // The robot has fallen: damp from now on, whatever comes. No allocation.
   void SetFallen(const double* q_measured) noexcept;
-  // Commands that arrived after the fall (ignored).
-  int64_t ignored_after_fall() const { return ignored_after_fall_; }
+  // A soft e-stop: damp, latched until ResetEstop. No allocation.
+  void SetEstop(const double* q_measured) noexcept;
+  // Releases an e-stop (not a fall): hold q_measured with the default gains
+  // until a command comes. No allocation.
+  void ResetEstop(const double* q_measured) noexcept;
+  // Commands that arrived while fallen or e-stopped (ignored).
+  int64_t ignored_commands() const { return ignored_commands_; }
+  int64_t estops() const { return estops_; }
 
   SupervisorMode mode() const { return mode_; }
   const JointReference& reference() const { return reference_; }
@@ -89,7 +100,10 @@ class CommandSupervisor {
   bool have_position_ref_ = false;  // reference_.q_ref is a position to hold
   int64_t last_accept_us_ = 0;
   int64_t expired_periods_ = 0;
-  int64_t ignored_after_fall_ = 0;
+  void Damp(SupervisorMode mode, const double* q_measured) noexcept;
+
+  int64_t ignored_commands_ = 0;
+  int64_t estops_ = 0;
 };
 
 }  // namespace wbc::sim

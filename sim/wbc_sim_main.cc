@@ -60,6 +60,40 @@ struct AckHandler {
   }
 };
 
+// LCM handler of <prefix>ESTOP: STOP damps and latches, RESET releases;
+// each one goes to stderr (the reason with it), a malformed payload once.
+struct EstopHandler {
+  wbc::sim::CommandSupervisor* supervisor;
+  const std::vector<double>* q;  // the measured joint positions of this step
+  const int64_t* now_us;
+  int64_t malformed = 0;
+  void OnMessage(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+    wbc::estop_t msg;
+    if (wbc::lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), &msg) !=
+        wbc::lcmtypes::DecodeStatus::kOk) {
+      if (malformed++ == 0)
+        std::fprintf(stderr, "wbc-sim: %s: payload is not a wbc.estop_t; ignored\n", channel.c_str());
+      return;
+    }
+    const double t = static_cast<double>(*now_us) * 1e-6;
+    const bool latched = supervisor->mode() == wbc::sim::SupervisorMode::kEstopDamp;
+    if (msg.action == wbc::estop_t::ACTION_STOP) {
+      supervisor->SetEstop(q->data());
+      if (!latched)  // a repeated STOP changes nothing
+        std::fprintf(stderr, "wbc-sim: e-stop at t = %.3f s (%s): damping until a reset\n", t,
+                     msg.reason.c_str());
+    } else if (msg.action == wbc::estop_t::ACTION_RESET) {
+      supervisor->ResetEstop(q->data());
+      if (latched)
+        std::fprintf(stderr, "wbc-sim: e-stop reset at t = %.3f s (%s): holding the measured "
+                     "position until a command\n", t, msg.reason.c_str());
+    } else {
+      std::fprintf(stderr, "wbc-sim: %s: unknown action %d; ignored\n", channel.c_str(),
+                   static_cast<int>(msg.action));
+    }
+  }
+};
+
 // Handles every LCM message that arrives before `deadline` (or only those
 // already queued when deadline <= now), returning early when `done()`.
 template <class Done>
@@ -115,6 +149,10 @@ int Run(const wbc::sim::SimOptions& options) {
   wbc::sim::CommandInbox inbox(scene.joint_names(), &supervisor);
   CommandHandler handler{&inbox};
   lcm.subscribe(command_channel, &CommandHandler::OnMessage, &handler);
+  std::vector<double> q(n), qd(n);
+  int64_t now_us = 0;
+  EstopHandler estop_handler{&supervisor, &q, &now_us};
+  lcm.subscribe(options.channel_prefix + "ESTOP", &EstopHandler::OnMessage, &estop_handler);
   wbc::sim::StateAckInbox acks;
   AckHandler ack_handler{&acks};
   if (options.lockstep_ack)
@@ -123,7 +161,6 @@ int Run(const wbc::sim::SimOptions& options) {
   wbc::robot_state_t state;
   wbc::sim::InitRobotState(scene, &state);
   std::vector<uint8_t> buffer;
-  std::vector<double> q(n), qd(n);
   wbc::sim::JointServo servo(&scene, options.servo_substeps);
 
   const double dt = servo.period_s();
@@ -139,7 +176,7 @@ int Run(const wbc::sim::SimOptions& options) {
   const auto wall_start = Clock::now();
   auto next_tick = wall_start;
   while (!g_stop && (max_steps < 0 || steps < max_steps)) {
-    const int64_t now_us = scene.time_us();
+    now_us = scene.time_us();
     scene.ReadJointState(q.data(), qd.data());
     inbox.SetNow(now_us, q.data());
 
@@ -191,11 +228,13 @@ int Run(const wbc::sim::SimOptions& options) {
   const double sim_s = static_cast<double>(scene.time_us()) * 1e-6;
   std::printf(
       "wbc-sim: sim_time=%.3f s steps=%lld commands=%lld rejected=%lld "
-      "expired_periods=%lld fallen=%d lockstep_timeouts=%lld acks=%lld ack_timeouts=%lld "
-      "wall=%.3f s real_time_factor=%.2f\n",
+      "expired_periods=%lld fallen=%d estops=%lld ignored=%lld lockstep_timeouts=%lld acks=%lld "
+      "ack_timeouts=%lld wall=%.3f s real_time_factor=%.2f\n",
       sim_s, static_cast<long long>(steps), static_cast<long long>(inbox.received()),
       static_cast<long long>(inbox.rejected()),
       static_cast<long long>(supervisor.expired_periods()), fall.fallen() ? 1 : 0,
+      static_cast<long long>(supervisor.estops()),
+      static_cast<long long>(supervisor.ignored_commands()),
       static_cast<long long>(lockstep_timeouts), static_cast<long long>(acks.received()),
       static_cast<long long>(ack_timeouts), wall_s, wall_s > 0 ? sim_s / wall_s : 0.0);
   std::fflush(stdout);

@@ -141,6 +141,16 @@ TEST_CASE("state_ack_t round-trips", "[lcmtypes]") {
   CheckTruncationRefused(MakeStateAck());
 }
 
+TEST_CASE("estop_t round-trips", "[lcmtypes]") {
+  wbc::estop_t other{};
+  other.action = wbc::estop_t::ACTION_RESET;
+  other.reason = "";
+  CheckRoundTrip(MakeEstop(), other);
+  CheckTruncationRefused(MakeEstop());
+  CHECK(wbc::estop_t::ACTION_STOP == 1);
+  CHECK(wbc::estop_t::ACTION_RESET == 2);
+}
+
 TEST_CASE("a buffer of another type is refused by its fingerprint", "[lcmtypes]") {
   CheckForeignRefused<wbc::joint_command_t>(MakeRobotState());
   CheckForeignRefused<wbc::robot_state_t>(MakeJointCommand());
@@ -149,6 +159,8 @@ TEST_CASE("a buffer of another type is refused by its fingerprint", "[lcmtypes]"
   CheckForeignRefused<wbc::wrench_t>(MakeRobotState());
   CheckForeignRefused<wbc::state_ack_t>(MakeJointCommand());
   CheckForeignRefused<wbc::joint_command_t>(MakeStateAck());
+  CheckForeignRefused<wbc::estop_t>(MakeStateAck());
+  CheckForeignRefused<wbc::state_ack_t>(MakeEstop());
 }
 
 TEST_CASE("protocol constants have the documented values", "[lcmtypes]") {

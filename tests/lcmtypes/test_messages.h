@@ -11,6 +11,7 @@
 #include "wbc/controller_status_t.hpp"
 #include "wbc/joint_command_t.hpp"
 #include "wbc/robot_state_t.hpp"
+#include "wbc/estop_t.hpp"
 #include "wbc/state_ack_t.hpp"
 #include "wbc/task_reference_t.hpp"
 #include "wbc/wrench_t.hpp"
@@ -110,6 +111,14 @@ inline wbc::state_ack_t MakeStateAck() {
   a.utime = 1700000000323456LL;
   a.state_seq = 4241;
   return a;
+}
+
+inline wbc::estop_t MakeEstop() {
+  wbc::estop_t e;
+  e.utime = 1700000000423456LL;
+  e.action = wbc::estop_t::ACTION_STOP;
+  e.reason = "operator: the left hand is caught";
+  return e;
 }
 
 inline wbc::controller_status_t MakeControllerStatus() {
@@ -223,6 +232,12 @@ inline void RequireEqual(const wbc::task_reference_t& a, const wbc::task_referen
 inline void RequireEqual(const wbc::state_ack_t& a, const wbc::state_ack_t& b) {
   CHECK(a.utime == b.utime);
   CHECK(a.state_seq == b.state_seq);
+}
+
+inline void RequireEqual(const wbc::estop_t& a, const wbc::estop_t& b) {
+  CHECK(a.utime == b.utime);
+  CHECK(a.action == b.action);
+  CHECK(a.reason == b.reason);
 }
 
 inline void RequireEqual(const wbc::controller_status_t& a,

@@ -149,7 +149,7 @@ TEST_CASE("Supervisor: a fall damps, latched, whatever the mode and whatever com
     s.Accept(track, 2000, q.data());
     CHECK(s.Update(10000000, q.data()).kp == std::vector<double>(3, 0.0));
     CHECK(s.mode() == SupervisorMode::kFallenDamp);
-    CHECK(s.ignored_after_fall() == 1);
+    CHECK(s.ignored_commands() == 1);
   }
   SECTION("before any command") {
     CommandSupervisor s(Config());
@@ -157,6 +157,37 @@ TEST_CASE("Supervisor: a fall damps, latched, whatever the mode and whatever com
     CHECK(s.Update(0, q.data()).kp == std::vector<double>(3, 0.0));
     CHECK(s.mode() == SupervisorMode::kFallenDamp);
   }
+}
+
+TEST_CASE("Supervisor: an e-stop damps and ignores commands until a reset, which holds in place",
+          "[sim][watchdog]") {
+  CommandSupervisor s(Config());
+  const std::vector<double> q = {0.05, 0.06, 0.07};
+  const auto track = test::MakeCommand(kNames, 0.5, 100.0, 2.0);
+  s.Accept(track, 0, q.data());
+  s.SetEstop(q.data());
+  CHECK(s.mode() == SupervisorMode::kEstopDamp);
+  CHECK(s.Update(1000, q.data()).kp == std::vector<double>(3, 0.0));
+  CHECK(s.reference().kd == track.kd);
+  s.Accept(track, 2000, q.data());  // ignored: still damping, however long
+  CHECK(s.Update(5000000, q.data()).kp == std::vector<double>(3, 0.0));
+  CHECK(s.ignored_commands() == 1);
+  CHECK(s.estops() == 1);
+  // The reset holds the measured position, stiff, without a jump, until a command.
+  const std::vector<double> q_now = {0.2, 0.1, 0.0};
+  s.ResetEstop(q_now.data());
+  const JointReference& held = s.Update(5001000, q_now.data());
+  CHECK(held.q_ref == q_now);
+  CHECK(held.kp == Config().default_kp);
+  CHECK(held.qd_ref == std::vector<double>(3, 0.0));
+  s.Accept(track, 5002000, q_now.data());
+  CHECK(s.mode() == SupervisorMode::kTrack);
+  // A fall outranks an e-stop, and a reset does not undo it.
+  s.SetFallen(q.data());
+  s.SetEstop(q.data());
+  s.ResetEstop(q.data());
+  CHECK(s.mode() == SupervisorMode::kFallenDamp);
+  CHECK(s.estops() == 1);
 }
 
 TEST_CASE("Inbox: rejected payloads change nothing that is applied", "[sim][watchdog]") {

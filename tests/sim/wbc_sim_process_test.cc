@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <deque>
 #include <fstream>
@@ -304,6 +305,40 @@ TEST_CASE("wbc-sim holds the robot up when the commands stop for good", "[sim][p
   const std::string out = child.Out();
   CHECK(out.find("expired_periods=1 ") != std::string::npos);
   CHECK(out.find("fallen=0 ") != std::string::npos);
+}
+
+// wbc-estop mid-run: the sim damps, says so, and ignores the commands that
+// keep coming.
+TEST_CASE("wbc-estop stops wbc-sim: damping, latched, commands ignored", "[sim][process]") {
+  const std::string url = "udpm://239.255.76.67:7704?ttl=0";
+  lcm::LCM lcm(url);
+  REQUIRE(lcm.good());
+  Answerer answerer(&lcm);
+  answerer.hold_first_pose = true;
+  Child child({WBC_SIM_EXE, "--realtime", "--duration", "1.5", "--lcm-url", url, "--model",
+               wbc::sim::test::ScenePath()},
+              LogBase("estop"));
+  REQUIRE(child.started());
+  bool sent = false;
+  int estop_rc = -1;
+  const bool exited = PumpUntilExit(child, lcm, 1, [&] {
+    if (!sent && answerer.last_utime >= 500000) {
+      sent = true;
+      estop_rc = std::system((std::string(WBC_ESTOP_EXE) + " --lcm-url '" + url +
+                              "' --reason 'process test' > /dev/null")
+                                 .c_str());
+    }
+  });
+  INFO("stdout: " << child.Out() << "\nstderr: " << child.Err());
+  REQUIRE(exited);
+  CHECK(child.exit_code() == 0);
+  REQUIRE(sent);
+  CHECK(estop_rc == 0);
+  CHECK(child.Err().find("e-stop at t = ") != std::string::npos);
+  CHECK(child.Err().find("(process test): damping until a reset") != std::string::npos);
+  const std::string out = child.Out();
+  CHECK(out.find("estops=1 ") != std::string::npos);
+  CHECK(out.find("ignored=0 ") == std::string::npos);  // the answers after the stop
 }
 
 }  // namespace
