@@ -3,11 +3,15 @@
 #include "lcmtypes/lcm_codec.h"
 #include "sim/command_check.h"
 
+#include <stdexcept>
+
 namespace wbc::sim {
 
 CommandInbox::CommandInbox(const std::vector<std::string>& joint_names,
-                           CommandSupervisor* supervisor)
-    : joint_names_(joint_names), supervisor_(supervisor) {}
+                           CommandSupervisor* supervisor, int64_t max_state_age)
+    : joint_names_(joint_names), supervisor_(supervisor), max_state_age_(max_state_age) {
+  if (max_state_age_ < 0) throw std::invalid_argument("CommandInbox: max_state_age must be >= 0");
+}
 
 CommandInbox::Result CommandInbox::HandlePayload(const void* data, int size) {
   ++received_;
@@ -21,6 +25,13 @@ CommandInbox::Result CommandInbox::HandlePayload(const void* data, int size) {
   } else {
     if (cmd_.state_seq == expected_state_seq_) answered_ = true;
     problem = CheckCommand(cmd_, joint_names_);
+    if (problem.empty() && last_published_ < 0) {
+      problem = "a command before any state was published; answer a WBC_STATE (state_seq)";
+    } else if (problem.empty() && (cmd_.state_seq > last_published_ ||
+                                   cmd_.state_seq < last_published_ - max_state_age_)) {
+      problem = "state_seq does not name one of the last " + std::to_string(max_state_age_ + 1) +
+                " states published; answer a recent WBC_STATE";
+    }
   }
   if (!problem.empty()) {
     ++rejected_;

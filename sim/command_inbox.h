@@ -1,6 +1,8 @@
 #pragma once
 // The receiving end of <prefix>COMMAND, without the network: decodes a raw
-// LCM payload, checks it (CheckCommand) and hands accepted commands to the
+// LCM payload, checks it (CheckCommand, and that it answers one of the last
+// states published: no command moves the robot before a state went out and
+// an answer to it came back) and hands accepted commands to the
 // CommandSupervisor. A rejected payload changes nothing that is applied.
 
 #include <cstdint>
@@ -15,9 +17,14 @@ namespace wbc::sim {
 
 class CommandInbox {
  public:
-  // joint_names: the bus order; both arguments must outlive the inbox.
+  // joint_names: the bus order; both arguments must outlive the inbox. A
+  // command's state_seq must name one of the last max_state_age + 1 states
+  // published (SetLastPublished), max_state_age >= 0.
   CommandInbox(const std::vector<std::string>& joint_names,
-               CommandSupervisor* supervisor);
+               CommandSupervisor* supervisor, int64_t max_state_age);
+
+  // The seq of the state just published (non-decreasing).
+  void SetLastPublished(int64_t state_seq) { last_published_ = state_seq; }
 
   // Context of the payloads handled next: the sim time (us) and the measured
   // joint positions q (n x 1, rad), which must stay valid until the next call.
@@ -56,6 +63,8 @@ class CommandInbox {
   int64_t now_us_ = 0;
   const double* q_ = nullptr;
   int64_t expected_state_seq_ = -1;
+  int64_t max_state_age_;
+  int64_t last_published_ = -1;  // none yet
   bool answered_ = false;
   int64_t received_ = 0;
   int64_t rejected_ = 0;

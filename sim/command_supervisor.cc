@@ -1,5 +1,7 @@
 #include "sim/command_supervisor.h"
 
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -32,7 +34,16 @@ CommandSupervisor::CommandSupervisor(SupervisorConfig config)
     if (!(config_.default_kp[i] >= 0.0) || !(config_.default_kd[i] >= 0.0))
       throw std::invalid_argument("CommandSupervisor: default gains must be >= 0");
   }
+  for (const auto* limits : {&config_.q_min, &config_.q_max, &config_.v_max}) {
+    if (!limits->empty() && limits->size() != n)
+      throw std::invalid_argument("CommandSupervisor: q_min, q_max, v_max: one entry per joint or none");
+  }
+  for (std::size_t i = 0; i < config_.v_max.size(); ++i) {
+    if (!(config_.v_max[i] > 0.0)) throw std::invalid_argument("CommandSupervisor: v_max must be > 0");
+  }
+  if (!(config_.dt_s > 0.0)) throw std::invalid_argument("CommandSupervisor: dt_s must be > 0");
   reference_.Resize(static_cast<int>(n));
+  previous_q_.assign(n, 0.0);
   reference_.q_ref = config_.home_q;
   reference_.kp = config_.default_kp;
   reference_.kd = config_.default_kd;
@@ -64,11 +75,15 @@ void CommandSupervisor::Accept(const wbc::joint_command_t& cmd, int64_t now_us,
   last_accept_us_ = now_us;
   if (mode_ == SupervisorMode::kStartup) have_position_ref_ = false;
   switch (cmd.mode) {
-    case wbc::joint_command_t::MODE_TRACK:
+    case wbc::joint_command_t::MODE_TRACK: {
       mode_ = SupervisorMode::kTrack;
+      // The position reference before this one (the command overwrites it).
+      for (int i = 0; i < n; ++i) previous_q_[i] = have_position_ref_ ? reference_.q_ref[i] : q_measured[i];
       CopyCommandToReference(cmd, &reference_);
+      ClampPositionReference(previous_q_.data());
       have_position_ref_ = true;
       break;
+    }
     case wbc::joint_command_t::MODE_HOLD:
       mode_ = SupervisorMode::kHold;
       if (!have_position_ref_) SetPositionReference(q_measured);
@@ -132,6 +147,27 @@ void CommandSupervisor::Damp(SupervisorMode mode, const double* q_measured) noex
     if (reference_.kd[i] == 0.0) reference_.kd[i] = config_.default_kd[i];
   }
   have_position_ref_ = false;
+}
+
+void CommandSupervisor::ClampPositionReference(const double* previous) noexcept {
+  bool clamped = false;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < reference_.size(); ++i) {
+    const double lo_q = config_.q_min.empty() ? -kInf : config_.q_min[i];
+    const double hi_q = config_.q_max.empty() ? kInf : config_.q_max[i];
+    const double step = config_.v_max.empty() ? kInf : config_.v_max[i] * config_.dt_s;
+    const double lo_v = previous[i] - step, hi_v = previous[i] + step;
+    const double lo = std::max(lo_q, lo_v), hi = std::min(hi_q, hi_v);
+    // A previous reference outside the limits, farther than a step: towards
+    // them at the speed limit, not a jump.
+    const double q = lo <= hi ? std::clamp(reference_.q_ref[i], lo, hi) : previous[i] < lo_q ? hi_v : lo_v;
+    if (q != reference_.q_ref[i]) {
+      reference_.q_ref[i] = q;
+      ++clamped_joints_;
+      clamped = true;
+    }
+  }
+  clamped_commands_ += clamped ? 1 : 0;
 }
 
 void CommandSupervisor::SetFallen(const double* q_measured) noexcept {

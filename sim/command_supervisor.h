@@ -3,7 +3,10 @@
 // the accepted commands and their age in simulated time.
 //
 //   no command yet ........ kStartup: hold the home pose, default gains
-//   MODE_TRACK ............ kTrack: the command's q_ref, qd_ref, tau_ff, kp, kd
+//   MODE_TRACK ............ kTrack: the command's q_ref, qd_ref, tau_ff, kp, kd,
+//                           q_ref clamped into the joint limits and to within
+//                           v_max dt of the position reference before it
+//                           (the measured position for the first), counted
 //   MODE_HOLD ............. kHold: the last accepted position reference (the
 //                           measured position when there is none), qd_ref 0,
 //                           tau_ff 0, the command's kp, kd
@@ -39,6 +42,10 @@ struct SupervisorConfig {
   std::vector<double> home_q;      // startup position reference, rad (n x 1)
   std::vector<double> default_kp;  // startup / fallback gains, N m/rad (n x 1)
   std::vector<double> default_kd;  // N m s/rad (n x 1)
+  // Joint limits for MODE_TRACK's q_ref (n x 1 each, or empty: no clamp):
+  // position, rad, and speed, rad/s, over one period of dt_s (> 0).
+  std::vector<double> q_min, q_max, v_max;
+  double dt_s = 0.001;
 };
 
 enum class SupervisorMode {
@@ -84,6 +91,9 @@ class CommandSupervisor {
   void ResetEstop(const double* q_measured) noexcept;
   // Commands that arrived while fallen or e-stopped (ignored).
   int64_t ignored_commands() const { return ignored_commands_; }
+  // MODE_TRACK commands whose q_ref was clamped, and the joints clamped.
+  int64_t clamped_commands() const { return clamped_commands_; }
+  int64_t clamped_joints() const { return clamped_joints_; }
   int64_t estops() const { return estops_; }
 
   SupervisorMode mode() const { return mode_; }
@@ -96,13 +106,19 @@ class CommandSupervisor {
 
   SupervisorConfig config_;
   JointReference reference_;
+  std::vector<double> previous_q_;  // (n) scratch: the position reference before a command
   SupervisorMode mode_ = SupervisorMode::kStartup;
   bool have_position_ref_ = false;  // reference_.q_ref is a position to hold
   int64_t last_accept_us_ = 0;
   int64_t expired_periods_ = 0;
   void Damp(SupervisorMode mode, const double* q_measured) noexcept;
 
+  // q_ref into the limits and within v_max dt of `previous`. No allocation.
+  void ClampPositionReference(const double* previous) noexcept;
+
   int64_t ignored_commands_ = 0;
+  int64_t clamped_commands_ = 0;
+  int64_t clamped_joints_ = 0;
   int64_t estops_ = 0;
 };
 

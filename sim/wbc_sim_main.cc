@@ -134,6 +134,12 @@ int Run(const wbc::sim::SimOptions& options) {
   config.home_q = scene.home_q();
   config.default_kp = DefaultGains(scene, options.hold_kp_large, options.hold_kp_small);
   config.default_kd = DefaultGains(scene, options.hold_kd_large, options.hold_kd_small);
+  for (const auto& joint : robot.joints) {
+    config.q_min.push_back(joint.limits.lower);
+    config.q_max.push_back(joint.limits.upper);
+    config.v_max.push_back(joint.limits.velocity);
+  }
+  config.dt_s = scene.timestep_s();
   wbc::sim::CommandSupervisor supervisor(config);
   wbc::sim::FallDetector fall(options.fall);
 
@@ -146,7 +152,10 @@ int Run(const wbc::sim::SimOptions& options) {
   }
   const std::string state_channel = options.channel_prefix + "STATE";
   const std::string command_channel = options.channel_prefix + "COMMAND";
-  wbc::sim::CommandInbox inbox(scene.joint_names(), &supervisor);
+  // A command answers one of the states of the last command expiry.
+  const int64_t max_state_age =
+      std::max<int64_t>(0, config.expiry_us / std::max<int64_t>(1, std::llround(scene.timestep_s() * 1e6)));
+  wbc::sim::CommandInbox inbox(scene.joint_names(), &supervisor, max_state_age);
   CommandHandler handler{&inbox};
   lcm.subscribe(command_channel, &CommandHandler::OnMessage, &handler);
   std::vector<double> q(n), qd(n);
@@ -188,8 +197,10 @@ int Run(const wbc::sim::SimOptions& options) {
                    "damping, commands ignored from now on\n",
                    static_cast<double>(now_us) * 1e-6, state.base_position[2], fall.start_height_m());
     }
-    if (wbc::lcmtypes::EncodeMessage(state, &buffer) > 0)
+    if (wbc::lcmtypes::EncodeMessage(state, &buffer) > 0) {
       lcm.publish(state_channel, buffer.data(), static_cast<unsigned>(buffer.size()));
+      inbox.SetLastPublished(state.seq);
+    }
     // The state-only half of the next physics step runs while wbcd computes
     // the command (in lockstep, the sim's share of the critical path shrinks).
     servo.Prepare();
@@ -228,13 +239,14 @@ int Run(const wbc::sim::SimOptions& options) {
   const double sim_s = static_cast<double>(scene.time_us()) * 1e-6;
   std::printf(
       "wbc-sim: sim_time=%.3f s steps=%lld commands=%lld rejected=%lld "
-      "expired_periods=%lld fallen=%d estops=%lld ignored=%lld lockstep_timeouts=%lld acks=%lld "
-      "ack_timeouts=%lld wall=%.3f s real_time_factor=%.2f\n",
+      "expired_periods=%lld fallen=%d estops=%lld ignored=%lld clamped=%lld lockstep_timeouts=%lld "
+      "acks=%lld ack_timeouts=%lld wall=%.3f s real_time_factor=%.2f\n",
       sim_s, static_cast<long long>(steps), static_cast<long long>(inbox.received()),
       static_cast<long long>(inbox.rejected()),
       static_cast<long long>(supervisor.expired_periods()), fall.fallen() ? 1 : 0,
       static_cast<long long>(supervisor.estops()),
       static_cast<long long>(supervisor.ignored_commands()),
+      static_cast<long long>(supervisor.clamped_commands()),
       static_cast<long long>(lockstep_timeouts), static_cast<long long>(acks.received()),
       static_cast<long long>(ack_timeouts), wall_s, wall_s > 0 ? sim_s / wall_s : 0.0);
   std::fflush(stdout);

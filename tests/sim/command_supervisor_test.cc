@@ -190,11 +190,62 @@ TEST_CASE("Supervisor: an e-stop damps and ignores commands until a reset, which
   CHECK(s.estops() == 1);
 }
 
-TEST_CASE("Inbox: rejected payloads change nothing that is applied", "[sim][watchdog]") {
+TEST_CASE("Inbox: a command must answer one of the last states published", "[sim][watchdog]") {
   CommandSupervisor s(Config());
-  CommandInbox inbox(kNames, &s);
+  CommandInbox inbox(kNames, &s, 50);
   const std::vector<double> q = {0.0, 0.0, 0.0};
   inbox.SetNow(0, q.data());
+  std::vector<uint8_t> bytes;
+  auto send = [&](int64_t state_seq) {
+    auto cmd = test::MakeCommand(kNames, 0.0, 100.0, 2.0);
+    cmd.state_seq = state_seq;
+    REQUIRE(wbc::lcmtypes::EncodeMessage(cmd, &bytes) > 0);
+    return inbox.HandlePayload(bytes.data(), static_cast<int>(bytes.size()));
+  };
+  // Before any state went out nothing moves the robot (the start guard).
+  const auto early = send(0);
+  CHECK_FALSE(early.accepted);
+  REQUIRE(early.new_problem != nullptr);
+  CHECK_THAT(*early.new_problem, Catch::Contains("before any state was published"));
+  CHECK(s.mode() == SupervisorMode::kStartup);
+  inbox.SetLastPublished(100);
+  CHECK(send(100).accepted);
+  CHECK(send(50).accepted);       // 50 states old: the oldest taken
+  CHECK_FALSE(send(49).accepted);  // older: a stale or replayed answer
+  CHECK_FALSE(send(101).accepted);  // answers a state not sent yet
+  CHECK(inbox.rejected() == 3);
+}
+
+TEST_CASE("Supervisor: a tracked q_ref is clamped into the joint limits and to v_max per period",
+          "[sim][watchdog]") {
+  SupervisorConfig c = Config();
+  c.q_min = {-1.0, -1.0, -1.0};
+  c.q_max = {1.0, 1.0, 0.2};
+  c.v_max = {4.0, 4.0, 4.0};
+  c.dt_s = 0.001;
+  CommandSupervisor s(c);
+  const std::vector<double> q = {0.0, 0.0, 0.25};  // joint c measured beyond its limit
+  auto cmd = test::MakeCommand(kNames, 0.0, 100.0, 2.0);
+  cmd.q_ref = {0.002, 0.5, 0.5};
+  s.Accept(cmd, 0, q.data());  // from the measured q: a step of 4 mrad at most
+  CHECK(s.reference().q_ref[0] == 0.002);
+  CHECK(s.reference().q_ref[1] == Approx(0.004));
+  // Measured beyond its limit, farther than a step: towards it at v_max.
+  CHECK(s.reference().q_ref[2] == Approx(0.246));
+  CHECK(s.clamped_commands() == 1);
+  CHECK(s.clamped_joints() == 2);
+  s.Accept(cmd, 1000, q.data());  // from the last reference
+  CHECK(s.reference().q_ref[1] == Approx(0.008));
+  CHECK(s.reference().q_ref[2] == Approx(0.242));
+  CHECK(s.clamped_commands() == 2);
+}
+
+TEST_CASE("Inbox: rejected payloads change nothing that is applied", "[sim][watchdog]") {
+  CommandSupervisor s(Config());
+  CommandInbox inbox(kNames, &s, 50);
+  const std::vector<double> q = {0.0, 0.0, 0.0};
+  inbox.SetNow(0, q.data());
+  inbox.SetLastPublished(0);
   std::vector<uint8_t> bytes;
 
   auto good = test::MakeCommand(kNames, 0.5, 100.0, 2.0);

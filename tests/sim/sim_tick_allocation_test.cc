@@ -28,7 +28,7 @@ TEST_CASE("A sim step allocates nothing after set-up", "[sim][allocation]") {
   config.default_kp.assign(n, 300.0);
   config.default_kd.assign(n, 5.0);
   CommandSupervisor supervisor(config);
-  CommandInbox inbox(scene.joint_names(), &supervisor);
+  CommandInbox inbox(scene.joint_names(), &supervisor, 50);
   wbc::robot_state_t state;
   InitRobotState(scene, &state);
   std::vector<uint8_t> state_bytes, command_bytes;
@@ -41,6 +41,7 @@ TEST_CASE("A sim step allocates nothing after set-up", "[sim][allocation]") {
     scene.ReadJointState(q.data(), qd.data());
     inbox.SetNow(scene.time_us(), q.data());
     FillRobotState(scene, k, &state);
+    inbox.SetLastPublished(state.seq);
     REQUIRE(wbc::lcmtypes::EncodeMessage(state, &state_bytes) > 0);
     if (with_command)
       inbox.HandlePayload(command_bytes.data(), static_cast<int>(command_bytes.size()));
