@@ -179,6 +179,7 @@ void Controller::Tick(const MeasuredState& state, wbc::joint_command_t& command,
   command.utime = state.utime;
   command.seq += 1;
   command.state_seq = state.seq;
+  command.sender = sender_;
   if (usable) {
     x_ = result.x;
     PredictTorques();

@@ -59,6 +59,10 @@ class Controller {
   // Returns an empty string, or one line saying why it was refused.
   std::string ApplyReference(const wbc::task_reference_t& reference, double now_s);
 
+  // The sender id every command carries (joint_command_t.sender; wbcd draws
+  // one at start). 0 until set.
+  void SetSender(int64_t sender) { sender_ = sender; }
+
   // Marks the state stream as interrupted: the next Tick restarts q_d from
   // the measured q.
   void Resynchronise() { synchronised_ = false; }
@@ -106,6 +110,7 @@ class Controller {
   std::vector<controllers::TorqueRowState> row_states_;  // (num_joints) scratch
   std::vector<Motion> motions_;
 
+  int64_t sender_ = 0;
   bool synchronised_ = false;
   Eigen::VectorXd q_d_;      // (nq) kinematic state: configuration
   // (nv) kinematic state: velocity, the last command's qd* (0 while

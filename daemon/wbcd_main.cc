@@ -15,6 +15,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -124,6 +125,10 @@ class Daemon {
         lcm_(lcm),
         state_period_(controller.stack().context.dt_s) {
     state_.Resize(controller.robot());
+    // This process's sender id: a receiver takes commands from one sender
+    // at a time (joint_command_t.sender).
+    std::random_device entropy;
+    controller.SetSender((static_cast<int64_t>(entropy()) << 32) ^ entropy());
     command_channel_ = options.prefix + "COMMAND";
     status_channel_ = options.prefix + "STATUS";
     buffer_.reserve(1 << 16);

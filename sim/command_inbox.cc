@@ -31,6 +31,11 @@ CommandInbox::Result CommandInbox::HandlePayload(const void* data, int size) {
                                    cmd_.state_seq < last_published_ - max_state_age_)) {
       problem = "state_seq does not name one of the last " + std::to_string(max_state_age_ + 1) +
                 " states published; answer a recent WBC_STATE";
+    } else if (problem.empty() && has_owner_ && cmd_.sender != owner_ &&
+               now_us_ - owner_last_us_ <= supervisor_->expiry_us()) {
+      problem = "a command from a second sender while another one's commands are fresh; one "
+                "controller drives the robot at a time";
+      ++foreign_;
     }
   }
   if (!problem.empty()) {
@@ -40,6 +45,9 @@ CommandInbox::Result CommandInbox::HandlePayload(const void* data, int size) {
     return result;
   }
   supervisor_->Accept(cmd_, now_us_, q_);
+  has_owner_ = true;
+  owner_ = cmd_.sender;
+  owner_last_us_ = now_us_;
   result.accepted = true;
   return result;
 }

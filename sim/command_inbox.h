@@ -2,8 +2,10 @@
 // The receiving end of <prefix>COMMAND, without the network: decodes a raw
 // LCM payload, checks it (CheckCommand, and that it answers one of the last
 // states published: no command moves the robot before a state went out and
-// an answer to it came back) and hands accepted commands to the
-// CommandSupervisor. A rejected payload changes nothing that is applied.
+// an answer to it came back; and that it comes from the one sender that
+// owns the stream: the first accepted, until its commands expire) and hands
+// accepted commands to the CommandSupervisor. A rejected payload changes
+// nothing that is applied.
 
 #include <cstdint>
 #include <set>
@@ -52,6 +54,8 @@ class CommandInbox {
 
   int64_t received() const { return received_; }
   int64_t rejected() const { return rejected_; }
+  // Rejected as coming from a sender other than the owner.
+  int64_t foreign() const { return foreign_; }
   // The last decoded command (valid or not).
   const wbc::joint_command_t& last_command() const { return cmd_; }
 
@@ -65,6 +69,10 @@ class CommandInbox {
   int64_t expected_state_seq_ = -1;
   int64_t max_state_age_;
   int64_t last_published_ = -1;  // none yet
+  bool has_owner_ = false;
+  int64_t owner_ = 0;
+  int64_t owner_last_us_ = 0;   // when the owner's last command was accepted
+  int64_t foreign_ = 0;
   bool answered_ = false;
   int64_t received_ = 0;
   int64_t rejected_ = 0;

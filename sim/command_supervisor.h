@@ -97,6 +97,7 @@ class CommandSupervisor {
   int64_t estops() const { return estops_; }
 
   SupervisorMode mode() const { return mode_; }
+  int64_t expiry_us() const { return config_.expiry_us; }
   const JointReference& reference() const { return reference_; }
   // Number of times a command expired (entries into kExpiredHold/Damp).
   int64_t expired_periods() const { return expired_periods_; }

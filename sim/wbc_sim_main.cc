@@ -239,10 +239,10 @@ int Run(const wbc::sim::SimOptions& options) {
   const double sim_s = static_cast<double>(scene.time_us()) * 1e-6;
   std::printf(
       "wbc-sim: sim_time=%.3f s steps=%lld commands=%lld rejected=%lld "
-      "expired_periods=%lld fallen=%d estops=%lld ignored=%lld clamped=%lld lockstep_timeouts=%lld "
-      "acks=%lld ack_timeouts=%lld wall=%.3f s real_time_factor=%.2f\n",
+      "foreign=%lld expired_periods=%lld fallen=%d estops=%lld ignored=%lld clamped=%lld "
+      "lockstep_timeouts=%lld acks=%lld ack_timeouts=%lld wall=%.3f s real_time_factor=%.2f\n",
       sim_s, static_cast<long long>(steps), static_cast<long long>(inbox.received()),
-      static_cast<long long>(inbox.rejected()),
+      static_cast<long long>(inbox.rejected()), static_cast<long long>(inbox.foreign()),
       static_cast<long long>(supervisor.expired_periods()), fall.fallen() ? 1 : 0,
       static_cast<long long>(supervisor.estops()),
       static_cast<long long>(supervisor.ignored_commands()),

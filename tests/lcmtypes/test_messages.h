@@ -73,6 +73,7 @@ inline wbc::joint_command_t MakeJointCommand() {
   c.utime = 1700000000223456LL;
   c.seq = 77;
   c.state_seq = 4242;
+  c.sender = -7288300000000000001LL;
   c.num_joints = kNumJoints;
   for (int i = 0; i < kNumJoints; ++i) {
     c.joint_name.push_back(kJointNames[kNumJoints - 1 - i]);
@@ -203,6 +204,7 @@ inline void RequireEqual(const wbc::joint_command_t& a, const wbc::joint_command
   CHECK(a.utime == b.utime);
   CHECK(a.seq == b.seq);
   CHECK(a.state_seq == b.state_seq);
+  CHECK(a.sender == b.sender);
   CHECK(a.num_joints == b.num_joints);
   CHECK(a.joint_name == b.joint_name);
   CHECK(a.q_ref == b.q_ref);

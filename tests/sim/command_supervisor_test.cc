@@ -216,6 +216,34 @@ TEST_CASE("Inbox: a command must answer one of the last states published", "[sim
   CHECK(inbox.rejected() == 3);
 }
 
+TEST_CASE("Inbox: one sender owns the stream until its commands expire", "[sim][watchdog]") {
+  CommandSupervisor s(Config());  // expiry 50 ms
+  CommandInbox inbox(kNames, &s, 1000);
+  const std::vector<double> q = {0.0, 0.0, 0.0};
+  std::vector<uint8_t> bytes;
+  auto send = [&](int64_t sender, double q_ref, int64_t now_us) {
+    inbox.SetNow(now_us, q.data());
+    inbox.SetLastPublished(now_us / 1000);
+    auto cmd = test::MakeCommand(kNames, q_ref, 100.0, 2.0);
+    cmd.sender = sender;
+    cmd.state_seq = now_us / 1000;
+    REQUIRE(wbc::lcmtypes::EncodeMessage(cmd, &bytes) > 0);
+    return inbox.HandlePayload(bytes.data(), static_cast<int>(bytes.size())).accepted;
+  };
+  CHECK(send(11, 0.001, 0));
+  CHECK_FALSE(send(22, 0.002, 1000));  // a second daemon on the bus
+  CHECK(send(11, 0.002, 2000));
+  CHECK(s.reference().q_ref[0] == 0.002);
+  CHECK_FALSE(send(22, 0.003, 52000));  // 50 ms after the owner's last: still fresh
+  CHECK(inbox.foreign() == 2);
+  // The owner went quiet past the expiry: the robot held, another may take over.
+  s.Update(60000, q.data());
+  CHECK(s.mode() == SupervisorMode::kExpiredHold);
+  CHECK(send(22, 0.003, 60000));
+  CHECK(s.mode() == SupervisorMode::kTrack);
+  CHECK_FALSE(send(11, 0.004, 61000));
+}
+
 TEST_CASE("Supervisor: a tracked q_ref is clamped into the joint limits and to v_max per period",
           "[sim][watchdog]") {
   SupervisorConfig c = Config();

@@ -37,6 +37,7 @@ inline wbc::joint_command_t MakeCommand(const std::vector<std::string>& names,
   cmd.utime = 0;
   cmd.seq = 0;
   cmd.state_seq = 0;
+  cmd.sender = 1;
   cmd.num_joints = n;
   cmd.joint_name = names;
   cmd.q_ref.assign(n, q_ref);
