@@ -16,6 +16,7 @@ set(WBC_LCM_TYPES
   controller_status_t
   state_ack_t
   estop_t
+  supervisor_status_t
 )
 
 set(wbc_lcm_files "")

@@ -12,6 +12,7 @@
 #include "wbc/joint_command_t.hpp"
 #include "wbc/robot_state_t.hpp"
 #include "wbc/state_ack_t.hpp"
+#include "wbc/supervisor_status_t.hpp"
 #include "wbc/task_reference_t.hpp"
 #include "wbc/wrench_t.hpp"
 
@@ -133,6 +134,7 @@ inline const char* ArraySizeError(const wbc::controller_status_t& m) noexcept {
 
 inline const char* ArraySizeError(const wbc::state_ack_t&) noexcept { return nullptr; }
 inline const char* ArraySizeError(const wbc::estop_t&) noexcept { return nullptr; }
+inline const char* ArraySizeError(const wbc::supervisor_status_t&) noexcept { return nullptr; }
 
 // Encodes msg (a generated wbc type) into *buffer, resized to the encoded
 // length: buffer->size() == the returned byte count.

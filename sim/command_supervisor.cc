@@ -21,6 +21,21 @@ const char* SupervisorModeName(SupervisorMode mode) noexcept {
   return "unknown";
 }
 
+int8_t SupervisorModeCode(SupervisorMode mode) noexcept {
+  using S = wbc::supervisor_status_t;
+  switch (mode) {
+    case SupervisorMode::kStartup: return S::MODE_STARTUP;
+    case SupervisorMode::kTrack: return S::MODE_TRACK;
+    case SupervisorMode::kHold: return S::MODE_HOLD;
+    case SupervisorMode::kDamp: return S::MODE_DAMP;
+    case SupervisorMode::kExpiredHold: return S::MODE_EXPIRED_HOLD;
+    case SupervisorMode::kExpiredDamp: return S::MODE_EXPIRED_DAMP;
+    case SupervisorMode::kFallenDamp: return S::MODE_FALLEN;
+    case SupervisorMode::kEstopDamp: return S::MODE_ESTOP;
+  }
+  return S::MODE_STARTUP;
+}
+
 CommandSupervisor::CommandSupervisor(SupervisorConfig config)
     : config_(std::move(config)) {
   const std::size_t n = config_.home_q.size();

@@ -34,6 +34,7 @@
 
 #include "sim/pd_law.h"
 #include "wbc/joint_command_t.hpp"
+#include "wbc/supervisor_status_t.hpp"
 
 namespace wbc::sim {
 
@@ -60,6 +61,8 @@ enum class SupervisorMode {
 };
 
 const char* SupervisorModeName(SupervisorMode mode) noexcept;
+// supervisor_status_t's MODE_ constant of a mode.
+int8_t SupervisorModeCode(SupervisorMode mode) noexcept;
 
 // The command's q_ref, qd_ref, tau_ff, kp and kd into ref, joint by joint.
 // Precondition: both have ref->size() joints in the same order (a command

@@ -181,6 +181,11 @@ int Run(const wbc::sim::SimOptions& options) {
       std::chrono::duration<double, std::milli>(options.lockstep_timeout_ms));
 
   int64_t steps = 0;
+  constexpr int64_t kSupervisorStatusPeriodUs = 100000;
+  int64_t last_status_us = -kSupervisorStatusPeriodUs;
+  const std::string supervisor_channel = options.channel_prefix + "SUPERVISOR";
+  std::vector<uint8_t> status_buffer;
+  wbc::sim::SupervisorMode last_mode = supervisor.mode();
   int64_t lockstep_timeouts = 0, ack_timeouts = 0;
   const auto wall_start = Clock::now();
   auto next_tick = wall_start;
@@ -231,6 +236,24 @@ int Run(const wbc::sim::SimOptions& options) {
     }
 
     const wbc::sim::JointReference& reference = supervisor.Update(now_us, q.data());
+    // The supervisor's status every 100 ms and at every change of mode.
+    if (supervisor.mode() != last_mode || now_us - last_status_us >= kSupervisorStatusPeriodUs) {
+      last_mode = supervisor.mode();
+      last_status_us = now_us;
+      wbc::supervisor_status_t status{};
+      status.utime = now_us;
+      status.mode = wbc::sim::SupervisorModeCode(supervisor.mode());
+      status.commands = inbox.received();
+      status.rejected = inbox.rejected();
+      status.foreign = inbox.foreign();
+      status.ignored = supervisor.ignored_commands();
+      status.clamped_commands = supervisor.clamped_commands();
+      status.clamped_joints = supervisor.clamped_joints();
+      status.expired_periods = supervisor.expired_periods();
+      status.estops = supervisor.estops();
+      if (wbc::lcmtypes::EncodeMessage(status, &status_buffer) > 0)
+        lcm.publish(supervisor_channel, status_buffer.data(), static_cast<unsigned>(status_buffer.size()));
+    }
     servo.Advance(reference);
     ++steps;
   }

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "lcmtypes/lcm_codec.h"
 #include "tests/lcmtypes/test_messages.h"
 
 namespace {
@@ -149,6 +150,30 @@ TEST_CASE("estop_t round-trips", "[lcmtypes]") {
   CheckTruncationRefused(MakeEstop());
   CHECK(wbc::estop_t::ACTION_STOP == 1);
   CHECK(wbc::estop_t::ACTION_RESET == 2);
+}
+
+TEST_CASE("supervisor_status_t round-trips", "[lcmtypes]") {
+  wbc::supervisor_status_t s{};
+  s.utime = 1700000000523456LL;
+  s.mode = wbc::supervisor_status_t::MODE_ESTOP;
+  s.commands = 1000;
+  s.rejected = 7;
+  s.foreign = 3;
+  s.ignored = 2;
+  s.clamped_commands = 5;
+  s.clamped_joints = 9;
+  s.expired_periods = 1;
+  s.estops = 1;
+  std::vector<uint8_t> bytes;
+  REQUIRE(wbc::lcmtypes::EncodeMessage(s, &bytes) > 0);
+  wbc::supervisor_status_t back{};
+  REQUIRE(wbc::lcmtypes::DecodeMessage(bytes.data(), static_cast<int>(bytes.size()), &back) ==
+          wbc::lcmtypes::DecodeStatus::kOk);
+  CHECK(back.mode == s.mode);
+  CHECK(back.foreign == 3);
+  CHECK(back.clamped_joints == 9);
+  CHECK(back.estops == 1);
+  CHECK(wbc::supervisor_status_t::MODE_ESTOP == 7);
 }
 
 TEST_CASE("a buffer of another type is refused by its fingerprint", "[lcmtypes]") {

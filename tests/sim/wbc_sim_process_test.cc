@@ -317,6 +317,20 @@ TEST_CASE("wbc-estop stops wbc-sim: damping, latched, commands ignored", "[sim][
   REQUIRE(lcm.good());
   Answerer answerer(&lcm);
   answerer.hold_first_pose = true;
+  struct Supervisor {
+    std::vector<int> modes;  // as they change
+    int64_t last_estops = 0, last_ignored = 0;
+    void OnStatus(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+      wbc::supervisor_status_t s;
+      if (wbc::lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), &s) !=
+          wbc::lcmtypes::DecodeStatus::kOk)
+        return;
+      if (modes.empty() || modes.back() != s.mode) modes.push_back(s.mode);
+      last_estops = s.estops;
+      last_ignored = s.ignored;
+    }
+  } supervisor;
+  lcm.subscribe("WBC_SUPERVISOR", &Supervisor::OnStatus, &supervisor);
   Child child({WBC_SIM_EXE, "--realtime", "--duration", "1.5", "--lcm-url", url, "--model",
                wbc::sim::test::ScenePath()},
               LogBase("estop"));
@@ -341,6 +355,15 @@ TEST_CASE("wbc-estop stops wbc-sim: damping, latched, commands ignored", "[sim][
   const std::string out = child.Out();
   CHECK(out.find("estops=1 ") != std::string::npos);
   CHECK(out.find("ignored=0 ") == std::string::npos);  // the answers after the stop
+  // The supervisor's status said so as it happened: track, e-stop, then
+  // fallen (a damped robot does not stand); startup only if the first
+  // answer came after the first step.
+  using S = wbc::supervisor_status_t;
+  std::vector<int> modes = supervisor.modes;
+  if (!modes.empty() && modes.front() == S::MODE_STARTUP) modes.erase(modes.begin());
+  CHECK(modes == std::vector<int>{S::MODE_TRACK, S::MODE_ESTOP, S::MODE_FALLEN});
+  CHECK(supervisor.last_estops == 1);
+  CHECK(supervisor.last_ignored > 0);
 }
 
 }  // namespace
