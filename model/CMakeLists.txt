@@ -1,6 +1,7 @@
 # model/: robot description (URDF + SRDF), MuJoCo dynamics, URDF -> MJCF.
 add_library(wbc_model
   robot_description.cc
+  base_estimator.cc
   robot_model.cc
   static_torque.cc
   servo_model.cc

@@ -5,3 +5,7 @@ foreach(t robot_description robot_model robot_model_allocation mjcf_writer coman
     wbc_add_test(${t}_test SOURCES ${t}_test.cc LIBS wbc_model LABELS model)
   endif()
 endforeach()
+
+# The base estimator against the simulator's ground truth on the recorded
+# squat (bench/squat_recording.h runs the real controller and physics).
+wbc_add_test(base_estimator_test SOURCES base_estimator_test.cc LIBS wbc_bench LABELS model)
