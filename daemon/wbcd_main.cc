@@ -31,13 +31,13 @@ namespace {
 std::atomic<bool> g_stop{false};
 void OnSignal(int) { g_stop = true; }
 
-constexpr const char* kUsage = R"(usage: wbcd --config STACK.yaml [options]
+constexpr const char* kUsage = R"(usage: wbcd --stack STACK.yaml [options]
 
 Whole-body IK daemon: answers every WBC_STATE with a WBC_COMMAND and a
 WBC_STATUS, solving the stack in STACK.yaml; WBC_REFERENCE sets task targets.
 
 options:
-  --config PATH          stack file (required), e.g. controllers/config/coman_squat.yaml
+  --stack PATH           stack file (required), e.g. controllers/config/coman_squat.yaml
   --lcm-url URL          LCM provider (default udpm://239.255.76.67:7667?ttl=0)
   --channel-prefix P     channel prefix (default WBC_)
   --rate HZ              tick at a fixed rate on the latest state instead of
@@ -54,7 +54,7 @@ options:
 )";
 
 struct Options {
-  std::string config;
+  std::string stack;
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
   std::string prefix = "WBC_";
   double rate_hz = 0.0;
@@ -89,8 +89,10 @@ Options ParseOptions(int argc, char** argv) {
     if (arg == "--help" || arg == "-h") {
       std::cout << kUsage;
       std::exit(0);
+    } else if (arg == "--stack") {
+      o.stack = value();
     } else if (arg == "--config") {
-      o.config = value();
+      UsageError("--config is now --stack");
     } else if (arg == "--lcm-url") {
       o.lcm_url = value();
     } else if (arg == "--channel-prefix") {
@@ -109,7 +111,7 @@ Options ParseOptions(int argc, char** argv) {
       UsageError("unknown option '" + arg + "'");
     }
   }
-  if (o.config.empty()) UsageError("--config is required");
+  if (o.stack.empty()) UsageError("--stack is required");
   return o;
 }
 
@@ -281,7 +283,7 @@ void CheckRateMatchesStack(const Options& options, double control_dt) {
   if (options.rate_hz <= 0 || std::abs(options.rate_hz * control_dt - 1.0) <= 1e-6) return;
   std::ostringstream msg;
   msg << "--rate " << options.rate_hz << " Hz ticks every " << 1e3 / options.rate_hz
-      << " ms, but " << options.config << " has control_dt " << control_dt
+      << " ms, but " << options.stack << " has control_dt " << control_dt
       << " s: set --rate " << 1.0 / control_dt << " or control_dt " << 1.0 / options.rate_hz;
   throw std::invalid_argument(msg.str());
 }
@@ -294,7 +296,7 @@ int main(int argc, char** argv) {
   try {
     auto robot = std::make_unique<wbc::model::RobotModel>(
         wbc::model::LoadRobotDescription(options.urdf, options.srdf), options.mjcf);
-    auto stack = wbc::controllers::LoadStack(options.config, *robot);
+    auto stack = wbc::controllers::LoadStack(options.stack, *robot);
     CheckRateMatchesStack(options, stack.context.dt_s);
     controller = std::make_unique<wbc::daemon::Controller>(std::move(robot), std::move(stack));
   } catch (const std::exception& e) {
@@ -309,7 +311,7 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   Daemon daemon(options, *controller, lcm);
-  std::cerr << "wbcd: " << options.config << " on " << options.lcm_url << ", ";
+  std::cerr << "wbcd: " << options.stack << " on " << options.lcm_url << ", ";
   if (options.rate_hz > 0) {
     std::cerr << options.rate_hz << " Hz\n";
   } else {

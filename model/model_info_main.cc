@@ -16,11 +16,19 @@
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: wbc-model-info [--urdf PATH] [--srdf PATH] [--scene PATH] [--stand-s S]
+constexpr const char* kUsage = R"(usage: wbc-model-info [--urdf PATH] [--srdf PATH] [--mjcf PATH] [--duration S]
 
 Loads the robot (default: the project's COMAN), prints its joints, mass,
 frames and dynamics at the `home` keyframe, then stands it in the scene for
 S seconds (default 3) under joint PD and reports how far the waist drifted.
+
+options:
+  --urdf PATH      robot (default: <source>/model/coman/coman.urdf)
+  --srdf PATH      its semantic description (default: <source>/model/coman/coman.srdf)
+  --mjcf PATH      MJCF scene with a floor and a `home` keyframe
+                   (default: <source>/mjcf/coman_scene.xml)
+  --duration S     simulated seconds to stand (default 3)
+  --help           this text
 )";
 
 }  // namespace
@@ -28,7 +36,7 @@ S seconds (default 3) under joint PD and reports how far the waist drifted.
 int main(int argc, char** argv) {
   std::string urdf = WBC_SOURCE_DIR "/model/coman/coman.urdf";
   std::string srdf = WBC_SOURCE_DIR "/model/coman/coman.srdf";
-  std::string scene = WBC_SOURCE_DIR "/mjcf/coman_scene.xml";
+  std::string mjcf = WBC_SOURCE_DIR "/mjcf/coman_scene.xml";
   double stand_s = 3.0;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -36,21 +44,26 @@ int main(int argc, char** argv) {
       std::cout << kUsage;
       return 0;
     }
+    if (arg == "--scene" || arg == "--stand-s") {
+      std::cerr << "wbc-model-info: " << arg << " is now "
+                << (arg == "--scene" ? "--mjcf" : "--duration") << "\n";
+      return 2;
+    }
     if (i + 1 >= argc) {
       std::cerr << "wbc-model-info: unknown option or missing value: " << arg << "\n" << kUsage;
       return 2;
     }
     if (arg == "--urdf") urdf = argv[++i];
     else if (arg == "--srdf") srdf = argv[++i];
-    else if (arg == "--scene") scene = argv[++i];
-    else if (arg == "--stand-s") stand_s = std::atof(argv[++i]);
+    else if (arg == "--mjcf") mjcf = argv[++i];
+    else if (arg == "--duration") stand_s = std::atof(argv[++i]);
     else {
       std::cerr << "wbc-model-info: unknown option " << arg << "\n" << kUsage;
       return 2;
     }
   }
   try {
-    wbc::model::RobotModel robot(wbc::model::LoadRobotDescription(urdf, srdf), scene);
+    wbc::model::RobotModel robot(wbc::model::LoadRobotDescription(urdf, srdf), mjcf);
     const auto& d = robot.description();
     std::printf("robot %s: %d actuated joints, nq %d, nv %d, mass %.3f kg, base '%s'\n",
                 d.name.c_str(), robot.num_joints(), robot.nq(), robot.nv(), robot.total_mass(),

@@ -32,7 +32,7 @@ const char* kUsage =
     "  --timestep S         simulation time step in s (default: 0.001)\n"
     "  --floor-friction MU  floor sliding friction (default: 1)\n"
     "  --contact-timeconst S  contact solref time constant in s (default: 0.005)\n"
-    "  -o OUT.xml           output file (required)\n"
+    "  -o, --out OUT.xml    output file (required)\n"
     "  -h, --help           this text\n"
     "\n"
     "Paths in the output's header comment are written as given here; run it from\n"
@@ -76,8 +76,10 @@ int main(int argc, char** argv) {
         options.floor_friction = ParseNumber(a, value());
       } else if (a == "--contact-timeconst") {
         options.contact_timeconst_s = ParseNumber(a, value());
-      } else if (a == "-o" || a == "--output") {
+      } else if (a == "-o" || a == "--out") {
         out = value();
+      } else if (a == "--output") {
+        throw std::invalid_argument("--output is now --out");
       } else if (!a.empty() && a[0] == '-') {
         throw std::invalid_argument("unknown option '" + a + "'");
       } else if (urdf.empty()) {

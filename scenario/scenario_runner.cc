@@ -387,7 +387,7 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
   const bool attach = options.attach || config.attach;
   if (!attach) {
     try {
-      std::vector<std::string> dargs{options.daemon_bin, "--config", RunStack(config, run), "--lcm-url",
+      std::vector<std::string> dargs{options.daemon_bin, "--stack", RunStack(config, run), "--lcm-url",
                                      options.lcm_url, "--channel-prefix", config.channel_prefix};
       if (config.daemon_rate_hz > 0) {
         dargs.push_back("--rate");
@@ -405,7 +405,7 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
                                  ".daemon.log");
       std::vector<std::string> sargs{options.sim_bin, "--" + config.sim_mode, "--lcm-url",
                                      options.lcm_url, "--channel-prefix", config.channel_prefix,
-                                     "--model", config.mjcf};
+                                     "--mjcf", config.mjcf};
       if (config.sim_mode == "lockstep") sargs.push_back("--lockstep-ack");
       sargs.insert(sargs.end(), config.sim_args.begin(), config.sim_args.end());
       sim = std::make_unique<ChildProcess>(sargs, options.out_dir + "/" + run.name + ".sim.log");

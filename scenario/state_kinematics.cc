@@ -26,7 +26,7 @@ void StateKinematics::CheckJointNames(const wbc::robot_state_t& state) const {
       state.qd.size() != names.size() || state.tau.size() != names.size())
     throw std::runtime_error("WBC_STATE has " + std::to_string(state.num_joints) +
                              " joints, the model has " + std::to_string(names.size()) +
-                             "; run the sim with the same robot (--model)");
+                             "; run the sim with the same robot (--mjcf)");
   for (std::size_t j = 0; j < names.size(); ++j)
     if (state.joint_name[j] != names[j])
       throw std::runtime_error("WBC_STATE joint " + std::to_string(j) + " is '" +

@@ -38,6 +38,8 @@ or a run aborted, 2 bad usage or scenario file.
 options:
   --out DIR          output directory (default ./out/<scenario name>)
   --lcm-url URL      LCM provider (default udpm://239.255.76.67:7667?ttl=0)
+  --channel-prefix P channel prefix instead of the scenario's channel_prefix
+                     (default WBC_)
   --sim-bin PATH     wbc-sim to start (default: <build>/sim/wbc-sim)
   --daemon-bin PATH  wbcd to start (default: <build>/daemon/wbcd)
   --attach           do not start processes; use a running sim and daemon
@@ -87,6 +89,7 @@ int main(int argc, char** argv) {
   options.daemon_bin = bin + "/../daemon/wbcd";
   std::string out_dir;
   std::string stack_override;
+  std::string prefix_override;
   std::vector<std::string> only_runs;
   for (; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -102,6 +105,8 @@ int main(int argc, char** argv) {
       if (!value(&out_dir)) return Usage("--out needs a directory");
     } else if (a == "--lcm-url") {
       if (!value(&options.lcm_url)) return Usage("--lcm-url needs a URL");
+    } else if (a == "--channel-prefix") {
+      if (!value(&prefix_override)) return Usage("--channel-prefix needs a prefix");
     } else if (a == "--sim-bin") {
       if (!value(&options.sim_bin)) return Usage("--sim-bin needs a path");
     } else if (a == "--daemon-bin") {
@@ -130,6 +135,7 @@ int main(int argc, char** argv) {
   try {
     config = LoadScenarioFile(file);
     config.attach = config.attach || options.attach;
+    if (!prefix_override.empty()) config.channel_prefix = prefix_override;
     if (!stack_override.empty()) {
       if (!std::filesystem::exists(stack_override))
         throw std::runtime_error("--stack: " + stack_override + " does not exist");

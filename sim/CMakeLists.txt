@@ -14,7 +14,7 @@ add_library(wbc_sim
   state_builder.cc
 )
 target_link_libraries(wbc_sim PUBLIC wbc_model wbc_lcmtypes wbc::lcm wbc::mujoco)
-# Default --model / --urdf paths are relative to the source tree.
+# Default --mjcf / --urdf paths are relative to the source tree.
 target_compile_definitions(wbc_sim PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(wbc-sim wbc_sim_main.cc)

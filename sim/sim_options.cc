@@ -26,7 +26,7 @@ double ParseNumber(const std::string& option, const std::string& text, double mi
 
 SimOptions ParseSimOptions(const std::vector<std::string>& args) {
   SimOptions o;
-  o.model_path = std::string(WBC_SOURCE_DIR) + "/mjcf/coman_scene.xml";
+  o.mjcf_path = std::string(WBC_SOURCE_DIR) + "/mjcf/coman_scene.xml";
   o.urdf_path = std::string(WBC_SOURCE_DIR) + "/model/coman/coman.urdf";
   int modes = 0;
   for (std::size_t k = 0; k < args.size(); ++k) {
@@ -65,8 +65,10 @@ SimOptions ParseSimOptions(const std::vector<std::string>& args) {
     } else if (option == "--lockstep-ack") {
       flag();
       o.lockstep_ack = true;
+    } else if (option == "--mjcf") {
+      o.mjcf_path = next();
     } else if (option == "--model") {
-      o.model_path = next();
+      throw UsageError("--model is now --mjcf");
     } else if (option == "--urdf") {
       o.urdf_path = next();
     } else if (option == "--lcm-url") {
@@ -123,7 +125,7 @@ std::string SimUsage() {
       "(wbc.joint_command_t) with a saturated joint PD + feed-forward law.\n"
       "One step = one control period (the MJCF timestep, 1 ms for COMAN).\n"
       "\n"
-      "  --model PATH              MJCF scene (default: <source>/mjcf/coman_scene.xml)\n"
+      "  --mjcf PATH               MJCF scene (default: <source>/mjcf/coman_scene.xml)\n"
       "  --urdf PATH               URDF giving the bus joint order\n"
       "                            (default: <source>/model/coman/coman.urdf)\n"
       "  --realtime                step at the wall-clock rate (default)\n"

@@ -17,7 +17,7 @@ enum class StepMode {
 };
 
 struct SimOptions {
-  std::string model_path;   // MJCF scene; default <source>/mjcf/coman_scene.xml
+  std::string mjcf_path;    // MJCF scene; default <source>/mjcf/coman_scene.xml
   std::string urdf_path;    // URDF giving the bus joint order; default model/coman/coman.urdf
   StepMode mode = StepMode::kRealtime;
   double lockstep_timeout_ms = 100.0;  // wall ms to wait per state, > 0

@@ -26,7 +26,7 @@ SimScene::SimScene(const std::string& mjcf_path,
   model_ = mj_loadXML(mjcf_path.c_str(), nullptr, error, sizeof(error));
   if (model_ == nullptr)
     throw std::runtime_error(mjcf_path + ": MuJoCo cannot load it: " + error +
-                             " (pass the scene with --model PATH)");
+                             " (pass the scene with --mjcf PATH)");
   const auto fail = [&](const std::string& what) {
     mj_deleteModel(model_);
     model_ = nullptr;

@@ -92,7 +92,7 @@ int Run(const wbc::sim::SimOptions& options) {
       wbc::model::LoadRobotDescription(options.urdf_path);
   std::vector<std::string> joint_names;
   for (const auto& joint : robot.joints) joint_names.push_back(joint.name);
-  wbc::sim::SimScene scene(options.model_path, joint_names);
+  wbc::sim::SimScene scene(options.mjcf_path, joint_names);
   const int n = scene.num_joints();
 
   wbc::sim::SupervisorConfig config;

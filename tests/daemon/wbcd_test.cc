@@ -100,7 +100,7 @@ struct CommandListener {
 
 TEST_CASE("wbcd answers states, and its last command after SIGTERM is a hold", "[daemon][process]") {
   const std::string log = std::string(WBC_BINARY_DIR) + "/wbcd-test.stderr";
-  const pid_t pid = Spawn({WBCD_PATH, "--config", wbc::test::SourcePath("controllers/config/coman_squat.yaml"),
+  const pid_t pid = Spawn({WBCD_PATH, "--stack", wbc::test::SourcePath("controllers/config/coman_squat.yaml"),
                            "--lcm-url", BusUrl(7720)},
                           log);
   ChildGuard guard{pid};
@@ -135,7 +135,7 @@ TEST_CASE("wbcd answers states, and its last command after SIGTERM is a hold", "
 
 TEST_CASE("a missing stack file is one line and exit status 1", "[daemon][process]") {
   const std::string log = std::string(WBC_BINARY_DIR) + "/wbcd-bad-config.stderr";
-  const pid_t pid = Spawn({WBCD_PATH, "--config", "/nonexistent/stack.yaml", "--lcm-url", BusUrl(7721)}, log);
+  const pid_t pid = Spawn({WBCD_PATH, "--stack", "/nonexistent/stack.yaml", "--lcm-url", BusUrl(7721)}, log);
   ChildGuard guard{pid};
   CHECK(WaitFor(pid, 20.0) == 1);
   const std::string text = ReadFile(log);
@@ -147,7 +147,7 @@ TEST_CASE("a --rate that is not 1 / control_dt is one line and exit status 1",
           "[daemon][process]") {
   const std::string log = std::string(WBC_BINARY_DIR) + "/wbcd-bad-rate.stderr";
   const pid_t pid =
-      Spawn({WBCD_PATH, "--config", wbc::test::SourcePath("controllers/config/coman_squat.yaml"),
+      Spawn({WBCD_PATH, "--stack", wbc::test::SourcePath("controllers/config/coman_squat.yaml"),
              "--rate", "50", "--lcm-url", BusUrl(7722)},
             log);
   ChildGuard guard{pid};
@@ -212,7 +212,7 @@ class BadInputFixture {
  public:
   BadInputFixture(const std::string& name, double stale_ms, int port)
       : log_(std::string(WBC_BINARY_DIR) + "/wbcd-" + name + ".stderr"),
-        pid_(Spawn({WBCD_PATH, "--config",
+        pid_(Spawn({WBCD_PATH, "--stack",
                     wbc::test::SourcePath("controllers/config/coman_squat.yaml"), "--lcm-url",
                     BusUrl(port), "--stale-ms", std::to_string(stale_ms)},
                    log_)),

@@ -11,8 +11,8 @@
 // URDF effort) for the others; bounds in force 0.85 of them; torque_row
 // UPPER / LOWER where the prediction is beyond a bound, FREE otherwise; no
 // faults; one constraint, torque_limits, binding on as many joints;
-// trajectory_rate 1. Accepts wbcd's command line (--config, --lcm-url, --rate,
-// --channel-prefix); --config is ignored. Stops on SIGTERM / SIGINT.
+// trajectory_rate 1. Accepts wbcd's command line (--stack, --lcm-url, --rate,
+// --channel-prefix); --stack is ignored. Stops on SIGTERM / SIGINT.
 
 #include <csignal>
 #include <iostream>
@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--lcm-url") url = argv[i + 1];
     else if (a == "--channel-prefix") prefix = argv[i + 1];
-    else if (a != "--config" && a != "--rate") {
+    else if (a != "--stack" && a != "--rate") {
       std::cerr << "hold_daemon: unknown option " << a << "\n";
       return 2;
     }

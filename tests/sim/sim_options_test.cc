@@ -18,7 +18,7 @@ TEST_CASE("Options: defaults", "[sim][options]") {
   CHECK(o.fall.min_height_fraction == 0.6);
   CHECK(o.hold_kp_large == 300.0);
   CHECK(o.hold_kd_small == 0.5);
-  CHECK(o.model_path.find("mjcf/coman_scene.xml") != std::string::npos);
+  CHECK(o.mjcf_path.find("mjcf/coman_scene.xml") != std::string::npos);
   CHECK_FALSE(o.help);
 }
 
@@ -27,7 +27,7 @@ TEST_CASE("Options: values, both spellings", "[sim][options]") {
       {"--lockstep", "--duration", "0.2", "--lcm-url=memq://", "--channel-prefix", "X_",
        "--lockstep-timeout-ms", "30", "--command-expiry-ms=20", "--fall-tilt-deg", "30",
        "--fall-height-fraction=0.5",
-       "--hold-kp", "100", "--hold-kd-small", "0.1", "--model", "/tmp/a.xml"});
+       "--hold-kp", "100", "--hold-kd-small", "0.1", "--mjcf", "/tmp/a.xml"});
   CHECK(o.mode == StepMode::kLockstep);
   CHECK(o.duration_s == 0.2);
   CHECK(o.lcm_url == "memq://");
@@ -38,7 +38,7 @@ TEST_CASE("Options: values, both spellings", "[sim][options]") {
   CHECK(o.fall.min_height_fraction == 0.5);
   CHECK(o.hold_kp_large == 100.0);
   CHECK(o.hold_kd_small == 0.1);
-  CHECK(o.model_path == "/tmp/a.xml");
+  CHECK(o.mjcf_path == "/tmp/a.xml");
   CHECK(ParseSimOptions({"--fast"}).mode == StepMode::kFast);
   CHECK(ParseSimOptions({"--lockstep-ack", "--lockstep"}).lockstep_ack);
   CHECK(ParseSimOptions({"--help"}).help);
@@ -61,6 +61,8 @@ TEST_CASE("Options: bad command lines throw UsageError", "[sim][options]") {
   CHECK_THROWS_WITH(ParseSimOptions({"--bogus"}), Catch::Contains("--bogus"));
   CHECK_THROWS_WITH(ParseSimOptions({"--damp-after-ms", "500"}),
                     Catch::Contains("only a fall damps"));
+  CHECK_THROWS_WITH(ParseSimOptions({"--model", "/tmp/a.xml"}),
+                    Catch::Equals("--model is now --mjcf"));
 }
 
 }  // namespace

@@ -177,7 +177,7 @@ TEST_CASE("wbc-sim --lockstep runs the right number of steps, answered over LCM"
   // A generous per-state timeout keeps "no lockstep timeout" independent of
   // machine load; a sim that never sees the answers still hits the 20 s bound.
   Child child({WBC_SIM_EXE, "--lockstep", "--duration", "0.2", "--lcm-url", url,
-               "--lockstep-timeout-ms", "1000", "--model", wbc::sim::test::ScenePath()},
+               "--lockstep-timeout-ms", "1000", "--mjcf", wbc::sim::test::ScenePath()},
               LogBase("lockstep"));
   REQUIRE(child.started());
   const bool exited = PumpUntilExit(child, lcm, 10, [] {});
@@ -250,7 +250,7 @@ TEST_CASE("wbc-sim --lockstep --lockstep-ack waits for each state's acknowledgem
   // wait for it, the next state would come before it. State 50 is never
   // acknowledged: one ack timeout of 300 ms, then the sim steps on.
   Child child({WBC_SIM_EXE, "--lockstep", "--lockstep-ack", "--duration", "0.1", "--lcm-url",
-               url, "--lockstep-timeout-ms", "300", "--model", wbc::sim::test::ScenePath()},
+               url, "--lockstep-timeout-ms", "300", "--mjcf", wbc::sim::test::ScenePath()},
               LogBase("lockstep_ack"));
   REQUIRE(child.started());
   const bool exited = PumpUntilExit(child, lcm, 1, [&] { acker.SendDue(); });
@@ -291,7 +291,7 @@ TEST_CASE("wbc-sim holds the robot up when the commands stop for good", "[sim][p
   lcm.subscribe("WBC_STATE", &Heights::OnState, &heights);
   answerer.answer_until_us = 500000;
   answerer.hold_first_pose = true;  // a controller keeping the robot standing
-  Child child({WBC_SIM_EXE, "--fast", "--duration", "10.5", "--lcm-url", url, "--model",
+  Child child({WBC_SIM_EXE, "--fast", "--duration", "10.5", "--lcm-url", url, "--mjcf",
                wbc::sim::test::ScenePath()},
               LogBase("commands_stop"));
   REQUIRE(child.started());
