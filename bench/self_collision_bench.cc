@@ -50,7 +50,10 @@ const char* const kUsage =
     "  SelfCollisionAvoidance constraint on the recorded squat (4000 states).\n"
     "  --repeat N     timed calls per state, N > 0 (default 3)\n"
     "  --d-detect M   the constraint's d_detect, m (default: its default)\n"
-    "  --max-pairs N  the constraint's max_pairs (default: its default)\n";
+    "  --max-pairs N  the constraint's max_pairs (default: its default)\n"
+    "  --help         this text\n"
+    "  Exit status: 0 measured, 1 a run-time failure, 2 bad usage or an\n"
+    "  unreadable or invalid model or stack file.\n";
 
 void PrintStats(const char* what, const TickStatistics& s) {
   std::printf("  %-44s median %6.2f  p90 %6.2f  p99 %6.2f  max %7.2f  mean %6.2f us\n", what,
@@ -126,9 +129,15 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  const auto files = wbc::bench::ComanFiles::FromSourceDir(WBC_SOURCE_DIR);
+  const std::string stack = std::string(WBC_SOURCE_DIR) + "/controllers/config/coman_squat.yaml";
   try {
-    const auto files = wbc::bench::ComanFiles::FromSourceDir(WBC_SOURCE_DIR);
-    const std::string stack = std::string(WBC_SOURCE_DIR) + "/controllers/config/coman_squat.yaml";
+    wbc::bench::CheckInputFiles(files, {stack});
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wbc-self-collision-bench: %s\n", e.what());
+    return 2;
+  }
+  try {
     const wbc::bench::SquatRecording recording =
         wbc::bench::RecordSquat(files, stack, wbc::bench::kSquatTicks);
     const int n = static_cast<int>(recording.states.size());

@@ -53,6 +53,12 @@ ComanFiles ComanFiles::FromSourceDir(const std::string& source_dir) {
           root + "/mjcf/coman.xml", root + "/mjcf/coman_scene.xml"};
 }
 
+void CheckInputFiles(const ComanFiles& files, const std::vector<std::string>& stack_paths) {
+  const model::RobotModel robot(model::LoadRobotDescription(files.urdf, files.srdf), files.mjcf);
+  const sim::SimScene scene(files.scene_mjcf, robot.joint_names());
+  for (const auto& path : stack_paths) controllers::LoadStack(path, robot);
+}
+
 SquatRecording RecordSquat(const ComanFiles& files, const std::string& stack_path, int num_ticks) {
   if (num_ticks <= 0) throw std::invalid_argument("RecordSquat: num_ticks must be > 0");
   auto robot = std::make_unique<model::RobotModel>(

@@ -40,6 +40,11 @@ struct ComanFiles {
   static ComanFiles FromSourceDir(const std::string& source_dir);
 };
 
+// Loads the model, the scene and each of `stack_paths` once and throws what
+// their loaders throw: the programs check their input files with it before
+// they start (exit status 2 for a bad file, 1 for a failure later).
+void CheckInputFiles(const ComanFiles& files, const std::vector<std::string>& stack_paths);
+
 // Runs the closed loop for num_ticks (> 0) ticks with `stack_path` and the
 // stack's servo gains, and records it. The PD law and torque
 // saturation are the ones wbc-sim applies (sim/pd_law.h).

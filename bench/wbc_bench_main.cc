@@ -40,7 +40,9 @@ const char* const kUsage =
     "  --back-end NAME  active-set or ipopt (default: both, with their ratio)\n"
     "  --ticks N        states replayed, N > 0 (default: the whole squat, 4000)\n"
     "  --json           print one JSON object instead of the table\n"
-    "  --help           this text\n";
+    "  --help           this text\n"
+    "  Exit status: 0 timed, 1 a run-time failure, 2 bad usage or an unreadable\n"
+    "  or invalid model or stack file.\n";
 
 struct BackEnd {
   const char* name;
@@ -207,9 +209,18 @@ void PrintTable(const std::vector<BackEndRun>& runs, const wbc::bench::FloorResu
 
 int main(int argc, char** argv) {
   const Options options = ParseOptions(argc, argv);
+  const std::string source_dir = WBC_SOURCE_DIR;
+  const auto files = wbc::bench::ComanFiles::FromSourceDir(source_dir);
   try {
-    const std::string source_dir = WBC_SOURCE_DIR;
-    const auto files = wbc::bench::ComanFiles::FromSourceDir(source_dir);
+    // The recording's stack and each timed back-end's.
+    std::vector<std::string> stacks{source_dir + "/" + kBackEnds[0].stack_file};
+    for (const auto& b : options.back_ends) stacks.push_back(source_dir + "/" + b.stack_file);
+    wbc::bench::CheckInputFiles(files, stacks);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wbc-bench: %s\n", e.what());
+    return 2;
+  }
+  try {
     const int recorded = options.ticks > 0 ? options.ticks : wbc::bench::kSquatTicks;
     const wbc::bench::SquatRecording recording =
         wbc::bench::RecordSquat(files, source_dir + "/" + kBackEnds[0].stack_file, recorded);

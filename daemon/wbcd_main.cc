@@ -51,6 +51,10 @@ options:
   --urdf PATH --srdf PATH --mjcf PATH
                          robot model (default: the project's COMAN)
   --help                 this text
+
+Exit status: 0 stopped by SIGINT or SIGTERM, 1 a run-time failure (the LCM
+URL cannot be opened), 2 bad usage or an unreadable or invalid stack file,
+URDF, SRDF or MJCF (or a --rate the stack file's control_dt does not allow).
 )";
 
 struct Options {
@@ -300,8 +304,9 @@ int main(int argc, char** argv) {
     CheckRateMatchesStack(options, stack.context.dt_s);
     controller = std::make_unique<wbc::daemon::Controller>(std::move(robot), std::move(stack));
   } catch (const std::exception& e) {
+    // Everything above reads the input files (and checks --rate against one).
     std::cerr << "wbcd: " << e.what() << "\n";
-    return 1;
+    return 2;
   }
   lcm::LCM lcm(wbc::lcmtypes::WithReceiveBuffer(options.lcm_url));
   if (!lcm.good()) {

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include <Eigen/Eigenvalues>
@@ -29,7 +31,18 @@ options:
                    (default: <source>/mjcf/coman_scene.xml)
   --duration S     simulated seconds to stand (default 3)
   --help           this text
+
+Exit status: 0 the model loaded and stood, 1 a run-time failure, 2 bad usage
+or an unreadable or invalid URDF, SRDF or MJCF.
 )";
+
+// The --duration value: a finite number of seconds >= 0, else -1.
+double ParseSeconds(const char* text) {
+  char* end = nullptr;
+  const double value = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !std::isfinite(value) || value < 0) return -1.0;
+  return value;
+}
 
 }  // namespace
 
@@ -53,17 +66,36 @@ int main(int argc, char** argv) {
       std::cerr << "wbc-model-info: unknown option or missing value: " << arg << "\n" << kUsage;
       return 2;
     }
-    if (arg == "--urdf") urdf = argv[++i];
-    else if (arg == "--srdf") srdf = argv[++i];
-    else if (arg == "--mjcf") mjcf = argv[++i];
-    else if (arg == "--duration") stand_s = std::atof(argv[++i]);
-    else {
+    if (arg == "--urdf") {
+      urdf = argv[++i];
+    } else if (arg == "--srdf") {
+      srdf = argv[++i];
+    } else if (arg == "--mjcf") {
+      mjcf = argv[++i];
+    } else if (arg == "--duration") {
+      stand_s = ParseSeconds(argv[++i]);
+      if (stand_s < 0) {
+        std::cerr << "wbc-model-info: --duration: expected seconds >= 0, got '" << argv[i]
+                  << "'\n" << kUsage;
+        return 2;
+      }
+    } else {
       std::cerr << "wbc-model-info: unknown option " << arg << "\n" << kUsage;
       return 2;
     }
   }
+  std::unique_ptr<wbc::model::RobotModel> loaded;
+  Eigen::VectorXd home;
   try {
-    wbc::model::RobotModel robot(wbc::model::LoadRobotDescription(urdf, srdf), mjcf);
+    loaded = std::make_unique<wbc::model::RobotModel>(
+        wbc::model::LoadRobotDescription(urdf, srdf), mjcf);
+    home = loaded->Keyframe("home");
+  } catch (const std::exception& e) {
+    std::cerr << "wbc-model-info: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    wbc::model::RobotModel& robot = *loaded;
     const auto& d = robot.description();
     std::printf("robot %s: %d actuated joints, nq %d, nv %d, mass %.3f kg, base '%s'\n",
                 d.name.c_str(), robot.num_joints(), robot.nq(), robot.nv(), robot.total_mass(),
@@ -73,7 +105,6 @@ int main(int argc, char** argv) {
       std::printf("%-14s %8.3f %8.3f %6.1f %6.1f\n", j.name.c_str(), j.limits.lower,
                   j.limits.upper, j.limits.effort, j.limits.velocity);
     }
-    const Eigen::VectorXd home = robot.Keyframe("home");
     robot.Update(home, Eigen::VectorXd::Zero(robot.nv()));
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(robot.mass_matrix());
     const Eigen::Vector3d com = robot.CenterOfMass();

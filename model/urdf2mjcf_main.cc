@@ -36,7 +36,10 @@ const char* kUsage =
     "  -h, --help           this text\n"
     "\n"
     "Paths in the output's header comment are written as given here; run it from\n"
-    "the repository root with relative paths to keep the output reproducible.\n";
+    "the repository root with relative paths to keep the output reproducible.\n"
+    "\n"
+    "Exit status: 0 written, 1 a run-time failure (OUT.xml cannot be written),\n"
+    "2 bad usage or an unreadable or invalid URDF or SRDF.\n";
 
 double ParseNumber(const std::string& flag, const std::string& text) {
   char* end = nullptr;
@@ -95,13 +98,20 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  std::string xml;
   try {
+    // Reading the URDF and SRDF and what the writer refuses in them.
     const wbc::model::RobotDescription description = wbc::model::LoadRobotDescription(urdf, srdf);
     options.urdf_display = urdf;
     options.srdf_display = srdf;
     std::vector<std::string> warnings;
-    const std::string xml = wbc::model::WriteMjcf(description, options, &warnings);
+    xml = wbc::model::WriteMjcf(description, options, &warnings);
     for (const auto& w : warnings) std::cerr << "wbc-urdf2mjcf: warning: " << w << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "wbc-urdf2mjcf: " << e.what() << "\n";
+    return 2;
+  }
+  try {
     std::ofstream file(out, std::ios::binary);
     if (!file) throw std::runtime_error("cannot write '" + out + "': check that its folder exists");
     file << xml;

@@ -33,7 +33,8 @@ first WBC_STATE wbcd answered), records every tick and
 evaluates the checks. Writes into DIR: RUN.lcmlog (lcm-logger format), RUN.csv,
 RUN.sim.log, RUN.daemon.log, junit.xml, summary.txt, summary.json and the
 scenario's plots (gnuplot). Exit status: 0 all checks passed, 1 a check failed
-or a run aborted, 2 bad usage or scenario file.
+or a run aborted, 2 bad usage or an unreadable or invalid scenario file (or a
+URDF, SRDF, MJCF or stack file it names).
 
 options:
   --out DIR          output directory (default ./out/<scenario name>)

@@ -156,7 +156,11 @@ std::string SimUsage() {
       "  --channel-prefix PREFIX   channel name prefix (default WBC_)\n"
       "  --duration SECONDS        simulated time to run; 0 = until SIGINT/SIGTERM\n"
       "                            (default 0)\n"
-      "  --help                    this text\n";
+      "  --help                    this text\n"
+      "\n"
+      "Exit status: 0 ran for --duration or stopped by SIGINT or SIGTERM, 1 a\n"
+      "run-time failure (the LCM URL cannot be opened), 2 bad usage or an\n"
+      "unreadable or invalid URDF or MJCF.\n";
 }
 
 }  // namespace wbc::sim

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <ctime>
 #include <exception>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -87,12 +88,16 @@ std::vector<double> DefaultGains(const wbc::sim::SimScene& scene, double large, 
   return gains;
 }
 
-int Run(const wbc::sim::SimOptions& options) {
+// The scene of --mjcf with the joints of --urdf, in the URDF's order.
+std::unique_ptr<wbc::sim::SimScene> LoadScene(const wbc::sim::SimOptions& options) {
   const wbc::model::RobotDescription robot =
       wbc::model::LoadRobotDescription(options.urdf_path);
   std::vector<std::string> joint_names;
   for (const auto& joint : robot.joints) joint_names.push_back(joint.name);
-  wbc::sim::SimScene scene(options.mjcf_path, joint_names);
+  return std::make_unique<wbc::sim::SimScene>(options.mjcf_path, joint_names);
+}
+
+int Run(const wbc::sim::SimOptions& options, wbc::sim::SimScene& scene) {
   const int n = scene.num_joints();
 
   wbc::sim::SupervisorConfig config;
@@ -221,8 +226,15 @@ int main(int argc, char** argv) {
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+  std::unique_ptr<wbc::sim::SimScene> scene;
   try {
-    return Run(options);
+    scene = LoadScene(options);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wbc-sim: %s\n", e.what());
+    return 2;
+  }
+  try {
+    return Run(options, *scene);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wbc-sim: %s\n", e.what());
     return 1;

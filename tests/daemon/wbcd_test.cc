@@ -1,6 +1,7 @@
 // wbcd as a process: it answers states over LCM, its last command after
 // SIGTERM is a hold, and a bad stack file or a --rate that is not
-// 1 / control_dt is one line and exit status 1.
+// 1 / control_dt is one line and exit status 2; --help, a bad option, an old
+// spelling and a bad MJCF.
 // Bad input over LCM (ports 7750-7754, one per test): a stale state stream
 // gives a hold at the last q_ref and a resumed stream continues without a
 // jump; a malformed, reordered or non-finite WBC_STATE and a malformed or
@@ -28,6 +29,7 @@
 #include "sim/sim_scene.h"
 #include "sim/state_builder.h"
 #include "tests/support/coman.h"
+#include "tests/support/program_run.h"
 
 namespace {
 
@@ -133,17 +135,17 @@ TEST_CASE("wbcd answers states, and its last command after SIGTERM is a hold", "
   CHECK(listener.last.mode == wbc::joint_command_t::MODE_HOLD);
 }
 
-TEST_CASE("a missing stack file is one line and exit status 1", "[daemon][process]") {
+TEST_CASE("a missing stack file is one line and exit status 2", "[daemon][process]") {
   const std::string log = std::string(WBC_BINARY_DIR) + "/wbcd-bad-config.stderr";
   const pid_t pid = Spawn({WBCD_PATH, "--stack", "/nonexistent/stack.yaml", "--lcm-url", BusUrl(7721)}, log);
   ChildGuard guard{pid};
-  CHECK(WaitFor(pid, 20.0) == 1);
+  CHECK(WaitFor(pid, 20.0) == 2);
   const std::string text = ReadFile(log);
   CHECK_THAT(text, Catch::Contains("/nonexistent/stack.yaml"));
   CHECK(std::count(text.begin(), text.end(), '\n') == 1);
 }
 
-TEST_CASE("a --rate that is not 1 / control_dt is one line and exit status 1",
+TEST_CASE("a --rate that is not 1 / control_dt is one line and exit status 2",
           "[daemon][process]") {
   const std::string log = std::string(WBC_BINARY_DIR) + "/wbcd-bad-rate.stderr";
   const pid_t pid =
@@ -151,11 +153,50 @@ TEST_CASE("a --rate that is not 1 / control_dt is one line and exit status 1",
              "--rate", "50", "--lcm-url", BusUrl(7722)},
             log);
   ChildGuard guard{pid};
-  CHECK(WaitFor(pid, 20.0) == 1);
+  CHECK(WaitFor(pid, 20.0) == 2);
   const std::string text = ReadFile(log);
   CHECK_THAT(text, Catch::Contains("--rate 50 Hz ticks every 20 ms"));
   CHECK_THAT(text, Catch::Contains("control_dt 0.001 s"));
   CHECK(std::count(text.begin(), text.end(), '\n') == 1);
+}
+
+TEST_CASE("wbcd --help exits 0 with the usage and the exit status", "[daemon][process]") {
+  const auto run = wbc::test::RunProgram({WBCD_PATH, "--help"}, 20.0);
+  CHECK(run.exit_code == 0);
+  CHECK_THAT(run.out, Catch::Contains("--stack PATH") && Catch::Contains("Exit status:"));
+}
+
+TEST_CASE("wbcd refuses a bad option, an old spelling and a missing value with exit status 2",
+          "[daemon][process]") {
+  const std::string stack = wbc::test::SourcePath("controllers/config/coman_squat.yaml");
+  struct Case {
+    std::vector<std::string> args;
+    const char* message;
+  };
+  for (const Case& c : {Case{{"--stack", stack, "--no-such-option"}, "unknown option '--no-such-option'"},
+                        Case{{"--config", stack}, "--config is now --stack"},
+                        Case{{"--stack", stack, "--stale-ms", "0"}, "--stale-ms: expected a number"},
+                        Case{{"--stack"}, "--stack needs a value"},
+                        Case{{"--lcm-url", "memq://"}, "--stack is required"}}) {
+    std::vector<std::string> args{WBCD_PATH};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const auto run = wbc::test::RunProgram(args, 20.0);
+    INFO(c.message << "\nstderr: " << run.err);
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.err, Catch::Contains(c.message) && Catch::Contains("usage: wbcd"));
+  }
+}
+
+TEST_CASE("wbcd with an invalid MJCF or URDF exits 2 naming the file", "[daemon][process]") {
+  const wbc::test::TemporaryFile bad_xml("wbcd_bad.xml", "<mujoco><worldbody><body>\n");
+  const std::string stack = wbc::test::SourcePath("controllers/config/coman_squat.yaml");
+  for (const std::string option : {"--mjcf", "--urdf"}) {
+    const auto run = wbc::test::RunProgram(
+        {WBCD_PATH, "--stack", stack, option, bad_xml.path(), "--lcm-url", "memq://"}, 20.0);
+    INFO(option << "\nstderr: " << run.err);
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.err, Catch::Contains(bad_xml.path()));
+  }
 }
 
 // ---------------------------------------------------------------------------

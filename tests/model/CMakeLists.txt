@@ -5,3 +5,10 @@ foreach(t robot_description robot_model robot_model_allocation mjcf_writer coman
     wbc_add_test(${t}_test SOURCES ${t}_test.cc LIBS wbc_model LABELS model)
   endif()
 endforeach()
+
+# wbc-model-info and wbc-urdf2mjcf as processes (no LCM): usage, exit status.
+wbc_add_test(model_programs_test SOURCES model_programs_test.cc LIBS wbc_model LABELS process)
+target_compile_definitions(model_programs_test PRIVATE
+  WBC_MODEL_INFO_EXE="$<TARGET_FILE:wbc-model-info>"
+  WBC_URDF2MJCF_EXE="$<TARGET_FILE:wbc-urdf2mjcf>")
+add_dependencies(model_programs_test wbc-model-info wbc-urdf2mjcf)

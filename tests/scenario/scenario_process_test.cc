@@ -23,6 +23,8 @@
 #include <lcm/lcm-cpp.hpp>
 #include <tinyxml2.h>
 
+#include "tests/support/program_run.h"
+
 namespace {
 
 std::string Quote(const std::string& s) { return "'" + s + "'"; }
@@ -211,6 +213,32 @@ TEST_CASE("a daemon that exits aborts the run and every check is an error with t
   REQUIRE(suite->FirstChildElement("system-err") != nullptr);
   CHECK_THAT(std::string(suite->FirstChildElement("system-err")->GetText()),
              Catch::Contains("/bin/false exited with status 1"));
+}
+
+TEST_CASE("wbc-scenario --help exits 0 with the usage and the exit status") {
+  const auto run = wbc::test::RunProgram({WBC_SCENARIO_BIN, "--help"}, 20.0);
+  CHECK(run.exit_code == 0);
+  CHECK_THAT(run.out, Catch::Contains("wbc-scenario run FILE.yaml") &&
+                          Catch::Contains("--channel-prefix P") && Catch::Contains("Exit status:"));
+}
+
+TEST_CASE("wbc-scenario refuses a bad command, a bad option and a missing value with status 2") {
+  const std::string file = std::string(WBC_SOURCE_DIR) + "/tests/scenario/hold.yaml";
+  struct Case {
+    std::vector<std::string> args;
+    const char* message;
+  };
+  for (const Case& c : {Case{{"walk"}, "unknown command 'walk'"},
+                        Case{{"run", file, "--no-such-option"}, "unknown option '--no-such-option'"},
+                        Case{{"run", file, "--channel-prefix"}, "--channel-prefix needs a prefix"},
+                        Case{{"run"}, "run: missing FILE.yaml"}}) {
+    std::vector<std::string> args{WBC_SCENARIO_BIN};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const auto run = wbc::test::RunProgram(args, 20.0);
+    INFO(c.message << "\nstderr: " << run.err);
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.err, Catch::Contains(c.message) && Catch::Contains("usage:"));
+  }
 }
 
 TEST_CASE("a bad scenario file exits with status 2 and names the key") {

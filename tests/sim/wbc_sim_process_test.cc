@@ -21,6 +21,7 @@
 
 #include "lcmtypes/lcm_codec.h"
 #include "tests/sim/sim_test_util.h"
+#include "tests/support/program_run.h"
 
 extern char** environ;
 
@@ -98,6 +99,7 @@ TEST_CASE("wbc-sim --help exits 0 and prints the usage", "[sim][process]") {
   REQUIRE(child.WaitFor(20.0));
   CHECK(child.exit_code() == 0);
   CHECK(child.Out().find("--lockstep") != std::string::npos);
+  CHECK(child.Out().find("Exit status:") != std::string::npos);
 }
 
 TEST_CASE("wbc-sim with a bad option exits 2 with an error and the usage", "[sim][process]") {
@@ -107,6 +109,27 @@ TEST_CASE("wbc-sim with a bad option exits 2 with an error and the usage", "[sim
   CHECK(child.exit_code() == 2);
   CHECK(child.Err().find("--no-such-option") != std::string::npos);
   CHECK(child.Err().find("usage") != std::string::npos);
+}
+
+TEST_CASE("wbc-sim refuses --model, naming --mjcf, with exit status 2", "[sim][process]") {
+  const auto run = wbc::test::RunProgram(
+      {WBC_SIM_EXE, "--model", wbc::sim::test::ScenePath(), "--lcm-url", "memq://"}, 20.0);
+  CHECK(run.exit_code == 2);
+  CHECK_THAT(run.err, Catch::Contains("--model is now --mjcf"));
+}
+
+TEST_CASE("wbc-sim with an invalid MJCF or URDF exits 2 naming the file", "[sim][process]") {
+  const wbc::test::TemporaryFile bad_xml("wbc_sim_bad.xml", "<robot name='x'><link name=\n");
+  for (const std::string option : {"--mjcf", "--urdf"}) {
+    const auto run = wbc::test::RunProgram(
+        {WBC_SIM_EXE, option, bad_xml.path(), "--fast", "--duration", "0.01", "--lcm-url",
+         "memq://"},
+        20.0);
+    INFO(option << "\nstderr: " << run.err);
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.err, Catch::Contains(bad_xml.path()));
+    CHECK(run.out.empty());  // no summary: it never ran
+  }
 }
 
 bool Decode(const lcm::ReceiveBuffer* rbuf, wbc::robot_state_t* state) {
