@@ -4,6 +4,7 @@ add_library(wbc_daemon
   measured_state.cc
   state_period_monitor.cc
   pose_trajectory.cc
+  run_log.cc
   trajectory_sequence.cc
 )
 target_link_libraries(wbc_daemon PUBLIC wbc_config wbc_lcmtypes wbc_model)

@@ -278,7 +278,7 @@ void Controller::FillStatus(const MeasuredState& state, const controllers::Stack
   }
   if (torque_limits_ != nullptr) FillTorqueStatus(state, status);
   if (status.relaxed && status.fault.empty()) {
-    status.fault = "stack relaxed";
+    status.fault = kRelaxedFault;
     for (const auto& name : result.relaxed_constraints) status.fault += " " + name;
   }
   FillConstraintStatus(result, status);

@@ -37,6 +37,10 @@ class CartesianTask;
 
 namespace wbc::daemon {
 
+// The status fault of a tick whose one trouble is a relaxed stack: this,
+// then the names of the constraints relaxed ("stack relaxed velocity_limits").
+inline constexpr char kRelaxedFault[] = "stack relaxed";
+
 // The command carries the stack's servo gains (LoadedStack::servo) and a
 // zero tau_ff: as in the paper, the joints are position controlled and the
 // torque constraint shapes the motion they track. (A feed-forward of the

@@ -22,6 +22,7 @@
 
 #include "daemon/controller.h"
 #include "daemon/measured_state.h"
+#include "daemon/run_log.h"
 #include "daemon/state_period_monitor.h"
 #include "lcmtypes/lcm_codec.h"
 #include "lcmtypes/lcm_url.h"
@@ -51,6 +52,12 @@ options:
   --urdf PATH --srdf PATH --mjcf PATH
                          robot model (default: the project's COMAN)
   --help                 this text
+
+On stderr one line per notable event (the first state answered, the state
+stream stale and resumed, a fault or a relaxation of the stack beginning,
+changing and ending, with how many ticks it lasted); on stdout, at exit, one
+summary line (ticks, states refused, stale periods, hold, relaxed and fault
+ticks, the tick time's median and maximum).
 
 Exit status: 0 stopped by SIGINT or SIGTERM, 1 a run-time failure (the LCM
 URL cannot be opened), 2 bad usage or an unreadable or invalid stack file,
@@ -128,7 +135,8 @@ class Daemon {
       : options_(options),
         controller_(controller),
         lcm_(lcm),
-        state_period_(controller.stack().context.dt_s) {
+        state_period_(controller.stack().context.dt_s),
+        run_log_(std::cerr) {
     state_.Resize(controller.robot());
     command_channel_ = options.prefix + "COMMAND";
     status_channel_ = options.prefix + "STATUS";
@@ -159,17 +167,22 @@ class Daemon {
       }
     }
     PublishHold();
+    run_log_.Finish();
   }
+
+  const wbc::daemon::RunLog& run_log() const { return run_log_; }
 
  private:
   void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     const auto status = wbc::lcmtypes::DecodeMessage(rbuf->data, rbuf->data_size, &state_msg_);
     if (status != wbc::lcmtypes::DecodeStatus::kOk) {
+      run_log_.StateRefused();
       Fault(std::string("malformed WBC_STATE (") + wbc::lcmtypes::DecodeStatusName(status) + ")");
       return;
     }
     const std::string error = wbc::daemon::DecodeState(state_msg_, controller_.robot(), state_);
     if (!error.empty()) {
+      run_log_.StateRefused();
       Fault(error);
       return;
     }
@@ -183,6 +196,8 @@ class Daemon {
     if (stale_) {
       stale_ = false;
       controller_.Resynchronise();
+      run_log_.StreamResumed(
+          state_.utime, std::chrono::duration<double>(last_state_time_ - stale_since_).count());
     }
     if (options_.rate_hz <= 0) Tick();
   }
@@ -191,15 +206,21 @@ class Daemon {
     wbc::task_reference_t reference{};
     const auto status = wbc::lcmtypes::DecodeMessage(rbuf->data, rbuf->data_size, &reference);
     if (status != wbc::lcmtypes::DecodeStatus::kOk) {
+      run_log_.ReferenceRefused();
       Fault(std::string("malformed WBC_REFERENCE (") + wbc::lcmtypes::DecodeStatusName(status) + ")");
       return;
     }
     const std::string error = controller_.ApplyReference(reference, state_.utime * 1e-6);
-    if (!error.empty()) Fault("reference for '" + reference.task + "' refused: " + error);
+    if (!error.empty()) {
+      run_log_.ReferenceRefused();
+      Fault("reference for '" + reference.task + "' refused: " + error);
+    }
   }
 
   void Tick() {
     controller_.Tick(state_, command_, status_);
+    // The controller's own status, before a fault of wbcd's replaces its text.
+    run_log_.Tick(status_, controller_.stack().stack->result().relaxed_constraints);
     ticked_ = true;
     if (!fault_.empty()) {
       status_.fault = fault_;
@@ -214,7 +235,10 @@ class Daemon {
     const double age_ms = std::chrono::duration<double, std::milli>(now - last_state_time_).count();
     if (age_ms <= options_.stale_ms) return;
     stale_ = true;
-    Fault("state stream stale: no WBC_STATE for " + std::to_string(static_cast<int>(age_ms)) + " ms");
+    stale_since_ = last_state_time_;
+    run_log_.StreamStale(state_.utime, age_ms);
+    Fault("state stream stale: no WBC_STATE for " + std::to_string(static_cast<int>(age_ms)) + " ms",
+          /*log=*/false);
     // The receiver gets an explicit hold at the last commanded q_ref (not
     // just a status): its last TRACK command carried a velocity reference
     // it must stop following. Once per stale period, not per tick.
@@ -245,10 +269,11 @@ class Daemon {
     return true;
   }
 
-  // Faults are reported in the next status and once on stderr per distinct text.
-  void Fault(const std::string& message) {
+  // Faults are reported in the next status and (log) once on stderr per
+  // distinct text.
+  void Fault(const std::string& message, bool log = true) {
     fault_ = message;
-    if (message != last_logged_fault_) {
+    if (log && message != last_logged_fault_) {
       std::cerr << "wbcd: " << message << "\n";
       last_logged_fault_ = message;
     }
@@ -270,6 +295,7 @@ class Daemon {
   wbc::robot_state_t state_msg_{};
   wbc::daemon::MeasuredState state_;
   wbc::daemon::StatePeriodMonitor state_period_;
+  wbc::daemon::RunLog run_log_;
   wbc::joint_command_t command_{};
   wbc::controller_status_t status_{};
   std::vector<uint8_t> buffer_;
@@ -279,6 +305,7 @@ class Daemon {
   bool stale_ = false;
   bool ticked_ = false;  // command_ and status_ are sized (a Tick ran)
   Clock::time_point last_state_time_;
+  Clock::time_point stale_since_;  // the last state before the stream went stale
 };
 
 // The stack integrates and bounds the torques over one control_dt, so a
@@ -323,5 +350,6 @@ int main(int argc, char** argv) {
     std::cerr << "one tick per state\n";
   }
   daemon.Run();
+  std::cout << daemon.run_log().SummaryLine() << std::endl;
   return 0;
 }

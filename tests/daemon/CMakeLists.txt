@@ -4,6 +4,9 @@ foreach(t measured_state pose_trajectory trajectory_sequence controller state_pe
   endif()
 endforeach()
 
+# wbcd's event lines and summary; counts allocations (malloc_counter.h): its own executable.
+wbc_add_test(run_log_test SOURCES run_log_test.cc LIBS wbc_daemon LABELS daemon)
+
 # Links the sim library as the test's physics (the daemon itself never does).
 wbc_add_test(controller_allocation_test SOURCES controller_allocation_test.cc
   LIBS wbc_daemon wbc_sim LABELS daemon)

@@ -40,10 +40,13 @@ std::string BusUrl(int port) {
   return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
 }
 
-pid_t Spawn(const std::vector<std::string>& args, const std::string& stderr_path) {
+// stdout goes to stdout_path when one is given.
+pid_t Spawn(const std::vector<std::string>& args, const std::string& stderr_path,
+            const std::string& stdout_path = "") {
   const pid_t pid = fork();
   if (pid == 0) {
     std::freopen(stderr_path.c_str(), "w", stderr);
+    if (!stdout_path.empty()) std::freopen(stdout_path.c_str(), "w", stdout);
     std::vector<char*> argv;
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
@@ -78,6 +81,12 @@ std::string ReadFile(const std::string& path) {
   return text;
 }
 
+int Occurrences(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
 // Kills the child if the test ends before it was waited for.
 struct ChildGuard {
   ~ChildGuard() {
@@ -102,9 +111,10 @@ struct CommandListener {
 
 TEST_CASE("wbcd answers states, and its last command after SIGTERM is a hold", "[daemon][process]") {
   const std::string log = std::string(WBC_BINARY_DIR) + "/wbcd-test.stderr";
+  const std::string out = std::string(WBC_BINARY_DIR) + "/wbcd-test.stdout";
   const pid_t pid = Spawn({WBCD_PATH, "--stack", wbc::test::SourcePath("controllers/config/coman_squat.yaml"),
                            "--lcm-url", BusUrl(7720)},
-                          log);
+                          log, out);
   ChildGuard guard{pid};
   lcm::LCM lcm(BusUrl(7720));
   REQUIRE(lcm.good());
@@ -133,6 +143,19 @@ TEST_CASE("wbcd answers states, and its last command after SIGTERM is a hold", "
   while (std::chrono::steady_clock::now() < until) lcm.handleTimeout(20);
   CHECK(WaitFor(pid, 10.0) == 0);
   CHECK(listener.last.mode == wbc::joint_command_t::MODE_HOLD);
+  // An event line for the first state; the summary at exit, on stdout.
+  const std::string events = ReadFile(log);
+  INFO("stderr: " << events);
+  CHECK(Occurrences(events, "wbcd: first state answered: seq ") == 1);
+  const std::string summary = ReadFile(out);
+  INFO("stdout: " << summary);
+  CHECK(std::count(summary.begin(), summary.end(), '\n') == 1);
+  CHECK_THAT(summary, Catch::StartsWith("wbcd: ticks=") &&
+                          Catch::Contains(" states_refused=0 references_refused=0 stale_periods=0 "
+                                          "hold_ticks=0 relaxed_ticks=0 fault_ticks=0 tick_median=") &&
+                          Catch::Contains(" us tick_max="));
+  const long ticks = std::stol(summary.substr(std::string("wbcd: ticks=").size()));
+  CHECK(ticks >= listener.received - 1);  // the last command is the hold at exit
 }
 
 TEST_CASE("a missing stack file is one line and exit status 2", "[daemon][process]") {
@@ -253,10 +276,11 @@ class BadInputFixture {
  public:
   BadInputFixture(const std::string& name, double stale_ms, int port)
       : log_(std::string(WBC_BINARY_DIR) + "/wbcd-" + name + ".stderr"),
+        out_(std::string(WBC_BINARY_DIR) + "/wbcd-" + name + ".stdout"),
         pid_(Spawn({WBCD_PATH, "--stack",
                     wbc::test::SourcePath("controllers/config/coman_squat.yaml"), "--lcm-url",
                     BusUrl(port), "--stale-ms", std::to_string(stale_ms)},
-                   log_)),
+                   log_, out_)),
         guard_{pid_},
         lcm_(BusUrl(port)),
         robot_(wbc::test::LoadComan(false)),
@@ -360,11 +384,13 @@ class BadInputFixture {
   }
 
   std::string Log() const { return ReadFile(log_); }
+  std::string Out() const { return ReadFile(out_); }  // the summary, after Stop()
   wbc::robot_state_t& state() { return state_; }
   BusRecorder bus;
 
  private:
   std::string log_;
+  std::string out_;
   pid_t pid_;
   ChildGuard guard_;
   lcm::LCM lcm_;
@@ -457,6 +483,16 @@ TEST_CASE("wbcd holds the last q_ref when the state stream goes stale, and resum
   }
   CHECK(previous[wrist] > hold.q_ref[wrist]);  // the motion goes on from where it held
   CHECK(f.Stop() == 0);
+  // A line when the stream went stale and one when it resumed; counted.
+  const std::string log = f.Log();
+  CHECK(Occurrences(log, "wbcd: first state answered") == 1);
+  CHECK(Occurrences(log, "wbcd: state stream stale") == 1);
+  CHECK(Occurrences(log, "wbcd: state stream resumed") == 1);
+  CHECK_THAT(log, Catch::Contains("wbcd: state stream stale: no WBC_STATE for ") &&
+                      Catch::Contains("; holding (stale period 1)\n"));
+  CHECK_THAT(log, Catch::Contains("wbcd: state stream resumed at t = ") &&
+                      Catch::Contains("restarting from the measured state"));
+  CHECK_THAT(f.Out(), Catch::Contains(" stale_periods=1 "));
 }
 
 TEST_CASE("wbcd refuses a malformed WBC_STATE with a fault and answers the next one",
@@ -493,6 +529,7 @@ TEST_CASE("wbcd refuses a malformed WBC_STATE with a fault and answers the next 
   REQUIRE(f.Step() != nullptr);
   CHECK(f.bus.StatusFor(f.state().seq)->fault.empty());
   CHECK(f.Stop() == 0);
+  CHECK_THAT(f.Out(), Catch::Contains(" states_refused=2 "));
 }
 
 TEST_CASE("wbcd refuses a WBC_STATE with a wrong joint order or a non-finite value",
