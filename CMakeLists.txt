@@ -28,6 +28,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(WbcDependencies)
+include(GNUInstallDirs)
 
 # Code includes headers relative to the repository root: "model/robot_model.h".
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})

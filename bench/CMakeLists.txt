@@ -9,13 +9,11 @@ add_library(wbc_bench
 target_link_libraries(wbc_bench PUBLIC wbc_daemon wbc_sim)
 
 add_executable(wbc-bench wbc_bench_main.cc)
-target_link_libraries(wbc-bench PRIVATE wbc_bench)
-target_compile_definitions(wbc-bench PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(wbc-bench PRIVATE wbc_bench wbc_data_path)
 
 # wbc-self-collision-bench: self-collision distances and the constraint's cost on the squat.
 add_executable(wbc-self-collision-bench self_collision_bench.cc)
-target_link_libraries(wbc-self-collision-bench PRIVATE wbc_bench yaml-cpp)
-target_compile_definitions(wbc-self-collision-bench PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(wbc-self-collision-bench PRIVATE wbc_bench wbc_data_path yaml-cpp)
 
 # Smoke test (no timing assertion): a short active-set run prints JSON with the keys.
 add_test(NAME wbc_bench_smoke

@@ -34,6 +34,7 @@
 #include "bench/tick_replay.h"
 #include "bench/tick_statistics.h"
 #include "controllers/constraints/self_collision_avoidance.h"
+#include "model/data_path.h"
 #include "model/robot_description.h"
 #include "model/robot_model.h"
 #include "model/self_collision_geometry.h"
@@ -53,7 +54,9 @@ const char* const kUsage =
     "  --max-pairs N  the constraint's max_pairs (default: its default)\n"
     "  --help         this text\n"
     "  Exit status: 0 measured, 1 a run-time failure, 2 bad usage or an\n"
-    "  unreadable or invalid model or stack file.\n";
+    "  unreadable or invalid model or stack file.\n"
+    "  The model and the squat stack are <data>/model/coman, <data>/mjcf and\n"
+    "  <data>/controllers/config/coman_squat.yaml.\n";
 
 void PrintStats(const char* what, const TickStatistics& s) {
   std::printf("  %-44s median %6.2f  p90 %6.2f  p99 %6.2f  max %7.2f  mean %6.2f us\n", what,
@@ -103,13 +106,15 @@ int main(int argc, char** argv) {
   int repeat = 3;
   wbc::controllers::SelfCollisionAvoidance::Config config;
   auto bad = [](const std::string& why) {
-    std::fprintf(stderr, "wbc-self-collision-bench: %s\n%s", why.c_str(), kUsage);
+    std::fprintf(stderr, "wbc-self-collision-bench: %s\n%s%s", why.c_str(), kUsage,
+                 wbc::model::DataDirectoryLine().c_str());
     std::exit(2);
   };
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--help" || arg == "-h") {
       std::fputs(kUsage, stdout);
+      std::fputs(wbc::model::DataDirectoryLine().c_str(), stdout);
       return 0;
     } else if ((arg == "--repeat" || arg == "--max-pairs" || arg == "--d-detect") && i + 1 < argc) {
       const std::string value = argv[++i];
@@ -125,12 +130,13 @@ int main(int argc, char** argv) {
         (arg == "--repeat" ? repeat : config.max_pairs) = static_cast<int>(v);
       }
     } else {
-      std::fprintf(stderr, "wbc-self-collision-bench: unknown argument '%s'\n%s", arg.c_str(), kUsage);
+      std::fprintf(stderr, "wbc-self-collision-bench: unknown argument '%s'\n%s%s", arg.c_str(),
+                   kUsage, wbc::model::DataDirectoryLine().c_str());
       return 2;
     }
   }
-  const auto files = wbc::bench::ComanFiles::FromSourceDir(WBC_SOURCE_DIR);
-  const std::string stack = std::string(WBC_SOURCE_DIR) + "/controllers/config/coman_squat.yaml";
+  const auto files = wbc::bench::ComanFiles::FromDataDir(wbc::model::DataDirectory());
+  const std::string stack = wbc::model::DataPath("controllers/config/coman_squat.yaml");
   try {
     wbc::bench::CheckInputFiles(files, {stack});
   } catch (const std::exception& e) {

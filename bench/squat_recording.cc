@@ -47,8 +47,8 @@ wbc::task_reference_t VerticalMove(const controllers::CartesianTask& task, doubl
 
 }  // namespace
 
-ComanFiles ComanFiles::FromSourceDir(const std::string& source_dir) {
-  const std::string root = source_dir.empty() ? std::string(".") : source_dir;
+ComanFiles ComanFiles::FromDataDir(const std::string& data_dir) {
+  const std::string root = data_dir.empty() ? std::string(".") : data_dir;
   return {root + "/model/coman/coman.urdf", root + "/model/coman/coman.srdf",
           root + "/mjcf/coman.xml", root + "/mjcf/coman_scene.xml"};
 }

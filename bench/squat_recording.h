@@ -34,10 +34,11 @@ struct SquatRecording {
   double min_base_z_m = 0.0;    // lowest base height seen (a fall shows here)
 };
 
-// Paths of the project's COMAN files, from the source tree.
+// Paths of the project's COMAN files in a tree laid out as the repository
+// (the source tree, or an installed <prefix>/share/wbc: model/data_path.h).
 struct ComanFiles {
   std::string urdf, srdf, mjcf, scene_mjcf;
-  static ComanFiles FromSourceDir(const std::string& source_dir);
+  static ComanFiles FromDataDir(const std::string& data_dir);
 };
 
 // Loads the model, the scene and each of `stack_paths` once and throws what

@@ -18,6 +18,7 @@
 #include "bench/tick_floor.h"
 #include "bench/tick_replay.h"
 #include "bench/tick_statistics.h"
+#include "model/data_path.h"
 
 namespace {
 
@@ -42,11 +43,13 @@ const char* const kUsage =
     "  --json           print one JSON object instead of the table\n"
     "  --help           this text\n"
     "  Exit status: 0 timed, 1 a run-time failure, 2 bad usage or an unreadable\n"
-    "  or invalid model or stack file.\n";
+    "  or invalid model or stack file.\n"
+    "  The model and the stack files are <data>/model/coman, <data>/mjcf and\n"
+    "  <data>/controllers/config.\n";
 
 struct BackEnd {
   const char* name;
-  const char* stack_file;  // relative to the source tree
+  const char* stack_file;  // relative to the data directory (model/data_path.h)
 };
 const BackEnd kBackEnds[] = {
     {"active-set", "controllers/config/coman_squat.yaml"},
@@ -60,7 +63,8 @@ struct Options {
 };
 
 [[noreturn]] void BadUsage(const std::string& why) {
-  std::fprintf(stderr, "wbc-bench: %s\n%s", why.c_str(), kUsage);
+  std::fprintf(stderr, "wbc-bench: %s\n%s%s", why.c_str(), kUsage,
+               wbc::model::DataDirectoryLine().c_str());
   std::exit(2);
 }
 
@@ -71,6 +75,7 @@ Options ParseOptions(int argc, char** argv) {
     const std::string arg = argv[i];
     if (arg == "--help" || arg == "-h") {
       std::fputs(kUsage, stdout);
+      std::fputs(wbc::model::DataDirectoryLine().c_str(), stdout);
       std::exit(0);
     } else if (arg == "--json") {
       o.json = true;
@@ -209,12 +214,12 @@ void PrintTable(const std::vector<BackEndRun>& runs, const wbc::bench::FloorResu
 
 int main(int argc, char** argv) {
   const Options options = ParseOptions(argc, argv);
-  const std::string source_dir = WBC_SOURCE_DIR;
-  const auto files = wbc::bench::ComanFiles::FromSourceDir(source_dir);
+  const std::string data_dir = wbc::model::DataDirectory();
+  const auto files = wbc::bench::ComanFiles::FromDataDir(data_dir);
   try {
     // The recording's stack and each timed back-end's.
-    std::vector<std::string> stacks{source_dir + "/" + kBackEnds[0].stack_file};
-    for (const auto& b : options.back_ends) stacks.push_back(source_dir + "/" + b.stack_file);
+    std::vector<std::string> stacks{data_dir + "/" + kBackEnds[0].stack_file};
+    for (const auto& b : options.back_ends) stacks.push_back(data_dir + "/" + b.stack_file);
     wbc::bench::CheckInputFiles(files, stacks);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wbc-bench: %s\n", e.what());
@@ -223,14 +228,14 @@ int main(int argc, char** argv) {
   try {
     const int recorded = options.ticks > 0 ? options.ticks : wbc::bench::kSquatTicks;
     const wbc::bench::SquatRecording recording =
-        wbc::bench::RecordSquat(files, source_dir + "/" + kBackEnds[0].stack_file, recorded);
+        wbc::bench::RecordSquat(files, data_dir + "/" + kBackEnds[0].stack_file, recorded);
 
     std::vector<BackEndRun> runs;
     for (const auto& b : options.back_ends) {
       BackEndRun run;
       run.back_end = b;
       run.ticks = recorded;
-      run.replay = wbc::bench::ReplayTicks(files, source_dir + "/" + b.stack_file, b.name,
+      run.replay = wbc::bench::ReplayTicks(files, data_dir + "/" + b.stack_file, b.name,
                                            recording, run.ticks);
       run.tick = wbc::bench::Summarize(run.replay.tick_us);
       run.solve = wbc::bench::Summarize(run.replay.solve_us);
@@ -243,7 +248,7 @@ int main(int argc, char** argv) {
     }
 
     const wbc::bench::FloorResult floor = wbc::bench::MeasureFloor(
-        files, source_dir + "/" + kBackEnds[0].stack_file, recording.states);
+        files, data_dir + "/" + kBackEnds[0].stack_file, recording.states);
     const double dynamics_us = floor.update_us.median;
 
     // Both back-ends replay the same `recorded` states.

@@ -10,5 +10,4 @@ add_library(wbc_daemon
 target_link_libraries(wbc_daemon PUBLIC wbc_config wbc_lcmtypes wbc_model)
 
 add_executable(wbcd wbcd_main.cc)
-target_link_libraries(wbcd PRIVATE wbc_daemon)
-target_compile_definitions(wbcd PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(wbcd PRIVATE wbc_daemon wbc_data_path)

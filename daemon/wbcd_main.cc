@@ -26,6 +26,7 @@
 #include "daemon/state_period_monitor.h"
 #include "lcmtypes/lcm_codec.h"
 #include "lcmtypes/lcm_url.h"
+#include "model/data_path.h"
 
 namespace {
 
@@ -38,7 +39,8 @@ Whole-body IK daemon: answers every WBC_STATE with a WBC_COMMAND and a
 WBC_STATUS, solving the stack in STACK.yaml; WBC_REFERENCE sets task targets.
 
 options:
-  --stack PATH           stack file (required), e.g. controllers/config/coman_squat.yaml
+  --stack PATH           stack file (required), e.g.
+                         <data>/controllers/config/coman_squat.yaml
   --lcm-url URL          LCM provider (default udpm://239.255.76.67:7667?ttl=0)
   --channel-prefix P     channel prefix (default WBC_)
   --rate HZ              tick at a fixed rate on the latest state instead of
@@ -50,7 +52,9 @@ options:
                          status says so and the next state restarts the
                          kinematic state from the measured one (default 100)
   --urdf PATH --srdf PATH --mjcf PATH
-                         robot model (default: the project's COMAN)
+                         robot model (default: the project's COMAN,
+                         <data>/model/coman/coman.urdf and .srdf,
+                         <data>/mjcf/coman.xml)
   --help                 this text
 
 On stderr one line per notable event (the first state answered, the state
@@ -62,7 +66,10 @@ ticks, the tick time's median and maximum).
 Exit status: 0 stopped by SIGINT or SIGTERM, 1 a run-time failure (the LCM
 URL cannot be opened), 2 bad usage or an unreadable or invalid stack file,
 URDF, SRDF or MJCF (or a --rate the stack file's control_dt does not allow).
+
 )";
+
+std::string Usage() { return kUsage + wbc::model::DataDirectoryLine(); }
 
 struct Options {
   std::string stack;
@@ -70,13 +77,13 @@ struct Options {
   std::string prefix = "WBC_";
   double rate_hz = 0.0;
   double stale_ms = 100.0;
-  std::string urdf = WBC_SOURCE_DIR "/model/coman/coman.urdf";
-  std::string srdf = WBC_SOURCE_DIR "/model/coman/coman.srdf";
-  std::string mjcf = WBC_SOURCE_DIR "/mjcf/coman.xml";
+  std::string urdf = wbc::model::DataPath("model/coman/coman.urdf");
+  std::string srdf = wbc::model::DataPath("model/coman/coman.srdf");
+  std::string mjcf = wbc::model::DataPath("mjcf/coman.xml");
 };
 
 [[noreturn]] void UsageError(const std::string& message) {
-  std::cerr << "wbcd: " << message << "\n" << kUsage;
+  std::cerr << "wbcd: " << message << "\n" << Usage();
   std::exit(2);
 }
 
@@ -98,7 +105,7 @@ Options ParseOptions(int argc, char** argv) {
       return argv[++i];
     };
     if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage;
+      std::cout << Usage();
       std::exit(0);
     } else if (arg == "--stack") {
       o.stack = value();

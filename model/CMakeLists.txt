@@ -10,6 +10,15 @@ add_library(wbc_model
 target_link_libraries(wbc_model PUBLIC Eigen3::Eigen wbc::mujoco
   PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)
 
+# wbc_data_path: where the programs find the data files (data_path.h): the
+# installed <prefix>/share/wbc, else this source tree. The programs' own
+# lookup, not part of the installed libraries.
+add_library(wbc_data_path STATIC data_path.cc)
+file(RELATIVE_PATH wbc_bin_to_data_dir
+  "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_DATADIR}/wbc")
+target_compile_definitions(wbc_data_path PRIVATE
+  WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" WBC_BIN_TO_DATA_DIR="${wbc_bin_to_data_dir}")
+
 add_executable(wbc-urdf2mjcf urdf2mjcf_main.cc)
 target_link_libraries(wbc-urdf2mjcf PRIVATE wbc_model)
 
@@ -27,5 +36,4 @@ add_custom_target(wbc_mjcf
   VERBATIM)
 
 add_executable(wbc-model-info model_info_main.cc)
-target_link_libraries(wbc-model-info PRIVATE wbc_model)
-target_compile_definitions(wbc-model-info PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(wbc-model-info PRIVATE wbc_model wbc_data_path)

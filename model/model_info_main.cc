@@ -13,6 +13,7 @@
 #include <Eigen/Eigenvalues>
 #include <mujoco/mujoco.h>
 
+#include "model/data_path.h"
 #include "model/robot_model.h"
 #include "model/servo_model.h"
 
@@ -25,16 +26,19 @@ frames and dynamics at the `home` keyframe, then stands it in the scene for
 S seconds (default 3) under joint PD and reports how far the waist drifted.
 
 options:
-  --urdf PATH      robot (default: <source>/model/coman/coman.urdf)
-  --srdf PATH      its semantic description (default: <source>/model/coman/coman.srdf)
+  --urdf PATH      robot (default: <data>/model/coman/coman.urdf)
+  --srdf PATH      its semantic description (default: <data>/model/coman/coman.srdf)
   --mjcf PATH      MJCF scene with a floor and a `home` keyframe
-                   (default: <source>/mjcf/coman_scene.xml)
+                   (default: <data>/mjcf/coman_scene.xml)
   --duration S     simulated seconds to stand (default 3)
   --help           this text
 
 Exit status: 0 the model loaded and stood, 1 a run-time failure, 2 bad usage
 or an unreadable or invalid URDF, SRDF or MJCF.
+
 )";
+
+std::string Usage() { return kUsage + wbc::model::DataDirectoryLine(); }
 
 // The --duration value: a finite number of seconds >= 0, else -1.
 double ParseSeconds(const char* text) {
@@ -47,14 +51,14 @@ double ParseSeconds(const char* text) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string urdf = WBC_SOURCE_DIR "/model/coman/coman.urdf";
-  std::string srdf = WBC_SOURCE_DIR "/model/coman/coman.srdf";
-  std::string mjcf = WBC_SOURCE_DIR "/mjcf/coman_scene.xml";
+  std::string urdf = wbc::model::DataPath("model/coman/coman.urdf");
+  std::string srdf = wbc::model::DataPath("model/coman/coman.srdf");
+  std::string mjcf = wbc::model::DataPath("mjcf/coman_scene.xml");
   double stand_s = 3.0;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage;
+      std::cout << Usage();
       return 0;
     }
     if (arg == "--scene" || arg == "--stand-s") {
@@ -63,7 +67,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     if (i + 1 >= argc) {
-      std::cerr << "wbc-model-info: unknown option or missing value: " << arg << "\n" << kUsage;
+      std::cerr << "wbc-model-info: unknown option or missing value: " << arg << "\n" << Usage();
       return 2;
     }
     if (arg == "--urdf") {
@@ -76,11 +80,11 @@ int main(int argc, char** argv) {
       stand_s = ParseSeconds(argv[++i]);
       if (stand_s < 0) {
         std::cerr << "wbc-model-info: --duration: expected seconds >= 0, got '" << argv[i]
-                  << "'\n" << kUsage;
+                  << "'\n" << Usage();
         return 2;
       }
     } else {
-      std::cerr << "wbc-model-info: unknown option " << arg << "\n" << kUsage;
+      std::cerr << "wbc-model-info: unknown option " << arg << "\n" << Usage();
       return 2;
     }
   }

@@ -18,6 +18,5 @@ add_library(wbc_scenario STATIC
 target_link_libraries(wbc_scenario PUBLIC wbc_model wbc_lcmtypes wbc_stack_file yaml-cpp Eigen3::Eigen)
 
 add_executable(wbc-scenario wbc_scenario_main.cc)
-target_link_libraries(wbc-scenario PRIVATE wbc_scenario)
-# `wbc-scenario squat` runs <source>/scenarios/squat.yaml.
-target_compile_definitions(wbc-scenario PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# `wbc-scenario squat` runs <data>/scenarios/squat.yaml (model/data_path.h).
+target_link_libraries(wbc-scenario PRIVATE wbc_scenario wbc_data_path)

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "model/data_path.h"
 #include "model/robot_description.h"
 #include "model/robot_model.h"
 #include "scenario/csv_writer.h"
@@ -24,7 +25,7 @@ namespace {
 
 constexpr const char* kUsage = R"(usage:
   wbc-scenario run FILE.yaml [options]   run a scenario file
-  wbc-scenario squat [options]           run )" WBC_SOURCE_DIR R"(/scenarios/squat.yaml
+  wbc-scenario squat [options]           run <data>/scenarios/squat.yaml
   wbc-scenario --help
 
 Each run of the scenario starts its own wbcd and wbc-sim (lockstep by default)
@@ -41,13 +42,15 @@ options:
   --lcm-url URL      LCM provider (default udpm://239.255.76.67:7667?ttl=0)
   --channel-prefix P channel prefix instead of the scenario's channel_prefix
                      (default WBC_)
-  --sim-bin PATH     wbc-sim to start (default: <build>/sim/wbc-sim)
-  --daemon-bin PATH  wbcd to start (default: <build>/daemon/wbcd)
+  --sim-bin PATH     wbc-sim to start (default: ../sim/wbc-sim from this
+                     program's folder in the build tree, else wbc-sim beside it)
+  --daemon-bin PATH  wbcd to start (default: ../daemon/wbcd, else wbcd beside it)
   --attach           do not start processes; use a running sim and daemon
   --runs A,B         run only these runs of the file (the others' checks are skipped)
   --stack FILE       the daemon's stack file instead of the scenario's `stack`
-                     (e.g. controllers/config/coman_squat_ipopt.yaml); a run
+                     (e.g. <data>/controllers/config/coman_squat_ipopt.yaml); a run
                      with its own `stack` keeps it
+
 )";
 
 std::string ExeDirectory() {
@@ -58,8 +61,21 @@ std::string ExeDirectory() {
   return std::filesystem::path(buf).parent_path().string();
 }
 
+// The program `name` the runner starts: in the build tree at
+// <bin>/../<folder>/<name>, installed beside the runner (<prefix>/bin).
+std::string SiblingProgram(const std::string& bin, const std::string& folder,
+                           const std::string& name) {
+  const std::string in_build_tree = bin + "/../" + folder + "/" + name;
+  const std::string installed = bin + "/" + name;
+  if (!std::filesystem::exists(in_build_tree) && std::filesystem::exists(installed))
+    return installed;
+  return in_build_tree;
+}
+
+std::string UsageText() { return kUsage + wbc::model::DataDirectoryLine(); }
+
 int Usage(const std::string& error) {
-  std::cerr << "wbc-scenario: " << error << "\n\n" << kUsage;
+  std::cerr << "wbc-scenario: " << error << "\n\n" << UsageText();
   return 2;
 }
 
@@ -70,7 +86,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) return Usage("missing command (run or squat)");
   if (args[0] == "--help" || args[0] == "-h") {
-    std::cout << kUsage;
+    std::cout << UsageText();
     return 0;
   }
   std::string file;
@@ -80,14 +96,14 @@ int main(int argc, char** argv) {
     file = args[1];
     i = 2;
   } else if (args[0] == "squat") {
-    file = std::string(WBC_SOURCE_DIR) + "/scenarios/squat.yaml";
+    file = wbc::model::DataPath("scenarios/squat.yaml");
   } else {
     return Usage("unknown command '" + args[0] + "'");
   }
   RunnerOptions options;
   const std::string bin = ExeDirectory();
-  options.sim_bin = bin + "/../sim/wbc-sim";
-  options.daemon_bin = bin + "/../daemon/wbcd";
+  options.sim_bin = SiblingProgram(bin, "sim", "wbc-sim");
+  options.daemon_bin = SiblingProgram(bin, "daemon", "wbcd");
   std::string out_dir;
   std::string stack_override;
   std::string prefix_override;
@@ -100,7 +116,7 @@ int main(int argc, char** argv) {
       return true;
     };
     if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
+      std::cout << UsageText();
       return 0;
     } else if (a == "--out") {
       if (!value(&out_dir)) return Usage("--out needs a directory");

@@ -13,9 +13,9 @@ add_library(wbc_sim
   state_ack_inbox.cc
   state_builder.cc
 )
-target_link_libraries(wbc_sim PUBLIC wbc_model wbc_lcmtypes wbc::lcm wbc::mujoco)
-# Default --mjcf / --urdf paths are relative to the source tree.
-target_compile_definitions(wbc_sim PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The default --mjcf and --urdf are in the data directory (model/data_path.h).
+target_link_libraries(wbc_sim PUBLIC wbc_model wbc_lcmtypes wbc::lcm wbc::mujoco
+  PRIVATE wbc_data_path)
 
 add_executable(wbc-sim wbc_sim_main.cc)
 target_link_libraries(wbc-sim PRIVATE wbc_sim)

@@ -1,11 +1,10 @@
 #include "sim/sim_options.h"
 
+#include "model/data_path.h"
+
 #include <cmath>
 #include <cstdlib>
 
-#ifndef WBC_SOURCE_DIR
-#error "WBC_SOURCE_DIR must be defined (the repository root)"
-#endif
 
 namespace wbc::sim {
 namespace {
@@ -26,8 +25,8 @@ double ParseNumber(const std::string& option, const std::string& text, double mi
 
 SimOptions ParseSimOptions(const std::vector<std::string>& args) {
   SimOptions o;
-  o.mjcf_path = std::string(WBC_SOURCE_DIR) + "/mjcf/coman_scene.xml";
-  o.urdf_path = std::string(WBC_SOURCE_DIR) + "/model/coman/coman.urdf";
+  o.mjcf_path = model::DataPath("mjcf/coman_scene.xml");
+  o.urdf_path = model::DataPath("model/coman/coman.urdf");
   int modes = 0;
   for (std::size_t k = 0; k < args.size(); ++k) {
     std::string option = args[k];
@@ -125,9 +124,9 @@ std::string SimUsage() {
       "(wbc.joint_command_t) with a saturated joint PD + feed-forward law.\n"
       "One step = one control period (the MJCF timestep, 1 ms for COMAN).\n"
       "\n"
-      "  --mjcf PATH               MJCF scene (default: <source>/mjcf/coman_scene.xml)\n"
+      "  --mjcf PATH               MJCF scene (default: <data>/mjcf/coman_scene.xml)\n"
       "  --urdf PATH               URDF giving the bus joint order\n"
-      "                            (default: <source>/model/coman/coman.urdf)\n"
+      "                            (default: <data>/model/coman/coman.urdf)\n"
       "  --realtime                step at the wall-clock rate (default)\n"
       "  --fast                    step as fast as possible\n"
       "  --lockstep                publish state, wait for the command answering it\n"
@@ -160,7 +159,9 @@ std::string SimUsage() {
       "\n"
       "Exit status: 0 ran for --duration or stopped by SIGINT or SIGTERM, 1 a\n"
       "run-time failure (the LCM URL cannot be opened), 2 bad usage or an\n"
-      "unreadable or invalid URDF or MJCF.\n";
+      "unreadable or invalid URDF or MJCF.\n"
+      "\n" +
+      model::DataDirectoryLine();
 }
 
 }  // namespace wbc::sim

@@ -17,8 +17,10 @@ enum class StepMode {
 };
 
 struct SimOptions {
-  std::string mjcf_path;    // MJCF scene; default <source>/mjcf/coman_scene.xml
-  std::string urdf_path;    // URDF giving the bus joint order; default model/coman/coman.urdf
+  // MJCF scene; default <data>/mjcf/coman_scene.xml (model/data_path.h).
+  std::string mjcf_path;
+  // URDF giving the bus joint order; default <data>/model/coman/coman.urdf.
+  std::string urdf_path;
   StepMode mode = StepMode::kRealtime;
   double lockstep_timeout_ms = 100.0;  // wall ms to wait per state, > 0
   // Lockstep only: also wait for <prefix>STATE_ACK naming each state.

@@ -44,7 +44,7 @@ struct Worst {
 };
 
 TEST_CASE("active-set and ipopt agree on every level of every squat tick", "[bench][solvers]") {
-  const ComanFiles files = ComanFiles::FromSourceDir(WBC_SOURCE_DIR);
+  const ComanFiles files = ComanFiles::FromDataDir(WBC_SOURCE_DIR);
   const std::string stack = std::string(WBC_SOURCE_DIR) + "/controllers/config/coman_squat.yaml";
   const SquatRecording recording = RecordSquat(files, stack, kSquatTicks);
   REQUIRE(recording.hold_ticks.empty());
