@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(wbc LANGUAGES C CXX)
+project(wbc VERSION 0.1.0 LANGUAGES C CXX)
 
 # Torque-bounded whole-body IK daemon for COMAN. See README.md.
 set(CMAKE_CXX_STANDARD 17)
@@ -41,4 +41,6 @@ add_subdirectory(sim)
 add_subdirectory(daemon)
 add_subdirectory(scenario)
 add_subdirectory(bench)
+# install(): the programs, their data, the libraries and the package (wbc::...).
+include(WbcInstall)
 add_subdirectory(tests)

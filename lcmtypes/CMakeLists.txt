@@ -50,7 +50,9 @@ add_custom_command(
 # that links it waits for the headers to be generated.
 # SYSTEM: the generated code does not build warning-free with -Wpedantic.
 add_library(wbc_lcmtypes INTERFACE ${wbc_lcm_hpp} lcm_codec.h)
-target_include_directories(wbc_lcmtypes SYSTEM INTERFACE ${wbc_lcm_cpp_dir})
+# Installed, the generated headers are in the package's include directory
+# (cmake/WbcInstall.cmake installs ${wbc_lcm_cpp_dir}/wbc).
+target_include_directories(wbc_lcmtypes SYSTEM INTERFACE $<BUILD_INTERFACE:${wbc_lcm_cpp_dir}>)
 target_link_libraries(wbc_lcmtypes INTERFACE wbc::lcm)
 
 # Java: the jar lcm-spy needs to decode the types (scripts/lcm-spy).
