@@ -110,14 +110,24 @@ int main(int argc, char** argv) {
                  wbc::model::DataDirectoryLine().c_str());
     std::exit(2);
   };
+  // Options take their value as the next argument or after '=' (--repeat=1).
   for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
+    std::string arg = argv[i];
+    std::string inline_value;
+    const auto eq = arg.find('=');
+    const bool has_inline_value = arg.rfind("--", 0) == 0 && eq != std::string::npos;
+    if (has_inline_value) {
+      inline_value = arg.substr(eq + 1);
+      arg.resize(eq);
+    }
     if (arg == "--help" || arg == "-h") {
+      if (has_inline_value) bad(arg + " takes no value");
       std::fputs(kUsage, stdout);
       std::fputs(wbc::model::DataDirectoryLine().c_str(), stdout);
       return 0;
-    } else if ((arg == "--repeat" || arg == "--max-pairs" || arg == "--d-detect") && i + 1 < argc) {
-      const std::string value = argv[++i];
+    } else if (arg == "--repeat" || arg == "--max-pairs" || arg == "--d-detect") {
+      if (!has_inline_value && i + 1 >= argc) bad(arg + " needs a value");
+      const std::string value = has_inline_value ? inline_value : argv[++i];
       char* end = nullptr;
       if (arg == "--d-detect") {
         config.detection_distance_m = std::strtod(value.c_str(), &end);

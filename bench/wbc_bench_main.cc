@@ -71,17 +71,27 @@ struct Options {
 Options ParseOptions(int argc, char** argv) {
   Options o;
   std::string back_end;
+  // Options take their value as the next argument or after '=' (--ticks=50).
   for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
+    std::string arg = argv[i];
+    std::string inline_value;
+    const auto eq = arg.find('=');
+    const bool has_inline_value = arg.rfind("--", 0) == 0 && eq != std::string::npos;
+    if (has_inline_value) {
+      inline_value = arg.substr(eq + 1);
+      arg.resize(eq);
+    }
+    if (has_inline_value && (arg == "--help" || arg == "--json")) {
+      BadUsage(arg + " takes no value");
+    } else if (arg == "--help" || arg == "-h") {
       std::fputs(kUsage, stdout);
       std::fputs(wbc::model::DataDirectoryLine().c_str(), stdout);
       std::exit(0);
     } else if (arg == "--json") {
       o.json = true;
     } else if (arg == "--back-end" || arg == "--ticks") {
-      if (i + 1 >= argc) BadUsage(arg + " needs a value");
-      const std::string value = argv[++i];
+      if (!has_inline_value && i + 1 >= argc) BadUsage(arg + " needs a value");
+      const std::string value = has_inline_value ? inline_value : argv[++i];
       if (arg == "--back-end") {
         back_end = value;
       } else {

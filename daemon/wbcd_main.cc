@@ -87,24 +87,34 @@ struct Options {
   std::exit(2);
 }
 
-double ParseNumber(const std::string& flag, const char* text, double min) {
+double ParseNumber(const std::string& flag, const std::string& text, double min) {
   char* end = nullptr;
-  const double value = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !(value >= min)) {
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(value >= min)) {
     UsageError(flag + ": expected a number >= " + std::to_string(min) + ", got '" + text + "'");
   }
   return value;
 }
 
+// Options take their value as the next argument or after '=' (--rate=1000).
 Options ParseOptions(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> const char* {
+    std::string arg = argv[i];
+    std::string inline_value;
+    const auto eq = arg.find('=');
+    const bool has_inline_value = arg.rfind("--", 0) == 0 && eq != std::string::npos;
+    if (has_inline_value) {
+      inline_value = arg.substr(eq + 1);
+      arg.resize(eq);
+    }
+    auto value = [&]() -> std::string {
+      if (has_inline_value) return inline_value;
       if (i + 1 >= argc) UsageError(arg + " needs a value");
       return argv[++i];
     };
     if (arg == "--help" || arg == "-h") {
+      if (has_inline_value) UsageError(arg + " takes no value");
       std::cout << Usage();
       std::exit(0);
     } else if (arg == "--stack") {

@@ -55,9 +55,21 @@ int main(int argc, char** argv) {
   std::string srdf = wbc::model::DataPath("model/coman/coman.srdf");
   std::string mjcf = wbc::model::DataPath("mjcf/coman_scene.xml");
   double stand_s = 3.0;
+  // Options take their value as the next argument or after '=' (--duration=1).
   for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
+    std::string arg = argv[i];
+    std::string value;
+    const auto eq = arg.find('=');
+    const bool has_inline_value = arg.rfind("--", 0) == 0 && eq != std::string::npos;
+    if (has_inline_value) {
+      value = arg.substr(eq + 1);
+      arg.resize(eq);
+    }
     if (arg == "--help" || arg == "-h") {
+      if (has_inline_value) {
+        std::cerr << "wbc-model-info: " << arg << " takes no value\n" << Usage();
+        return 2;
+      }
       std::cout << Usage();
       return 0;
     }
@@ -66,26 +78,30 @@ int main(int argc, char** argv) {
                 << (arg == "--scene" ? "--mjcf" : "--duration") << "\n";
       return 2;
     }
-    if (i + 1 >= argc) {
-      std::cerr << "wbc-model-info: unknown option or missing value: " << arg << "\n" << Usage();
-      return 2;
-    }
-    if (arg == "--urdf") {
-      urdf = argv[++i];
-    } else if (arg == "--srdf") {
-      srdf = argv[++i];
-    } else if (arg == "--mjcf") {
-      mjcf = argv[++i];
-    } else if (arg == "--duration") {
-      stand_s = ParseSeconds(argv[++i]);
-      if (stand_s < 0) {
-        std::cerr << "wbc-model-info: --duration: expected seconds >= 0, got '" << argv[i]
-                  << "'\n" << Usage();
-        return 2;
-      }
-    } else {
+    if (arg != "--urdf" && arg != "--srdf" && arg != "--mjcf" && arg != "--duration") {
       std::cerr << "wbc-model-info: unknown option " << arg << "\n" << Usage();
       return 2;
+    }
+    if (!has_inline_value) {
+      if (i + 1 >= argc) {
+        std::cerr << "wbc-model-info: " << arg << " needs a value\n" << Usage();
+        return 2;
+      }
+      value = argv[++i];
+    }
+    if (arg == "--urdf") {
+      urdf = value;
+    } else if (arg == "--srdf") {
+      srdf = value;
+    } else if (arg == "--mjcf") {
+      mjcf = value;
+    } else {
+      stand_s = ParseSeconds(value.c_str());
+      if (stand_s < 0) {
+        std::cerr << "wbc-model-info: --duration: expected seconds >= 0, got '" << value << "'\n"
+                  << Usage();
+        return 2;
+      }
     }
   }
   std::unique_ptr<wbc::model::RobotModel> loaded;

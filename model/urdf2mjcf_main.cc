@@ -56,13 +56,24 @@ int main(int argc, char** argv) {
   std::string urdf, srdf, out;
   wbc::model::MjcfOptions options;
   try {
+    // Options take their value as the next argument or after '=' (--out=X.xml).
     for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
+      std::string a = argv[i];
+      std::string inline_value;
+      const auto eq = a.find('=');
+      const bool has_inline_value = a.rfind("--", 0) == 0 && eq != std::string::npos;
+      if (has_inline_value) {
+        inline_value = a.substr(eq + 1);
+        a.resize(eq);
+      }
       auto value = [&]() -> std::string {
+        if (has_inline_value) return inline_value;
         if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
         return argv[++i];
       };
-      if (a == "-h" || a == "--help") {
+      if (has_inline_value && (a == "--help" || a == "--scene")) {
+        throw std::invalid_argument(a + " takes no value");
+      } else if (a == "-h" || a == "--help") {
         std::cout << kUsage;
         return 0;
       } else if (a == "--srdf") {

@@ -108,14 +108,28 @@ int main(int argc, char** argv) {
   std::string stack_override;
   std::string prefix_override;
   std::vector<std::string> only_runs;
+  // Options take their value as the next argument or after '=' (--out=DIR).
   for (; i < args.size(); ++i) {
-    const std::string& a = args[i];
+    std::string a = args[i];
+    std::string inline_value;
+    const auto eq = a.find('=');
+    const bool has_inline_value = a.rfind("--", 0) == 0 && eq != std::string::npos;
+    if (has_inline_value) {
+      inline_value = a.substr(eq + 1);
+      a.resize(eq);
+    }
     auto value = [&](std::string* out) {
+      if (has_inline_value) {
+        *out = inline_value;
+        return true;
+      }
       if (i + 1 >= args.size()) return false;
       *out = args[++i];
       return true;
     };
-    if (a == "--help" || a == "-h") {
+    if (has_inline_value && (a == "--help" || a == "--attach")) {
+      return Usage(a + " takes no value");
+    } else if (a == "--help" || a == "-h") {
       std::cout << UsageText();
       return 0;
     } else if (a == "--out") {

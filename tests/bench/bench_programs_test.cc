@@ -43,7 +43,9 @@ TEST_CASE("wbc-bench --help exits 0, bad options and values exit 2", "[bench][pr
                    {{{"--no-such-option"}, "unknown argument '--no-such-option'"},
                     {{"--ticks", "0"}, "--ticks: expected an integer > 0, got '0'"},
                     {{"--ticks"}, "--ticks needs a value"},
-                    {{"--back-end", "simplex"}, "--back-end: expected active-set or ipopt"}});
+                    {{"--back-end", "simplex"}, "--back-end: expected active-set or ipopt"},
+                    {{"--ticks=0"}, "--ticks: expected an integer > 0, got '0'"},
+                    {{"--json=yes"}, "--json takes no value"}});
 }
 
 TEST_CASE("wbc-self-collision-bench --help exits 0, bad options and values exit 2",
@@ -54,7 +56,9 @@ TEST_CASE("wbc-self-collision-bench --help exits 0, bad options and values exit 
   CheckUsageErrors(WBC_SELF_COLLISION_BENCH_EXE,
                    {{{"--no-such-option"}, "unknown argument '--no-such-option'"},
                     {{"--repeat", "0"}, "--repeat: expected an integer > 0, got '0'"},
-                    {{"--d-detect", "0"}, "--d-detect: expected a distance > d_safe"}});
+                    {{"--d-detect", "0"}, "--d-detect: expected a distance > d_safe"},
+                    {{"--repeat=-1"}, "--repeat: expected an integer > 0, got '-1'"},
+                    {{"--max-pairs"}, "--max-pairs needs a value"}});
 }
 
 }  // namespace

@@ -200,6 +200,9 @@ TEST_CASE("wbcd refuses a bad option, an old spelling and a missing value with e
                         Case{{"--config", stack}, "--config is now --stack"},
                         Case{{"--stack", stack, "--stale-ms", "0"}, "--stale-ms: expected a number"},
                         Case{{"--stack"}, "--stack needs a value"},
+                        Case{{"--config=" + stack}, "--config is now --stack"},
+                        Case{{"--stack=" + stack, "--rate=fast"}, "--rate: expected a number"},
+                        Case{{"--stack=" + stack, "--help=1"}, "--help takes no value"},
                         Case{{"--lcm-url", "memq://"}, "--stack is required"}}) {
     std::vector<std::string> args{WBCD_PATH};
     args.insert(args.end(), c.args.begin(), c.args.end());
@@ -214,8 +217,9 @@ TEST_CASE("wbcd with an invalid MJCF or URDF exits 2 naming the file", "[daemon]
   const wbc::test::TemporaryFile bad_xml("wbcd_bad.xml", "<mujoco><worldbody><body>\n");
   const std::string stack = wbc::test::SourcePath("controllers/config/coman_squat.yaml");
   for (const std::string option : {"--mjcf", "--urdf"}) {
+    // (--NAME=VALUE as well as --NAME VALUE)
     const auto run = wbc::test::RunProgram(
-        {WBCD_PATH, "--stack", stack, option, bad_xml.path(), "--lcm-url", "memq://"}, 20.0);
+        {WBCD_PATH, "--stack=" + stack, option + "=" + bad_xml.path(), "--lcm-url", "memq://"}, 20.0);
     INFO(option << "\nstderr: " << run.err);
     CHECK(run.exit_code == 2);
     CHECK_THAT(run.err, Catch::Contains(bad_xml.path()));

@@ -54,11 +54,14 @@ TEST_CASE("wbc-model-info refuses bad options, old spellings and bad values with
           "[model][process]") {
   CheckUsageErrors(WBC_MODEL_INFO_EXE,
                    {{{"--no-such-option", "x"}, "unknown option --no-such-option"},
+                    {{"--no-such-option"}, "unknown option --no-such-option"},
                     {{"--scene", SourcePath("mjcf/coman_scene.xml")}, "--scene is now --mjcf"},
                     {{"--stand-s", "1"}, "--stand-s is now --duration"},
                     {{"--duration", "soon"}, "--duration: expected seconds >= 0, got 'soon'"},
                     {{"--duration", "-1"}, "--duration: expected seconds >= 0"},
-                    {{"--urdf"}, "missing value"}});
+                    {{"--urdf"}, "--urdf needs a value"},
+                    {{"--duration=soon"}, "--duration: expected seconds >= 0, got 'soon'"},
+                    {{"--help=1"}, "--help takes no value"}});
 }
 
 TEST_CASE("wbc-model-info with an unreadable or invalid URDF or MJCF exits 2 naming the file",
@@ -99,7 +102,9 @@ TEST_CASE("wbc-urdf2mjcf refuses bad options, old spellings and bad values with 
                     {{urdf}, "no output file given"},
                     {{"-o", "/tmp/x.xml"}, "no URDF given"},
                     {{urdf, "--timestep", "fast", "-o", "/tmp/x.xml"}, "--timestep: expected a number"},
-                    {{urdf, "--timestep", "0", "-o", "/tmp/x.xml"}, "timestep must be > 0"}});
+                    {{urdf, "--timestep", "0", "-o", "/tmp/x.xml"}, "timestep must be > 0"},
+                    {{urdf, "--timestep=0", "-o", "/tmp/x.xml"}, "timestep must be > 0"},
+                    {{urdf, "--scene=yes", "-o", "/tmp/x.xml"}, "--scene takes no value"}});
 }
 
 TEST_CASE("wbc-urdf2mjcf: a bad URDF or SRDF exits 2, an unwritable output 1, a good run 0",
@@ -130,7 +135,7 @@ TEST_CASE("wbc-urdf2mjcf: a bad URDF or SRDF exits 2, an unwritable output 1, a 
   CHECK(unwritable.exit_code == 1);
   CHECK_THAT(unwritable.err, Catch::Contains("cannot write '/nonexistent/dir/coman.xml'"));
 
-  const auto good = RunProgram({WBC_URDF2MJCF_EXE, urdf, "--srdf", srdf, "--out", out}, 30.0);
+  const auto good = RunProgram({WBC_URDF2MJCF_EXE, urdf, "--srdf=" + srdf, "--out", out}, 30.0);
   INFO("stderr: " << good.err);
   CHECK(good.exit_code == 0);
   CHECK(std::filesystem::file_size(out) > 1000);

@@ -197,7 +197,7 @@ TEST_CASE("a daemon that exits aborts the run and every check is an error with t
   std::filesystem::remove_all(out);
   const std::string cmd = Quote(WBC_SCENARIO_BIN) + " run " +
                           Quote(std::string(WBC_SOURCE_DIR) + "/tests/scenario/hold.yaml") +
-                          " --out " + Quote(out) + " --lcm-url 'udpm://239.255.76.67:7714?ttl=0'" +
+                          " --out=" + Quote(out) + " --lcm-url='udpm://239.255.76.67:7714?ttl=0'" +
                           " --sim-bin " + Quote(WBC_SIM_BIN) + " --daemon-bin /bin/false > " +
                           Quote(out + ".stdout") + " 2>&1";
   const int rc = std::system(cmd.c_str());
@@ -231,7 +231,8 @@ TEST_CASE("wbc-scenario refuses a bad command, a bad option and a missing value 
   for (const Case& c : {Case{{"walk"}, "unknown command 'walk'"},
                         Case{{"run", file, "--no-such-option"}, "unknown option '--no-such-option'"},
                         Case{{"run", file, "--channel-prefix"}, "--channel-prefix needs a prefix"},
-                        Case{{"run"}, "run: missing FILE.yaml"}}) {
+                        Case{{"run"}, "run: missing FILE.yaml"},
+                        Case{{"run", file, "--attach=yes"}, "--attach takes no value"}}) {
     std::vector<std::string> args{WBC_SCENARIO_BIN};
     args.insert(args.end(), c.args.begin(), c.args.end());
     const auto run = wbc::test::RunProgram(args, 20.0);
