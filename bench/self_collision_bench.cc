@@ -34,6 +34,7 @@
 #include "bench/tick_replay.h"
 #include "bench/tick_statistics.h"
 #include "controllers/constraints/self_collision_avoidance.h"
+#include "model/data_path.h"
 #include "model/robot_description.h"
 #include "model/robot_model.h"
 #include "model/self_collision_geometry.h"
@@ -50,7 +51,12 @@ const char* const kUsage =
     "  SelfCollisionAvoidance constraint on the recorded squat (4000 states).\n"
     "  --repeat N     timed calls per state, N > 0 (default 3)\n"
     "  --d-detect M   the constraint's d_detect, m (default: its default)\n"
-    "  --max-pairs N  the constraint's max_pairs (default: its default)\n";
+    "  --max-pairs N  the constraint's max_pairs (default: its default)\n"
+    "  --help         this text\n"
+    "  Exit status: 0 measured, 1 a run-time failure, 2 bad usage or an\n"
+    "  unreadable or invalid model or stack file.\n"
+    "  The model and the squat stack are <data>/model/coman, <data>/mjcf and\n"
+    "  <data>/controllers/config/coman_squat.yaml.\n";
 
 void PrintStats(const char* what, const TickStatistics& s) {
   std::printf("  %-44s median %6.2f  p90 %6.2f  p99 %6.2f  max %7.2f  mean %6.2f us\n", what,
@@ -100,16 +106,28 @@ int main(int argc, char** argv) {
   int repeat = 3;
   wbc::controllers::SelfCollisionAvoidance::Config config;
   auto bad = [](const std::string& why) {
-    std::fprintf(stderr, "wbc-self-collision-bench: %s\n%s", why.c_str(), kUsage);
+    std::fprintf(stderr, "wbc-self-collision-bench: %s\n%s%s", why.c_str(), kUsage,
+                 wbc::model::DataDirectoryLine().c_str());
     std::exit(2);
   };
+  // Options take their value as the next argument or after '=' (--repeat=1).
   for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
+    std::string arg = argv[i];
+    std::string inline_value;
+    const auto eq = arg.find('=');
+    const bool has_inline_value = arg.rfind("--", 0) == 0 && eq != std::string::npos;
+    if (has_inline_value) {
+      inline_value = arg.substr(eq + 1);
+      arg.resize(eq);
+    }
     if (arg == "--help" || arg == "-h") {
+      if (has_inline_value) bad(arg + " takes no value");
       std::fputs(kUsage, stdout);
+      std::fputs(wbc::model::DataDirectoryLine().c_str(), stdout);
       return 0;
-    } else if ((arg == "--repeat" || arg == "--max-pairs" || arg == "--d-detect") && i + 1 < argc) {
-      const std::string value = argv[++i];
+    } else if (arg == "--repeat" || arg == "--max-pairs" || arg == "--d-detect") {
+      if (!has_inline_value && i + 1 >= argc) bad(arg + " needs a value");
+      const std::string value = has_inline_value ? inline_value : argv[++i];
       char* end = nullptr;
       if (arg == "--d-detect") {
         config.detection_distance_m = std::strtod(value.c_str(), &end);
@@ -122,13 +140,20 @@ int main(int argc, char** argv) {
         (arg == "--repeat" ? repeat : config.max_pairs) = static_cast<int>(v);
       }
     } else {
-      std::fprintf(stderr, "wbc-self-collision-bench: unknown argument '%s'\n%s", arg.c_str(), kUsage);
+      std::fprintf(stderr, "wbc-self-collision-bench: unknown argument '%s'\n%s%s", arg.c_str(),
+                   kUsage, wbc::model::DataDirectoryLine().c_str());
       return 2;
     }
   }
+  const auto files = wbc::bench::ComanFiles::FromDataDir(wbc::model::DataDirectory());
+  const std::string stack = wbc::model::DataPath("controllers/config/coman_squat.yaml");
   try {
-    const auto files = wbc::bench::ComanFiles::FromSourceDir(WBC_SOURCE_DIR);
-    const std::string stack = std::string(WBC_SOURCE_DIR) + "/controllers/config/coman_squat.yaml";
+    wbc::bench::CheckInputFiles(files, {stack});
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wbc-self-collision-bench: %s\n", e.what());
+    return 2;
+  }
+  try {
     const wbc::bench::SquatRecording recording =
         wbc::bench::RecordSquat(files, stack, wbc::bench::kSquatTicks);
     const int n = static_cast<int>(recording.states.size());

@@ -47,10 +47,16 @@ wbc::task_reference_t VerticalMove(const controllers::CartesianTask& task, doubl
 
 }  // namespace
 
-ComanFiles ComanFiles::FromSourceDir(const std::string& source_dir) {
-  const std::string root = source_dir.empty() ? std::string(".") : source_dir;
+ComanFiles ComanFiles::FromDataDir(const std::string& data_dir) {
+  const std::string root = data_dir.empty() ? std::string(".") : data_dir;
   return {root + "/model/coman/coman.urdf", root + "/model/coman/coman.srdf",
           root + "/mjcf/coman.xml", root + "/mjcf/coman_scene.xml"};
+}
+
+void CheckInputFiles(const ComanFiles& files, const std::vector<std::string>& stack_paths) {
+  const model::RobotModel robot(model::LoadRobotDescription(files.urdf, files.srdf), files.mjcf);
+  const sim::SimScene scene(files.scene_mjcf, robot.joint_names());
+  for (const auto& path : stack_paths) controllers::LoadStack(path, robot);
 }
 
 SquatRecording RecordSquat(const ComanFiles& files, const std::string& stack_path, int num_ticks) {

@@ -34,11 +34,17 @@ struct SquatRecording {
   double min_base_z_m = 0.0;    // lowest base height seen (a fall shows here)
 };
 
-// Paths of the project's COMAN files, from the source tree.
+// Paths of the project's COMAN files in a tree laid out as the repository
+// (the source tree, or an installed <prefix>/share/wbc: model/data_path.h).
 struct ComanFiles {
   std::string urdf, srdf, mjcf, scene_mjcf;
-  static ComanFiles FromSourceDir(const std::string& source_dir);
+  static ComanFiles FromDataDir(const std::string& data_dir);
 };
+
+// Loads the model, the scene and each of `stack_paths` once and throws what
+// their loaders throw: the programs check their input files with it before
+// they start (exit status 2 for a bad file, 1 for a failure later).
+void CheckInputFiles(const ComanFiles& files, const std::vector<std::string>& stack_paths);
 
 // Runs the closed loop for num_ticks (> 0) ticks with `stack_path` and the
 // stack's servo gains, and records it. The PD law and torque

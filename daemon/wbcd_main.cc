@@ -23,22 +23,25 @@
 
 #include "daemon/controller.h"
 #include "daemon/measured_state.h"
+#include "daemon/run_log.h"
 #include "daemon/state_period_monitor.h"
 #include "lcmtypes/lcm_codec.h"
 #include "lcmtypes/lcm_url.h"
+#include "model/data_path.h"
 
 namespace {
 
 std::atomic<bool> g_stop{false};
 void OnSignal(int) { g_stop = true; }
 
-constexpr const char* kUsage = R"(usage: wbcd --config STACK.yaml [options]
+constexpr const char* kUsage = R"(usage: wbcd --stack STACK.yaml [options]
 
 Whole-body IK daemon: answers every WBC_STATE with a WBC_COMMAND and a
 WBC_STATUS, solving the stack in STACK.yaml; WBC_REFERENCE sets task targets.
 
 options:
-  --config PATH          stack file (required), e.g. controllers/config/coman_squat.yaml
+  --stack PATH           stack file (required), e.g.
+                         <data>/controllers/config/coman_squat.yaml
   --lcm-url URL          LCM provider (default udpm://239.255.76.67:7667?ttl=0)
   --channel-prefix P     channel prefix (default WBC_)
   --rate HZ              tick at a fixed rate on the latest state instead of
@@ -50,48 +53,75 @@ options:
                          status says so and the next state restarts the
                          kinematic state from the measured one (default 100)
   --urdf PATH --srdf PATH --mjcf PATH
-                         robot model (default: the project's COMAN)
+                         robot model (default: the project's COMAN,
+                         <data>/model/coman/coman.urdf and .srdf,
+                         <data>/mjcf/coman.xml)
   --help                 this text
+
+On stderr one line per notable event (the first state answered, the state
+stream stale and resumed, a fault or a relaxation of the stack beginning,
+changing and ending, with how many ticks it lasted); on stdout, at exit, one
+summary line (ticks, states refused, stale periods, hold, relaxed and fault
+ticks, the tick time's median and maximum).
+
+Exit status: 0 stopped by SIGINT or SIGTERM, 1 a run-time failure (the LCM
+URL cannot be opened), 2 bad usage or an unreadable or invalid stack file,
+URDF, SRDF or MJCF (or a --rate the stack file's control_dt does not allow).
+
 )";
 
+std::string Usage() { return kUsage + wbc::model::DataDirectoryLine(); }
+
 struct Options {
-  std::string config;
+  std::string stack;
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
   std::string prefix = "WBC_";
   double rate_hz = 0.0;
   double stale_ms = 100.0;
-  std::string urdf = WBC_SOURCE_DIR "/model/coman/coman.urdf";
-  std::string srdf = WBC_SOURCE_DIR "/model/coman/coman.srdf";
-  std::string mjcf = WBC_SOURCE_DIR "/mjcf/coman.xml";
+  std::string urdf = wbc::model::DataPath("model/coman/coman.urdf");
+  std::string srdf = wbc::model::DataPath("model/coman/coman.srdf");
+  std::string mjcf = wbc::model::DataPath("mjcf/coman.xml");
 };
 
 [[noreturn]] void UsageError(const std::string& message) {
-  std::cerr << "wbcd: " << message << "\n" << kUsage;
+  std::cerr << "wbcd: " << message << "\n" << Usage();
   std::exit(2);
 }
 
-double ParseNumber(const std::string& flag, const char* text, double min) {
+double ParseNumber(const std::string& flag, const std::string& text, double min) {
   char* end = nullptr;
-  const double value = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !(value >= min)) {
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(value >= min)) {
     UsageError(flag + ": expected a number >= " + std::to_string(min) + ", got '" + text + "'");
   }
   return value;
 }
 
+// Options take their value as the next argument or after '=' (--rate=1000).
 Options ParseOptions(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> const char* {
+    std::string arg = argv[i];
+    std::string inline_value;
+    const auto eq = arg.find('=');
+    const bool has_inline_value = arg.rfind("--", 0) == 0 && eq != std::string::npos;
+    if (has_inline_value) {
+      inline_value = arg.substr(eq + 1);
+      arg.resize(eq);
+    }
+    auto value = [&]() -> std::string {
+      if (has_inline_value) return inline_value;
       if (i + 1 >= argc) UsageError(arg + " needs a value");
       return argv[++i];
     };
     if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage;
+      if (has_inline_value) UsageError(arg + " takes no value");
+      std::cout << Usage();
       std::exit(0);
+    } else if (arg == "--stack") {
+      o.stack = value();
     } else if (arg == "--config") {
-      o.config = value();
+      UsageError("--config is now --stack");
     } else if (arg == "--lcm-url") {
       o.lcm_url = value();
     } else if (arg == "--channel-prefix") {
@@ -110,7 +140,7 @@ Options ParseOptions(int argc, char** argv) {
       UsageError("unknown option '" + arg + "'");
     }
   }
-  if (o.config.empty()) UsageError("--config is required");
+  if (o.stack.empty()) UsageError("--stack is required");
   return o;
 }
 
@@ -123,7 +153,8 @@ class Daemon {
       : options_(options),
         controller_(controller),
         lcm_(lcm),
-        state_period_(controller.stack().context.dt_s) {
+        state_period_(controller.stack().context.dt_s),
+        run_log_(std::cerr) {
     state_.Resize(controller.robot());
     // This process's sender id: a receiver takes commands from one sender
     // at a time (joint_command_t.sender).
@@ -158,17 +189,22 @@ class Daemon {
       }
     }
     PublishHold();
+    run_log_.Finish();
   }
+
+  const wbc::daemon::RunLog& run_log() const { return run_log_; }
 
  private:
   void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     const auto status = wbc::lcmtypes::DecodeMessage(rbuf->data, rbuf->data_size, &state_msg_);
     if (status != wbc::lcmtypes::DecodeStatus::kOk) {
+      run_log_.StateRefused();
       Fault(std::string("malformed WBC_STATE (") + wbc::lcmtypes::DecodeStatusName(status) + ")");
       return;
     }
     const std::string error = wbc::daemon::DecodeState(state_msg_, controller_.robot(), state_);
     if (!error.empty()) {
+      run_log_.StateRefused();
       Fault(error);
       return;
     }
@@ -182,6 +218,8 @@ class Daemon {
     if (stale_) {
       stale_ = false;
       controller_.Resynchronise();
+      run_log_.StreamResumed(
+          state_.utime, std::chrono::duration<double>(last_state_time_ - stale_since_).count());
     }
     if (options_.rate_hz <= 0) Tick();
   }
@@ -190,15 +228,21 @@ class Daemon {
     wbc::task_reference_t reference{};
     const auto status = wbc::lcmtypes::DecodeMessage(rbuf->data, rbuf->data_size, &reference);
     if (status != wbc::lcmtypes::DecodeStatus::kOk) {
+      run_log_.ReferenceRefused();
       Fault(std::string("malformed WBC_REFERENCE (") + wbc::lcmtypes::DecodeStatusName(status) + ")");
       return;
     }
     const std::string error = controller_.ApplyReference(reference, state_.utime * 1e-6);
-    if (!error.empty()) Fault("reference for '" + reference.task + "' refused: " + error);
+    if (!error.empty()) {
+      run_log_.ReferenceRefused();
+      Fault("reference for '" + reference.task + "' refused: " + error);
+    }
   }
 
   void Tick() {
     controller_.Tick(state_, command_, status_);
+    // The controller's own status, before a fault of wbcd's replaces its text.
+    run_log_.Tick(status_, controller_.stack().stack->result().relaxed_constraints);
     ticked_ = true;
     if (!fault_.empty()) {
       status_.fault = fault_;
@@ -213,7 +257,10 @@ class Daemon {
     const double age_ms = std::chrono::duration<double, std::milli>(now - last_state_time_).count();
     if (age_ms <= options_.stale_ms) return;
     stale_ = true;
-    Fault("state stream stale: no WBC_STATE for " + std::to_string(static_cast<int>(age_ms)) + " ms");
+    stale_since_ = last_state_time_;
+    run_log_.StreamStale(state_.utime, age_ms);
+    Fault("state stream stale: no WBC_STATE for " + std::to_string(static_cast<int>(age_ms)) + " ms",
+          /*log=*/false);
     // The receiver gets an explicit hold at the last commanded q_ref (not
     // just a status): its last TRACK command carried a velocity reference
     // it must stop following. Once per stale period, not per tick.
@@ -244,10 +291,11 @@ class Daemon {
     return true;
   }
 
-  // Faults are reported in the next status and once on stderr per distinct text.
-  void Fault(const std::string& message) {
+  // Faults are reported in the next status and (log) once on stderr per
+  // distinct text.
+  void Fault(const std::string& message, bool log = true) {
     fault_ = message;
-    if (message != last_logged_fault_) {
+    if (log && message != last_logged_fault_) {
       std::cerr << "wbcd: " << message << "\n";
       last_logged_fault_ = message;
     }
@@ -269,6 +317,7 @@ class Daemon {
   wbc::robot_state_t state_msg_{};
   wbc::daemon::MeasuredState state_;
   wbc::daemon::StatePeriodMonitor state_period_;
+  wbc::daemon::RunLog run_log_;
   wbc::joint_command_t command_{};
   wbc::controller_status_t status_{};
   std::vector<uint8_t> buffer_;
@@ -278,6 +327,7 @@ class Daemon {
   bool stale_ = false;
   bool ticked_ = false;  // command_ and status_ are sized (a Tick ran)
   Clock::time_point last_state_time_;
+  Clock::time_point stale_since_;  // the last state before the stream went stale
 };
 
 // The stack integrates and bounds the torques over one control_dt, so a
@@ -286,7 +336,7 @@ void CheckRateMatchesStack(const Options& options, double control_dt) {
   if (options.rate_hz <= 0 || std::abs(options.rate_hz * control_dt - 1.0) <= 1e-6) return;
   std::ostringstream msg;
   msg << "--rate " << options.rate_hz << " Hz ticks every " << 1e3 / options.rate_hz
-      << " ms, but " << options.config << " has control_dt " << control_dt
+      << " ms, but " << options.stack << " has control_dt " << control_dt
       << " s: set --rate " << 1.0 / control_dt << " or control_dt " << 1.0 / options.rate_hz;
   throw std::invalid_argument(msg.str());
 }
@@ -299,12 +349,13 @@ int main(int argc, char** argv) {
   try {
     auto robot = std::make_unique<wbc::model::RobotModel>(
         wbc::model::LoadRobotDescription(options.urdf, options.srdf), options.mjcf);
-    auto stack = wbc::controllers::LoadStack(options.config, *robot);
+    auto stack = wbc::controllers::LoadStack(options.stack, *robot);
     CheckRateMatchesStack(options, stack.context.dt_s);
     controller = std::make_unique<wbc::daemon::Controller>(std::move(robot), std::move(stack));
   } catch (const std::exception& e) {
+    // Everything above reads the input files (and checks --rate against one).
     std::cerr << "wbcd: " << e.what() << "\n";
-    return 1;
+    return 2;
   }
   lcm::LCM lcm(wbc::lcmtypes::WithReceiveBuffer(options.lcm_url));
   if (!lcm.good()) {
@@ -314,12 +365,13 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   Daemon daemon(options, *controller, lcm);
-  std::cerr << "wbcd: " << options.config << " on " << options.lcm_url << ", ";
+  std::cerr << "wbcd: " << options.stack << " on " << options.lcm_url << ", ";
   if (options.rate_hz > 0) {
     std::cerr << options.rate_hz << " Hz\n";
   } else {
     std::cerr << "one tick per state\n";
   }
   daemon.Run();
+  std::cout << daemon.run_log().SummaryLine() << std::endl;
   return 0;
 }

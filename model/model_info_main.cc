@@ -5,52 +5,117 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include <Eigen/Eigenvalues>
 #include <mujoco/mujoco.h>
 
+#include "model/data_path.h"
 #include "model/robot_model.h"
 #include "model/servo_model.h"
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: wbc-model-info [--urdf PATH] [--srdf PATH] [--scene PATH] [--stand-s S]
+constexpr const char* kUsage = R"(usage: wbc-model-info [--urdf PATH] [--srdf PATH] [--mjcf PATH] [--duration S]
 
 Loads the robot (default: the project's COMAN), prints its joints, mass,
 frames and dynamics at the `home` keyframe, then stands it in the scene for
 S seconds (default 3) under joint PD and reports how far the waist drifted.
+
+options:
+  --urdf PATH      robot (default: <data>/model/coman/coman.urdf)
+  --srdf PATH      its semantic description (default: <data>/model/coman/coman.srdf)
+  --mjcf PATH      MJCF scene with a floor and a `home` keyframe
+                   (default: <data>/mjcf/coman_scene.xml)
+  --duration S     simulated seconds to stand (default 3)
+  --help           this text
+
+Exit status: 0 the model loaded and stood, 1 a run-time failure, 2 bad usage
+or an unreadable or invalid URDF, SRDF or MJCF.
+
 )";
+
+std::string Usage() { return kUsage + wbc::model::DataDirectoryLine(); }
+
+// The --duration value: a finite number of seconds >= 0, else -1.
+double ParseSeconds(const char* text) {
+  char* end = nullptr;
+  const double value = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !std::isfinite(value) || value < 0) return -1.0;
+  return value;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string urdf = WBC_SOURCE_DIR "/model/coman/coman.urdf";
-  std::string srdf = WBC_SOURCE_DIR "/model/coman/coman.srdf";
-  std::string scene = WBC_SOURCE_DIR "/mjcf/coman_scene.xml";
+  std::string urdf = wbc::model::DataPath("model/coman/coman.urdf");
+  std::string srdf = wbc::model::DataPath("model/coman/coman.srdf");
+  std::string mjcf = wbc::model::DataPath("mjcf/coman_scene.xml");
   double stand_s = 3.0;
+  // Options take their value as the next argument or after '=' (--duration=1).
   for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
+    std::string arg = argv[i];
+    std::string value;
+    const auto eq = arg.find('=');
+    const bool has_inline_value = arg.rfind("--", 0) == 0 && eq != std::string::npos;
+    if (has_inline_value) {
+      value = arg.substr(eq + 1);
+      arg.resize(eq);
+    }
     if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage;
+      if (has_inline_value) {
+        std::cerr << "wbc-model-info: " << arg << " takes no value\n" << Usage();
+        return 2;
+      }
+      std::cout << Usage();
       return 0;
     }
-    if (i + 1 >= argc) {
-      std::cerr << "wbc-model-info: unknown option or missing value: " << arg << "\n" << kUsage;
+    if (arg == "--scene" || arg == "--stand-s") {
+      std::cerr << "wbc-model-info: " << arg << " is now "
+                << (arg == "--scene" ? "--mjcf" : "--duration") << "\n";
       return 2;
     }
-    if (arg == "--urdf") urdf = argv[++i];
-    else if (arg == "--srdf") srdf = argv[++i];
-    else if (arg == "--scene") scene = argv[++i];
-    else if (arg == "--stand-s") stand_s = std::atof(argv[++i]);
-    else {
-      std::cerr << "wbc-model-info: unknown option " << arg << "\n" << kUsage;
+    if (arg != "--urdf" && arg != "--srdf" && arg != "--mjcf" && arg != "--duration") {
+      std::cerr << "wbc-model-info: unknown option " << arg << "\n" << Usage();
       return 2;
+    }
+    if (!has_inline_value) {
+      if (i + 1 >= argc) {
+        std::cerr << "wbc-model-info: " << arg << " needs a value\n" << Usage();
+        return 2;
+      }
+      value = argv[++i];
+    }
+    if (arg == "--urdf") {
+      urdf = value;
+    } else if (arg == "--srdf") {
+      srdf = value;
+    } else if (arg == "--mjcf") {
+      mjcf = value;
+    } else {
+      stand_s = ParseSeconds(value.c_str());
+      if (stand_s < 0) {
+        std::cerr << "wbc-model-info: --duration: expected seconds >= 0, got '" << value << "'\n"
+                  << Usage();
+        return 2;
+      }
     }
   }
+  std::unique_ptr<wbc::model::RobotModel> loaded;
+  Eigen::VectorXd home;
   try {
-    wbc::model::RobotModel robot(wbc::model::LoadRobotDescription(urdf, srdf), scene);
+    loaded = std::make_unique<wbc::model::RobotModel>(
+        wbc::model::LoadRobotDescription(urdf, srdf), mjcf);
+    home = loaded->Keyframe("home");
+  } catch (const std::exception& e) {
+    std::cerr << "wbc-model-info: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    wbc::model::RobotModel& robot = *loaded;
     const auto& d = robot.description();
     std::printf("robot %s: %d actuated joints, nq %d, nv %d, mass %.3f kg, base '%s'\n",
                 d.name.c_str(), robot.num_joints(), robot.nq(), robot.nv(), robot.total_mass(),
@@ -60,7 +125,6 @@ int main(int argc, char** argv) {
       std::printf("%-14s %8.3f %8.3f %6.1f %6.1f\n", j.name.c_str(), j.limits.lower,
                   j.limits.upper, j.limits.effort, j.limits.velocity);
     }
-    const Eigen::VectorXd home = robot.Keyframe("home");
     robot.Update(home, Eigen::VectorXd::Zero(robot.nv()));
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(robot.mass_matrix());
     const Eigen::Vector3d com = robot.CenterOfMass();

@@ -32,11 +32,14 @@ const char* kUsage =
     "  --timestep S         simulation time step in s (default: 0.001)\n"
     "  --floor-friction MU  floor sliding friction (default: 1)\n"
     "  --contact-timeconst S  contact solref time constant in s (default: 0.005)\n"
-    "  -o OUT.xml           output file (required)\n"
+    "  -o, --out OUT.xml    output file (required)\n"
     "  -h, --help           this text\n"
     "\n"
     "Paths in the output's header comment are written as given here; run it from\n"
-    "the repository root with relative paths to keep the output reproducible.\n";
+    "the repository root with relative paths to keep the output reproducible.\n"
+    "\n"
+    "Exit status: 0 written, 1 a run-time failure (OUT.xml cannot be written),\n"
+    "2 bad usage or an unreadable or invalid URDF or SRDF.\n";
 
 double ParseNumber(const std::string& flag, const std::string& text) {
   char* end = nullptr;
@@ -53,13 +56,24 @@ int main(int argc, char** argv) {
   std::string urdf, srdf, out;
   wbc::model::MjcfOptions options;
   try {
+    // Options take their value as the next argument or after '=' (--out=X.xml).
     for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
+      std::string a = argv[i];
+      std::string inline_value;
+      const auto eq = a.find('=');
+      const bool has_inline_value = a.rfind("--", 0) == 0 && eq != std::string::npos;
+      if (has_inline_value) {
+        inline_value = a.substr(eq + 1);
+        a.resize(eq);
+      }
       auto value = [&]() -> std::string {
+        if (has_inline_value) return inline_value;
         if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
         return argv[++i];
       };
-      if (a == "-h" || a == "--help") {
+      if (has_inline_value && (a == "--help" || a == "--scene")) {
+        throw std::invalid_argument(a + " takes no value");
+      } else if (a == "-h" || a == "--help") {
         std::cout << kUsage;
         return 0;
       } else if (a == "--srdf") {
@@ -76,8 +90,10 @@ int main(int argc, char** argv) {
         options.floor_friction = ParseNumber(a, value());
       } else if (a == "--contact-timeconst") {
         options.contact_timeconst_s = ParseNumber(a, value());
-      } else if (a == "-o" || a == "--output") {
+      } else if (a == "-o" || a == "--out") {
         out = value();
+      } else if (a == "--output") {
+        throw std::invalid_argument("--output is now --out");
       } else if (!a.empty() && a[0] == '-') {
         throw std::invalid_argument("unknown option '" + a + "'");
       } else if (urdf.empty()) {
@@ -93,13 +109,20 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  std::string xml;
   try {
+    // Reading the URDF and SRDF and what the writer refuses in them.
     const wbc::model::RobotDescription description = wbc::model::LoadRobotDescription(urdf, srdf);
     options.urdf_display = urdf;
     options.srdf_display = srdf;
     std::vector<std::string> warnings;
-    const std::string xml = wbc::model::WriteMjcf(description, options, &warnings);
+    xml = wbc::model::WriteMjcf(description, options, &warnings);
     for (const auto& w : warnings) std::cerr << "wbc-urdf2mjcf: warning: " << w << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "wbc-urdf2mjcf: " << e.what() << "\n";
+    return 2;
+  }
+  try {
     std::ofstream file(out, std::ios::binary);
     if (!file) throw std::runtime_error("cannot write '" + out + "': check that its folder exists");
     file << xml;

@@ -43,12 +43,25 @@ int main(int argc, char** argv) {
   std::string url = "udpm://239.255.76.67:7667?ttl=0";
   std::string prefix = "WBC_";
   for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
+    std::string a = argv[i];
+    // --option=value as well as --option value.
+    std::string inline_value;
+    bool has_inline = false;
+    if (a.rfind("--", 0) == 0 && a.find('=') != std::string::npos) {
+      inline_value = a.substr(a.find('=') + 1);
+      a = a.substr(0, a.find('='));
+      has_inline = true;
+    }
     auto value = [&](std::string* out) {
+      if (has_inline) {
+        *out = inline_value;
+        return true;
+      }
       if (i + 1 >= argc) return false;
       *out = argv[++i];
       return true;
     };
+    if (has_inline && (a == "--help" || a == "--reset")) return Usage(a + " takes no value");
     if (a == "--help" || a == "-h") {
       std::fputs(kUsage, stdout);
       return 0;

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <ctime>
 #include <exception>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -121,12 +122,22 @@ std::vector<double> DefaultGains(const wbc::sim::SimScene& scene, double large, 
   return gains;
 }
 
-int Run(const wbc::sim::SimOptions& options) {
-  const wbc::model::RobotDescription robot =
-      wbc::model::LoadRobotDescription(options.urdf_path);
+// The robot of --urdf and the scene of --mjcf with its joints, in the
+// URDF's order.
+struct Loaded {
+  wbc::model::RobotDescription robot;
+  std::unique_ptr<wbc::sim::SimScene> scene;
+};
+Loaded LoadScene(const wbc::sim::SimOptions& options) {
+  Loaded out{wbc::model::LoadRobotDescription(options.urdf_path), nullptr};
   std::vector<std::string> joint_names;
-  for (const auto& joint : robot.joints) joint_names.push_back(joint.name);
-  wbc::sim::SimScene scene(options.model_path, joint_names);
+  for (const auto& joint : out.robot.joints) joint_names.push_back(joint.name);
+  out.scene = std::make_unique<wbc::sim::SimScene>(options.mjcf_path, joint_names);
+  return out;
+}
+
+int Run(const wbc::sim::SimOptions& options, const wbc::model::RobotDescription& robot,
+        wbc::sim::SimScene& scene) {
   const int n = scene.num_joints();
 
   wbc::sim::SupervisorConfig config;
@@ -295,8 +306,15 @@ int main(int argc, char** argv) {
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+  Loaded loaded;
   try {
-    return Run(options);
+    loaded = LoadScene(options);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wbc-sim: %s\n", e.what());
+    return 2;
+  }
+  try {
+    return Run(options, loaded.robot, *loaded.scene);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wbc-sim: %s\n", e.what());
     return 1;

@@ -1,6 +1,7 @@
 // wbcd as a process: it answers states over LCM, its last command after
 // SIGTERM is a hold, and a bad stack file or a --rate that is not
-// 1 / control_dt is one line and exit status 1.
+// 1 / control_dt is one line and exit status 2; --help, a bad option, an old
+// spelling and a bad MJCF.
 // Bad input over LCM (ports 7750-7754, one per test): a stale state stream
 // gives a hold at the last q_ref and a resumed stream continues without a
 // jump; a malformed, reordered or non-finite WBC_STATE and a malformed or
@@ -28,6 +29,7 @@
 #include "sim/sim_scene.h"
 #include "sim/state_builder.h"
 #include "tests/support/coman.h"
+#include "tests/support/program_run.h"
 
 namespace {
 
@@ -38,10 +40,13 @@ std::string BusUrl(int port) {
   return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
 }
 
-pid_t Spawn(const std::vector<std::string>& args, const std::string& stderr_path) {
+// stdout goes to stdout_path when one is given.
+pid_t Spawn(const std::vector<std::string>& args, const std::string& stderr_path,
+            const std::string& stdout_path = "") {
   const pid_t pid = fork();
   if (pid == 0) {
     std::freopen(stderr_path.c_str(), "w", stderr);
+    if (!stdout_path.empty()) std::freopen(stdout_path.c_str(), "w", stdout);
     std::vector<char*> argv;
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
@@ -76,6 +81,12 @@ std::string ReadFile(const std::string& path) {
   return text;
 }
 
+int Occurrences(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
 // Kills the child if the test ends before it was waited for.
 struct ChildGuard {
   ~ChildGuard() {
@@ -100,9 +111,10 @@ struct CommandListener {
 
 TEST_CASE("wbcd answers states, and its last command after SIGTERM is a hold", "[daemon][process]") {
   const std::string log = std::string(WBC_BINARY_DIR) + "/wbcd-test.stderr";
-  const pid_t pid = Spawn({WBCD_PATH, "--config", wbc::test::SourcePath("controllers/config/coman_squat.yaml"),
+  const std::string out = std::string(WBC_BINARY_DIR) + "/wbcd-test.stdout";
+  const pid_t pid = Spawn({WBCD_PATH, "--stack", wbc::test::SourcePath("controllers/config/coman_squat.yaml"),
                            "--lcm-url", BusUrl(7720)},
-                          log);
+                          log, out);
   ChildGuard guard{pid};
   lcm::LCM lcm(BusUrl(7720));
   REQUIRE(lcm.good());
@@ -131,31 +143,87 @@ TEST_CASE("wbcd answers states, and its last command after SIGTERM is a hold", "
   while (std::chrono::steady_clock::now() < until) lcm.handleTimeout(20);
   CHECK(WaitFor(pid, 10.0) == 0);
   CHECK(listener.last.mode == wbc::joint_command_t::MODE_HOLD);
+  // An event line for the first state; the summary at exit, on stdout.
+  const std::string events = ReadFile(log);
+  INFO("stderr: " << events);
+  CHECK(Occurrences(events, "wbcd: first state answered: seq ") == 1);
+  const std::string summary = ReadFile(out);
+  INFO("stdout: " << summary);
+  CHECK(std::count(summary.begin(), summary.end(), '\n') == 1);
+  CHECK_THAT(summary, Catch::StartsWith("wbcd: ticks=") &&
+                          Catch::Contains(" states_refused=0 references_refused=0 stale_periods=0 "
+                                          "hold_ticks=0 relaxed_ticks=0 fault_ticks=0 tick_median=") &&
+                          Catch::Contains(" us tick_max="));
+  const long ticks = std::stol(summary.substr(std::string("wbcd: ticks=").size()));
+  CHECK(ticks >= listener.received - 1);  // the last command is the hold at exit
 }
 
-TEST_CASE("a missing stack file is one line and exit status 1", "[daemon][process]") {
+TEST_CASE("a missing stack file is one line and exit status 2", "[daemon][process]") {
   const std::string log = std::string(WBC_BINARY_DIR) + "/wbcd-bad-config.stderr";
-  const pid_t pid = Spawn({WBCD_PATH, "--config", "/nonexistent/stack.yaml", "--lcm-url", BusUrl(7721)}, log);
+  const pid_t pid = Spawn({WBCD_PATH, "--stack", "/nonexistent/stack.yaml", "--lcm-url", BusUrl(7721)}, log);
   ChildGuard guard{pid};
-  CHECK(WaitFor(pid, 20.0) == 1);
+  CHECK(WaitFor(pid, 20.0) == 2);
   const std::string text = ReadFile(log);
   CHECK_THAT(text, Catch::Contains("/nonexistent/stack.yaml"));
   CHECK(std::count(text.begin(), text.end(), '\n') == 1);
 }
 
-TEST_CASE("a --rate that is not 1 / control_dt is one line and exit status 1",
+TEST_CASE("a --rate that is not 1 / control_dt is one line and exit status 2",
           "[daemon][process]") {
   const std::string log = std::string(WBC_BINARY_DIR) + "/wbcd-bad-rate.stderr";
   const pid_t pid =
-      Spawn({WBCD_PATH, "--config", wbc::test::SourcePath("controllers/config/coman_squat.yaml"),
+      Spawn({WBCD_PATH, "--stack", wbc::test::SourcePath("controllers/config/coman_squat.yaml"),
              "--rate", "50", "--lcm-url", BusUrl(7722)},
             log);
   ChildGuard guard{pid};
-  CHECK(WaitFor(pid, 20.0) == 1);
+  CHECK(WaitFor(pid, 20.0) == 2);
   const std::string text = ReadFile(log);
   CHECK_THAT(text, Catch::Contains("--rate 50 Hz ticks every 20 ms"));
   CHECK_THAT(text, Catch::Contains("control_dt 0.001 s"));
   CHECK(std::count(text.begin(), text.end(), '\n') == 1);
+}
+
+TEST_CASE("wbcd --help exits 0 with the usage and the exit status", "[daemon][process]") {
+  const auto run = wbc::test::RunProgram({WBCD_PATH, "--help"}, 20.0);
+  CHECK(run.exit_code == 0);
+  CHECK_THAT(run.out, Catch::Contains("--stack PATH") && Catch::Contains("Exit status:"));
+}
+
+TEST_CASE("wbcd refuses a bad option, an old spelling and a missing value with exit status 2",
+          "[daemon][process]") {
+  const std::string stack = wbc::test::SourcePath("controllers/config/coman_squat.yaml");
+  struct Case {
+    std::vector<std::string> args;
+    const char* message;
+  };
+  for (const Case& c : {Case{{"--stack", stack, "--no-such-option"}, "unknown option '--no-such-option'"},
+                        Case{{"--config", stack}, "--config is now --stack"},
+                        Case{{"--stack", stack, "--stale-ms", "0"}, "--stale-ms: expected a number"},
+                        Case{{"--stack"}, "--stack needs a value"},
+                        Case{{"--config=" + stack}, "--config is now --stack"},
+                        Case{{"--stack=" + stack, "--rate=fast"}, "--rate: expected a number"},
+                        Case{{"--stack=" + stack, "--help=1"}, "--help takes no value"},
+                        Case{{"--lcm-url", "memq://"}, "--stack is required"}}) {
+    std::vector<std::string> args{WBCD_PATH};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const auto run = wbc::test::RunProgram(args, 20.0);
+    INFO(c.message << "\nstderr: " << run.err);
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.err, Catch::Contains(c.message) && Catch::Contains("usage: wbcd"));
+  }
+}
+
+TEST_CASE("wbcd with an invalid MJCF or URDF exits 2 naming the file", "[daemon][process]") {
+  const wbc::test::TemporaryFile bad_xml("wbcd_bad.xml", "<mujoco><worldbody><body>\n");
+  const std::string stack = wbc::test::SourcePath("controllers/config/coman_squat.yaml");
+  for (const std::string option : {"--mjcf", "--urdf"}) {
+    // (--NAME=VALUE as well as --NAME VALUE)
+    const auto run = wbc::test::RunProgram(
+        {WBCD_PATH, "--stack=" + stack, option + "=" + bad_xml.path(), "--lcm-url", "memq://"}, 20.0);
+    INFO(option << "\nstderr: " << run.err);
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.err, Catch::Contains(bad_xml.path()));
+  }
 }
 
 // ---------------------------------------------------------------------------
@@ -212,10 +280,11 @@ class BadInputFixture {
  public:
   BadInputFixture(const std::string& name, double stale_ms, int port)
       : log_(std::string(WBC_BINARY_DIR) + "/wbcd-" + name + ".stderr"),
-        pid_(Spawn({WBCD_PATH, "--config",
+        out_(std::string(WBC_BINARY_DIR) + "/wbcd-" + name + ".stdout"),
+        pid_(Spawn({WBCD_PATH, "--stack",
                     wbc::test::SourcePath("controllers/config/coman_squat.yaml"), "--lcm-url",
                     BusUrl(port), "--stale-ms", std::to_string(stale_ms)},
-                   log_)),
+                   log_, out_)),
         guard_{pid_},
         lcm_(BusUrl(port)),
         robot_(wbc::test::LoadComan(false)),
@@ -319,11 +388,13 @@ class BadInputFixture {
   }
 
   std::string Log() const { return ReadFile(log_); }
+  std::string Out() const { return ReadFile(out_); }  // the summary, after Stop()
   wbc::robot_state_t& state() { return state_; }
   BusRecorder bus;
 
  private:
   std::string log_;
+  std::string out_;
   pid_t pid_;
   ChildGuard guard_;
   lcm::LCM lcm_;
@@ -416,6 +487,16 @@ TEST_CASE("wbcd holds the last q_ref when the state stream goes stale, and resum
   }
   CHECK(previous[wrist] > hold.q_ref[wrist]);  // the motion goes on from where it held
   CHECK(f.Stop() == 0);
+  // A line when the stream went stale and one when it resumed; counted.
+  const std::string log = f.Log();
+  CHECK(Occurrences(log, "wbcd: first state answered") == 1);
+  CHECK(Occurrences(log, "wbcd: state stream stale") == 1);
+  CHECK(Occurrences(log, "wbcd: state stream resumed") == 1);
+  CHECK_THAT(log, Catch::Contains("wbcd: state stream stale: no WBC_STATE for ") &&
+                      Catch::Contains("; holding (stale period 1)\n"));
+  CHECK_THAT(log, Catch::Contains("wbcd: state stream resumed at t = ") &&
+                      Catch::Contains("restarting from the measured state"));
+  CHECK_THAT(f.Out(), Catch::Contains(" stale_periods=1 "));
 }
 
 TEST_CASE("wbcd refuses a malformed WBC_STATE with a fault and answers the next one",
@@ -452,6 +533,7 @@ TEST_CASE("wbcd refuses a malformed WBC_STATE with a fault and answers the next 
   REQUIRE(f.Step() != nullptr);
   CHECK(f.bus.StatusFor(f.state().seq)->fault.empty());
   CHECK(f.Stop() == 0);
+  CHECK_THAT(f.Out(), Catch::Contains(" states_refused=2 "));
 }
 
 TEST_CASE("wbcd refuses a WBC_STATE with a wrong joint order or a non-finite value",

@@ -24,7 +24,7 @@ Eigen::VectorXd Joints(const RobotModel& robot, const Eigen::VectorXd& q) {
 
 TEST_CASE("the base estimated from the IMU and the standing feet follows the squat's ground truth",
           "[model][estimator]") {
-  const auto files = bench::ComanFiles::FromSourceDir(WBC_SOURCE_DIR);
+  const auto files = bench::ComanFiles::FromDataDir(WBC_SOURCE_DIR);
   const std::string stack = std::string(WBC_SOURCE_DIR) + "/controllers/config/coman_squat.yaml";
   const bench::SquatRecording recording = bench::RecordSquat(files, stack, bench::kSquatTicks);
   auto robot = test::LoadComan(false);

@@ -22,6 +22,7 @@
 
 #include "lcmtypes/lcm_codec.h"
 #include "tests/sim/sim_test_util.h"
+#include "tests/support/program_run.h"
 
 extern char** environ;
 
@@ -99,6 +100,7 @@ TEST_CASE("wbc-sim --help exits 0 and prints the usage", "[sim][process]") {
   REQUIRE(child.WaitFor(20.0));
   CHECK(child.exit_code() == 0);
   CHECK(child.Out().find("--lockstep") != std::string::npos);
+  CHECK(child.Out().find("Exit status:") != std::string::npos);
 }
 
 TEST_CASE("wbc-sim with a bad option exits 2 with an error and the usage", "[sim][process]") {
@@ -108,6 +110,27 @@ TEST_CASE("wbc-sim with a bad option exits 2 with an error and the usage", "[sim
   CHECK(child.exit_code() == 2);
   CHECK(child.Err().find("--no-such-option") != std::string::npos);
   CHECK(child.Err().find("usage") != std::string::npos);
+}
+
+TEST_CASE("wbc-sim refuses --model, naming --mjcf, with exit status 2", "[sim][process]") {
+  const auto run = wbc::test::RunProgram(
+      {WBC_SIM_EXE, "--model", wbc::sim::test::ScenePath(), "--lcm-url", "memq://"}, 20.0);
+  CHECK(run.exit_code == 2);
+  CHECK_THAT(run.err, Catch::Contains("--model is now --mjcf"));
+}
+
+TEST_CASE("wbc-sim with an invalid MJCF or URDF exits 2 naming the file", "[sim][process]") {
+  const wbc::test::TemporaryFile bad_xml("wbc_sim_bad.xml", "<robot name='x'><link name=\n");
+  for (const std::string option : {"--mjcf", "--urdf"}) {
+    const auto run = wbc::test::RunProgram(
+        {WBC_SIM_EXE, option, bad_xml.path(), "--fast", "--duration", "0.01", "--lcm-url",
+         "memq://"},
+        20.0);
+    INFO(option << "\nstderr: " << run.err);
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.err, Catch::Contains(bad_xml.path()));
+    CHECK(run.out.empty());  // no summary: it never ran
+  }
 }
 
 bool Decode(const lcm::ReceiveBuffer* rbuf, wbc::robot_state_t* state) {
@@ -178,7 +201,7 @@ TEST_CASE("wbc-sim --lockstep runs the right number of steps, answered over LCM"
   // A generous per-state timeout keeps "no lockstep timeout" independent of
   // machine load; a sim that never sees the answers still hits the 20 s bound.
   Child child({WBC_SIM_EXE, "--lockstep", "--duration", "0.2", "--lcm-url", url,
-               "--lockstep-timeout-ms", "1000", "--model", wbc::sim::test::ScenePath()},
+               "--lockstep-timeout-ms", "1000", "--mjcf", wbc::sim::test::ScenePath()},
               LogBase("lockstep"));
   REQUIRE(child.started());
   const bool exited = PumpUntilExit(child, lcm, 10, [] {});
@@ -251,7 +274,7 @@ TEST_CASE("wbc-sim --lockstep --lockstep-ack waits for each state's acknowledgem
   // wait for it, the next state would come before it. State 50 is never
   // acknowledged: one ack timeout of 300 ms, then the sim steps on.
   Child child({WBC_SIM_EXE, "--lockstep", "--lockstep-ack", "--duration", "0.1", "--lcm-url",
-               url, "--lockstep-timeout-ms", "300", "--model", wbc::sim::test::ScenePath()},
+               url, "--lockstep-timeout-ms", "300", "--mjcf", wbc::sim::test::ScenePath()},
               LogBase("lockstep_ack"));
   REQUIRE(child.started());
   const bool exited = PumpUntilExit(child, lcm, 1, [&] { acker.SendDue(); });
@@ -292,7 +315,7 @@ TEST_CASE("wbc-sim holds the robot up when the commands stop for good", "[sim][p
   lcm.subscribe("WBC_STATE", &Heights::OnState, &heights);
   answerer.answer_until_us = 500000;
   answerer.hold_first_pose = true;  // a controller keeping the robot standing
-  Child child({WBC_SIM_EXE, "--fast", "--duration", "10.5", "--lcm-url", url, "--model",
+  Child child({WBC_SIM_EXE, "--fast", "--duration", "10.5", "--lcm-url", url, "--mjcf",
                wbc::sim::test::ScenePath()},
               LogBase("commands_stop"));
   REQUIRE(child.started());
@@ -331,7 +354,7 @@ TEST_CASE("wbc-estop stops wbc-sim: damping, latched, commands ignored", "[sim][
     }
   } supervisor;
   lcm.subscribe("WBC_SUPERVISOR", &Supervisor::OnStatus, &supervisor);
-  Child child({WBC_SIM_EXE, "--realtime", "--duration", "1.5", "--lcm-url", url, "--model",
+  Child child({WBC_SIM_EXE, "--realtime", "--duration", "1.5", "--lcm-url", url, "--mjcf",
                wbc::sim::test::ScenePath()},
               LogBase("estop"));
   REQUIRE(child.started());
@@ -364,6 +387,21 @@ TEST_CASE("wbc-estop stops wbc-sim: damping, latched, commands ignored", "[sim][
   CHECK(modes == std::vector<int>{S::MODE_TRACK, S::MODE_ESTOP, S::MODE_FALLEN});
   CHECK(supervisor.last_estops == 1);
   CHECK(supervisor.last_ignored > 0);
+}
+
+TEST_CASE("wbc-estop: --help exits 0, bad usage 2, a sent stop 0", "[sim][process]") {
+  const auto help = wbc::test::RunProgram({WBC_ESTOP_EXE, "--help"}, 20.0);
+  CHECK(help.exit_code == 0);
+  CHECK_THAT(help.out, Catch::Contains("Exit status"));
+  const auto bad = wbc::test::RunProgram({WBC_ESTOP_EXE, "--stop-now"}, 20.0);
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("unknown option '--stop-now'"));
+  CHECK(wbc::test::RunProgram({WBC_ESTOP_EXE, "--reason"}, 20.0).exit_code == 2);
+  CHECK(wbc::test::RunProgram({WBC_ESTOP_EXE, "--reset=1"}, 20.0).exit_code == 2);
+  const auto sent = wbc::test::RunProgram(
+      {WBC_ESTOP_EXE, "--reset", "--reason=test", "--lcm-url=memq://"}, 20.0);
+  CHECK(sent.exit_code == 0);
+  CHECK_THAT(sent.out, Catch::Contains("RESET sent on WBC_ESTOP"));
 }
 
 }  // namespace
