@@ -34,6 +34,7 @@
 #include "bench/tick_replay.h"
 #include "bench/tick_statistics.h"
 #include "controllers/constraints/self_collision_avoidance.h"
+#include "model/command_line.h"
 #include "model/data_path.h"
 #include "model/robot_description.h"
 #include "model/robot_model.h"
@@ -112,14 +113,10 @@ int main(int argc, char** argv) {
   };
   // Options take their value as the next argument or after '=' (--repeat=1).
   for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    std::string inline_value;
-    const auto eq = arg.find('=');
-    const bool has_inline_value = arg.rfind("--", 0) == 0 && eq != std::string::npos;
-    if (has_inline_value) {
-      inline_value = arg.substr(eq + 1);
-      arg.resize(eq);
-    }
+    const wbc::model::CommandLineArgument split = wbc::model::SplitArgument(argv[i]);
+    std::string arg = split.name;
+    const std::string inline_value = split.value;
+    const bool has_inline_value = split.has_value;
     if (arg == "--help" || arg == "-h") {
       if (has_inline_value) bad(arg + " takes no value");
       std::fputs(kUsage, stdout);

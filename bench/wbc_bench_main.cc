@@ -18,6 +18,7 @@
 #include "bench/tick_floor.h"
 #include "bench/tick_replay.h"
 #include "bench/tick_statistics.h"
+#include "model/command_line.h"
 #include "model/data_path.h"
 
 namespace {
@@ -73,14 +74,10 @@ Options ParseOptions(int argc, char** argv) {
   std::string back_end;
   // Options take their value as the next argument or after '=' (--ticks=50).
   for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    std::string inline_value;
-    const auto eq = arg.find('=');
-    const bool has_inline_value = arg.rfind("--", 0) == 0 && eq != std::string::npos;
-    if (has_inline_value) {
-      inline_value = arg.substr(eq + 1);
-      arg.resize(eq);
-    }
+    const wbc::model::CommandLineArgument split = wbc::model::SplitArgument(argv[i]);
+    std::string arg = split.name;
+    const std::string inline_value = split.value;
+    const bool has_inline_value = split.has_value;
     if (has_inline_value && (arg == "--help" || arg == "--json")) {
       BadUsage(arg + " takes no value");
     } else if (arg == "--help" || arg == "-h") {

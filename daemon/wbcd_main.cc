@@ -27,6 +27,7 @@
 #include "daemon/state_period_monitor.h"
 #include "lcmtypes/lcm_codec.h"
 #include "lcmtypes/lcm_url.h"
+#include "model/command_line.h"
 #include "model/data_path.h"
 
 namespace {
@@ -101,14 +102,10 @@ double ParseNumber(const std::string& flag, const std::string& text, double min)
 Options ParseOptions(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    std::string inline_value;
-    const auto eq = arg.find('=');
-    const bool has_inline_value = arg.rfind("--", 0) == 0 && eq != std::string::npos;
-    if (has_inline_value) {
-      inline_value = arg.substr(eq + 1);
-      arg.resize(eq);
-    }
+    const wbc::model::CommandLineArgument split = wbc::model::SplitArgument(argv[i]);
+    std::string arg = split.name;
+    const std::string inline_value = split.value;
+    const bool has_inline_value = split.has_value;
     auto value = [&]() -> std::string {
       if (has_inline_value) return inline_value;
       if (i + 1 >= argc) UsageError(arg + " needs a value");

@@ -13,6 +13,7 @@
 #include <Eigen/Eigenvalues>
 #include <mujoco/mujoco.h>
 
+#include "model/command_line.h"
 #include "model/data_path.h"
 #include "model/robot_model.h"
 #include "model/servo_model.h"
@@ -57,14 +58,10 @@ int main(int argc, char** argv) {
   double stand_s = 3.0;
   // Options take their value as the next argument or after '=' (--duration=1).
   for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    std::string value;
-    const auto eq = arg.find('=');
-    const bool has_inline_value = arg.rfind("--", 0) == 0 && eq != std::string::npos;
-    if (has_inline_value) {
-      value = arg.substr(eq + 1);
-      arg.resize(eq);
-    }
+    const wbc::model::CommandLineArgument split = wbc::model::SplitArgument(argv[i]);
+    std::string arg = split.name;
+    std::string value = split.value;
+    const bool has_inline_value = split.has_value;
     if (arg == "--help" || arg == "-h") {
       if (has_inline_value) {
         std::cerr << "wbc-model-info: " << arg << " takes no value\n" << Usage();

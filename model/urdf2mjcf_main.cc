@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/command_line.h"
 #include "model/mjcf_writer.h"
 #include "model/robot_description.h"
 
@@ -58,14 +59,10 @@ int main(int argc, char** argv) {
   try {
     // Options take their value as the next argument or after '=' (--out=X.xml).
     for (int i = 1; i < argc; ++i) {
-      std::string a = argv[i];
-      std::string inline_value;
-      const auto eq = a.find('=');
-      const bool has_inline_value = a.rfind("--", 0) == 0 && eq != std::string::npos;
-      if (has_inline_value) {
-        inline_value = a.substr(eq + 1);
-        a.resize(eq);
-      }
+      const wbc::model::CommandLineArgument split = wbc::model::SplitArgument(argv[i]);
+      std::string a = split.name;
+      const std::string inline_value = split.value;
+      const bool has_inline_value = split.has_value;
       auto value = [&]() -> std::string {
         if (has_inline_value) return inline_value;
         if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");

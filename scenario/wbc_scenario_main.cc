@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "model/command_line.h"
 #include "model/data_path.h"
 #include "model/robot_description.h"
 #include "model/robot_model.h"
@@ -110,14 +111,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> only_runs;
   // Options take their value as the next argument or after '=' (--out=DIR).
   for (; i < args.size(); ++i) {
-    std::string a = args[i];
-    std::string inline_value;
-    const auto eq = a.find('=');
-    const bool has_inline_value = a.rfind("--", 0) == 0 && eq != std::string::npos;
-    if (has_inline_value) {
-      inline_value = a.substr(eq + 1);
-      a.resize(eq);
-    }
+    const wbc::model::CommandLineArgument split = wbc::model::SplitArgument(args[i]);
+    std::string a = split.name;
+    const std::string inline_value = split.value;
+    const bool has_inline_value = split.has_value;
     auto value = [&](std::string* out) {
       if (has_inline_value) {
         *out = inline_value;

@@ -1,5 +1,6 @@
 #include "sim/sim_options.h"
 
+#include "model/command_line.h"
 #include "model/data_path.h"
 
 #include <cmath>
@@ -29,15 +30,10 @@ SimOptions ParseSimOptions(const std::vector<std::string>& args) {
   o.urdf_path = model::DataPath("model/coman/coman.urdf");
   int modes = 0;
   for (std::size_t k = 0; k < args.size(); ++k) {
-    std::string option = args[k];
-    std::string value;
-    bool has_inline_value = false;
-    const auto eq = option.find('=');
-    if (option.rfind("--", 0) == 0 && eq != std::string::npos) {
-      value = option.substr(eq + 1);
-      option = option.substr(0, eq);
-      has_inline_value = true;
-    }
+    const model::CommandLineArgument split = model::SplitArgument(args[k]);
+    std::string option = split.name;
+    const std::string value = split.value;
+    const bool has_inline_value = split.has_value;
     const auto next = [&]() -> std::string {
       if (has_inline_value) return value;
       if (k + 1 >= args.size()) throw UsageError(option + ": expects a value");

@@ -14,6 +14,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "lcmtypes/lcm_codec.h"
+#include "model/command_line.h"
 
 namespace {
 
@@ -43,15 +44,11 @@ int main(int argc, char** argv) {
   std::string url = "udpm://239.255.76.67:7667?ttl=0";
   std::string prefix = "WBC_";
   for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
     // --option=value as well as --option value.
-    std::string inline_value;
-    bool has_inline = false;
-    if (a.rfind("--", 0) == 0 && a.find('=') != std::string::npos) {
-      inline_value = a.substr(a.find('=') + 1);
-      a = a.substr(0, a.find('='));
-      has_inline = true;
-    }
+    const wbc::model::CommandLineArgument split = wbc::model::SplitArgument(argv[i]);
+    std::string a = split.name;
+    const std::string inline_value = split.value;
+    const bool has_inline = split.has_value;
     auto value = [&](std::string* out) {
       if (has_inline) {
         *out = inline_value;
