@@ -648,4 +648,79 @@ TEST_CASE("wbcd reports a malformed or refused WBC_REFERENCE and keeps tracking"
   CHECK(f.Stop() == 0);
 }
 
+// The controller dies mid-squat and is not restarted: the robot side holds
+// the last commanded position, stiff, and the robot still stands 10 s later
+// (wbc-sim used to damp 0.5 s after the commands stopped, and it fell).
+TEST_CASE("the robot stays up for 10 s after wbcd is killed mid-squat", "[daemon][process]") {
+  const std::string url = BusUrl(7756);
+  lcm::LCM lcm(url);
+  REQUIRE(lcm.good());
+  const std::string log = std::string(WBC_BINARY_DIR) + "/wbcd_killed";
+  ChildGuard daemon{Spawn({WBCD_PATH, "--stack", wbc::test::SourcePath("controllers/config/coman_squat.yaml"),
+                           "--lcm-url", url},
+                          log + ".daemon.err")};
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // wbcd loads and listens
+  ChildGuard sim{Spawn({WBC_SIM_PATH, "--realtime", "--duration", "12", "--lcm-url", url},
+                       log + ".sim.err", log + ".sim.out")};
+  auto robot = wbc::test::LoadComan(false);
+  struct Watcher {
+    wbc::model::RobotModel* robot;
+    lcm::LCM* lcm;
+    pid_t daemon;
+    bool moved = false, killed = false;
+    double start_z = -1.0, lowest_after_kill = 1e9, lowest_before_kill = 1e9;
+    int64_t last_utime = 0;
+    void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+      wbc::robot_state_t s{};
+      if (wbc::lcmtypes::DecodeMessage(rbuf->data, rbuf->data_size, &s) != wbc::lcmtypes::DecodeStatus::kOk)
+        return;
+      last_utime = s.utime;
+      if (start_z < 0) start_z = s.base_position[2];
+      (killed ? lowest_after_kill : lowest_before_kill) =
+          std::min(killed ? lowest_after_kill : lowest_before_kill, s.base_position[2]);
+      if (!moved && s.utime >= 1000000) {  // both wrists 0.18 m down over 1 s
+        moved = true;
+        Eigen::VectorXd q(robot->nq());
+        q.head<3>() = Eigen::Map<const Eigen::Vector3d>(s.base_position);
+        q.segment<4>(3) = Eigen::Map<const Eigen::Vector4d>(s.base_orientation);
+        for (int j = 0; j < robot->num_joints(); ++j) q[robot->qpos_address(j)] = s.q[j];
+        robot->Update(q, Eigen::VectorXd::Zero(robot->nv()));
+        for (const char* task : {"left_wrist", "right_wrist"}) {
+          const std::string frame = std::string(task) == "left_wrist" ? "l_wrist" : "r_wrist";
+          const Eigen::Isometry3d X = robot->FramePose(robot->FrameIndex(frame));
+          wbc::task_reference_t r{};
+          r.utime = s.utime;
+          r.task = task;
+          r.kind = wbc::task_reference_t::KIND_TRAJECTORY;
+          r.profile = wbc::task_reference_t::PROFILE_LINEAR;
+          for (int a = 0; a < 3; ++a) r.position[a] = X.translation()[a] - (a == 2 ? 0.18 : 0.0);
+          const Eigen::Quaterniond R(X.linear());
+          r.orientation[0] = R.w();
+          r.orientation[1] = R.x();
+          r.orientation[2] = R.y();
+          r.orientation[3] = R.z();
+          r.duration_s = 1.0;
+          lcm->publish("WBC_REFERENCE", &r);
+        }
+      }
+      if (!killed && s.utime >= 1500000) {  // halfway down
+        kill(daemon, SIGKILL);
+        killed = true;
+      }
+    }
+  } watcher{robot.get(), &lcm, daemon.pid};
+  lcm.subscribe("WBC_STATE", &Watcher::OnState, &watcher);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(40);
+  while (waitpid(sim.pid, nullptr, WNOHANG) == 0 && std::chrono::steady_clock::now() < deadline) {
+    lcm.handleTimeout(20);
+  }
+  const std::string out = ReadFile(log + ".sim.out");
+  INFO("sim: " << out << ReadFile(log + ".sim.err") << "\nwbcd: " << ReadFile(log + ".daemon.err"));
+  REQUIRE(watcher.killed);
+  CHECK(watcher.last_utime >= 11500000);
+  CHECK(watcher.lowest_before_kill < watcher.start_z - 0.01);  // it was squatting
+  CHECK(watcher.lowest_after_kill > 0.8 * watcher.start_z);    // and stayed up
+  CHECK(out.find("fallen=0 ") != std::string::npos);
+}
+
 }  // namespace
