@@ -280,7 +280,8 @@ void Controller::FillStatus(const MeasuredState& state, const controllers::Stack
   if (torque_limits_ != nullptr) FillTorqueStatus(state, status);
   if (status.relaxed && status.fault.empty()) {
     status.fault = kRelaxedFault;
-    for (const auto& name : result.relaxed_constraints) status.fault += " " + name;
+    // Appended in place: the fault's capacity is reserved (no allocation).
+    for (const auto& name : result.relaxed_constraints) status.fault.append(" ").append(name);
   }
   FillConstraintStatus(result, status);
   int i = 0;

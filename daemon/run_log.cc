@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "daemon/controller.h"
+#include "model/join.h"
 #include "wbc/joint_command_t.hpp"
 
 namespace wbc::daemon {
@@ -38,12 +39,6 @@ std::string Seconds(int64_t utime) {
 
 // "1 tick", "2 ticks".
 std::string Ticks(int64_t n) { return std::to_string(n) + (n == 1 ? " tick" : " ticks"); }
-
-std::string Join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& name : names) out += (out.empty() ? "" : " ") + name;
-  return out;
-}
 
 }  // namespace
 
@@ -147,8 +142,8 @@ void RunLog::Tick(const wbc::controller_status_t& status,
   if (status.relaxed != relaxed_.active ||
       (status.relaxed && relaxed_constraints != relaxed_names_)) {
     if (status.relaxed) relaxed_names_ = relaxed_constraints;
-    scratch_.assign("stack relaxed");
-    if (!relaxed_constraints.empty()) scratch_ += " " + Join(relaxed_constraints);
+    scratch_.assign(kRelaxedFault);
+    for (const auto& name : relaxed_constraints) scratch_.append(" ").append(name);
     Changed(relaxed_, status, status.relaxed, scratch_, "relaxation", "stack no longer relaxed");
   } else if (status.relaxed) {
     ++relaxed_.ticks;
@@ -171,7 +166,7 @@ void RunLog::Finish() {
   }
   if (relaxed_.left_out > 0) {
     Line(last_utime_) << relaxed_.left_out << " later relaxation changes not shown; at exit: "
-                      << (relaxed_.active ? "stack relaxed " + Join(relaxed_names_)
+                      << (relaxed_.active ? std::string(kRelaxedFault) + " " + model::Join(relaxed_names_, " ")
                                           : std::string("not relaxed"))
                       << "\n";
     relaxed_.left_out = 0;
