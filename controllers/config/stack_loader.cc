@@ -46,7 +46,6 @@ bool Contains(const std::vector<std::string>& items, const std::string& s) {
   return std::find(items.begin(), items.end(), s) != items.end();
 }
 
-std::string Describe(const YAML::Node& node) { return DescribeNode(node); }
 
 // A numeric range and its wording in messages.
 struct Range {
@@ -71,7 +70,7 @@ class Scope {
  public:
   Scope(const std::string& source, std::string where, YAML::Node node)
       : source_(source), where_(std::move(where)), node_(std::move(node)) {
-    if (!node_.IsMap()) Fail("", "expected a map of settings, got " + Describe(node_), node_);
+    if (!node_.IsMap()) Fail("", "expected a map of settings, got " + DescribeNode(node_), node_);
   }
 
   [[noreturn]] void Fail(const std::string& key, const std::string& what,
@@ -99,7 +98,7 @@ class Scope {
     const YAML::Node n = Get(key);
     const std::optional<double> x = ReadNumber(n);
     if (!x || !range.Contains(*x)) {
-      Fail(key, "expected a number " + range.text + ", got " + (x ? FormatNumber(*x) : Describe(n)), n);
+      Fail(key, "expected a number " + range.text + ", got " + (x ? FormatNumber(*x) : DescribeNode(n)), n);
     }
     return *x;
   }
@@ -109,7 +108,7 @@ class Scope {
     const YAML::Node n = Get(key);
     const std::optional<int> i = ReadInteger(n);
     if (!i || *i < lo) {
-      Fail(key, "expected an integer >= " + std::to_string(lo) + ", got " + Describe(n), n);
+      Fail(key, "expected an integer >= " + std::to_string(lo) + ", got " + DescribeNode(n), n);
     }
     return *i;
   }
@@ -118,14 +117,14 @@ class Scope {
     if (!Has(key)) return fallback;
     const YAML::Node n = Get(key);
     const std::optional<bool> b = ReadBool(n);
-    if (!b) Fail(key, "expected true or false, got " + Describe(n), n);
+    if (!b) Fail(key, "expected true or false, got " + DescribeNode(n), n);
     return *b;
   }
 
   std::string String(const std::string& key) const {
     if (!Has(key)) Fail(key, "missing; it is required here");
     const YAML::Node n = Get(key);
-    if (!n.IsScalar()) Fail(key, "expected a name, got " + Describe(n), n);
+    if (!n.IsScalar()) Fail(key, "expected a name, got " + DescribeNode(n), n);
     return n.Scalar();
   }
   std::string String(const std::string& key, const std::string& fallback) const {
@@ -144,10 +143,10 @@ class Scope {
     std::vector<std::string> out;
     if (!Has(key)) return out;
     const YAML::Node n = Get(key);
-    if (!n.IsSequence()) Fail(key, "expected a list of names, got " + Describe(n), n);
+    if (!n.IsSequence()) Fail(key, "expected a list of names, got " + DescribeNode(n), n);
     for (size_t i = 0; i < n.size(); ++i) {
       if (!n[i].IsScalar()) {
-        Fail(key + "[" + std::to_string(i) + "]", "expected a name, got " + Describe(n[i]), n[i]);
+        Fail(key + "[" + std::to_string(i) + "]", "expected a name, got " + DescribeNode(n[i]), n[i]);
       }
       out.push_back(n[i].Scalar());
     }
@@ -161,11 +160,11 @@ class Scope {
     const YAML::Node n = Get(key);
     const std::string expected = "expected a list of strictly increasing integers in [0, " +
                                  std::to_string(dim) + ")";
-    if (!n.IsSequence() || n.size() == 0) Fail(key, expected + ", got " + Describe(n), n);
+    if (!n.IsSequence() || n.size() == 0) Fail(key, expected + ", got " + DescribeNode(n), n);
     for (size_t i = 0; i < n.size(); ++i) {
       const std::optional<int> v = ReadInteger(n[i]);
       if (!v || *v < 0 || *v >= dim || (!out.empty() && *v <= out.back())) {
-        Fail(key + "[" + std::to_string(i) + "]", expected + ", got " + Describe(n[i]), n[i]);
+        Fail(key + "[" + std::to_string(i) + "]", expected + ", got " + DescribeNode(n[i]), n[i]);
       }
       out.push_back(*v);
     }
@@ -268,7 +267,7 @@ std::unique_ptr<Task> BuildTask(const Scope& s, const std::string& name, const s
           std::vector<std::string> names;
           for (const auto& st : states) names.push_back(st.first);
           s.Fail("target", "expected an SRDF group_state name (" + model::Join(names) + ") or a list of " +
-                               std::to_string(nj) + " joint angles, got " + Describe(n), n);
+                               std::to_string(nj) + " joint angles, got " + DescribeNode(n), n);
         }
         std::vector<std::string> missing;
         for (int j = 0; j < nj; ++j) {
@@ -288,13 +287,13 @@ std::unique_ptr<Task> BuildTask(const Scope& s, const std::string& name, const s
           const std::optional<double> angle = ReadNumber(n[j]);
           if (!angle) {
             s.Fail("target[" + std::to_string(j) + "]", "expected an angle in rad, got " +
-                                                          Describe(n[j]), n[j]);
+                                                          DescribeNode(n[j]), n[j]);
           }
           q[j] = *angle;
         }
       } else {
         s.Fail("target", "expected an SRDF group_state name or a list of " + std::to_string(nj) +
-                             " joint angles (URDF order), got " + Describe(n) +
+                             " joint angles (URDF order), got " + DescribeNode(n) +
                              (n.IsSequence() ? " of " + std::to_string(n.size()) : ""), n);
       }
       postural->SetTarget(q);
@@ -324,7 +323,7 @@ std::vector<std::pair<std::string, std::string>> BodyPairs(
   if (!s.Has(key)) return out;
   const YAML::Node n = s.Get(key);
   const std::string expected = "expected a list of body pairs [body, body]";
-  if (!n.IsSequence()) s.Fail(key, expected + ", got " + Describe(n), n);
+  if (!n.IsSequence()) s.Fail(key, expected + ", got " + DescribeNode(n), n);
   std::set<std::string> body_set;
   for (const auto& g : all.geoms()) body_set.insert(g.body_name);
   const std::vector<std::string> bodies(body_set.begin(), body_set.end());
@@ -332,7 +331,7 @@ std::vector<std::pair<std::string, std::string>> BodyPairs(
     const std::string path = key + "[" + std::to_string(i) + "]";
     const YAML::Node p = n[i];
     if (!p.IsSequence() || p.size() != 2 || !p[0].IsScalar() || !p[1].IsScalar()) {
-      s.Fail(path, expected + ", got " + Describe(p) +
+      s.Fail(path, expected + ", got " + DescribeNode(p) +
                        (p.IsSequence() ? " of " + std::to_string(p.size()) : ""), p);
     }
     for (size_t j = 0; j < 2; ++j) {
@@ -425,7 +424,7 @@ std::unique_ptr<Constraint> BuildConstraint(const Scope& s, const std::string& n
     if (s.Has("limits")) {
       const YAML::Node n = s.Get("limits");
       if (!n.IsMap()) {
-        s.Fail("limits", "expected a map {joint or SRDF group: N m}, got " + Describe(n), n);
+        s.Fail("limits", "expected a map {joint or SRDF group: N m}, got " + DescribeNode(n), n);
       }
       for (const auto& kv : n) {
         const std::string key = kv.first.Scalar();
@@ -434,7 +433,7 @@ std::unique_ptr<Constraint> BuildConstraint(const Scope& s, const std::string& n
         const std::optional<double> tau = ReadNumber(kv.second);
         if (!tau || !kPositive.Contains(*tau)) {
           s.Fail(path, "expected a torque limit in N m > 0, got " +
-                           (tau ? FormatNumber(*tau) : Describe(kv.second)), kv.second);
+                           (tau ? FormatNumber(*tau) : DescribeNode(kv.second)), kv.second);
         }
         c.limits.emplace_back(key, *tau);
       }
@@ -450,7 +449,7 @@ std::vector<CommandGain> ReadCommandGains(const Scope& top, const model::RobotMo
   const YAML::Node n = top.Get("command_gains");
   if (!n.IsMap()) {
     top.Fail("command_gains", "expected a map {joint or SRDF group: {kp: .., kd: ..}}, got " +
-                                  Describe(n), n);
+                                  DescribeNode(n), n);
   }
   std::vector<CommandGain> out;
   for (const auto& kv : n) {
@@ -498,12 +497,12 @@ model::ServoModel ServoFor(const Scope& top, const model::RobotModel& robot,
 // The list `key` of the top-level map as names, with its element paths.
 std::vector<std::string> NameList(const Scope& top, const YAML::Node& n, const std::string& path) {
   if (!n.IsSequence() || n.size() == 0) {
-    top.Fail(path, "expected a non-empty list of names, got " + Describe(n), n);
+    top.Fail(path, "expected a non-empty list of names, got " + DescribeNode(n), n);
   }
   std::vector<std::string> out;
   for (size_t i = 0; i < n.size(); ++i) {
     if (!n[i].IsScalar()) {
-      top.Fail(path + "[" + std::to_string(i) + "]", "expected a name, got " + Describe(n[i]), n[i]);
+      top.Fail(path + "[" + std::to_string(i) + "]", "expected a name, got " + DescribeNode(n[i]), n[i]);
     }
     out.push_back(n[i].Scalar());
   }
@@ -515,7 +514,7 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
   if (!root.IsMap()) {
     throw StackConfigError(source + ": expected a stack description (a YAML map with `stack`, "
                            "`constraints`, `solver_options` and the task definitions), got " +
-                           Describe(root));
+                           DescribeNode(root));
   }
   const Scope top(source, "", root);
   LoadedStack out;
@@ -552,7 +551,7 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
   const YAML::Node stack_node = top.Get("stack");
   if (!stack_node.IsSequence() || stack_node.size() == 0) {
     top.Fail("stack", "expected a non-empty list of levels (lists of task names), got " +
-                          Describe(stack_node), stack_node);
+                          DescribeNode(stack_node), stack_node);
   }
   std::map<std::string, std::string> used_at;  // name -> "stack[i][j]" / "constraints[k]"
   for (size_t i = 0; i < stack_node.size(); ++i) {
