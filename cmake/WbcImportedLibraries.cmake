@@ -6,44 +6,36 @@
 
 set(WBC_MISSING_LIBRARIES "")
 
-# MuJoCo 2.2 (libmujoco-dev) ships neither a CMake config nor a .pc file.
-if(NOT TARGET wbc::mujoco)
-  find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
-  find_library(MUJOCO_LIBRARY mujoco)
-  if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
-    add_library(wbc::mujoco INTERFACE IMPORTED)
-    target_include_directories(wbc::mujoco INTERFACE ${MUJOCO_INCLUDE_DIR})
-    target_link_libraries(wbc::mujoco INTERFACE ${MUJOCO_LIBRARY})
-  else()
-    list(APPEND WBC_MISSING_LIBRARIES "MuJoCo 2.2 (mujoco/mujoco.h, libmujoco; Debian: libmujoco-dev)")
+# Imports `target` (unless it exists) from the include directory holding
+# `header` (plus `subdir`, may be empty) and `library`; else appends
+# `missing`, a line saying what to install, to WBC_MISSING_LIBRARIES.
+# Sets the cache variables <PREFIX>_INCLUDE_DIR and <PREFIX>_LIBRARY.
+function(wbc_import_library target prefix header subdir library missing)
+  if(TARGET ${target})
+    return()
   endif()
-endif()
+  find_path(${prefix}_INCLUDE_DIR ${header})
+  find_library(${prefix}_LIBRARY ${library})
+  if(${prefix}_INCLUDE_DIR AND ${prefix}_LIBRARY)
+    add_library(${target} INTERFACE IMPORTED)
+    target_include_directories(${target} INTERFACE ${${prefix}_INCLUDE_DIR}${subdir})
+    target_link_libraries(${target} INTERFACE ${${prefix}_LIBRARY})
+  else()
+    set(WBC_MISSING_LIBRARIES ${WBC_MISSING_LIBRARIES} "${missing}" PARENT_SCOPE)
+  endif()
+endfunction()
 
+# MuJoCo 2.2 (libmujoco-dev) ships neither a CMake config nor a .pc file.
+wbc_import_library(wbc::mujoco MUJOCO mujoco/mujoco.h "" mujoco
+                   "MuJoCo 2.2 (mujoco/mujoco.h, libmujoco; Debian: libmujoco-dev)")
 # LCM 1.3.1 ships no CMake config, and `pkg-config lcm` fails without glib's
 # dev package; the library is all the code needs.
-if(NOT TARGET wbc::lcm)
-  find_path(LCM_INCLUDE_DIR lcm/lcm-cpp.hpp)
-  find_library(LCM_LIBRARY lcm)
-  if(LCM_INCLUDE_DIR AND LCM_LIBRARY)
-    add_library(wbc::lcm INTERFACE IMPORTED)
-    target_include_directories(wbc::lcm INTERFACE ${LCM_INCLUDE_DIR})
-    target_link_libraries(wbc::lcm INTERFACE ${LCM_LIBRARY})
-  else()
-    list(APPEND WBC_MISSING_LIBRARIES "LCM (lcm/lcm-cpp.hpp, liblcm; Debian: liblcm-dev)")
-  endif()
-endif()
-
-# Ipopt 3.11 (coinor-libipopt-dev): headers in /usr/include/coin.
-if(NOT TARGET wbc::ipopt)
-  find_path(IPOPT_INCLUDE_DIR coin/IpIpoptApplication.hpp)
-  find_library(IPOPT_LIBRARY ipopt)
-  if(IPOPT_INCLUDE_DIR AND IPOPT_LIBRARY)
-    add_library(wbc::ipopt INTERFACE IMPORTED)
-    target_include_directories(wbc::ipopt INTERFACE ${IPOPT_INCLUDE_DIR}/coin)
-    target_link_libraries(wbc::ipopt INTERFACE ${IPOPT_LIBRARY})
-    # Ipopt's headers test HAVE_CSTDDEF and friends from its own config.
-    target_compile_definitions(wbc::ipopt INTERFACE HAVE_CSTDDEF HAVE_CMATH HAVE_CSTDIO)
-  else()
-    list(APPEND WBC_MISSING_LIBRARIES "Ipopt (coin/IpIpoptApplication.hpp, libipopt; Debian: coinor-libipopt-dev)")
-  endif()
+wbc_import_library(wbc::lcm LCM lcm/lcm-cpp.hpp "" lcm
+                   "LCM (lcm/lcm-cpp.hpp, liblcm; Debian: liblcm-dev)")
+# Ipopt 3.11 (coinor-libipopt-dev): headers in /usr/include/coin; they test
+# HAVE_CSTDDEF and friends from Ipopt's own config.
+wbc_import_library(wbc::ipopt IPOPT coin/IpIpoptApplication.hpp /coin ipopt
+                   "Ipopt (coin/IpIpoptApplication.hpp, libipopt; Debian: coinor-libipopt-dev)")
+if(TARGET wbc::ipopt)
+  target_compile_definitions(wbc::ipopt INTERFACE HAVE_CSTDDEF HAVE_CMATH HAVE_CSTDIO)
 endif()
