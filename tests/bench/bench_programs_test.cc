@@ -18,34 +18,17 @@
 
 namespace {
 
-struct Case {
-  std::vector<std::string> args;
-  const char* message;  // in stderr
-};
-
-void CheckUsageErrors(const std::string& exe, const std::vector<Case>& cases) {
-  for (const Case& c : cases) {
-    std::vector<std::string> args{exe};
-    args.insert(args.end(), c.args.begin(), c.args.end());
-    const auto run = wbc::test::RunProgram(args, 30.0);
-    INFO(c.message << "\nstderr: " << run.err);
-    CHECK(run.exit_code == 2);
-    CHECK_THAT(run.err, Catch::Contains(c.message) && Catch::Contains("usage:"));
-    CHECK(run.out.empty());
-  }
-}
-
 TEST_CASE("wbc-bench --help exits 0, bad options and values exit 2", "[bench][process]") {
   const auto help = wbc::test::RunProgram({WBC_BENCH_EXE, "--help"}, 30.0);
   CHECK(help.exit_code == 0);
   CHECK_THAT(help.out, Catch::Contains("--back-end NAME") && Catch::Contains("Exit status:"));
-  CheckUsageErrors(WBC_BENCH_EXE,
+  wbc::test::CheckUsageErrors(WBC_BENCH_EXE,
                    {{{"--no-such-option"}, "unknown argument '--no-such-option'"},
                     {{"--ticks", "0"}, "--ticks: expected an integer > 0, got '0'"},
                     {{"--ticks"}, "--ticks needs a value"},
                     {{"--back-end", "simplex"}, "--back-end: expected active-set or ipopt"},
                     {{"--ticks=0"}, "--ticks: expected an integer > 0, got '0'"},
-                    {{"--json=yes"}, "--json takes no value"}});
+                    {{"--json=yes"}, "--json takes no value"}}, true);
 }
 
 TEST_CASE("wbc-self-collision-bench --help exits 0, bad options and values exit 2",
@@ -53,12 +36,12 @@ TEST_CASE("wbc-self-collision-bench --help exits 0, bad options and values exit 
   const auto help = wbc::test::RunProgram({WBC_SELF_COLLISION_BENCH_EXE, "--help"}, 30.0);
   CHECK(help.exit_code == 0);
   CHECK_THAT(help.out, Catch::Contains("--repeat N") && Catch::Contains("Exit status:"));
-  CheckUsageErrors(WBC_SELF_COLLISION_BENCH_EXE,
+  wbc::test::CheckUsageErrors(WBC_SELF_COLLISION_BENCH_EXE,
                    {{{"--no-such-option"}, "unknown argument '--no-such-option'"},
                     {{"--repeat", "0"}, "--repeat: expected an integer > 0, got '0'"},
                     {{"--d-detect", "0"}, "--d-detect: expected a distance > d_safe"},
                     {{"--repeat=-1"}, "--repeat: expected an integer > 0, got '-1'"},
-                    {{"--max-pairs"}, "--max-pairs needs a value"}});
+                    {{"--max-pairs"}, "--max-pairs needs a value"}}, true);
 }
 
 }  // namespace

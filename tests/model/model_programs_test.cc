@@ -25,22 +25,6 @@ using wbc::test::RunProgram;
 using wbc::test::SourcePath;
 using wbc::test::TemporaryFile;
 
-struct Case {
-  std::vector<std::string> args;
-  const char* message;  // in stderr
-};
-
-void CheckUsageErrors(const std::string& exe, const std::vector<Case>& cases) {
-  for (const Case& c : cases) {
-    std::vector<std::string> args{exe};
-    args.insert(args.end(), c.args.begin(), c.args.end());
-    const auto run = RunProgram(args, 30.0);
-    INFO(c.message << "\nstderr: " << run.err);
-    CHECK(run.exit_code == 2);
-    CHECK_THAT(run.err, Catch::Contains(c.message));
-  }
-}
-
 constexpr const char* kNotXml = "<robot name='x'><link name=\n";
 
 TEST_CASE("wbc-model-info --help exits 0 with the options and the exit status", "[model][process]") {
@@ -52,7 +36,7 @@ TEST_CASE("wbc-model-info --help exits 0 with the options and the exit status", 
 
 TEST_CASE("wbc-model-info refuses bad options, old spellings and bad values with status 2",
           "[model][process]") {
-  CheckUsageErrors(WBC_MODEL_INFO_EXE,
+  wbc::test::CheckUsageErrors(WBC_MODEL_INFO_EXE,
                    {{{"--no-such-option", "x"}, "unknown option --no-such-option"},
                     {{"--no-such-option"}, "unknown option --no-such-option"},
                     {{"--scene", SourcePath("mjcf/coman_scene.xml")}, "--scene is now --mjcf"},
@@ -61,7 +45,7 @@ TEST_CASE("wbc-model-info refuses bad options, old spellings and bad values with
                     {{"--duration", "-1"}, "--duration: expected seconds >= 0"},
                     {{"--urdf"}, "--urdf needs a value"},
                     {{"--duration=soon"}, "--duration: expected seconds >= 0, got 'soon'"},
-                    {{"--help=1"}, "--help takes no value"}});
+                    {{"--help=1"}, "--help takes no value"}}, false);
 }
 
 TEST_CASE("wbc-model-info with an unreadable or invalid URDF or MJCF exits 2 naming the file",
@@ -96,7 +80,7 @@ TEST_CASE("wbc-urdf2mjcf --help exits 0 with the options and the exit status", "
 TEST_CASE("wbc-urdf2mjcf refuses bad options, old spellings and bad values with status 2",
           "[model][process]") {
   const std::string urdf = SourcePath("model/coman/coman.urdf");
-  CheckUsageErrors(WBC_URDF2MJCF_EXE,
+  wbc::test::CheckUsageErrors(WBC_URDF2MJCF_EXE,
                    {{{urdf, "--no-such-option", "-o", "/tmp/x.xml"}, "unknown option '--no-such-option'"},
                     {{urdf, "--output", "/tmp/x.xml"}, "--output is now --out"},
                     {{urdf}, "no output file given"},
@@ -104,7 +88,7 @@ TEST_CASE("wbc-urdf2mjcf refuses bad options, old spellings and bad values with 
                     {{urdf, "--timestep", "fast", "-o", "/tmp/x.xml"}, "--timestep: expected a number"},
                     {{urdf, "--timestep", "0", "-o", "/tmp/x.xml"}, "timestep must be > 0"},
                     {{urdf, "--timestep=0", "-o", "/tmp/x.xml"}, "timestep must be > 0"},
-                    {{urdf, "--scene=yes", "-o", "/tmp/x.xml"}, "--scene takes no value"}});
+                    {{urdf, "--scene=yes", "-o", "/tmp/x.xml"}, "--scene takes no value"}}, false);
 }
 
 TEST_CASE("wbc-urdf2mjcf: a bad URDF or SRDF exits 2, an unwritable output 1, a good run 0",

@@ -18,6 +18,8 @@
 #include <thread>
 #include <vector>
 
+#include <catch2/catch.hpp>
+
 extern char** environ;
 
 namespace wbc::test {
@@ -101,5 +103,29 @@ class TemporaryFile {
  private:
   std::string path_;
 };
+
+// One bad command line and a text its stderr must contain.
+struct UsageErrorCase {
+  std::vector<std::string> args;
+  const char* message;
+};
+
+// Each case exits 2 with its message on stderr; with_usage: the usage text
+// follows ("usage:") and nothing goes to stdout.
+inline void CheckUsageErrors(const std::string& exe, const std::vector<UsageErrorCase>& cases,
+                             bool with_usage) {
+  for (const UsageErrorCase& c : cases) {
+    std::vector<std::string> args{exe};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const auto run = RunProgram(args, 30.0);
+    INFO(c.message << "\nstderr: " << run.err);
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.err, Catch::Contains(c.message));
+    if (with_usage) {
+      CHECK_THAT(run.err, Catch::Contains("usage:"));
+      CHECK(run.out.empty());
+    }
+  }
+}
 
 }  // namespace wbc::test
