@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "model/join.h"
+
 namespace wbc::scenario {
 
 const char* MetricUnit(const MetricSpec& spec) {
@@ -312,15 +314,15 @@ void RowsBindAtPeak(const RunRecord& r, const MetricSpec& spec, const std::vecto
   std::vector<int> binding;
   for (const auto& b : spec.binding) binding.push_back(IndexOf(r.joint_names, b));
   if (binding.empty()) binding.push_back(joint);
-  std::string bound, rows;
+  std::vector<std::string> all_rows, bound_rows;
   for (int b : binding) {
     if (b < 0) continue;
-    const std::string jr = JointRow(r, before, b);
-    rows += (rows.empty() ? "" : ", ") + jr;
+    all_rows.push_back(JointRow(r, before, b));
     if (RowIn(before.torque_row.size() > static_cast<std::size_t>(b) ? before.torque_row[b] : kRowOff,
               RowSet::kTorque))
-      bound += (bound.empty() ? "" : ", ") + jr;
+      bound_rows.push_back(all_rows.back());
   }
+  const std::string bound = model::Join(bound_rows), rows = model::Join(all_rows);
   m->valid = true;
   m->value = bound.empty() ? 0.0 : 1.0;
   m->where = bound.empty() ? "none (" + rows + " at " + Format("%.3f", before.t_s) + " s)" : bound;

@@ -62,9 +62,8 @@ class Node {
       bool ok = false;
       for (const char* a : allowed) ok = ok || k == a;
       if (!ok) {
-        std::string list;
-        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-        Node(kv.first, file_, Child(k), nullptr).Fail("unknown key; known keys here: " + list);
+        const std::vector<std::string> list(allowed.begin(), allowed.end());
+        Node(kv.first, file_, Child(k), nullptr).Fail("unknown key; known keys here: " + model::Join(list));
       }
     }
   }
@@ -318,12 +317,12 @@ MetricKeys KeysOf(Metric m, bool z_alias) {
 template <class E, std::size_t N>
 E Choose(const Node& n, const char* what, const std::pair<const char*, E> (&names)[N]) {
   const std::string v = n.String();
-  std::string list;
+  std::vector<std::string> list;
   for (const auto& [name, value] : names) {
     if (v == name) return value;
-    list += std::string(list.empty() ? "" : ", ") + name;
+    list.push_back(name);
   }
-  n.Fail("unknown " + std::string(what) + " '" + v + "'; expected one of: " + list);
+  n.Fail("unknown " + std::string(what) + " '" + v + "'; expected one of: " + model::Join(list));
 }
 
 // Joint and group names, or the word `limited` alone.
@@ -353,16 +352,16 @@ MetricSpec ParseMetricSpec(const Node& n) {
   const bool z_alias = name == "peak_abs_task_z_error";
   bool known = z_alias;
   if (z_alias) spec.metric = Metric::kPeakAbsTaskError;
-  std::string list;
+  std::vector<std::string> list;
   for (Metric k : kMetrics) {
-    list += std::string(list.empty() ? "" : ", ") + MetricName(k);
+    list.push_back(MetricName(k));
     if (name == MetricName(k)) {
       spec.metric = k;
       known = true;
     }
   }
   if (!known)
-    metric.Fail("unknown metric '" + name + "'; metrics are: " + list +
+    metric.Fail("unknown metric '" + name + "'; metrics are: " + model::Join(list) +
                 " (and peak_abs_task_z_error = peak_abs_task_error with axis: z)");
   const MetricKeys keys = KeysOf(spec.metric, z_alias);
   for (const char* k : kSpecKeys) {
