@@ -51,11 +51,11 @@ void StackTaskRows(const std::vector<TaskRows>& tasks, LevelProblem& lp) {
 }
 
 // Level 0: y = x, the constraints as they are.
-void BuildTopLevel(const StackedConstraints& cons, LevelProblem& lp) {
+void BuildTopLevel(const StackedConstraints& cons, int n, LevelProblem& lp) {
   QpProblem& p = lp.qp;
-  lp.GZ.resize(lp.m, lp.n);
+  lp.GZ.resize(lp.m, n);
   lp.GZ = lp.G;
-  p.ResizeForOverwrite(lp.n, 0, cons.rows());
+  p.ResizeForOverwrite(n, 0, cons.rows());
   if (lp.m > 0) {
     p.g.noalias() = -lp.G.transpose() * lp.b;
   } else {
@@ -74,8 +74,7 @@ void BuildLevelProblem(const std::vector<TaskRows>& tasks, const StackedConstrai
                        const NullSpaceChain& chain, int k, const Eigen::VectorXd& x_above,
                        double eps, LevelProblem& lp) {
   lp.hessian_built = false;
-  lp.n = chain.free_directions(k);
-  const int n = lp.n;
+  const int n = chain.free_directions(k);
   const int nv = static_cast<int>(x_above.size());
   const int m_in = cons.rows();
   int m = 0;
@@ -86,7 +85,7 @@ void BuildLevelProblem(const std::vector<TaskRows>& tasks, const StackedConstrai
   lp.b.resize(m);
   StackTaskRows(tasks, lp);
   if (k == 0) {
-    BuildTopLevel(cons, lp);
+    BuildTopLevel(cons, n, lp);
     return;
   }
   if (m_in > 0) lp.G.bottomRows(m_in) = cons.C;
@@ -141,7 +140,7 @@ void BuildHessian(double eps, LevelProblem& lp) {
   if (lp.m > 0) {
     // One triangle (half the products), then mirrored.
     p.H.selfadjointView<Eigen::Lower>().rankUpdate(lp.GZ.topRows(lp.m).transpose());
-    for (int c = 1; c < lp.n; ++c) p.H.col(c).head(c) = p.H.row(c).head(c).transpose();
+    for (int c = 1; c < lp.n(); ++c) p.H.col(c).head(c) = p.H.row(c).head(c).transpose();
   }
   p.H.diagonal().array() += eps;
   lp.hessian_built = true;
@@ -149,7 +148,7 @@ void BuildHessian(double eps, LevelProblem& lp) {
 
 bool UnconstrainedMinimum::Solve(int k, double eps, double tol, LevelProblem& lp) {
   const QpProblem& p = lp.qp;
-  const int n = lp.n;
+  const int n = lp.n();
   const int m = lp.m;
   y_.resize(n);
   if (m < n && eps > 0.0) {

@@ -47,7 +47,6 @@ struct StackedConstraints {
 // A level's QP in y and the arrays that build it, kept from tick to tick.
 struct LevelProblem {
   QpProblem qp;               // in y (n_k variables)
-  int n = 0;                  // n_k
   int m = 0;                  // the level's task rows
   Eigen::MatrixXd G;          // [A; C] (k = 0: A), A's rows in the order below
   Eigen::MatrixXd GZ;         // G Z_k (k = 0: G); the top m rows are A Z
@@ -58,6 +57,7 @@ struct LevelProblem {
   std::vector<char> selection;         // per task: its rows are a selection (first in G)
   bool hessian_built = false;          // qp.H filled for these rows
 
+  int n() const { return qp.num_variables(); }  // n_k
   Eigen::Block<const Eigen::MatrixXd> AZ() const { return GZ.topRows(m); }
 };
 

@@ -286,7 +286,7 @@ RunEnd Stack::Impl::SolveLevel(int k, LevelResult& lr) {
   lr.status = unconstrained ? SolverStatus::kSolved : sol->status;
   lr.iterations = unconstrained ? 0 : sol->iterations;
   const Eigen::VectorXd& y = unconstrained ? lv.unconstrained.y() : sol->x;
-  const bool finite = y.size() == lp.n && y.allFinite();
+  const bool finite = y.size() == lp.n() && y.allFinite();
   const bool usable = finite && (lr.status == SolverStatus::kSolved ||
                                  lr.status == SolverStatus::kMaxIterations);
   if (usable) {
