@@ -202,7 +202,6 @@ void TorqueLimits::ReadMeasurements(const Measurements& m) {
     if (!m.wrench_measured[slot]) continue;
     wrenches_.SetMeasured(c, m.wrenches[slot].head<3>(), m.wrenches[slot].tail<3>());
   }
-  if (m.has_joint_state) SetMeasuredJointState(m.q, m.v, m.tau, m.t_s);
   if (m.has_sent_reference) servo_.SetSentReference(m.q_ref, m.qd_ref);
 }
 
@@ -222,7 +221,10 @@ void TorqueLimits::Update(const model::RobotModel& robot, const ControlContext& 
   statics_.Compute(robot, w_static_, static_rows_, tau_s_, G_);
   UpdateRelaxation();
   if (cfg_.prediction == TorquePrediction::kServo) {
-    if (has_measured_state_) {
+    const Measurements* m = context.measured;
+    if (m != nullptr && m->has_joint_state) {
+      servo_.Update(robot, context, {m->q, m->v, m->tau, m->t_s});
+    } else if (has_measured_state_) {
       servo_.Update(robot, context, {q_meas_, v_meas_, tau_meas_, t_meas_s_});
     } else {
       // No measurement: each Update stands alone (no history, no torque).

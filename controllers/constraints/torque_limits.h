@@ -138,7 +138,8 @@ class TorqueLimits : public Constraint {
   void SetMeasuredWrench(const std::string& frame, const Eigen::Vector3d& force_S,
                          const Eigen::Vector3d& torque_S);
   // The measured configuration (nq), velocity (nv) and joint torques
-  // (num_joints) the servos act from, and when they were measured (s). No
+  // (num_joints) the servos act from, and when they were measured (s), for
+  // use without Measurements in the context (which take precedence). No
   // allocation. Until it is first called the model's state is used.
   void SetMeasuredJointState(const Eigen::Ref<const Eigen::VectorXd>& q,
                              const Eigen::Ref<const Eigen::VectorXd>& v,
