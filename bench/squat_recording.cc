@@ -9,7 +9,7 @@
 #include "daemon/controller.h"
 #include "model/robot_description.h"
 #include "model/robot_model.h"
-#include "sim/command_supervisor.h"
+#include "supervisor/command_supervisor.h"
 #include "sim/joint_servo.h"
 #include "sim/sim_scene.h"
 #include "sim/state_builder.h"
@@ -76,7 +76,7 @@ SquatRecording RecordSquat(const ComanFiles& files, const std::string& stack_pat
   wbc::joint_command_t command{};
   wbc::controller_status_t status{};
   const int n = scene.num_joints();
-  sim::JointReference joint_ref;
+  supervisor::JointReference joint_ref;
   joint_ref.Resize(n);
 
   SquatRecording rec;
@@ -107,7 +107,7 @@ SquatRecording RecordSquat(const ComanFiles& files, const std::string& stack_pat
     rec.states.push_back(state);
     controller.Tick(state, command, status);
     if (command.mode != wbc::joint_command_t::MODE_TRACK) rec.hold_ticks.push_back(k);
-    sim::CopyCommandToReference(command, &joint_ref);
+    supervisor::CopyCommandToReference(command, &joint_ref);
     servo.Advance(joint_ref);
     rec.min_base_z_m = std::min(rec.min_base_z_m, msg.base_position[2]);
   }

@@ -1,11 +1,7 @@
 # sim/: wbc-sim, the MuJoCo process speaking the wbc LCM protocol.
-# wbc_sim holds the network-free parts (scene, PD law, state building,
-# command checking, watchdog); wbc-sim adds the LCM loop.
+# wbc_sim holds the network-free parts (scene, PD law, servo, state
+# building); the safety supervisor is supervisor/'s; wbc-sim adds the LCM loop.
 add_library(wbc_sim
-  command_check.cc
-  command_inbox.cc
-  command_supervisor.cc
-  fall_detector.cc
   joint_servo.cc
   pd_law.cc
   sim_options.cc
@@ -14,7 +10,7 @@ add_library(wbc_sim
   state_builder.cc
 )
 # The default --mjcf and --urdf are in the data directory (model/data_path.h).
-target_link_libraries(wbc_sim PUBLIC wbc_model wbc_lcmtypes wbc::lcm wbc::mujoco
+target_link_libraries(wbc_sim PUBLIC wbc_model wbc_supervisor wbc_lcmtypes wbc::lcm wbc::mujoco
   PRIVATE wbc_data_path)
 
 add_executable(wbc-sim wbc_sim_main.cc)

@@ -23,7 +23,7 @@ void JointServo::Prepare() noexcept {
   prepared_ = true;
 }
 
-void JointServo::Advance(const JointReference& ref) noexcept {
+void JointServo::Advance(const supervisor::JointReference& ref) noexcept {
   for (int s = 0; s < substeps_; ++s) {
     scene_->ReadJointState(q_.data(), qd_.data());
     ComputePdTorque(ref, q_.data(), qd_.data(), scene_->tau_min().data(),

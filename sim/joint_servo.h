@@ -33,7 +33,7 @@ class JointServo {
   // Advances the scene by one control period: per substep, reads q and qd,
   // applies ComputePdTorque(ref) and steps the physics. ref.size() must be
   // the scene's num_joints(). No allocation.
-  void Advance(const JointReference& ref) noexcept;
+  void Advance(const supervisor::JointReference& ref) noexcept;
   // Optional, before Advance: the part of the first substep that does not
   // depend on the reference (SimScene::PrepareStep), so that it can run
   // while the command is still being computed (wbc-sim does it while it

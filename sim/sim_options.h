@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/fall_detector.h"
+#include "supervisor/fall_detector.h"
 #include "sim/joint_servo.h"
 
 namespace wbc::sim {
@@ -26,7 +26,7 @@ struct SimOptions {
   // Lockstep only: also wait for <prefix>STATE_ACK naming each state.
   bool lockstep_ack = false;
   double command_expiry_ms = 50.0;     // simulated ms, > 0
-  FallLimits fall;                     // when the robot counts as fallen
+  supervisor::FallLimits fall;                     // when the robot counts as fallen
   int servo_substeps = kDefaultServoSubsteps;  // PD updates per period, >= 1
   // Default (startup / fallback) gains: "large" joints have an effort limit
   // above 10 N m (COMAN's 50 N m joints), "small" ones the rest (5 N m).

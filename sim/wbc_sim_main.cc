@@ -20,9 +20,9 @@
 #include "lcmtypes/lcm_codec.h"
 #include "lcmtypes/lcm_url.h"
 #include "model/robot_description.h"
-#include "sim/command_inbox.h"
-#include "sim/command_supervisor.h"
-#include "sim/fall_detector.h"
+#include "supervisor/command_inbox.h"
+#include "supervisor/command_supervisor.h"
+#include "supervisor/fall_detector.h"
 #include "sim/joint_servo.h"
 #include "sim/pd_law.h"
 #include "sim/sim_options.h"
@@ -40,7 +40,7 @@ void OnSignal(int) { g_stop = 1; }
 // LCM handler of <prefix>COMMAND: the inbox does the work; problems not
 // seen before go to stderr, once each.
 struct CommandHandler {
-  wbc::sim::CommandInbox* inbox;
+  wbc::supervisor::CommandInbox* inbox;
   void OnMessage(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
     const auto result = inbox->HandlePayload(rbuf->data, static_cast<int>(rbuf->data_size));
     if (result.new_problem != nullptr)
@@ -64,7 +64,7 @@ struct AckHandler {
 // LCM handler of <prefix>ESTOP: STOP damps and latches, RESET releases;
 // each one goes to stderr (the reason with it), a malformed payload once.
 struct EstopHandler {
-  wbc::sim::CommandSupervisor* supervisor;
+  wbc::supervisor::CommandSupervisor* supervisor;
   const std::vector<double>* q;  // the measured joint positions of this step
   const int64_t* now_us;
   int64_t malformed = 0;
@@ -77,7 +77,7 @@ struct EstopHandler {
       return;
     }
     const double t = static_cast<double>(*now_us) * 1e-6;
-    const bool latched = supervisor->mode() == wbc::sim::SupervisorMode::kEstopDamp;
+    const bool latched = supervisor->mode() == wbc::supervisor::SupervisorMode::kEstopDamp;
     if (msg.action == wbc::estop_t::ACTION_STOP) {
       supervisor->SetEstop(q->data());
       if (!latched)  // a repeated STOP changes nothing
@@ -140,7 +140,7 @@ int Run(const wbc::sim::SimOptions& options, const wbc::model::RobotDescription&
         wbc::sim::SimScene& scene) {
   const int n = scene.num_joints();
 
-  wbc::sim::SupervisorConfig config;
+  wbc::supervisor::SupervisorConfig config;
   config.expiry_us = std::llround(options.command_expiry_ms * 1000.0);
   config.home_q = scene.home_q();
   config.default_kp = DefaultGains(scene, options.hold_kp_large, options.hold_kp_small);
@@ -151,8 +151,8 @@ int Run(const wbc::sim::SimOptions& options, const wbc::model::RobotDescription&
     config.v_max.push_back(joint.limits.velocity);
   }
   config.dt_s = scene.timestep_s();
-  wbc::sim::CommandSupervisor supervisor(config);
-  wbc::sim::FallDetector fall(options.fall);
+  wbc::supervisor::CommandSupervisor supervisor(config);
+  wbc::supervisor::FallDetector fall(options.fall);
 
   lcm::LCM lcm(wbc::lcmtypes::WithReceiveBuffer(options.lcm_url));
   if (!lcm.good()) {
@@ -166,7 +166,7 @@ int Run(const wbc::sim::SimOptions& options, const wbc::model::RobotDescription&
   // A command answers one of the states of the last command expiry.
   const int64_t max_state_age =
       std::max<int64_t>(0, config.expiry_us / std::max<int64_t>(1, std::llround(scene.timestep_s() * 1e6)));
-  wbc::sim::CommandInbox inbox(scene.joint_names(), &supervisor, max_state_age);
+  wbc::supervisor::CommandInbox inbox(scene.joint_names(), &supervisor, max_state_age);
   CommandHandler handler{&inbox};
   lcm.subscribe(command_channel, &CommandHandler::OnMessage, &handler);
   std::vector<double> q(n), qd(n);
@@ -196,7 +196,7 @@ int Run(const wbc::sim::SimOptions& options, const wbc::model::RobotDescription&
   int64_t last_status_us = -kSupervisorStatusPeriodUs;
   const std::string supervisor_channel = options.channel_prefix + "SUPERVISOR";
   std::vector<uint8_t> status_buffer;
-  wbc::sim::SupervisorMode last_mode = supervisor.mode();
+  wbc::supervisor::SupervisorMode last_mode = supervisor.mode();
   int64_t lockstep_timeouts = 0, ack_timeouts = 0;
   const auto wall_start = Clock::now();
   auto next_tick = wall_start;
@@ -246,14 +246,14 @@ int Run(const wbc::sim::SimOptions& options, const wbc::model::RobotDescription&
       }
     }
 
-    const wbc::sim::JointReference& reference = supervisor.Update(now_us, q.data());
+    const wbc::supervisor::JointReference& reference = supervisor.Update(now_us, q.data());
     // The supervisor's status every 100 ms and at every change of mode.
     if (supervisor.mode() != last_mode || now_us - last_status_us >= kSupervisorStatusPeriodUs) {
       last_mode = supervisor.mode();
       last_status_us = now_us;
       wbc::supervisor_status_t status{};
       status.utime = now_us;
-      status.mode = wbc::sim::SupervisorModeCode(supervisor.mode());
+      status.mode = wbc::supervisor::SupervisorModeCode(supervisor.mode());
       status.commands = inbox.received();
       status.rejected = inbox.rejected();
       status.foreign = inbox.foreign();

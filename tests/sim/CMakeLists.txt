@@ -1,12 +1,9 @@
 # Tests of sim/ (wbc_sim and the wbc-sim executable).
 wbc_add_test(sim_pd_law_test SOURCES pd_law_test.cc LIBS wbc_sim LABELS sim)
-wbc_add_test(sim_command_check_test SOURCES command_check_test.cc LIBS wbc_sim LABELS sim)
-wbc_add_test(sim_command_supervisor_test SOURCES command_supervisor_test.cc LIBS wbc_sim LABELS sim)
 wbc_add_test(sim_options_test SOURCES sim_options_test.cc LIBS wbc_sim LABELS sim)
 wbc_add_test(sim_state_builder_test SOURCES state_builder_test.cc LIBS wbc_sim LABELS sim)
 wbc_add_test(sim_joint_servo_test SOURCES joint_servo_test.cc LIBS wbc_sim LABELS sim)
 wbc_add_test(sim_state_ack_inbox_test SOURCES state_ack_inbox_test.cc LIBS wbc_sim LABELS sim)
-wbc_add_test(sim_fall_detector_test SOURCES fall_detector_test.cc LIBS wbc_sim LABELS sim)
 
 # Starts the real executables as child processes; each test case on an LCM
 # port of its own (7701-7704).

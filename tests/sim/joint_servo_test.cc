@@ -10,7 +10,7 @@
 
 #include "sim/joint_servo.h"
 #include "sim/sim_scene.h"
-#include "tests/sim/sim_test_util.h"
+#include "tests/support/bus_fixtures.h"
 
 namespace wbc::sim {
 namespace {
@@ -23,7 +23,7 @@ double PeakTorqueHoldingHome(int substeps) {
   SimScene scene(test::ScenePath(), names);
   JointServo servo(&scene, substeps);
   const int n = scene.num_joints();
-  JointReference ref;
+  supervisor::JointReference ref;
   ref.Resize(n);
   for (int j = 0; j < n; ++j) {
     ref.q_ref[j] = scene.home_q()[j];
@@ -51,7 +51,7 @@ TEST_CASE("one Advance is one control period of substeps physics steps") {
   JointServo servo(&scene, 4);  // any count > 1
   CHECK(servo.period_s() == Approx(period));
   CHECK(scene.timestep_s() == Approx(period / 4));
-  JointReference ref;
+  supervisor::JointReference ref;
   ref.Resize(scene.num_joints());
   const long long t0 = scene.time_us();
   for (int k = 0; k < 10; ++k) servo.Advance(ref);
@@ -65,7 +65,7 @@ TEST_CASE("Prepare before Advance gives the same motion, bit for bit") {
   JointServo plain_servo(&plain, kDefaultServoSubsteps);
   JointServo prepared_servo(&prepared, kDefaultServoSubsteps);
   const int n = plain.num_joints();
-  JointReference ref;
+  supervisor::JointReference ref;
   ref.Resize(n);
   for (int j = 0; j < n; ++j) {
     ref.q_ref[j] = plain.home_q()[j] + (j % 2 == 0 ? 0.05 : -0.05);  // a motion, not a rest

@@ -12,7 +12,7 @@ TEST_CASE("PD law: unsaturated torque is tau_ff + kp e + kd edot", "[sim][pd]") 
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const int n = 8;
-  JointReference ref;
+  supervisor::JointReference ref;
   ref.Resize(n);
   std::vector<double> q(n), qd(n), lo(n, -1e6), hi(n, 1e6), tau(n);
   for (int trial = 0; trial < 50; ++trial) {
@@ -34,8 +34,23 @@ TEST_CASE("PD law: unsaturated torque is tau_ff + kp e + kd edot", "[sim][pd]") 
   }
 }
 
+TEST_CASE("PD law: a reference's tau_limit bounds the torque inside the actuator's range",
+          "[sim][pd]") {
+  supervisor::JointReference ref;
+  ref.Resize(3);
+  ref.kp = {1000.0, 1000.0, 1000.0};
+  ref.q_ref = {1.0, -1.0, 1.0};
+  ref.tau_limit = {20.0, 20.0, 80.0};  // the third is wider than its actuator
+  const std::vector<double> q(3, 0.0), qd(3, 0.0), lo(3, -50.0), hi(3, 50.0);
+  std::vector<double> tau(3);
+  ComputePdTorque(ref, q.data(), qd.data(), lo.data(), hi.data(), tau.data());
+  CHECK(tau[0] == 20.0);
+  CHECK(tau[1] == -20.0);
+  CHECK(tau[2] == 50.0);
+}
+
 TEST_CASE("PD law: saturates at the actuator limits on both sides", "[sim][pd]") {
-  JointReference ref;
+  supervisor::JointReference ref;
   ref.Resize(3);
   ref.kp = {300.0, 300.0, 20.0};
   ref.kd = {5.0, 5.0, 0.5};
@@ -59,7 +74,7 @@ TEST_CASE("PD law: saturates at the actuator limits on both sides", "[sim][pd]")
 }
 
 TEST_CASE("PD law: damping opposes velocity when kp = 0", "[sim][pd]") {
-  JointReference ref;
+  supervisor::JointReference ref;
   ref.Resize(2);
   ref.kd = {5.0, 0.5};
   const std::vector<double> q = {0.3, -0.2}, qd = {2.0, -4.0};

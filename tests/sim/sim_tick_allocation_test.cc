@@ -8,12 +8,12 @@
 #include <vector>
 
 #include "lcmtypes/lcm_codec.h"
-#include "sim/command_inbox.h"
-#include "sim/command_supervisor.h"
+#include "supervisor/command_inbox.h"
+#include "supervisor/command_supervisor.h"
 #include "sim/pd_law.h"
 #include "sim/sim_scene.h"
 #include "sim/state_builder.h"
-#include "tests/sim/sim_test_util.h"
+#include "tests/support/bus_fixtures.h"
 #include "tests/support/malloc_counter.h"
 
 namespace wbc::sim {
@@ -23,12 +23,12 @@ TEST_CASE("A sim step allocates nothing after set-up", "[sim][allocation]") {
   const auto names = test::UrdfJointNames();
   SimScene scene(test::ScenePath(), names);
   const int n = scene.num_joints();
-  SupervisorConfig config;
+  supervisor::SupervisorConfig config;
   config.home_q = scene.home_q();
   config.default_kp.assign(n, 300.0);
   config.default_kd.assign(n, 5.0);
-  CommandSupervisor supervisor(config);
-  CommandInbox inbox(scene.joint_names(), &supervisor, 50);
+  supervisor::CommandSupervisor supervisor(config);
+  supervisor::CommandInbox inbox(scene.joint_names(), &supervisor, 50);
   wbc::robot_state_t state;
   InitRobotState(scene, &state);
   std::vector<uint8_t> state_bytes, command_bytes;
@@ -57,11 +57,11 @@ TEST_CASE("A sim step allocates nothing after set-up", "[sim][allocation]") {
   // all inside the window.
   const long allocations = wbc::test::CountAllocations([&] {
     for (int64_t k = 5; k < 100; ++k) step(k, k < 20);
-    CHECK(supervisor.mode() == SupervisorMode::kExpiredHold);
+    CHECK(supervisor.mode() == supervisor::SupervisorMode::kExpiredHold);
     supervisor.SetFallen(q.data());
     for (int64_t k = 100; k < 110; ++k) step(k, false);
   });
-  CHECK(supervisor.mode() == SupervisorMode::kFallenDamp);
+  CHECK(supervisor.mode() == supervisor::SupervisorMode::kFallenDamp);
   CHECK(allocations == 0);
 }
 

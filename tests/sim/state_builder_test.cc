@@ -9,10 +9,10 @@
 #include <Eigen/Geometry>
 #include <mujoco/mujoco.h>
 
-#include "sim/command_supervisor.h"
+#include "supervisor/command_supervisor.h"
 #include "sim/pd_law.h"
 #include "sim/sim_scene.h"
-#include "tests/sim/sim_test_util.h"
+#include "tests/support/bus_fixtures.h"
 
 namespace wbc::sim {
 namespace {
@@ -27,11 +27,11 @@ std::vector<double> DefaultGains(const SimScene& scene, double large, double sma
 
 // Runs the sim from home with the startup hold (no command) for `seconds`.
 void StandAtHome(SimScene& scene, double seconds) {
-  SupervisorConfig config;
+  supervisor::SupervisorConfig config;
   config.home_q = scene.home_q();
   config.default_kp = DefaultGains(scene, 300.0, 20.0);
   config.default_kd = DefaultGains(scene, 5.0, 0.5);
-  CommandSupervisor supervisor(config);
+  supervisor::CommandSupervisor supervisor(config);
   const int n = scene.num_joints();
   std::vector<double> q(n), qd(n), tau(n);
   const int steps = static_cast<int>(std::lround(seconds / scene.timestep_s()));

@@ -21,7 +21,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "lcmtypes/lcm_codec.h"
-#include "tests/sim/sim_test_util.h"
+#include "tests/support/bus_fixtures.h"
 #include "tests/support/program_run.h"
 
 extern char** environ;
@@ -114,7 +114,7 @@ TEST_CASE("wbc-sim with a bad option exits 2 with an error and the usage", "[sim
 
 TEST_CASE("wbc-sim refuses --model, naming --mjcf, with exit status 2", "[sim][process]") {
   const auto run = wbc::test::RunProgram(
-      {WBC_SIM_EXE, "--model", wbc::sim::test::ScenePath(), "--lcm-url", "memq://"}, 20.0);
+      {WBC_SIM_EXE, "--model", wbc::test::ScenePath(), "--lcm-url", "memq://"}, 20.0);
   CHECK(run.exit_code == 2);
   CHECK_THAT(run.err, Catch::Contains("--model is now --mjcf"));
 }
@@ -141,7 +141,7 @@ bool Decode(const lcm::ReceiveBuffer* rbuf, wbc::robot_state_t* state) {
 // Answers every state on `lcm` with a MODE_TRACK command holding the
 // measured pose (or the first one, hold_first_pose), up to answer_until_us.
 struct Answerer {
-  explicit Answerer(lcm::LCM* lcm) : lcm(lcm), names(wbc::sim::test::UrdfJointNames()) {
+  explicit Answerer(lcm::LCM* lcm) : lcm(lcm), names(wbc::test::UrdfJointNames()) {
     lcm->subscribe("WBC_STATE", &Answerer::OnState, this);
   }
 
@@ -166,7 +166,7 @@ struct Answerer {
     next_seq = state.seq + 1;
     if (state.joint_name != names) names_ok = false;
     last_utime = state.utime;
-    cmd = wbc::sim::test::MakeCommand(names, 0.0, 300.0, 5.0);
+    cmd = wbc::test::MakeCommand(names, 0.0, 300.0, 5.0);
     if (first_q.empty()) first_q = state.q;
     cmd.q_ref = hold_first_pose ? first_q : state.q;
     cmd.seq = states;
@@ -201,7 +201,7 @@ TEST_CASE("wbc-sim --lockstep runs the right number of steps, answered over LCM"
   // A generous per-state timeout keeps "no lockstep timeout" independent of
   // machine load; a sim that never sees the answers still hits the 20 s bound.
   Child child({WBC_SIM_EXE, "--lockstep", "--duration", "0.2", "--lcm-url", url,
-               "--lockstep-timeout-ms", "1000", "--mjcf", wbc::sim::test::ScenePath()},
+               "--lockstep-timeout-ms", "1000", "--mjcf", wbc::test::ScenePath()},
               LogBase("lockstep"));
   REQUIRE(child.started());
   const bool exited = PumpUntilExit(child, lcm, 10, [] {});
@@ -274,7 +274,7 @@ TEST_CASE("wbc-sim --lockstep --lockstep-ack waits for each state's acknowledgem
   // wait for it, the next state would come before it. State 50 is never
   // acknowledged: one ack timeout of 300 ms, then the sim steps on.
   Child child({WBC_SIM_EXE, "--lockstep", "--lockstep-ack", "--duration", "0.1", "--lcm-url",
-               url, "--lockstep-timeout-ms", "300", "--mjcf", wbc::sim::test::ScenePath()},
+               url, "--lockstep-timeout-ms", "300", "--mjcf", wbc::test::ScenePath()},
               LogBase("lockstep_ack"));
   REQUIRE(child.started());
   const bool exited = PumpUntilExit(child, lcm, 1, [&] { acker.SendDue(); });
@@ -316,7 +316,7 @@ TEST_CASE("wbc-sim holds the robot up when the commands stop for good", "[sim][p
   answerer.answer_until_us = 500000;
   answerer.hold_first_pose = true;  // a controller keeping the robot standing
   Child child({WBC_SIM_EXE, "--fast", "--duration", "10.5", "--lcm-url", url, "--mjcf",
-               wbc::sim::test::ScenePath()},
+               wbc::test::ScenePath()},
               LogBase("commands_stop"));
   REQUIRE(child.started());
   const bool exited = PumpUntilExit(child, lcm, 1, [] {});
@@ -355,7 +355,7 @@ TEST_CASE("wbc-estop stops wbc-sim: damping, latched, commands ignored", "[sim][
   } supervisor;
   lcm.subscribe("WBC_SUPERVISOR", &Supervisor::OnStatus, &supervisor);
   Child child({WBC_SIM_EXE, "--realtime", "--duration", "1.5", "--lcm-url", url, "--mjcf",
-               wbc::sim::test::ScenePath()},
+               wbc::test::ScenePath()},
               LogBase("estop"));
   REQUIRE(child.started());
   bool sent = false;

@@ -9,7 +9,7 @@
 #include "controllers/config/stack_loader.h"
 #include "daemon/controller.h"
 #include "daemon/measured_state.h"
-#include "sim/command_supervisor.h"
+#include "supervisor/command_supervisor.h"
 #include "sim/joint_servo.h"
 #include "sim/sim_scene.h"
 #include "sim/state_builder.h"
@@ -44,7 +44,7 @@ struct SimLoop {
   }
   // The command through the servo for one control period.
   void Actuate() {
-    sim::CopyCommandToReference(command, &reference);
+    supervisor::CopyCommandToReference(command, &reference);
     servo.Advance(reference);
   }
   void Step() {
@@ -65,7 +65,7 @@ struct SimLoop {
   daemon::MeasuredState state;
   wbc::joint_command_t command{};
   wbc::controller_status_t status{};
-  sim::JointReference reference;
+  supervisor::JointReference reference;
 };
 
 }  // namespace wbc::test

@@ -23,7 +23,7 @@
 #include "controllers/stack/stack.h"
 #include "controllers/tasks/postural_task.h"
 #include "daemon/controller.h"
-#include "sim/command_supervisor.h"
+#include "supervisor/command_supervisor.h"
 #include "sim/joint_servo.h"
 #include "sim/sim_scene.h"
 #include "sim/state_builder.h"
@@ -444,7 +444,7 @@ LoopResult RunPostureLoop(bool avoid, int ticks) {
   state.Resize(controller.robot());
   wbc::joint_command_t command{};
   wbc::controller_status_t status{};
-  sim::JointReference reference;
+  supervisor::JointReference reference;
   reference.Resize(scene.num_joints());
   const mjModel* m = scene.model();
   LoopResult r;
@@ -462,7 +462,7 @@ LoopResult RunPostureLoop(bool avoid, int ticks) {
     }
     measured.Update(state.q, state.v);
     r.penetrating_ticks += geometry.CountPenetrating(measured) > 0;
-    sim::CopyCommandToReference(command, &reference);
+    supervisor::CopyCommandToReference(command, &reference);
     servo.Advance(reference);
     const mjData* d = scene.data();
     bool contact = false;

@@ -52,7 +52,7 @@ struct Servoed {
   sim::SimScene scene;
   sim::JointServo servo;
   model::ServoModel gains;
-  sim::JointReference ref;
+  supervisor::JointReference ref;
 };
 
 // The joints' reference velocity at time t for a test motion: joint j's

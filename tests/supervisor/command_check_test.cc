@@ -1,4 +1,4 @@
-#include "sim/command_check.h"
+#include "supervisor/command_check.h"
 
 #include <catch2/catch.hpp>
 
@@ -6,9 +6,9 @@
 #include <limits>
 #include <utility>
 
-#include "tests/sim/sim_test_util.h"
+#include "tests/support/bus_fixtures.h"
 
-namespace wbc::sim {
+namespace wbc::supervisor {
 namespace {
 
 const std::vector<std::string> kNames = {"WaistLat", "WaistSag", "WaistYaw", "RHipSag"};
@@ -87,4 +87,4 @@ TEST_CASE("CheckCommand gives equal messages for equal problems", "[sim][command
 }
 
 }  // namespace
-}  // namespace wbc::sim
+}  // namespace wbc::supervisor

@@ -1,10 +1,10 @@
-#include "sim/fall_detector.h"
+#include "supervisor/fall_detector.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-namespace wbc::sim {
+namespace wbc::supervisor {
 
 FallDetector::FallDetector(FallLimits limits) : limits_(limits) {
   if (!(limits_.max_tilt_rad > 0.0 && limits_.max_tilt_rad <= M_PI)) {
@@ -29,4 +29,4 @@ bool FallDetector::Update(const double* p, const double* q) noexcept {
   return fallen_;
 }
 
-}  // namespace wbc::sim
+}  // namespace wbc::supervisor

@@ -5,7 +5,7 @@
 // min_height_fraction of its height at the first update. Latched: a robot
 // that fell stays fallen until the process restarts.
 
-namespace wbc::sim {
+namespace wbc::supervisor {
 
 struct FallLimits {
   double max_tilt_rad = 0.785398163397448;  // 45 deg: the base's z axis from the world's, (0, pi]
@@ -30,4 +30,4 @@ class FallDetector {
   double start_height_m_ = 0.0;
 };
 
-}  // namespace wbc::sim
+}  // namespace wbc::supervisor

@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/command_supervisor.h"
+#include "supervisor/command_supervisor.h"
 #include "wbc/joint_command_t.hpp"
 
-namespace wbc::sim {
+namespace wbc::supervisor {
 
 class CommandInbox {
  public:
@@ -78,4 +78,4 @@ class CommandInbox {
   int64_t rejected_ = 0;
 };
 
-}  // namespace wbc::sim
+}  // namespace wbc::supervisor

@@ -6,7 +6,7 @@
 
 #include "wbc/joint_command_t.hpp"
 
-namespace wbc::sim {
+namespace wbc::supervisor {
 
 // Returns an empty string when cmd may be applied, otherwise one line saying
 // what is wrong and what the sender must do. A command is rejected when:
@@ -19,4 +19,4 @@ namespace wbc::sim {
 std::string CheckCommand(const wbc::joint_command_t& cmd,
                          const std::vector<std::string>& joint_names);
 
-}  // namespace wbc::sim
+}  // namespace wbc::supervisor

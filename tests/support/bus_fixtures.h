@@ -1,6 +1,6 @@
 #pragma once
-// Shared set-up of the sim tests: the scene, the bus joint order, a valid
-// command.
+// Test support for the robot side (sim, supervisor, bridge): the scene, the
+// bus joint order, a valid command.
 
 #include <cstdlib>
 #include <string>
@@ -9,7 +9,7 @@
 #include "model/robot_description.h"
 #include "wbc/joint_command_t.hpp"
 
-namespace wbc::sim::test {
+namespace wbc::test {
 
 inline std::string ScenePath() {
   // WBC_SIM_TEST_SCENE overrides the scene (to try another MJCF by hand).
@@ -49,4 +49,4 @@ inline wbc::joint_command_t MakeCommand(const std::vector<std::string>& names,
   return cmd;
 }
 
-}  // namespace wbc::sim::test
+}  // namespace wbc::test

@@ -32,11 +32,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/pd_law.h"
+#include "supervisor/joint_reference.h"
 #include "wbc/joint_command_t.hpp"
 #include "wbc/supervisor_status_t.hpp"
 
-namespace wbc::sim {
+namespace wbc::supervisor {
 
 struct SupervisorConfig {
   int64_t expiry_us = 50000;       // command expiry, simulated us, > 0
@@ -126,4 +126,4 @@ class CommandSupervisor {
   int64_t estops_ = 0;
 };
 
-}  // namespace wbc::sim
+}  // namespace wbc::supervisor

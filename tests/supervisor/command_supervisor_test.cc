@@ -1,4 +1,4 @@
-#include "sim/command_supervisor.h"
+#include "supervisor/command_supervisor.h"
 
 #include <catch2/catch.hpp>
 
@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "lcmtypes/lcm_codec.h"
-#include "sim/command_inbox.h"
-#include "tests/sim/sim_test_util.h"
+#include "supervisor/command_inbox.h"
+#include "tests/support/bus_fixtures.h"
 
-namespace wbc::sim {
+namespace wbc::supervisor {
 namespace {
 
 const std::vector<std::string> kNames = {"a", "b", "c"};
@@ -310,4 +310,4 @@ TEST_CASE("Inbox: rejected payloads change nothing that is applied", "[sim][watc
 }
 
 }  // namespace
-}  // namespace wbc::sim
+}  // namespace wbc::supervisor

@@ -1,11 +1,11 @@
-#include "sim/command_inbox.h"
+#include "supervisor/command_inbox.h"
 
 #include "lcmtypes/lcm_codec.h"
-#include "sim/command_check.h"
+#include "supervisor/command_check.h"
 
 #include <stdexcept>
 
-namespace wbc::sim {
+namespace wbc::supervisor {
 
 CommandInbox::CommandInbox(const std::vector<std::string>& joint_names,
                            CommandSupervisor* supervisor, int64_t max_state_age)
@@ -52,4 +52,4 @@ CommandInbox::Result CommandInbox::HandlePayload(const void* data, int size) {
   return result;
 }
 
-}  // namespace wbc::sim
+}  // namespace wbc::supervisor

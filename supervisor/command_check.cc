@@ -1,10 +1,10 @@
-#include "sim/command_check.h"
+#include "supervisor/command_check.h"
 
 #include <cmath>
 
 #include "lcmtypes/lcm_codec.h"
 
-namespace wbc::sim {
+namespace wbc::supervisor {
 namespace {
 
 // Name of the first non-finite array among the command's numeric arrays.
@@ -56,4 +56,4 @@ std::string CheckCommand(const wbc::joint_command_t& cmd,
   return std::string();
 }
 
-}  // namespace wbc::sim
+}  // namespace wbc::supervisor

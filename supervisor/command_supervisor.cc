@@ -1,11 +1,11 @@
-#include "sim/command_supervisor.h"
+#include "supervisor/command_supervisor.h"
 
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
 #include <utility>
 
-namespace wbc::sim {
+namespace wbc::supervisor {
 
 const char* SupervisorModeName(SupervisorMode mode) noexcept {
   switch (mode) {
@@ -203,4 +203,4 @@ void CommandSupervisor::ResetEstop(const double* q_measured) noexcept {
   reference_.kd = config_.default_kd;
 }
 
-}  // namespace wbc::sim
+}  // namespace wbc::supervisor

@@ -1,13 +1,13 @@
 // FallDetector: tilt and height against the starting pose, latched.
 
-#include "sim/fall_detector.h"
+#include "supervisor/fall_detector.h"
 
 #include <cmath>
 #include <stdexcept>
 
 #include <catch2/catch.hpp>
 
-namespace wbc::sim {
+namespace wbc::supervisor {
 namespace {
 
 // The base pitched by `angle` about y (w, x, y, z).
@@ -51,4 +51,4 @@ TEST_CASE("fall limits outside their ranges are refused", "[sim][fall]") {
 }
 
 }  // namespace
-}  // namespace wbc::sim
+}  // namespace wbc::supervisor
