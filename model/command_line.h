@@ -1,10 +1,21 @@
 #pragma once
-// The programs' shared command-line rule: an option's value follows it as
-// the next argument or after '=' (--lcm-url=URL).
+// The programs' shared command-line rules: an option's value follows it as
+// the next argument or after '=' (--lcm-url=URL); a bad command line is a
+// UsageError naming the option and what it expects.
 
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace wbc::model {
+
+// Bad command line: the message says which option and what is expected.
+class UsageError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
 
 struct CommandLineArgument {
   std::string name;   // "--lcm-url" (the whole argument when it has no '=')
@@ -18,5 +29,53 @@ inline CommandLineArgument SplitArgument(const std::string& argument) {
   if (argument.rfind("--", 0) != 0 || eq == std::string::npos) return {argument, "", false};
   return {argument.substr(0, eq), argument.substr(eq + 1), true};
 }
+
+// Walks a program's arguments (argv[1..]) one option at a time:
+//   for (ArgumentCursor a(args); a.Next();)
+//     if (a.name() == "--duration") o.duration_s = a.Number(0.0, true); ...
+class ArgumentCursor {
+ public:
+  explicit ArgumentCursor(const std::vector<std::string>& args) : args_(args) {}
+
+  // Moves to the next argument; false when there is none.
+  bool Next() {
+    if (next_ >= args_.size()) return false;
+    current_ = SplitArgument(args_[next_++]);
+    return true;
+  }
+  const std::string& name() const { return current_.name; }
+
+  // The option's value (after '=' or the next argument).
+  std::string Value() {
+    if (current_.has_value) return current_.value;
+    if (next_ >= args_.size()) throw UsageError(current_.name + ": expects a value");
+    return args_[next_++];
+  }
+  // For a flag: refuses "--flag=value".
+  void NoValue() const {
+    if (current_.has_value) throw UsageError(current_.name + ": takes no value");
+  }
+  // A finite number >= min (or > min when !min_inclusive).
+  double Number(double min, bool min_inclusive) {
+    const std::string text = Value();
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value))
+      throw UsageError(current_.name + ": expected a number, got '" + text + "'");
+    if (min_inclusive ? value < min : value <= min)
+      throw UsageError(current_.name + ": expected a number " + (min_inclusive ? ">= " : "> ") +
+                       std::to_string(min) + ", got " + text);
+    return value;
+  }
+  // Refuses the current argument as unknown.
+  [[noreturn]] void Unknown() const {
+    throw UsageError("unknown option '" + args_[next_ - 1] + "'");
+  }
+
+ private:
+  const std::vector<std::string>& args_;
+  std::size_t next_ = 0;
+  CommandLineArgument current_;
+};
 
 }  // namespace wbc::model

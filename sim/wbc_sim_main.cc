@@ -24,6 +24,7 @@
 #include "sim/state_ack_inbox.h"
 #include "sim/state_builder.h"
 #include "supervisor/robot_bus.h"
+#include "supervisor/supervisor_options.h"
 
 namespace {
 
@@ -43,13 +44,6 @@ struct AckHandler {
                    channel.c_str());
   }
 };
-
-std::vector<double> DefaultGains(const wbc::sim::SimScene& scene, double large, double small) {
-  std::vector<double> gains(scene.num_joints());
-  for (int i = 0; i < scene.num_joints(); ++i)
-    gains[i] = std::max(-scene.tau_min()[i], scene.tau_max()[i]) > 10.0 ? large : small;
-  return gains;
-}
 
 // The robot of --urdf and the scene of --mjcf with its joints, in the
 // URDF's order.
@@ -73,17 +67,9 @@ int Run(const wbc::sim::SimOptions& options, const wbc::model::RobotDescription&
   config.program = "wbc-sim";
   config.channel_prefix = options.channel_prefix;
   config.joint_names = scene.joint_names();
-  config.supervisor.expiry_us = std::llround(options.command_expiry_ms * 1000.0);
-  config.supervisor.home_q = scene.home_q();
-  config.supervisor.default_kp = DefaultGains(scene, options.hold_kp_large, options.hold_kp_small);
-  config.supervisor.default_kd = DefaultGains(scene, options.hold_kd_large, options.hold_kd_small);
-  for (const auto& joint : robot.joints) {
-    config.supervisor.q_min.push_back(joint.limits.lower);
-    config.supervisor.q_max.push_back(joint.limits.upper);
-    config.supervisor.v_max.push_back(joint.limits.velocity);
-  }
-  config.supervisor.dt_s = scene.timestep_s();
-  config.fall = options.fall;
+  config.supervisor = wbc::supervisor::MakeSupervisorConfig(options.supervisor, robot, scene.home_q(),
+                                                            scene.timestep_s());
+  config.fall = options.supervisor.fall;
 
   lcm::LCM lcm(wbc::lcmtypes::WithReceiveBuffer(options.lcm_url));
   if (!lcm.good()) {

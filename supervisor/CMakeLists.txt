@@ -10,5 +10,6 @@ add_library(wbc_supervisor
   fall_detector.cc
   joint_reference.cc
   robot_bus.cc
+  supervisor_options.cc
 )
-target_link_libraries(wbc_supervisor PUBLIC wbc_lcmtypes wbc::lcm)
+target_link_libraries(wbc_supervisor PUBLIC wbc_model wbc_lcmtypes wbc::lcm)

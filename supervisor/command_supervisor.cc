@@ -53,11 +53,23 @@ CommandSupervisor::CommandSupervisor(SupervisorConfig config)
     if (!limits->empty() && limits->size() != n)
       throw std::invalid_argument("CommandSupervisor: q_min, q_max, v_max: one entry per joint or none");
   }
+  const bool gain_bounds = !config_.kp_max.empty();
+  if (config_.kd_max.empty() == gain_bounds || config_.tau_ff_max.empty() == gain_bounds ||
+      (gain_bounds && (config_.kp_max.size() != n || config_.kd_max.size() != n ||
+                       config_.tau_ff_max.size() != n)))
+    throw std::invalid_argument("CommandSupervisor: kp_max, kd_max, tau_ff_max: one entry per joint each, or none");
+  if (!config_.tau_limit.empty() && config_.tau_limit.size() != n)
+    throw std::invalid_argument("CommandSupervisor: tau_limit: one entry per joint or none");
+  for (const auto* bounds : {&config_.kp_max, &config_.kd_max, &config_.tau_ff_max, &config_.tau_limit}) {
+    for (double b : *bounds)
+      if (!(b >= 0.0)) throw std::invalid_argument("CommandSupervisor: gain and torque bounds must be >= 0");
+  }
   for (std::size_t i = 0; i < config_.v_max.size(); ++i) {
     if (!(config_.v_max[i] > 0.0)) throw std::invalid_argument("CommandSupervisor: v_max must be > 0");
   }
   if (!(config_.dt_s > 0.0)) throw std::invalid_argument("CommandSupervisor: dt_s must be > 0");
   reference_.Resize(static_cast<int>(n));
+  if (!config_.tau_limit.empty()) reference_.tau_limit = config_.tau_limit;
   previous_q_.assign(n, 0.0);
   reference_.q_ref = config_.home_q;
   reference_.kp = config_.default_kp;
@@ -121,6 +133,22 @@ void CommandSupervisor::Accept(const wbc::joint_command_t& cmd, int64_t now_us,
       }
       break;
   }
+  ClampGains();
+}
+
+void CommandSupervisor::ClampGains() noexcept {
+  if (config_.kp_max.empty()) return;
+  bool clamped = false;
+  for (int i = 0; i < reference_.size(); ++i) {
+    const double kp = std::min(reference_.kp[i], config_.kp_max[i]);
+    const double kd = std::min(reference_.kd[i], config_.kd_max[i]);
+    const double tau_ff = std::clamp(reference_.tau_ff[i], -config_.tau_ff_max[i], config_.tau_ff_max[i]);
+    clamped = clamped || kp != reference_.kp[i] || kd != reference_.kd[i] || tau_ff != reference_.tau_ff[i];
+    reference_.kp[i] = kp;
+    reference_.kd[i] = kd;
+    reference_.tau_ff[i] = tau_ff;
+  }
+  clamped_gains_ += clamped ? 1 : 0;
 }
 
 const JointReference& CommandSupervisor::Update(int64_t now_us,

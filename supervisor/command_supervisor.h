@@ -7,6 +7,9 @@
 //                           q_ref clamped into the joint limits and to within
 //                           v_max dt of the position reference before it
 //                           (the measured position for the first), counted
+//   every command ......... kp, kd, tau_ff clamped into the configured bounds
+//                           (counted); the applied torque bounded by
+//                           tau_limit in every mode
 //   MODE_HOLD ............. kHold: the last accepted position reference (the
 //                           measured position when there is none), qd_ref 0,
 //                           tau_ff 0, the command's kp, kd
@@ -47,6 +50,12 @@ struct SupervisorConfig {
   // position, rad, and speed, rad/s, over one period of dt_s (> 0).
   std::vector<double> q_min, q_max, v_max;
   double dt_s = 0.001;
+  // Bounds on every accepted command's gains and feed-forward (n x 1 each,
+  // or all empty: none): kp <= kp_max, kd <= kd_max, |tau_ff| <= tau_ff_max.
+  std::vector<double> kp_max, kd_max, tau_ff_max;
+  // The applied torque's bound, N m (n x 1, or empty: the actuator's alone),
+  // the reference's tau_limit whatever the mode.
+  std::vector<double> tau_limit;
 };
 
 enum class SupervisorMode {
@@ -97,6 +106,8 @@ class CommandSupervisor {
   // MODE_TRACK commands whose q_ref was clamped, and the joints clamped.
   int64_t clamped_commands() const { return clamped_commands_; }
   int64_t clamped_joints() const { return clamped_joints_; }
+  // Commands whose kp, kd or tau_ff was clamped into the configured bounds.
+  int64_t clamped_gains() const { return clamped_gains_; }
   int64_t estops() const { return estops_; }
 
   SupervisorMode mode() const { return mode_; }
@@ -117,12 +128,15 @@ class CommandSupervisor {
   int64_t expired_periods_ = 0;
   void Damp(SupervisorMode mode, const double* q_measured) noexcept;
 
+  // kp, kd, tau_ff into the configured bounds. No allocation.
+  void ClampGains() noexcept;
   // q_ref into the limits and within v_max dt of `previous`. No allocation.
   void ClampPositionReference(const double* previous) noexcept;
 
   int64_t ignored_commands_ = 0;
   int64_t clamped_commands_ = 0;
   int64_t clamped_joints_ = 0;
+  int64_t clamped_gains_ = 0;
   int64_t estops_ = 0;
 };
 

@@ -74,6 +74,7 @@ void RobotBus::FillStatus() {
   status_.ignored = supervisor_.ignored_commands();
   status_.clamped_commands = supervisor_.clamped_commands();
   status_.clamped_joints = supervisor_.clamped_joints();
+  status_.clamped_gains = supervisor_.clamped_gains();
   status_.expired_periods = supervisor_.expired_periods();
   status_.estops = supervisor_.estops();
 }
@@ -83,10 +84,11 @@ std::string RobotBus::SummaryFields() const {
   std::snprintf(text, sizeof text,
                 "commands=%" PRId64 " rejected=%" PRId64 " foreign=%" PRId64
                 " expired_periods=%" PRId64 " fallen=%d estops=%" PRId64 " ignored=%" PRId64
-                " clamped=%" PRId64,
+                " clamped=%" PRId64 " clamped_gains=%" PRId64,
                 inbox_.received(), inbox_.rejected(), inbox_.foreign(),
                 supervisor_.expired_periods(), fall_.fallen() ? 1 : 0, supervisor_.estops(),
-                supervisor_.ignored_commands(), supervisor_.clamped_commands());
+                supervisor_.ignored_commands(), supervisor_.clamped_commands(),
+                supervisor_.clamped_gains());
   return text;
 }
 

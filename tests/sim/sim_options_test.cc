@@ -13,11 +13,11 @@ TEST_CASE("Options: defaults", "[sim][options]") {
   CHECK(o.duration_s == 0.0);
   CHECK(o.lockstep_timeout_ms == 100.0);
   CHECK_FALSE(o.lockstep_ack);
-  CHECK(o.command_expiry_ms == 50.0);
-  CHECK(o.fall.max_tilt_rad == Approx(M_PI / 4));
-  CHECK(o.fall.min_height_fraction == 0.6);
-  CHECK(o.hold_kp_large == 300.0);
-  CHECK(o.hold_kd_small == 0.5);
+  CHECK(o.supervisor.command_expiry_ms == 50.0);
+  CHECK(o.supervisor.fall.max_tilt_rad == Approx(M_PI / 4));
+  CHECK(o.supervisor.fall.min_height_fraction == 0.6);
+  CHECK(o.supervisor.hold_kp_large == 300.0);
+  CHECK(o.supervisor.hold_kd_small == 0.5);
   CHECK(o.mjcf_path.find("mjcf/coman_scene.xml") != std::string::npos);
   CHECK_FALSE(o.help);
 }
@@ -33,11 +33,11 @@ TEST_CASE("Options: values, both spellings", "[sim][options]") {
   CHECK(o.lcm_url == "memq://");
   CHECK(o.channel_prefix == "X_");
   CHECK(o.lockstep_timeout_ms == 30.0);
-  CHECK(o.command_expiry_ms == 20.0);
-  CHECK(o.fall.max_tilt_rad == Approx(M_PI / 6));
-  CHECK(o.fall.min_height_fraction == 0.5);
-  CHECK(o.hold_kp_large == 100.0);
-  CHECK(o.hold_kd_small == 0.1);
+  CHECK(o.supervisor.command_expiry_ms == 20.0);
+  CHECK(o.supervisor.fall.max_tilt_rad == Approx(M_PI / 6));
+  CHECK(o.supervisor.fall.min_height_fraction == 0.5);
+  CHECK(o.supervisor.hold_kp_large == 100.0);
+  CHECK(o.supervisor.hold_kd_small == 0.1);
   CHECK(o.mjcf_path == "/tmp/a.xml");
   CHECK(ParseSimOptions({"--fast"}).mode == StepMode::kFast);
   CHECK(ParseSimOptions({"--lockstep-ack", "--lockstep"}).lockstep_ack);

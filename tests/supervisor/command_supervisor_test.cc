@@ -268,6 +268,37 @@ TEST_CASE("Supervisor: a tracked q_ref is clamped into the joint limits and to v
   CHECK(s.clamped_commands() == 2);
 }
 
+TEST_CASE("Supervisor: gains and feed-forward are clamped into their bounds in every mode",
+          "[sim][watchdog]") {
+  SupervisorConfig c = Config();
+  c.kp_max = {500.0, 500.0, 500.0};
+  c.kd_max = {10.0, 10.0, 10.0};
+  c.tau_ff_max = {5.0, 5.0, 5.0};
+  c.tau_limit = {20.0, 30.0, 40.0};
+  CommandSupervisor s(c);
+  CHECK(s.reference().tau_limit == c.tau_limit);  // from the start, whatever comes
+  const std::vector<double> q(3, 0.0);
+  auto cmd = test::MakeCommand(kNames, 0.0, 100.0, 2.0);
+  cmd.kp = {100.0, 9000.0, 500.0};
+  cmd.kd = {2.0, 50.0, 10.0};
+  cmd.tau_ff = {1.0, -8.0, 6.0};
+  s.Accept(cmd, 0, q.data());
+  CHECK(s.reference().kp == std::vector<double>{100.0, 500.0, 500.0});
+  CHECK(s.reference().kd == std::vector<double>{2.0, 10.0, 10.0});
+  CHECK(s.reference().tau_ff == std::vector<double>{1.0, -5.0, 5.0});
+  CHECK(s.clamped_gains() == 1);
+  cmd.mode = wbc::joint_command_t::MODE_DAMP;
+  s.Accept(cmd, 1000, q.data());
+  CHECK(s.reference().kd[1] == 10.0);
+  CHECK(s.clamped_gains() == 2);
+  cmd = test::MakeCommand(kNames, 0.0, 100.0, 2.0);  // within the bounds: not counted
+  s.Accept(cmd, 2000, q.data());
+  CHECK(s.clamped_gains() == 2);
+  CHECK(s.reference().tau_limit == c.tau_limit);
+  c.tau_limit = {1.0};
+  CHECK_THROWS_AS(CommandSupervisor(c), std::invalid_argument);
+}
+
 TEST_CASE("Inbox: rejected payloads change nothing that is applied", "[sim][watchdog]") {
   CommandSupervisor s(Config());
   CommandInbox inbox(kNames, &s, 50);
