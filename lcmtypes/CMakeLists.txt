@@ -17,6 +17,7 @@ set(WBC_LCM_TYPES
   state_ack_t
   estop_t
   supervisor_status_t
+  bridge_status_t
 )
 
 set(wbc_lcm_files "")

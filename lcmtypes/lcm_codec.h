@@ -7,6 +7,7 @@
 #include <exception>
 #include <vector>
 
+#include "wbc/bridge_status_t.hpp"
 #include "wbc/controller_status_t.hpp"
 #include "wbc/estop_t.hpp"
 #include "wbc/joint_command_t.hpp"
@@ -135,6 +136,7 @@ inline const char* ArraySizeError(const wbc::controller_status_t& m) noexcept {
 inline const char* ArraySizeError(const wbc::state_ack_t&) noexcept { return nullptr; }
 inline const char* ArraySizeError(const wbc::estop_t&) noexcept { return nullptr; }
 inline const char* ArraySizeError(const wbc::supervisor_status_t&) noexcept { return nullptr; }
+inline const char* ArraySizeError(const wbc::bridge_status_t&) noexcept { return nullptr; }
 
 // Encodes msg (a generated wbc type) into *buffer, resized to the encoded
 // length: buffer->size() == the returned byte count.

@@ -1,5 +1,7 @@
 #include "model/base_estimator.h"
 
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace wbc::model {
@@ -15,6 +17,7 @@ BaseEstimator::BaseEstimator(RobotModel& robot, Config config)
   contact_.assign(foot_frames_.size(), 0);
   anchor_W_.assign(foot_frames_.size(), Eigen::Vector3d::Zero());
   q_ = Eigen::VectorXd::Zero(robot_.nq());
+  zero_v_ = Eigen::VectorXd::Zero(robot_.nv());
 }
 
 void BaseEstimator::Reset(const Eigen::Vector3d& p_WB) {
@@ -23,16 +26,33 @@ void BaseEstimator::Reset(const Eigen::Vector3d& p_WB) {
   std::fill(contact_.begin(), contact_.end(), 0);
 }
 
-void BaseEstimator::Update(const Eigen::Quaterniond& R_WB,
-                           const Eigen::Ref<const Eigen::VectorXd>& q_joints,
-                           const std::vector<double>& force_N, double dt_s) {
+void BaseEstimator::ResetOnGround(const Eigen::Quaterniond& R_WB,
+                                  const Eigen::Ref<const Eigen::VectorXd>& q_joints) {
+  PoseAtOrigin(R_WB, q_joints);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int frame : foot_frames_) lowest = std::min(lowest, robot_.FramePose(frame).translation().z());
+  Reset(Eigen::Vector3d(0.0, 0.0, -lowest));
+}
+
+int BaseEstimator::feet_in_contact() const {
+  return static_cast<int>(std::count(contact_.begin(), contact_.end(), 1));
+}
+
+void BaseEstimator::PoseAtOrigin(const Eigen::Quaterniond& R_WB,
+                                 const Eigen::Ref<const Eigen::VectorXd>& q_joints) {
   R_WB_ = R_WB.normalized();
-  // The model with the base at the world origin in the IMU's orientation:
-  // a foot's frame position is then its offset from the base, in world axes.
   q_.head<3>().setZero();
   q_.segment<4>(3) << R_WB_.w(), R_WB_.x(), R_WB_.y(), R_WB_.z();
   for (int j = 0; j < robot_.num_joints(); ++j) q_[robot_.qpos_address(j)] = q_joints[j];
-  robot_.Update(q_, Eigen::VectorXd::Zero(robot_.nv()));
+  robot_.Update(q_, zero_v_);
+}
+
+void BaseEstimator::Update(const Eigen::Quaterniond& R_WB,
+                           const Eigen::Ref<const Eigen::VectorXd>& q_joints,
+                           const std::vector<double>& force_N, double dt_s) {
+  // The model with the base at the world origin in the IMU's orientation:
+  // a foot's frame position is then its offset from the base, in world axes.
+  PoseAtOrigin(R_WB, q_joints);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   int standing = 0;
   for (std::size_t f = 0; f < foot_frames_.size(); ++f) {

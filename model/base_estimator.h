@@ -38,6 +38,11 @@ class BaseEstimator {
   // Starts from a known base position (e.g. the pose the robot was set
   // down in); the feet in contact then are anchored from it.
   void Reset(const Eigen::Vector3d& p_WB);
+  // Starts standing on flat ground with no known position (a robot's first
+  // measurement): the base at x = y = 0 in orientation R_WB, at the height
+  // that puts the lowest foot frame at z = 0. No allocation.
+  void ResetOnGround(const Eigen::Quaterniond& R_WB,
+                     const Eigen::Ref<const Eigen::VectorXd>& q_joints);
 
   // One measurement: the IMU's base orientation (base to world), the joint
   // positions (num_joints, URDF order), each foot's normal force (N, along
@@ -50,14 +55,20 @@ class BaseEstimator {
   const Eigen::Quaterniond& orientation() const { return R_WB_; }
   // Whether each foot counted as standing at the last Update.
   const std::vector<char>& in_contact() const { return contact_; }
+  // How many feet counted as standing at the last Update.
+  int feet_in_contact() const;
 
  private:
+  // robot_ at the base origin in orientation R_WB_ with q_joints.
+  void PoseAtOrigin(const Eigen::Quaterniond& R_WB, const Eigen::Ref<const Eigen::VectorXd>& q_joints);
+
   RobotModel& robot_;
   Config config_;
   std::vector<int> foot_frames_;
   std::vector<char> contact_;
   std::vector<Eigen::Vector3d> anchor_W_;  // a standing foot's world position
   Eigen::VectorXd q_;                      // (nq) base at the origin, R_WB, the joints
+  Eigen::VectorXd zero_v_;                 // (nv) zeros: the kinematics need no velocity
   Eigen::Vector3d p_WB_ = Eigen::Vector3d::Zero(), v_WB_ = Eigen::Vector3d::Zero();
   Eigen::Quaterniond R_WB_ = Eigen::Quaterniond::Identity();
 };

@@ -15,11 +15,11 @@
 namespace wbc::scenario {
 
 ChildProcess::ChildProcess(std::vector<std::string> argv, const std::string& log_path)
-    : argv_(std::move(argv)) {
+    : argv_(std::move(argv)), log_path_(log_path) {
   if (argv_.empty()) throw std::runtime_error("ChildProcess: empty command line");
   if (access(argv_[0].c_str(), X_OK) != 0)
     throw std::runtime_error(argv_[0] + ": not an executable file (" + std::strerror(errno) +
-                             "); build it or pass its path (--sim-bin / --daemon-bin)");
+                             "); build it or pass its path (--sim-bin, --daemon-bin, --emulator-bin, --bridge-bin)");
   const int log = open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (log < 0)
     throw std::runtime_error(log_path + ": cannot open the log file: " + std::strerror(errno));

@@ -1,5 +1,5 @@
 #pragma once
-// A child process the runner owns (wbc-sim, wbcd): started with fork/exec,
+// A child process the runner owns (wbcd, wbc-sim or the emulator and bridge): started with fork/exec,
 // its stdout and stderr appended to a log file, stopped with SIGTERM and,
 // after a grace period, SIGKILL. The child gets PR_SET_PDEATHSIG = SIGKILL so
 // it does not outlive a runner that is killed itself.
@@ -32,10 +32,12 @@ class ChildProcess {
 
   pid_t pid() const { return pid_; }
   const std::string& name() const { return argv_[0]; }
+  const std::string& log_path() const { return log_path_; }
   std::string CommandLine() const;
 
  private:
   std::vector<std::string> argv_;
+  std::string log_path_;
   pid_t pid_ = -1;
   bool exited_ = false;
   int status_ = 0;

@@ -365,6 +365,38 @@ void InstallStopHandlers() {
 
 bool StopRequested() { return g_stop != 0; }
 
+// The robot side of a run, started in this order: wbc-sim; or, with the
+// bridge target, wbc-robot-emulator (its hidden ground truth in
+// RUN.truth.csv) and wbc-hwbridge on the UDP ports link_port, link_port + 1.
+std::vector<std::unique_ptr<ChildProcess>> RobotSideChildren(const ScenarioConfig& config,
+                                                             const RunConfig& run,
+                                                             const RunnerOptions& options) {
+  const std::string base = options.out_dir + "/" + run.name;
+  std::vector<std::unique_ptr<ChildProcess>> children;
+  if (options.target == Target::kSim) {
+    std::vector<std::string> sargs{options.sim_bin, "--" + config.sim_mode, "--lcm-url",
+                                   options.lcm_url, "--channel-prefix", config.channel_prefix,
+                                   "--mjcf", config.mjcf};
+    if (config.sim_mode == "lockstep") sargs.push_back("--lockstep-ack");
+    sargs.insert(sargs.end(), config.sim_args.begin(), config.sim_args.end());
+    children.push_back(std::make_unique<ChildProcess>(sargs, base + ".sim.log"));
+    return children;
+  }
+  const std::string robot = "127.0.0.1:" + std::to_string(options.link_port);
+  const std::string bridge = "127.0.0.1:" + std::to_string(options.link_port + 1);
+  std::vector<std::string> eargs{options.emulator_bin, "--mjcf", config.mjcf, "--urdf", config.urdf,
+                                 "--listen", robot, "--bridge", bridge, "--truth",
+                                 base + ".truth.csv"};
+  eargs.insert(eargs.end(), options.emulator_args.begin(), options.emulator_args.end());
+  children.push_back(std::make_unique<ChildProcess>(eargs, base + ".robot.log"));
+  std::vector<std::string> bargs{options.bridge_bin, "--lcm-url", options.lcm_url,
+                                 "--channel-prefix", config.channel_prefix, "--urdf", config.urdf,
+                                 "--srdf", config.srdf, "--mjcf", config.mjcf, "--listen", bridge,
+                                 "--robot", robot};
+  children.push_back(std::make_unique<ChildProcess>(bargs, base + ".bridge.log"));
+  return children;
+}
+
 RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::RobotModel* robot,
                      const RunnerOptions& options) {
   const auto wall0 = Clock::now();
@@ -379,11 +411,12 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
   if (!log.good()) throw std::runtime_error(log_path + ": cannot open the LCM log for writing");
 
   Recorder recorder(config, run, robot, &lcm, &log);
-  for (const char* suffix : {"STATE", "COMMAND", "REFERENCE", "STATUS"})
+  for (const char* suffix : {"STATE", "COMMAND", "REFERENCE", "STATUS", "SUPERVISOR", "BRIDGE"})
     lcm.subscribe(config.channel_prefix + suffix, &Recorder::OnMessage, &recorder);
 
   std::string abort_reason;
-  std::unique_ptr<ChildProcess> daemon, sim;
+  std::unique_ptr<ChildProcess> daemon;
+  std::vector<std::unique_ptr<ChildProcess>> robot_side;  // wbc-sim, or the emulator and bridge
   const bool attach = options.attach || config.attach;
   if (!attach) {
     try {
@@ -403,18 +436,14 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
         throw std::runtime_error(daemon->name() + " " + daemon->ExitDescription() +
                                  " at start-up; see " + options.out_dir + "/" + run.name +
                                  ".daemon.log");
-      std::vector<std::string> sargs{options.sim_bin, "--" + config.sim_mode, "--lcm-url",
-                                     options.lcm_url, "--channel-prefix", config.channel_prefix,
-                                     "--mjcf", config.mjcf};
-      if (config.sim_mode == "lockstep") sargs.push_back("--lockstep-ack");
-      sargs.insert(sargs.end(), config.sim_args.begin(), config.sim_args.end());
-      sim = std::make_unique<ChildProcess>(sargs, options.out_dir + "/" + run.name + ".sim.log");
-      Say(options, "  started " + sim->CommandLine());
+      for (auto& child : RobotSideChildren(config, run, options))
+        robot_side.push_back(std::move(child));
+      for (const auto& child : robot_side) Say(options, "  started " + child->CommandLine());
     } catch (const std::exception& e) {
       abort_reason = e.what();
     }
   } else {
-    Say(options, "  attaching to running wbc-sim and wbcd on " + options.lcm_url);
+    Say(options, "  attaching to a running robot side and wbcd on " + options.lcm_url);
   }
 
   bool finishing = false;
@@ -428,11 +457,12 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
       abort_reason = recorder.error();
       break;
     }
-    for (ChildProcess* child : {daemon.get(), sim.get()}) {
+    std::vector<ChildProcess*> children{daemon.get()};
+    for (const auto& child : robot_side) children.push_back(child.get());
+    for (ChildProcess* child : children) {
       if (child && !child->Running() && abort_reason.empty())
         abort_reason = child->name() + " " + child->ExitDescription() + " during the run; see " +
-                       options.out_dir + "/" + run.name +
-                       (child == sim.get() ? ".sim.log" : ".daemon.log");
+                       child->log_path();
     }
     if (!abort_reason.empty()) break;
     const double t = elapsed();
@@ -464,8 +494,12 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
       break;
     }
   }
-  // Stop the sim first so that the daemon sees no more states.
-  for (ChildProcess* child : {sim.get(), daemon.get()}) {
+  // Stop the robot side first (the bridge before the emulator) so that the
+  // daemon sees no more states.
+  std::vector<ChildProcess*> stop_order;
+  for (auto it = robot_side.rbegin(); it != robot_side.rend(); ++it) stop_order.push_back(it->get());
+  stop_order.push_back(daemon.get());
+  for (ChildProcess* child : stop_order) {
     if (!child) continue;
     if (!child->Stop(config.stop_grace_s))
       Say(options, "  " + child->name() + " ignored SIGTERM for " +

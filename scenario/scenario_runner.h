@@ -1,6 +1,6 @@
 #pragma once
 // Runs a scenario's runs over LCM: for each run it starts wbcd and wbc-sim
-// as child processes (or attaches to running ones), records every message of
+// (or wbc-robot-emulator and wbc-hwbridge, Target::kBridge) as child processes (or attaches to running ones), records every message of
 // the four channels to an lcm-logger file, plays the run's steps against
 // simulated time and turns every WBC_STATE tick into a Sample.
 //
@@ -20,10 +20,14 @@
 //
 // Files per run in out_dir: RUN.lcmlog (channels PREFIX{STATE, COMMAND,
 // REFERENCE, STATUS}, receive timestamps; lcm-logplayer / lcm-spy read it),
-// RUN.sim.log, RUN.daemon.log (the children's stdout and stderr).
+// RUN.sim.log, RUN.daemon.log (the children's stdout and stderr); with the
+// bridge target RUN.robot.log, RUN.bridge.log and RUN.truth.csv (the
+// emulator's ground truth) instead of RUN.sim.log; the log also has
+// PREFIX{SUPERVISOR, BRIDGE}.
 
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "model/robot_model.h"
 #include "scenario/run_record.h"
@@ -31,11 +35,20 @@
 
 namespace wbc::scenario {
 
+// What a run's robot side is: wbc-sim, or wbc-robot-emulator behind
+// wbc-hwbridge (the robot as a real one is: sensors with noise and latency,
+// a UDP link, no base pose), with the daemon unchanged.
+enum class Target { kSim, kBridge };
+
 struct RunnerOptions {
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
   std::string out_dir = ".";
   std::string sim_bin;     // path of wbc-sim
   std::string daemon_bin;  // path of wbcd
+  Target target = Target::kSim;
+  std::string emulator_bin, bridge_bin;  // paths of wbc-robot-emulator, wbc-hwbridge
+  int link_port = 7800;  // bridge: the emulator's UDP port; the bridge's is the next
+  std::vector<std::string> emulator_args;  // bridge: extra emulator options
   bool attach = false;     // attach to running processes (or config.attach)
   std::ostream* progress = nullptr;  // one line per phase; nullptr: quiet
 };

@@ -46,6 +46,18 @@ options:
   --sim-bin PATH     wbc-sim to start (default: ../sim/wbc-sim from this
                      program's folder in the build tree, else wbc-sim beside it)
   --daemon-bin PATH  wbcd to start (default: ../daemon/wbcd, else wbcd beside it)
+  --target T         the robot side: sim (wbc-sim, default) or bridge
+                     (wbc-robot-emulator behind wbc-hwbridge, in real time:
+                     noisy sensors, a UDP link, no base pose; writes
+                     RUN.robot.log, RUN.bridge.log and RUN.truth.csv, the
+                     emulator's ground truth, instead of RUN.sim.log)
+  --emulator-bin PATH, --bridge-bin PATH
+                     the bridge target's programs (default: ../bridge/ from
+                     this program's folder in the build tree, else beside it)
+  --link-port P      bridge target: the emulator's UDP port, the bridge's is
+                     P + 1 (default 7800)
+  --emulator-arg ARG an option for wbc-robot-emulator (repeatable), e.g.
+                     --emulator-arg=--loss=0.05
   --attach           do not start processes; use a running sim and daemon
   --runs A,B         run only these runs of the file (the others' checks are skipped)
   --stack FILE       the daemon's stack file instead of the scenario's `stack`
@@ -105,6 +117,8 @@ int main(int argc, char** argv) {
   const std::string bin = ExeDirectory();
   options.sim_bin = SiblingProgram(bin, "sim", "wbc-sim");
   options.daemon_bin = SiblingProgram(bin, "daemon", "wbcd");
+  options.emulator_bin = SiblingProgram(bin, "bridge", "wbc-robot-emulator");
+  options.bridge_bin = SiblingProgram(bin, "bridge", "wbc-hwbridge");
   std::string out_dir;
   std::string stack_override;
   std::string prefix_override;
@@ -139,6 +153,28 @@ int main(int argc, char** argv) {
       if (!value(&options.sim_bin)) return Usage("--sim-bin needs a path");
     } else if (a == "--daemon-bin") {
       if (!value(&options.daemon_bin)) return Usage("--daemon-bin needs a path");
+    } else if (a == "--target") {
+      std::string target;
+      if (!value(&target)) return Usage("--target needs sim or bridge");
+      if (target == "sim") options.target = wbc::scenario::Target::kSim;
+      else if (target == "bridge") options.target = wbc::scenario::Target::kBridge;
+      else return Usage("--target: expected sim or bridge, got '" + target + "'");
+    } else if (a == "--emulator-bin") {
+      if (!value(&options.emulator_bin)) return Usage("--emulator-bin needs a path");
+    } else if (a == "--bridge-bin") {
+      if (!value(&options.bridge_bin)) return Usage("--bridge-bin needs a path");
+    } else if (a == "--link-port") {
+      std::string port;
+      if (!value(&port)) return Usage("--link-port needs a UDP port");
+      char* end = nullptr;
+      const long p = std::strtol(port.c_str(), &end, 10);
+      if (port.empty() || *end != '\0' || p < 1 || p > 65534)
+        return Usage("--link-port: expected a port in [1, 65534], got '" + port + "'");
+      options.link_port = static_cast<int>(p);
+    } else if (a == "--emulator-arg") {
+      std::string arg;
+      if (!value(&arg)) return Usage("--emulator-arg needs an argument of wbc-robot-emulator");
+      options.emulator_args.push_back(arg);
     } else if (a == "--attach") {
       options.attach = true;
     } else if (a == "--stack") {
