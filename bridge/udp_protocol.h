@@ -72,18 +72,28 @@ enum class DecodeResult {
   kBadSize,      // n or m differ from the layout, or the length from theirs
   kNotFinite,    // a NaN or an infinity in an array
 };
+// A short name for logs and summaries: "ok", "too_short", "bad_crc", ...
 const char* DecodeResultText(DecodeResult result) noexcept;
+inline constexpr int kNumDecodeResults = static_cast<int>(DecodeResult::kNotFinite) + 1;
 
 // Encodes into *out, resized to the packet's size (allocates only when it
-// grows). frame/targets are sized for the layout of layout_id.
+// grows). frame/targets are sized for the layout of layout_id. The header's
+// seq and time come from `info` (and, for sensors, the echo); a frame's own
+// seq and robot_time_us are not read (the robot puts its sample time and
+// frame counter in info).
 void EncodeSensors(const SensorFrame& frame, uint32_t layout_id, const PacketInfo& info,
                    std::vector<uint8_t>* out);
 void EncodeTargets(const JointTargets& targets, uint32_t layout_id, const PacketInfo& info,
                    std::vector<uint8_t>* out);
 
 // Decodes a datagram of `size` bytes into *frame / *targets (already sized
-// for the expected layout: their sizes give n and m) and *info. On any
-// result but kOk the outputs are unchanged. No allocation.
+// for the expected layout: their sizes give n and m) and *info; a sensors
+// packet's header time and seq also go to frame->robot_time_us and
+// frame->seq (the 32-bit seq as it is: a receiver that needs it to grow
+// past 2^32 extends it, SequenceTracker). The checks run in the order of
+// DecodeResult, so a datagram gets the first reason that applies. On any
+// result but kOk the outputs are unchanged. Reserved (0) bytes are not
+// checked. No allocation.
 DecodeResult DecodeSensors(const uint8_t* data, std::size_t size, uint32_t layout_id,
                            SensorFrame* frame, PacketInfo* info) noexcept;
 DecodeResult DecodeTargets(const uint8_t* data, std::size_t size, uint32_t layout_id,
