@@ -3,3 +3,5 @@
 # 127.0.0.1, each test case ports of its own.
 wbc_add_test(bridge_udp_protocol_test SOURCES udp_protocol_test.cc LIBS wbc_bridge_link
   LABELS bridge)
+wbc_add_test(bridge_udp_driver_test SOURCES udp_driver_test.cc LIBS wbc_bridge_link
+  LABELS bridge)
