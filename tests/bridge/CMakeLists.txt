@@ -7,3 +7,10 @@ wbc_add_test(bridge_udp_driver_test SOURCES udp_driver_test.cc LIBS wbc_bridge_l
   LABELS bridge)
 wbc_add_test(bridge_emulator_models_test SOURCES emulator_models_test.cc LIBS wbc_robot_emulator
   LABELS bridge)
+
+# Starts wbc-robot-emulator (about 1.5 s, real time) on ports 7812-7813.
+wbc_add_test(bridge_robot_emulator_process_test SOURCES robot_emulator_process_test.cc
+  LIBS wbc_robot_emulator LABELS bridge)
+target_compile_definitions(bridge_robot_emulator_process_test PRIVATE
+  WBC_ROBOT_EMULATOR_EXE="$<TARGET_FILE:wbc-robot-emulator>")
+add_dependencies(bridge_robot_emulator_process_test wbc-robot-emulator)
