@@ -1,7 +1,8 @@
 // wbc-robot-emulator as a process, driven over 127.0.0.1 by the bridge's
-// udp driver holding the measured position: the frame rate, the robot still
-// standing (the --truth CSV), the IMU upright, the weight on the F/T
-// sensors; and its command line. Ports 7812-7813.
+// udp driver holding the measured position for 1 s, then quiet (the robot's
+// watchdog holds): the frame rate, the robot still standing (the --truth
+// CSV), the IMU upright, the weight on the F/T sensors; and its command
+// line. Ports 7812-7813.
 
 #include <catch2/catch.hpp>
 
@@ -33,6 +34,12 @@ std::string SourcePath(const std::string& relative) {
   return std::string(WBC_SOURCE_DIR) + "/" + relative;
 }
 
+// The value of `key=` in the summary line, -1 if absent.
+long long SummaryCount(const std::string& summary, const std::string& key) {
+  const auto at = summary.find(" " + key + "=");
+  return at == std::string::npos ? -1 : std::stoll(summary.substr(at + key.size() + 2));
+}
+
 // The base heights of the --truth CSV, in order.
 std::vector<double> TruthHeights(const std::string& path) {
   std::ifstream in(path);
@@ -50,8 +57,8 @@ std::vector<double> TruthHeights(const std::string& path) {
 
 }  // namespace
 
-TEST_CASE("wbc-robot-emulator held by the udp driver: 1 frame per ms, standing, upright, "
-          "its weight on the feet", "[bridge][emulator][process]") {
+TEST_CASE("wbc-robot-emulator held by the udp driver, then by its watchdog: 1 frame per ms, "
+          "standing, upright, its weight on the feet", "[bridge][emulator][process]") {
   wbc::bridge::RobotLayout layout;
   for (const auto& joint :
        wbc::model::LoadRobotDescription(SourcePath("model/coman/coman.urdf")).joints)
@@ -84,7 +91,9 @@ TEST_CASE("wbc-robot-emulator held by the udp driver: 1 frame per ms, standing, 
   }
   wbc::bridge::SensorFrame frame;
   frame.Resize(layout);
-  int64_t frames = 0, first_time_us = -1, last_time_us = -1;
+  // frames: the Reads that returned one (a slow reader finds two queued and
+  // takes the newer); written: the targets sent.
+  int64_t frames = 0, written = 0, first_time_us = -1, last_time_us = -1;
   std::chrono::steady_clock::time_point first_wall, last_wall;
   // The last 200 frames: F/T normal forces of the legs, the IMU's specific
   // force in the world.
@@ -100,7 +109,11 @@ TEST_CASE("wbc-robot-emulator held by the udp driver: 1 frame per ms, standing, 
     }
     last_time_us = frame.robot_time_us;
     last_wall = now;
-    driver.Write(targets);
+    // After 1 s of robot time the bridge goes quiet: the robot's watchdog holds.
+    if (frame.robot_time_us - first_time_us < 1000000) {
+      driver.Write(targets);
+      ++written;
+    }
     double force_z = 0.0;
     for (std::size_t k = 0; k < layout.ft_frames.size(); ++k)
       if (layout.ft_frames[k].find("leg") != std::string::npos) force_z += frame.ft[6 * k + 2];
@@ -118,21 +131,31 @@ TEST_CASE("wbc-robot-emulator held by the udp driver: 1 frame per ms, standing, 
   INFO("emulator stdout: " << run.out << "\nstderr: " << run.err);
   REQUIRE_FALSE(run.timed_out);
   CHECK(run.exit_code == 0);
-  CHECK_THAT(run.out, Catch::Contains("periods=1500") && Catch::Contains("watchdog_holds=0") &&
-                          Catch::Contains("rejected=0"));
+  CHECK(SummaryCount(run.out, "periods") == 1500);
+  // Every target sent arrived (no loss configured): applied, or superseded by
+  // a newer one within the same period.
+  CHECK(written >= 900);
+  CHECK(SummaryCount(run.out, "targets") + SummaryCount(run.out, "superseded") == written);
+  CHECK(SummaryCount(run.out, "rejected") == 0);
+  CHECK(SummaryCount(run.out, "watchdog_holds") == 1);
+  CHECK_THAT(run.err, Catch::Contains("no valid targets for 100 ms") &&
+                          Catch::Contains("holding the last q_ref"));
+  CHECK(SummaryCount(run.out, "sensors_sent") >= 1499);
 
   // About one frame per millisecond, of robot time and of wall time.
   const auto stats = driver.link_stats();
   INFO("frames " << frames << ", lost " << stats.frames_lost << ", rejected "
                  << stats.frames_rejected << ", latency " << stats.latency_ms << " ms (max "
                  << stats.max_latency_ms << ")");
-  CHECK(frames >= 1400);
-  CHECK(stats.frames_lost + stats.frames_received >= 1490);  // every period sent one
+  CHECK(frames >= 1200);
+  CHECK(stats.frames_received >= 1490);  // every period sent one
+  CHECK(stats.frames_lost == 0);
   CHECK(stats.frames_rejected == 0);
   const double robot_ms = (last_time_us - first_time_us) * 1e-3;
   const double wall_ms = std::chrono::duration<double, std::milli>(last_wall - first_wall).count();
-  WARN(frames << " frames over " << wall_ms << " ms of wall time (" << frames / wall_ms
-              << " per ms), lost " << stats.frames_lost << ", round trip " << stats.latency_ms
+  WARN(stats.frames_received << " frames received over " << wall_ms << " ms of wall time ("
+              << stats.frames_received / wall_ms << " per ms; " << frames
+              << " reads returned one), lost " << stats.frames_lost << ", round trip " << stats.latency_ms
               << " ms (max " << stats.max_latency_ms << ")");
   CHECK(robot_ms == Approx(1499.0).margin(5.0));
   CHECK(wall_ms == Approx(robot_ms).epsilon(0.1));
