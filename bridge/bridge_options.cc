@@ -39,11 +39,15 @@ BridgeOptions ParseBridgeOptions(const std::vector<std::string>& args) {
       const auto eq = text.find('=');
       if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
         throw model::UsageError("--foot: expected SOLE_FRAME=FT_FRAME, got '" + text + "'");
-      if (!feet_given) o.feet.clear();
+      if (!feet_given) o.estimator.feet.clear();
       feet_given = true;
-      o.feet.push_back({text.substr(0, eq), text.substr(eq + 1)});
+      o.estimator.feet.push_back({text.substr(0, eq), text.substr(eq + 1)});
     } else if (option == "--contact-force-n") {
-      o.contact_force_N = a.Number(0.0, false);
+      o.estimator.contact_force_N = a.Number(0.0, false);
+    } else if (option == "--orientation-filter-s") {
+      o.estimator.orientation_time_constant_s = a.Number(0.0, true);
+    } else if (option == "--velocity-filter-s") {
+      o.estimator.velocity_time_constant_s = a.Number(0.0, true);
     } else if (option == "--command-wait-ms") {
       o.command_wait_ms = a.Number(0.0, false);
     } else if (option == "--link-timeout-ms") {
@@ -95,6 +99,9 @@ std::string BridgeUsage() {
       "                            the F/T sensor that carries it; repeatable\n"
       "                            (default l_sole=l_leg_ft, r_sole=r_leg_ft)\n"
       "  --contact-force-n N       a foot stands above this force (default 50)\n"
+      "  --orientation-filter-s S  the base orientation follows the IMU's with this\n"
+      "                            time constant, the gyro in between (default 0.1)\n"
+      "  --velocity-filter-s S     the base velocity's low-pass (default 0.02)\n"
       "  --command-wait-ms MS      after a state, how long to wait for the command\n"
       "                            answering it before sending the supervisor's\n"
       "                            reference as it is (default 0.8)\n"

@@ -20,8 +20,8 @@ struct BridgeOptions {
   std::string urdf_path, srdf_path, mjcf_path;
   std::string imu_frame = "imu_link";
   double period_ms = 1.0;  // the robot's period, > 0
-  std::vector<FootSensor> feet = {{"l_sole", "l_leg_ft"}, {"r_sole", "r_leg_ft"}};
-  double contact_force_N = 50.0;  // a foot stands above this force, > 0
+  // The base estimate's feet, contact threshold and filters.
+  SensorState::Config estimator{{{"l_sole", "l_leg_ft"}, {"r_sole", "r_leg_ft"}}};
   // After publishing a state, how long to wait for the command answering
   // it before sending the supervisor's reference as it is, ms, > 0.
   double command_wait_ms = 0.8;

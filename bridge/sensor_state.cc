@@ -7,27 +7,28 @@
 namespace wbc::bridge {
 namespace {
 
-model::BaseEstimator::Config EstimatorConfig(const std::vector<FootSensor>& feet,
-                                             double contact_force_N) {
-  model::BaseEstimator::Config config;
-  for (const auto& foot : feet) config.feet.push_back(foot.sole_frame);
-  config.contact_force_N = contact_force_N;
-  return config;
+model::BaseEstimator::Config EstimatorConfig(const SensorState::Config& config) {
+  model::BaseEstimator::Config out;
+  for (const auto& foot : config.feet) out.feet.push_back(foot.sole_frame);
+  out.contact_force_N = config.contact_force_N;
+  out.velocity_time_constant_s = config.velocity_time_constant_s;
+  return out;
 }
 
 }  // namespace
 
 SensorState::SensorState(model::RobotModel& robot, const RobotLayout& layout,
-                         const std::vector<FootSensor>& feet, double contact_force_N)
+                         const Config& config)
     : robot_(robot),
       layout_(layout),
-      estimator_(robot, EstimatorConfig(feet, contact_force_N)),
+      estimator_(robot, EstimatorConfig(config)),
+      orientation_(config.orientation_time_constant_s),
       imu_frame_(robot.FrameIndex(layout.imu_frame)) {
   if (layout_.joint_names != robot.joint_names())
     throw std::invalid_argument(
         "the robot's joints differ from the model's (names or order); the driver must report "
         "the URDF's joints in the URDF's order");
-  for (const auto& foot : feet) {
+  for (const auto& foot : config.feet) {
     std::size_t k = 0;
     while (k < layout_.ft_frames.size() && layout_.ft_frames[k] != foot.ft_frame) ++k;
     if (k == layout_.ft_frames.size())
@@ -35,7 +36,7 @@ SensorState::SensorState(model::RobotModel& robot, const RobotLayout& layout,
                                   foot.ft_frame + "'");
     foot_ft_.push_back(static_cast<int>(k));
   }
-  foot_force_N_.assign(feet.size(), 0.0);
+  foot_force_N_.assign(config.feet.size(), 0.0);
   q_joints_ = Eigen::VectorXd::Zero(robot.num_joints());
   q_model_ = Eigen::VectorXd::Zero(robot.nq());
   q_model_[3] = 1.0;
@@ -77,10 +78,15 @@ void SensorState::Fill(const SensorFrame& frame, int64_t seq, wbc::robot_state_t
   const Eigen::Matrix3d R_BI = robot_.FramePose(imu_frame_).rotation();
   const Eigen::Quaterniond R_WI(frame.imu_orientation[0], frame.imu_orientation[1],
                                 frame.imu_orientation[2], frame.imu_orientation[3]);
-  const Eigen::Quaterniond R_WB(R_WI.normalized().toRotationMatrix() * R_BI.transpose());
+  const Eigen::Quaterniond R_WB_measured(R_WI.normalized().toRotationMatrix() * R_BI.transpose());
   const Eigen::Vector3d w_B =
       R_BI * Eigen::Vector3d(frame.imu_angular_velocity[0], frame.imu_angular_velocity[1],
                              frame.imu_angular_velocity[2]);
+  const double dt_s = started_ ? std::max(1e-6, static_cast<double>(frame.robot_time_us -
+                                                                      last_time_us_) * 1e-6)
+                               : layout_.period_s;
+  last_time_us_ = frame.robot_time_us;
+  const Eigen::Quaterniond& R_WB = orientation_.Update(w_B, R_WB_measured, dt_s);
 
   for (std::size_t f = 0; f < foot_ft_.size(); ++f) {
     const double* force = &frame.ft[6 * foot_ft_[f]];
@@ -89,11 +95,7 @@ void SensorState::Fill(const SensorFrame& frame, int64_t seq, wbc::robot_state_t
   if (!started_) {
     estimator_.ResetOnGround(R_WB, q_joints_);
     started_ = true;
-    last_time_us_ = frame.robot_time_us - static_cast<int64_t>(layout_.period_s * 1e6);
   }
-  const double dt_s =
-      std::max(1e-6, static_cast<double>(frame.robot_time_us - last_time_us_) * 1e-6);
-  last_time_us_ = frame.robot_time_us;
   estimator_.Update(R_WB, q_joints_, foot_force_N_, dt_s);
 
   const Eigen::Vector3d& p = estimator_.position();

@@ -2,8 +2,9 @@
 // The bus state (wbc::robot_state_t) from a robot's raw sensors: joints and
 // wrenches as measured, the base pose estimated (model::BaseEstimator): its
 // orientation from the IMU's, turned into the base's through the model's
-// kinematics, its position from the standing feet, where the feet are those
-// F/T sensors whose force says they carry the robot.
+// kinematics and smoothed with the gyro (model::OrientationFilter), its
+// position from the standing feet, where the feet are those F/T sensors
+// whose force says they carry the robot.
 
 #include <cstdint>
 #include <string>
@@ -13,6 +14,7 @@
 
 #include "bridge/robot_driver.h"
 #include "model/base_estimator.h"
+#include "model/orientation_filter.h"
 #include "model/robot_model.h"
 #include "wbc/robot_state_t.hpp"
 
@@ -31,8 +33,13 @@ class SensorState {
   // outlive this). Throws std::invalid_argument when the layout's joints
   // differ from the model's (order included), a frame is unknown, or a foot
   // names no F/T sensor of the layout.
-  SensorState(model::RobotModel& robot, const RobotLayout& layout,
-              const std::vector<FootSensor>& feet, double contact_force_N);
+  struct Config {
+    std::vector<FootSensor> feet;
+    double contact_force_N = 50.0;             // a foot stands above this, > 0
+    double orientation_time_constant_s = 0.1;  // OrientationFilter's, >= 0
+    double velocity_time_constant_s = 0.02;    // BaseEstimator's, >= 0
+  };
+  SensorState(model::RobotModel& robot, const RobotLayout& layout, const Config& config);
 
   // Sizes *state and writes its names. Allocates; call once.
   void Init(wbc::robot_state_t* state) const;
@@ -48,6 +55,7 @@ class SensorState {
   model::RobotModel& robot_;
   RobotLayout layout_;
   model::BaseEstimator estimator_;
+  model::OrientationFilter orientation_;
   int imu_frame_;
   std::vector<int> foot_ft_;          // per foot, its sensor's index in the layout
   std::vector<double> foot_force_N_;  // per foot, scratch

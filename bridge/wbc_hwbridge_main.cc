@@ -93,7 +93,7 @@ void CopyReference(const wbc::supervisor::JointReference& ref, wbc::bridge::Join
 int Run(const wbc::bridge::BridgeOptions& options, wbc::model::RobotModel& robot,
         wbc::model::RobotModel& estimator_model) {
   const wbc::bridge::RobotLayout layout = Layout(robot, options);
-  wbc::bridge::SensorState sensors(estimator_model, layout, options.feet, options.contact_force_N);
+  wbc::bridge::SensorState sensors(estimator_model, layout, options.estimator);
 
   wbc::bridge::DriverOptions driver_options;
   driver_options.layout = layout;
@@ -230,8 +230,7 @@ int main(int argc, char** argv) {
     robot = std::make_unique<wbc::model::RobotModel>(description, options.mjcf_path);
     estimator_model = std::make_unique<wbc::model::RobotModel>(description, options.mjcf_path);
     // The frames the estimator needs, checked before the robot is touched.
-    wbc::bridge::SensorState check(*estimator_model, Layout(*robot, options), options.feet,
-                                   options.contact_force_N);
+    wbc::bridge::SensorState check(*estimator_model, Layout(*robot, options), options.estimator);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wbc-hwbridge: %s\n", e.what());
     return 2;

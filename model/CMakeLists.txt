@@ -2,6 +2,7 @@
 add_library(wbc_model
   robot_description.cc
   base_estimator.cc
+  orientation_filter.cc
   robot_model.cc
   static_torque.cc
   servo_model.cc

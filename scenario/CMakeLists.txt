@@ -11,6 +11,7 @@ add_library(wbc_scenario STATIC
   summary_writer.cc
   plot_writer.cc
   scenario_player.cc
+  settle_speeds.cc
   state_kinematics.cc
   child_process.cc
   scenario_runner.cc

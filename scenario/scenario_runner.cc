@@ -17,6 +17,7 @@
 #include "lcmtypes/lcm_url.h"
 #include "scenario/child_process.h"
 #include "scenario/scenario_player.h"
+#include "scenario/settle_speeds.h"
 #include "scenario/state_kinematics.h"
 
 namespace wbc::scenario {
@@ -246,16 +247,11 @@ class Recorder {
     obs_.t_s = 1e-6 * static_cast<double>(state_.utime - utime0_);
     obs_.task_pose.resize(static_cast<std::size_t>(n_tasks));
     for (int i = 0; i < n_tasks; ++i) obs_.task_pose[static_cast<std::size_t>(i)] = kinematics_.TaskPose(i);
-    obs_.max_joint_speed = 0.0;
-    int fastest = 0;
-    for (std::size_t j = 0; j < state_.qd.size(); ++j) {
-      if (std::abs(state_.qd[j]) > obs_.max_joint_speed) fastest = static_cast<int>(j);
-      obs_.max_joint_speed = std::max(obs_.max_joint_speed, std::abs(state_.qd[j]));
-    }
-    obs_.fastest_joint = record_.joint_names.empty() ? "" : record_.joint_names[fastest];
-    obs_.base_speed = std::sqrt(state_.base_linear_velocity[0] * state_.base_linear_velocity[0] +
-                                state_.base_linear_velocity[1] * state_.base_linear_velocity[1] +
-                                state_.base_linear_velocity[2] * state_.base_linear_velocity[2]);
+    speeds_.Update(state_);
+    obs_.max_joint_speed = speeds_.max_joint_speed();
+    obs_.fastest_joint =
+        record_.joint_names.empty() ? "" : record_.joint_names[speeds_.fastest_joint()];
+    obs_.base_speed = speeds_.base_speed();
     refs_.clear();
     finished_ = player_.Advance(obs_, &refs_);
     if (player_.aborted() && error_.empty()) error_ = player_.abort_reason();
@@ -329,6 +325,7 @@ class Recorder {
   wbc::state_ack_t ack_{};
   wbc::controller_status_t status_{};
   Observation obs_;
+  SettleSpeeds speeds_;  // the settle steps' low-passed speeds
   std::vector<wbc::task_reference_t> refs_;
   std::vector<uint8_t> buffer_;
   std::vector<Eigen::Vector3d> feet0_;

@@ -24,6 +24,7 @@ std::vector<NumberOption> NumberOptions(EmulatorOptions* o) {
   return {
       {"--duration", &o->duration_s, 0.0},
       {"--target-timeout-ms", &o->target_timeout_ms, 1e-3},
+      {"--stand-s", &o->stand_s, 0.0},
       {"--encoder-noise", &n.encoder.std, 0.0},
       {"--encoder-bias", &n.encoder.bias, kAnything},
       {"--velocity-noise", &n.joint_velocity.std, 0.0},
@@ -128,6 +129,8 @@ std::string EmulatorUsage() {
       "  --duration SECONDS        robot time to run; 0 = until SIGINT/SIGTERM (default 0)\n"
       "  --servo-substeps N        PD updates per period (default 2: a 2 kHz servo)\n"
       "  --target-timeout-ms MS    robot-side watchdog (default 100)\n"
+      "  --stand-s S               robot seconds standing under the home hold, not in\n"
+      "                            real time, before the link opens (default 1)\n"
       "  --truth FILE              write the ground truth per period as CSV:\n"
       "                            time_us, base x y z, base quaternion w x y z,\n"
       "                            base linear velocity x y z (world)\n"

@@ -22,6 +22,7 @@ struct EmulatorOptions {
   double duration_s = 0.0;                    // robot seconds; 0 = until SIGINT/SIGTERM
   int servo_substeps = sim::kDefaultServoSubsteps;  // PD updates per period, >= 1
   double target_timeout_ms = 100.0;           // robot-side watchdog, > 0
+  double stand_s = 1.0;                       // robot seconds standing before the link opens
   SensorNoise noise;                          // per channel (sensor_model.h)
   LinkImpairment link;                        // each direction alike
   uint64_t seed = 1;                          // of every noise and loss draw

@@ -65,6 +65,7 @@ class TruthWriter {
     if (path.empty()) return;
     file_ = std::fopen(path.c_str(), "w");
     if (file_ == nullptr) throw std::runtime_error("cannot write --truth " + path);
+    std::setvbuf(file_, nullptr, _IOLBF, 0);  // whole rows, readable while the robot runs
     std::fprintf(file_, "time_us,x,y,z,qw,qx,qy,qz,vx,vy,vz\n");
   }
   ~TruthWriter() {
@@ -90,12 +91,16 @@ int Run(const emulator::EmulatorOptions& options, Setup& setup) {
   const int n = scene.num_joints();
   std::vector<double> effort(n);
   for (int i = 0; i < n; ++i) effort[i] = std::max(-scene.tau_min()[i], scene.tau_max()[i]);
-  emulator::RobotLink link(setup.layout, setup.listen, setup.bridge, options.link,
-                           options.seed + 1);
-  TruthWriter truth_file(options.truth_path);
   wbc::sim::JointServo servo(&scene, options.servo_substeps);
   emulator::ServoReference reference(scene.home_q(), effort,
                                      std::llround(options.target_timeout_ms * 1000.0));
+  // Power-on: the robot stands under its home hold before the link opens,
+  // as a real robot stands, held by its firmware, when a bridge connects.
+  const int64_t stand_periods = std::llround(options.stand_s / servo.period_s());
+  for (int64_t k = 0; k < stand_periods && !g_stop; ++k) servo.Advance(reference.reference());
+  emulator::RobotLink link(setup.layout, setup.listen, setup.bridge, options.link,
+                           options.seed + 1);
+  TruthWriter truth_file(options.truth_path);
 
   wbc::robot_state_t truth;
   wbc::sim::InitRobotState(scene, &truth);

@@ -14,3 +14,13 @@ wbc_add_test(bridge_robot_emulator_process_test SOURCES robot_emulator_process_t
 target_compile_definitions(bridge_robot_emulator_process_test PRIVATE
   WBC_ROBOT_EMULATOR_EXE="$<TARGET_FILE:wbc-robot-emulator>")
 add_dependencies(bridge_robot_emulator_process_test wbc-robot-emulator)
+
+# wbc-hwbridge with wbc-robot-emulator and real wbcd daemons (about 30 s,
+# real time): LCM port 7775, UDP ports 7820-7821.
+wbc_add_test(bridge_hwbridge_process_test SOURCES hwbridge_process_test.cc LIBS wbc_lcmtypes
+  LABELS bridge)
+target_compile_definitions(bridge_hwbridge_process_test PRIVATE
+  WBC_ROBOT_EMULATOR_EXE="$<TARGET_FILE:wbc-robot-emulator>"
+  WBC_HWBRIDGE_EXE="$<TARGET_FILE:wbc-hwbridge>" WBCD_EXE="$<TARGET_FILE:wbcd>"
+  WBC_ESTOP_EXE="$<TARGET_FILE:wbc-estop>")
+add_dependencies(bridge_hwbridge_process_test wbc-robot-emulator wbc-hwbridge wbcd wbc-estop)

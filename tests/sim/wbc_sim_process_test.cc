@@ -1,10 +1,7 @@
 // Process-level tests of the wbc-sim executable: --help and a bad option,
 // and lockstep runs answered over LCM by a tiny client in this test.
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -22,73 +19,16 @@
 
 #include "lcmtypes/lcm_codec.h"
 #include "tests/support/bus_fixtures.h"
+#include "tests/support/child.h"
 #include "tests/support/program_run.h"
 
-extern char** environ;
-
 namespace {
+
+using wbc::test::Child;
 
 #ifndef WBC_SIM_EXE
 #error "WBC_SIM_EXE must be the path of the wbc-sim executable"
 #endif
-
-// A child process whose stdout and stderr go to files; killed when the
-// object goes away while it still runs.
-class Child {
- public:
-  explicit Child(const std::vector<std::string>& args, const std::string& log) : log_(log) {
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, (log + ".out").c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, 2, (log + ".err").c_str(),
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int rc = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) pid_ = -1;
-  }
-  ~Child() {
-    if (running()) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-  bool started() const { return pid_ > 0; }
-  bool running() const { return pid_ > 0 && !exited_; }
-  // Non-blocking; true once the child has exited (status in exit_code()).
-  bool Poll() {
-    if (!running()) return exited_;
-    int status = 0;
-    if (waitpid(pid_, &status, WNOHANG) == pid_) {
-      exited_ = true;
-      exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    }
-    return exited_;
-  }
-  bool WaitFor(double seconds) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (!Poll() && std::chrono::steady_clock::now() < end) usleep(2000);
-    return exited_;
-  }
-  int exit_code() const { return exit_code_; }
-  std::string Out() const { return Read(log_ + ".out"); }
-  std::string Err() const { return Read(log_ + ".err"); }
-
- private:
-  static std::string Read(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  std::string log_;
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  int exit_code_ = -1;
-};
 
 std::string LogBase(const std::string& name) {
   return std::string(WBC_BINARY_DIR) + "/tests/sim/" + name;
