@@ -40,21 +40,29 @@ struct Listener {
   S supervisor{};
   bool have_supervisor = false;
   wbc::bridge_status_t bridge{};
-  double max_joint_speed = 0.0;  // since the last Reset, rad/s
+  bool have_bridge = false;
+  double max_joint_speed = 0.0;  // since reset to 0 by the test, rad/s
+  std::string fastest_joint;
   void OnSupervisor(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     if (wbc::lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), &supervisor) ==
         wbc::lcmtypes::DecodeStatus::kOk)
       have_supervisor = true;
   }
   void OnBridge(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    wbc::lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), &bridge);
+    if (wbc::lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), &bridge) ==
+        wbc::lcmtypes::DecodeStatus::kOk)
+      have_bridge = true;
   }
   void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     wbc::robot_state_t state;
     if (wbc::lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), &state) !=
         wbc::lcmtypes::DecodeStatus::kOk)
       return;
-    for (double qd : state.qd) max_joint_speed = std::max(max_joint_speed, std::abs(qd));
+    for (int j = 0; j < state.num_joints; ++j) {
+      if (std::abs(state.qd[j]) <= max_joint_speed) continue;
+      max_joint_speed = std::abs(state.qd[j]);
+      fastest_joint = state.joint_name[j];
+    }
   }
 };
 
@@ -111,7 +119,9 @@ TEST_CASE("wbc-hwbridge: one owner, the daemon killed and restarted, an e-stop",
   REQUIRE(bridge.started());
   Child first(Daemon(), LogBase("daemon_first"));
   INFO("bridge stderr: " << bridge.Err());
-  REQUIRE(PumpFor(lcm, 20.0, [&] { return bus.have_supervisor && bus.supervisor.mode == S::MODE_TRACK; }));
+  REQUIRE(PumpFor(lcm, 20.0, [&] {
+    return bus.have_supervisor && bus.supervisor.mode == S::MODE_TRACK && bus.have_bridge;
+  }));
   const double standing = LastTrueBaseHeight(truth);
   CHECK(standing > 0.4);
   CHECK(bus.bridge.link_up == 1);
@@ -122,13 +132,19 @@ TEST_CASE("wbc-hwbridge: one owner, the daemon killed and restarted, an e-stop",
   // jump's (a 0.01 rad step in a 1 ms period is 10 rad/s).
   constexpr double kNoJump = 1.0;
   SECTION("a second daemon's commands are rejected and the robot does not notice") {
-    PumpFor(lcm, 1.5, [] { return false; });  // the arms back to the stack's posture
+    // The robot as the first daemon moves it alone (its arms going back to
+    // the stack's posture), then with a second daemon on the bus.
+    PumpFor(lcm, 1.0, [] { return false; });
+    bus.max_joint_speed = 0.0;
+    PumpFor(lcm, 1.0, [] { return false; });
+    const double alone = bus.max_joint_speed;
     Child second(Daemon(), LogBase("daemon_second"));
     bus.max_joint_speed = 0.0;
     PumpFor(lcm, 3.0, [] { return false; });
+    INFO("fastest joint with two daemons: " << bus.fastest_joint << ", alone " << alone << " rad/s");
     CHECK(bus.supervisor.foreign > 100);
     CHECK(bus.supervisor.mode == S::MODE_TRACK);
-    CHECK(bus.max_joint_speed < 0.2);
+    CHECK(bus.max_joint_speed < std::max(alone, 0.2));
     CHECK(std::abs(LastTrueBaseHeight(truth) - standing) < 0.01);
   }
   SECTION("the daemon killed: the robot stands for 10 s; restarted: no jump") {
@@ -141,6 +157,7 @@ TEST_CASE("wbc-hwbridge: one owner, the daemon killed and restarted, an e-stop",
     bus.max_joint_speed = 0.0;
     REQUIRE(PumpFor(lcm, 20.0, [&] { return bus.supervisor.mode == S::MODE_TRACK; }));
     PumpFor(lcm, 1.0, [] { return false; });
+    INFO("fastest joint after the restart: " << bus.fastest_joint);
     CHECK(bus.max_joint_speed < kNoJump);
     CHECK(std::abs(LastTrueBaseHeight(truth) - standing) < 0.01);
   }

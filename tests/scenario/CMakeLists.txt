@@ -28,6 +28,25 @@ if(TARGET wbc-scenario)
             --lcm-url "udpm://239.255.76.67:7740?ttl=0")
   set_tests_properties(squat_acceptance_ipopt PROPERTIES TIMEOUT 900 LABELS acceptance)
   list(APPEND acceptance_tests squat_acceptance_ipopt)
+  # The squat through the hardware bridge (wbc-robot-emulator behind
+  # wbc-hwbridge, real time), with the emulator's default noise and latency
+  # and with 5 % of the packets lost each way. Alone on the machine: real
+  # time on two cores shared with other tests would time the daemon's ticks
+  # against the load, not against the robot.
+  set(port 7776)
+  set(link_port 7822)
+  foreach(loss 0 0.05)
+    set(name squat_bridge_acceptance_loss_${loss})
+    add_test(NAME ${name}
+      COMMAND $<TARGET_FILE:wbc-scenario> run ${PROJECT_SOURCE_DIR}/scenarios/squat_bridge.yaml
+              --target bridge --emulator-arg=--loss=${loss} --link-port ${link_port}
+              --out ${PROJECT_BINARY_DIR}/squat-bridge-test-${loss}
+              --lcm-url "udpm://239.255.76.67:${port}?ttl=0")
+    set_tests_properties(${name} PROPERTIES TIMEOUT 300 LABELS acceptance RUN_SERIAL TRUE)
+    list(APPEND acceptance_tests ${name})
+    math(EXPR port "${port} + 1")
+    math(EXPR link_port "${link_port} + 2")
+  endforeach()
 endif()
 
 # The runner end to end against the real wbc-sim, with a hold-only stand-in
