@@ -6,7 +6,6 @@
 // (supervisor/robot_bus.h).
 
 #include <chrono>
-#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <exception>
@@ -22,6 +21,7 @@
 #include "bridge/sensor_state.h"
 #include "lcmtypes/lcm_codec.h"
 #include "lcmtypes/lcm_url.h"
+#include "model/program_main.h"
 #include "model/robot_model.h"
 #include "supervisor/robot_bus.h"
 #include "supervisor/supervisor_options.h"
@@ -31,8 +31,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-volatile std::sig_atomic_t g_stop = 0;
-void OnSignal(int) { g_stop = 1; }
 
 // The robot as the bridge expects it: the model's joints, the SRDF's F/T
 // frames, the IMU frame, the period.
@@ -90,6 +88,20 @@ void CopyReference(const wbc::supervisor::JointReference& ref, wbc::bridge::Join
   t->tau_limit = ref.tau_limit;
 }
 
+// The robot's model (layout, supervisor) and the estimator's own copy,
+// checked against the options' frames before the robot is touched.
+struct Models {
+  std::unique_ptr<wbc::model::RobotModel> robot, estimator;
+};
+Models LoadModels(const wbc::bridge::BridgeOptions& options) {
+  const auto description = wbc::model::LoadRobotDescription(options.urdf_path, options.srdf_path);
+  Models models{std::make_unique<wbc::model::RobotModel>(description, options.mjcf_path),
+                std::make_unique<wbc::model::RobotModel>(description, options.mjcf_path)};
+  wbc::bridge::SensorState check(*models.estimator, Layout(*models.robot, options),
+                                 options.estimator);
+  return models;
+}
+
 int Run(const wbc::bridge::BridgeOptions& options, wbc::model::RobotModel& robot,
         wbc::model::RobotModel& estimator_model) {
   const wbc::bridge::RobotLayout layout = Layout(robot, options);
@@ -123,7 +135,7 @@ int Run(const wbc::bridge::BridgeOptions& options, wbc::model::RobotModel& robot
   const auto wall_end = wall_start + std::chrono::duration_cast<Clock::duration>(
                                          std::chrono::duration<double>(options.duration_s));
   const auto running = [&] {
-    return !g_stop && (options.duration_s <= 0.0 || Clock::now() < wall_end);
+    return !wbc::model::StopRequested() && (options.duration_s <= 0.0 || Clock::now() < wall_end);
   };
   wbc::bridge::SensorFrame frame;
   frame.Resize(layout);
@@ -134,8 +146,8 @@ int Run(const wbc::bridge::BridgeOptions& options, wbc::model::RobotModel& robot
   }
   if (!have_frame) {  // nothing was sent
     std::fprintf(stderr, "wbc-hwbridge: %s before the robot's first sensor frame\n",
-                 g_stop ? "stopped" : "--duration ran out");
-    return g_stop ? 0 : 1;
+                 wbc::model::StopRequested() ? "stopped" : "--duration ran out");
+    return wbc::model::StopRequested() ? 0 : 1;
   }
   wbc::supervisor::RobotBusConfig config;
   config.program = "wbc-hwbridge";
@@ -179,7 +191,7 @@ int Run(const wbc::bridge::BridgeOptions& options, wbc::model::RobotModel& robot
     if (sensors.estimator().feet_in_contact() == 0) ++frames_without_contact;
     bus.BeginPeriod(frame.robot_time_us, state.q.data(), state);
     bus.ExpectAnswerTo(state.seq);
-    bus.PumpUntil(arrived + command_wait, [&] { return bus.answered(); }, &g_stop);
+    bus.PumpUntil(arrived + command_wait, [&] { return bus.answered(); }, wbc::model::StopFlag());
     CopyReference(bus.EndPeriod(), &targets);
     driver->Write(targets);
     if (frame.robot_time_us - last_status_us >= kStatusPeriodUs) {
@@ -207,38 +219,9 @@ int Run(const wbc::bridge::BridgeOptions& options, wbc::model::RobotModel& robot
 }  // namespace
 
 int main(int argc, char** argv) {
-  wbc::bridge::BridgeOptions options;
-  try {
-    options = wbc::bridge::ParseBridgeOptions(std::vector<std::string>(argv + 1, argv + argc));
-  } catch (const wbc::model::UsageError& e) {
-    std::fprintf(stderr, "wbc-hwbridge: %s\n\n%s", e.what(), wbc::bridge::BridgeUsage().c_str());
-    return 2;
-  }
-  if (options.help) {
-    std::printf("%s", wbc::bridge::BridgeUsage().c_str());
-    return 0;
-  }
-  struct sigaction action {};
-  action.sa_handler = OnSignal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-  std::unique_ptr<wbc::model::RobotModel> robot, estimator_model;
-  try {
-    const auto description =
-        wbc::model::LoadRobotDescription(options.urdf_path, options.srdf_path);
-    robot = std::make_unique<wbc::model::RobotModel>(description, options.mjcf_path);
-    estimator_model = std::make_unique<wbc::model::RobotModel>(description, options.mjcf_path);
-    // The frames the estimator needs, checked before the robot is touched.
-    wbc::bridge::SensorState check(*estimator_model, Layout(*robot, options), options.estimator);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "wbc-hwbridge: %s\n", e.what());
-    return 2;
-  }
-  try {
-    return Run(options, *robot, *estimator_model);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "wbc-hwbridge: %s\n", e.what());
-    return 1;
-  }
+  return wbc::model::ProgramMain<wbc::bridge::BridgeOptions, Models>(
+      "wbc-hwbridge", argc, argv, wbc::bridge::ParseBridgeOptions, wbc::bridge::BridgeUsage,
+      LoadModels, [](const wbc::bridge::BridgeOptions& options, Models& models) {
+        return Run(options, *models.robot, *models.estimator);
+      });
 }

@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <ctime>
@@ -17,6 +16,7 @@
 
 #include "lcmtypes/lcm_codec.h"
 #include "lcmtypes/lcm_url.h"
+#include "model/program_main.h"
 #include "model/robot_description.h"
 #include "sim/joint_servo.h"
 #include "sim/sim_options.h"
@@ -30,8 +30,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-volatile std::sig_atomic_t g_stop = 0;
-void OnSignal(int) { g_stop = 1; }
 
 // LCM handler of <prefix>STATE_ACK (--lockstep-ack); a malformed payload
 // goes to stderr once.
@@ -102,7 +100,7 @@ int Run(const wbc::sim::SimOptions& options, const wbc::model::RobotDescription&
   const auto wall_start = Clock::now();
   auto next_tick = wall_start;
   const auto never = [] { return false; };
-  while (!g_stop && (max_steps < 0 || steps < max_steps)) {
+  while (!wbc::model::StopRequested() && (max_steps < 0 || steps < max_steps)) {
     scene.ReadJointState(q.data(), qd.data());
     wbc::sim::FillRobotState(scene, steps, &state);
     bus.BeginPeriod(scene.time_us(), q.data(), state);
@@ -112,13 +110,13 @@ int Run(const wbc::sim::SimOptions& options, const wbc::model::RobotDescription&
 
     switch (options.mode) {
       case wbc::sim::StepMode::kFast:
-        bus.PumpUntil(Clock::now(), never, &g_stop);
+        bus.PumpUntil(Clock::now(), never, wbc::model::StopFlag());
         break;
       case wbc::sim::StepMode::kRealtime: {
         next_tick += step_period;
         const auto now = Clock::now();
         if (now - next_tick > std::chrono::milliseconds(100)) next_tick = now;  // fell behind
-        bus.PumpUntil(next_tick, never, &g_stop);
+        bus.PumpUntil(next_tick, never, wbc::model::StopFlag());
         break;
       }
       case wbc::sim::StepMode::kLockstep: {
@@ -126,8 +124,8 @@ int Run(const wbc::sim::SimOptions& options, const wbc::model::RobotDescription&
         acks.Expect(state.seq);
         const auto acked = [&] { return !options.lockstep_ack || acks.acked(); };
         bus.PumpUntil(Clock::now() + lockstep_timeout,
-                      [&] { return bus.answered() && acked(); }, &g_stop);
-        if (!g_stop) {
+                      [&] { return bus.answered() && acked(); }, wbc::model::StopFlag());
+        if (!wbc::model::StopRequested()) {
           if (!bus.answered()) ++lockstep_timeouts;
           if (!acked()) ++ack_timeouts;
         }
@@ -153,33 +151,9 @@ int Run(const wbc::sim::SimOptions& options, const wbc::model::RobotDescription&
 }  // namespace
 
 int main(int argc, char** argv) {
-  wbc::sim::SimOptions options;
-  try {
-    options = wbc::sim::ParseSimOptions(std::vector<std::string>(argv + 1, argv + argc));
-  } catch (const wbc::sim::UsageError& e) {
-    std::fprintf(stderr, "wbc-sim: %s\n\n%s", e.what(), wbc::sim::SimUsage().c_str());
-    return 2;
-  }
-  if (options.help) {
-    std::printf("%s", wbc::sim::SimUsage().c_str());
-    return 0;
-  }
-  struct sigaction action {};
-  action.sa_handler = OnSignal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-  Loaded loaded;
-  try {
-    loaded = LoadScene(options);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "wbc-sim: %s\n", e.what());
-    return 2;
-  }
-  try {
-    return Run(options, loaded.robot, *loaded.scene);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "wbc-sim: %s\n", e.what());
-    return 1;
-  }
+  return wbc::model::ProgramMain<wbc::sim::SimOptions, Loaded>(
+      "wbc-sim", argc, argv, wbc::sim::ParseSimOptions, wbc::sim::SimUsage, LoadScene,
+      [](const wbc::sim::SimOptions& options, Loaded& loaded) {
+        return Run(options, loaded.robot, *loaded.scene);
+      });
 }

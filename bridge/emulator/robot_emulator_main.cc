@@ -5,7 +5,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <exception>
@@ -19,6 +18,7 @@
 #include "bridge/emulator/sensor_model.h"
 #include "bridge/emulator/servo_reference.h"
 #include "bridge/udp_socket.h"
+#include "model/program_main.h"
 #include "model/robot_description.h"
 #include "sim/joint_servo.h"
 #include "sim/sim_scene.h"
@@ -30,8 +30,6 @@ namespace emulator = wbc::bridge::emulator;
 using Clock = std::chrono::steady_clock;
 constexpr const char* kProgram = "wbc-robot-emulator";
 
-volatile std::sig_atomic_t g_stop = 0;
-void OnSignal(int) { g_stop = 1; }
 
 // Everything read from the command line's files and addresses before the
 // robot starts: a failure here is bad input (exit status 2).
@@ -97,7 +95,7 @@ int Run(const emulator::EmulatorOptions& options, Setup& setup) {
   // Power-on: the robot stands under its home hold before the link opens,
   // as a real robot stands, held by its firmware, when a bridge connects.
   const int64_t stand_periods = std::llround(options.stand_s / servo.period_s());
-  for (int64_t k = 0; k < stand_periods && !g_stop; ++k) servo.Advance(reference.reference());
+  for (int64_t k = 0; k < stand_periods && !wbc::model::StopRequested(); ++k) servo.Advance(reference.reference());
   emulator::RobotLink link(setup.layout, setup.listen, setup.bridge, options.link,
                            options.seed + 1);
   TruthWriter truth_file(options.truth_path);
@@ -116,7 +114,7 @@ int Run(const emulator::EmulatorOptions& options, Setup& setup) {
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dt));
   int64_t periods = 0, accepted = 0, refused = 0;
   auto next_tick = Clock::now();
-  while (!g_stop && (max_periods < 0 || periods < max_periods)) {
+  while (!wbc::model::StopRequested() && (max_periods < 0 || periods < max_periods)) {
     const int64_t now_us = scene.time_us();
     if (link.TakeTargets(&targets, &received)) {
       if (reference.Accept(targets, now_us)) {
@@ -172,33 +170,6 @@ int Run(const emulator::EmulatorOptions& options, Setup& setup) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  emulator::EmulatorOptions options;
-  try {
-    options = emulator::ParseEmulatorOptions(std::vector<std::string>(argv + 1, argv + argc));
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "%s: %s\n\n%s", kProgram, e.what(), emulator::EmulatorUsage().c_str());
-    return 2;
-  }
-  if (options.help) {
-    std::printf("%s", emulator::EmulatorUsage().c_str());
-    return 0;
-  }
-  struct sigaction action {};
-  action.sa_handler = OnSignal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-  Setup setup;
-  try {
-    setup = Load(options);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
-    return 2;
-  }
-  try {
-    return Run(options, setup);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
-    return 1;
-  }
+  return wbc::model::ProgramMain<emulator::EmulatorOptions, Setup>(
+      kProgram, argc, argv, emulator::ParseEmulatorOptions, emulator::EmulatorUsage, Load, Run);
 }

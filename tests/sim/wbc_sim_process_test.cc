@@ -322,8 +322,16 @@ TEST_CASE("wbc-estop stops wbc-sim: damping, latched, commands ignored", "[sim][
   // fallen (a damped robot does not stand); startup only if the first
   // answer came after the first step.
   using S = wbc::supervisor_status_t;
-  std::vector<int> modes = supervisor.modes;
-  if (!modes.empty() && modes.front() == S::MODE_STARTUP) modes.erase(modes.begin());
+  // On a loaded machine an answer can come later than the expiry before the
+  // stop: the supervisor then holds (EXPIRED_HOLD) until the next one, which
+  // is tracking as well; what follows the stop must be exactly as here.
+  std::vector<int> modes;
+  for (int mode : supervisor.modes) {
+    const bool tracking = mode == S::MODE_TRACK || mode == S::MODE_EXPIRED_HOLD;
+    if (mode == S::MODE_STARTUP && modes.empty()) continue;
+    if (tracking && !modes.empty() && modes.back() == S::MODE_TRACK) continue;
+    modes.push_back(tracking ? S::MODE_TRACK : mode);
+  }
   CHECK(modes == std::vector<int>{S::MODE_TRACK, S::MODE_ESTOP, S::MODE_FALLEN});
   CHECK(supervisor.last_estops == 1);
   CHECK(supervisor.last_ignored > 0);
