@@ -29,7 +29,7 @@ class Node {
 
   [[noreturn]] void Fail(const std::string& what) const {
     throw std::runtime_error(
-        controllers::ConfigErrorText(file_, node_, key_.empty() ? "(top level)" : key_, what));
+        controllers::ConfigErrorText(file_, controllers::LineOf(node_), key_.empty() ? "(top level)" : key_, what));
   }
 
   const std::string& key() const { return key_; }

@@ -36,7 +36,7 @@ YAML::Node Resolve(YAML::Node root, const std::string& source, const CheckBase& 
                    std::vector<std::string>& chain) {
   if (!root.IsMap() || !root["extends"].IsDefined()) return root;
   const YAML::Node n = root["extends"];
-  const std::string at = ConfigErrorText(source, n, "extends", "");
+  const std::string at = ConfigPlace(source, LineOf(n), "extends") + ": ";
   if (!n.IsScalar()) throw StackConfigError(at + "expected the path of the stack file it extends");
   std::string path = n.Scalar();
   const auto slash = source.find_last_of('/');

@@ -6,17 +6,16 @@
 // scenario runner), so both see the same merged description.
 
 #include <functional>
-#include <stdexcept>
 #include <string>
 
 #include <yaml-cpp/yaml.h>
 
+#include "controllers/config/yaml_values.h"
+
 namespace wbc::controllers {
 
-class StackConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// What is wrong with a stack file ("FILE:LINE: KEY: WHAT", yaml_values.h).
+using StackConfigError = ConfigError;
 
 // Called on each base file's resolved description before it is merged, so
 // a base is checked on its own and its own errors name its file.

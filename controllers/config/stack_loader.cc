@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -47,22 +46,6 @@ bool Contains(const std::vector<std::string>& items, const std::string& s) {
 }
 
 
-// A numeric range and its wording in messages.
-struct Range {
-  double lo, hi;
-  bool lo_open, hi_open;
-  std::string text;
-  bool Contains(double x) const {
-    return std::isfinite(x) && (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
-  }
-};
-const double kInf = std::numeric_limits<double>::infinity();
-const Range kUnit{0.0, 1.0, true, false, "in (0, 1]"};
-const Range kPositive{0.0, kInf, true, true, "> 0"};
-const Range kNonNegative{0.0, kInf, false, true, ">= 0"};
-const Range kClosedUnit{0.0, 1.0, false, false, "in [0, 1]"};
-const Range kFraction{0.0, 1.0, false, true, "in [0, 1)"};
-
 // A map being read: `where` is its key path for messages ("solver_options",
 // "stack[1][0] 'left_wrist'"). Every accessor records the key as known;
 // CheckUnknown() then refuses the rest.
@@ -76,7 +59,7 @@ class Scope {
   [[noreturn]] void Fail(const std::string& key, const std::string& what,
                          const YAML::Node& at) const {
     const std::string path = where_.empty() ? key : key.empty() ? where_ : where_ + ": " + key;
-    throw StackConfigError(ConfigErrorText(source_, at, path, what));
+    throw StackConfigError(ConfigErrorText(source_, LineOf(at), path, what));
   }
   [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
     Fail(key, what, Has(key) ? node_[key] : node_);
@@ -93,7 +76,7 @@ class Scope {
     return node_[key];
   }
 
-  double Number(const std::string& key, double fallback, const Range& range) const {
+  double Number(const std::string& key, double fallback, const NumberRange& range) const {
     if (!Has(key)) return fallback;
     const YAML::Node n = Get(key);
     const std::optional<double> x = ReadNumber(n);
@@ -376,8 +359,8 @@ std::unique_ptr<Constraint> BuildConstraint(const Scope& s, const std::string& n
   } else if (type == "SelfCollisionAvoidance") {
     SelfCollisionAvoidance::Config c;
     c.safety_distance_m = s.Number("d_safe", c.safety_distance_m, kNonNegative);
-    const Range above_safe{c.safety_distance_m, kInf, true, true,
-                           "> d_safe (" + FormatNumber(c.safety_distance_m) + " m)"};
+    const NumberRange above_safe{c.safety_distance_m, kPositive.hi, true, true,
+                                 "> d_safe (" + FormatNumber(c.safety_distance_m) + " m)"};
     c.detection_distance_m = s.Number("d_detect", c.detection_distance_m, above_safe);
     if (!(c.detection_distance_m > c.safety_distance_m)) {  // d_detect left at its default
       s.Fail("d_safe", "expected a distance below d_detect (" +

@@ -8,13 +8,22 @@
 
 namespace wbc::controllers {
 
-std::string ConfigErrorText(const std::string& file, const YAML::Node& at, const std::string& key,
-                            const std::string& what) {
+std::string ConfigPlace(const std::string& file, int line, const std::string& key) {
   std::string out = file;
-  if (at.IsDefined() && at.Mark().line >= 0) out += ":" + std::to_string(at.Mark().line + 1);
-  out += ": ";
-  if (!key.empty()) out += key + ": ";
-  return out + what;
+  if (line > 0) out += ":" + std::to_string(line);
+  if (!key.empty()) out += ": " + key;
+  return out;
+}
+
+std::string ConfigErrorText(const std::string& file, int line, const std::string& key,
+                            const std::string& what) {
+  return ConfigPlace(file, line, key) + ": " + what;
+}
+
+int LineOf(const YAML::Node& node) {
+  // yaml-cpp marks an empty value at the token after it (the next key).
+  if (!node.IsDefined() || node.IsNull()) return 0;
+  return node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
 }
 
 std::string DescribeNode(const YAML::Node& node) {
@@ -55,6 +64,10 @@ std::string FormatNumber(double x) {
   std::ostringstream s;
   s << x;
   return s.str();
+}
+
+bool NumberRange::Contains(double x) const {
+  return std::isfinite(x) && (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
 }
 
 }  // namespace wbc::controllers

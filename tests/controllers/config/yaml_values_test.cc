@@ -25,6 +25,11 @@ TEST_CASE("numbers are finite and whole, integers decimal and within int", "[con
     INFO(bad);
     CHECK_FALSE(ReadNumber(Scalar(bad)).has_value());
   }
+  CHECK(kPositive.Contains(1e-9));
+  CHECK_FALSE(kPositive.Contains(0.0));
+  CHECK(kUnit.Contains(1.0));
+  CHECK_FALSE(kFraction.Contains(1.0));
+  CHECK(kAnyNumber.Contains(-1e300));
   CHECK(ReadInteger(Scalar("8")) == 8);
   CHECK(ReadInteger(Scalar("-3")) == -3);
   for (const char* bad : {"2.5", "1e3", "99999999999", "x"}) {
@@ -35,9 +40,12 @@ TEST_CASE("numbers are finite and whole, integers decimal and within int", "[con
 
 TEST_CASE("messages say file:line: key: what", "[config][yaml]") {
   const YAML::Node root = YAML::Load("a: 1\nb:\n  c: oops\n");
-  CHECK(ConfigErrorText("f.yaml", root["b"]["c"], "b.c", "expected a number") ==
+  CHECK(LineOf(root["b"]["c"]) == 3);
+  CHECK(LineOf(root["missing"]) == 0);
+  CHECK(ConfigErrorText("f.yaml", 3, "b.c", "expected a number") ==
         "f.yaml:3: b.c: expected a number");
-  CHECK(ConfigErrorText("f.yaml", YAML::Node(), "", "empty") == "f.yaml: empty");
+  CHECK(ConfigErrorText("f.yaml", 0, "", "empty") == "f.yaml: empty");
+  CHECK(ConfigPlace("f.yaml", 0, "b.c") == "f.yaml: b.c");
   CHECK(DescribeNode(root["b"]) == "a map");
   CHECK(DescribeNode(root["b"]["c"]) == "'oops'");
   CHECK(DescribeNode(root["missing"]) == "nothing");
