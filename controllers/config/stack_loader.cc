@@ -1,7 +1,7 @@
 #include "controllers/config/stack_loader.h"
 
 #include "controllers/config/stack_file.h"
-#include "controllers/config/yaml_values.h"
+#include "controllers/config/yaml_node.h"
 
 #include <algorithm>
 #include <cmath>
@@ -46,159 +46,50 @@ bool Contains(const std::vector<std::string>& items, const std::string& s) {
 }
 
 
-// A map being read: `where` is its key path for messages ("solver_options",
-// "stack[1][0] 'left_wrist'"). Every accessor records the key as known;
-// CheckUnknown() then refuses the rest.
-class Scope {
- public:
-  Scope(const std::string& source, std::string where, YAML::Node node)
-      : source_(source), where_(std::move(where)), node_(std::move(node)) {
-    if (!node_.IsMap()) Fail("", "expected a map of settings, got " + DescribeNode(node_), node_);
-  }
-
-  [[noreturn]] void Fail(const std::string& key, const std::string& what,
-                         const YAML::Node& at) const {
-    const std::string path = where_.empty() ? key : key.empty() ? where_ : where_ + ": " + key;
-    throw StackConfigError(ConfigErrorText(source_, LineOf(at), path, what));
-  }
-  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
-    Fail(key, what, Has(key) ? node_[key] : node_);
-  }
-
-  const std::string& source() const { return source_; }
-
-  bool Has(const std::string& key) const {
-    known_.insert(key);
-    return node_[key].IsDefined() && !node_[key].IsNull();
-  }
-  YAML::Node Get(const std::string& key) const {
-    known_.insert(key);
-    return node_[key];
-  }
-
-  double Number(const std::string& key, double fallback, const NumberRange& range) const {
-    if (!Has(key)) return fallback;
-    const YAML::Node n = Get(key);
-    const std::optional<double> x = ReadNumber(n);
-    if (!x || !range.Contains(*x)) {
-      Fail(key, "expected a number " + range.text + ", got " + (x ? FormatNumber(*x) : DescribeNode(n)), n);
+// Strictly increasing integers in [0, dim) at the optional key `key`.
+std::vector<int> Indices(const YamlNode& s, const std::string& key, int dim) {
+  std::vector<int> out;
+  if (!s.Has(key)) return out;
+  const YamlNode n = s.Get(key);
+  const std::string expected = "expected a list of strictly increasing integers in [0, " +
+                               std::to_string(dim) + ")";
+  if (!n.IsSequence() || n.size() == 0) n.Fail(expected + ", got " + n.Describe());
+  for (size_t i = 0; i < n.size(); ++i) {
+    const std::optional<int> v = ReadInteger(n.At(i).yaml());
+    if (!v || *v < 0 || *v >= dim || (!out.empty() && *v <= out.back())) {
+      n.At(i).Fail(expected + ", got " + n.At(i).Describe());
     }
-    return *x;
+    out.push_back(*v);
   }
+  return out;
+}
 
-  int Integer(const std::string& key, int fallback, int lo) const {
-    if (!Has(key)) return fallback;
-    const YAML::Node n = Get(key);
-    const std::optional<int> i = ReadInteger(n);
-    if (!i || *i < lo) {
-      Fail(key, "expected an integer >= " + std::to_string(lo) + ", got " + DescribeNode(n), n);
-    }
-    return *i;
-  }
+// The names at the optional key `key`, none when it is absent.
+std::vector<std::string> OptionalNames(const YamlNode& s, const std::string& key) {
+  return s.Has(key) ? s.Get(key).Strings() : std::vector<std::string>{};
+}
 
-  bool Bool(const std::string& key, bool fallback) const {
-    if (!Has(key)) return fallback;
-    const YAML::Node n = Get(key);
-    const std::optional<bool> b = ReadBool(n);
-    if (!b) Fail(key, "expected true or false, got " + DescribeNode(n), n);
-    return *b;
-  }
-
-  std::string String(const std::string& key) const {
-    if (!Has(key)) Fail(key, "missing; it is required here");
-    const YAML::Node n = Get(key);
-    if (!n.IsScalar()) Fail(key, "expected a name, got " + DescribeNode(n), n);
-    return n.Scalar();
-  }
-  std::string String(const std::string& key, const std::string& fallback) const {
-    return Has(key) ? String(key) : fallback;
-  }
-  std::string Choice(const std::string& key, const std::string& fallback,
-                     const std::vector<std::string>& choices) const {
-    const std::string s = String(key, fallback);
-    if (!Contains(choices, s)) {
-      Fail(key, "expected one of " + model::Join(choices) + ", got '" + s + "'");
-    }
-    return s;
-  }
-
-  std::vector<std::string> StringList(const std::string& key) const {
-    std::vector<std::string> out;
-    if (!Has(key)) return out;
-    const YAML::Node n = Get(key);
-    if (!n.IsSequence()) Fail(key, "expected a list of names, got " + DescribeNode(n), n);
-    for (size_t i = 0; i < n.size(); ++i) {
-      if (!n[i].IsScalar()) {
-        Fail(key + "[" + std::to_string(i) + "]", "expected a name, got " + DescribeNode(n[i]), n[i]);
-      }
-      out.push_back(n[i].Scalar());
-    }
-    return out;
-  }
-
-  // Strictly increasing integers in [0, dim).
-  std::vector<int> Indices(const std::string& key, int dim) const {
-    std::vector<int> out;
-    if (!Has(key)) return out;
-    const YAML::Node n = Get(key);
-    const std::string expected = "expected a list of strictly increasing integers in [0, " +
-                                 std::to_string(dim) + ")";
-    if (!n.IsSequence() || n.size() == 0) Fail(key, expected + ", got " + DescribeNode(n), n);
-    for (size_t i = 0; i < n.size(); ++i) {
-      const std::optional<int> v = ReadInteger(n[i]);
-      if (!v || *v < 0 || *v >= dim || (!out.empty() && *v <= out.back())) {
-        Fail(key + "[" + std::to_string(i) + "]", expected + ", got " + DescribeNode(n[i]), n[i]);
-      }
-      out.push_back(*v);
-    }
-    return out;
-  }
-
-  void CheckUnknown() const {
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.Scalar();
-      if (!known_.count(key)) {
-        std::vector<std::string> keys(known_.begin(), known_.end());
-        Fail(key, "unknown key; the keys here are: " + model::Join(keys), kv.first);
-      }
-    }
-  }
-  // Declares keys as known without reading them (read elsewhere).
-  void Allow(const std::vector<std::string>& keys) const {
-    for (const auto& k : keys) known_.insert(k);
-  }
-
-  const std::string& where() const { return where_; }
-  const YAML::Node& node() const { return node_; }
-
- private:
-  const std::string& source_;
-  std::string where_;
-  YAML::Node node_;
-  mutable std::set<std::string> known_;
-};
-
-// A frame of the robot, or a message listing the frames.
-int ResolveFrame(const Scope& s, const std::string& key, const std::string& frame,
-                 const model::RobotModel& robot) {
+// A frame of the robot, or a message at `at` listing the frames.
+int ResolveFrame(const YamlNode& at, const std::string& frame, const model::RobotModel& robot) {
   try {
     return robot.FrameIndex(frame);
   } catch (const std::invalid_argument&) {
-    s.Fail(key, "frame '" + frame + "' not found; frames are: " + model::Join(robot.frame_names()));
+    at.Fail("frame '" + frame + "' not found; frames are: " + model::Join(robot.frame_names()));
   }
 }
 
-void CheckJoints(const Scope& s, const std::string& key, const std::vector<std::string>& joints,
+// `joints`, read from the list `list`, are joints of robot.
+void CheckJoints(const YamlNode& list, const std::vector<std::string>& joints,
                  const model::RobotModel& robot) {
   for (size_t i = 0; i < joints.size(); ++i) {
     if (!Contains(robot.joint_names(), joints[i])) {
-      s.Fail(key, "joint '" + joints[i] + "' not found; joints are: " + model::Join(robot.joint_names()),
-             s.Get(key)[i]);
+      list.At(i).Fail("joint '" + joints[i] + "' not found; joints are: " +
+                      model::Join(robot.joint_names()));
     }
   }
 }
 
-TaskConfig ReadTaskConfig(const Scope& s, const std::string& name, int dim,
+TaskConfig ReadTaskConfig(const YamlNode& s, const std::string& name, int dim,
                           const model::RobotModel& robot) {
   TaskConfig c;
   c.name = name;
@@ -206,30 +97,30 @@ TaskConfig ReadTaskConfig(const Scope& s, const std::string& name, int dim,
   c.kp = s.Number("kp", c.kp, kNonNegative);
   c.kd = s.Number("kd", c.kd, kNonNegative);
   c.weight = s.Number("weight", c.weight, kPositive);
-  c.indices = s.Indices("indices", dim);
-  c.disabled_joints = s.StringList("disabled_joints");
-  CheckJoints(s, "disabled_joints", c.disabled_joints, robot);
+  c.indices = Indices(s, "indices", dim);
+  c.disabled_joints = OptionalNames(s, "disabled_joints");
+  CheckJoints(s.Child("disabled_joints"), c.disabled_joints, robot);
   c.active = s.Bool("active", c.active);
   return c;
 }
 
-std::unique_ptr<Task> BuildTask(const Scope& s, const std::string& name, const std::string& type,
+std::unique_ptr<Task> BuildTask(const YamlNode& s, const std::string& name, const std::string& type,
                                 const model::RobotModel& robot) {
   std::unique_ptr<Task> task;
   if (type == "Cartesian") {
     CartesianTask::Config c;
-    c.distal_link = s.String("distal_link");
-    ResolveFrame(s, "distal_link", c.distal_link, robot);
+    c.distal_link = s.Get("distal_link").String();
+    ResolveFrame(s.Get("distal_link"), c.distal_link, robot);
     c.base_link = s.String("base_link", "world");
-    if (c.base_link != "world") ResolveFrame(s, "base_link", c.base_link, robot);
+    if (c.base_link != "world") ResolveFrame(s.Get("base_link"), c.base_link, robot);
     if (c.base_link == c.distal_link) {
-      s.Fail("base_link", "expected a frame other than distal_link '" + c.distal_link + "'");
+      s.Child("base_link").Fail("expected a frame other than distal_link '" + c.distal_link + "'");
     }
     task = std::make_unique<CartesianTask>(ReadTaskConfig(s, name, 6, robot), c, robot);
   } else if (type == "Contact") {
     ContactTask::Config c;
-    c.distal_link = s.String("distal_link");
-    ResolveFrame(s, "distal_link", c.distal_link, robot);
+    c.distal_link = s.Get("distal_link").String();
+    ResolveFrame(s.Get("distal_link"), c.distal_link, robot);
     c.drift_correction = s.Bool("drift_correction", c.drift_correction);
     task = std::make_unique<ContactTask>(ReadTaskConfig(s, name, 6, robot), c, robot);
   } else if (type == "Com") {
@@ -240,17 +131,17 @@ std::unique_ptr<Task> BuildTask(const Scope& s, const std::string& name, const s
     auto postural = std::make_unique<PosturalTask>(
         ReadTaskConfig(s, name, robot.num_joints(), robot), robot);
     if (s.Has("target")) {
-      const YAML::Node n = s.Get("target");
+      const YamlNode n = s.Get("target");
       const int nj = robot.num_joints();
       Eigen::VectorXd q = Eigen::VectorXd::Zero(nj);
       if (n.IsScalar()) {
         const auto& states = robot.description().group_states;
-        const auto it = states.find(n.Scalar());
+        const auto it = states.find(n.String());
         if (it == states.end()) {
           std::vector<std::string> names;
           for (const auto& st : states) names.push_back(st.first);
-          s.Fail("target", "expected an SRDF group_state name (" + model::Join(names) + ") or a list of " +
-                               std::to_string(nj) + " joint angles, got " + DescribeNode(n), n);
+          n.Fail("expected an SRDF group_state name (" + model::Join(names) + ") or a list of " +
+                 std::to_string(nj) + " joint angles, got " + n.Describe());
         }
         std::vector<std::string> missing;
         for (int j = 0; j < nj; ++j) {
@@ -262,22 +153,19 @@ std::unique_ptr<Task> BuildTask(const Scope& s, const std::string& name, const s
           }
         }
         if (!missing.empty()) {
-          s.Fail("target", "group_state '" + n.Scalar() + "' does not set joints " + model::Join(missing) +
-                               "; give a group_state covering every joint or a list", n);
+          n.Fail("group_state '" + n.String() + "' does not set joints " + model::Join(missing) +
+                 "; give a group_state covering every joint or a list");
         }
       } else if (n.IsSequence() && static_cast<int>(n.size()) == nj) {
         for (int j = 0; j < nj; ++j) {
-          const std::optional<double> angle = ReadNumber(n[j]);
-          if (!angle) {
-            s.Fail("target[" + std::to_string(j) + "]", "expected an angle in rad, got " +
-                                                          DescribeNode(n[j]), n[j]);
-          }
+          const std::optional<double> angle = ReadNumber(n.At(j).yaml());
+          if (!angle) n.At(j).Fail("expected an angle in rad, got " + n.At(j).Describe());
           q[j] = *angle;
         }
       } else {
-        s.Fail("target", "expected an SRDF group_state name or a list of " + std::to_string(nj) +
-                             " joint angles (URDF order), got " + DescribeNode(n) +
-                             (n.IsSequence() ? " of " + std::to_string(n.size()) : ""), n);
+        n.Fail("expected an SRDF group_state name or a list of " + std::to_string(nj) +
+               " joint angles (URDF order), got " + n.Describe() +
+               (n.IsSequence() ? " of " + std::to_string(n.size()) : ""));
       }
       postural->SetTarget(q);
     }
@@ -286,55 +174,55 @@ std::unique_ptr<Task> BuildTask(const Scope& s, const std::string& name, const s
   return task;
 }
 
-// Fails at `path` unless the map key `key` names a joint or an SRDF group of
+// Fails at the map key `key` unless it names a joint or an SRDF group of
 // robot, listing both.
-void CheckJointOrGroup(const Scope& s, const std::string& path, const YAML::Node& key,
-                       const model::RobotModel& robot) {
+void CheckJointOrGroup(const YamlNode& key, const model::RobotModel& robot) {
+  const std::string name = key.String();
   const auto& groups = robot.description().groups;
-  if (Contains(robot.joint_names(), key.Scalar()) || groups.count(key.Scalar())) return;
+  if (Contains(robot.joint_names(), name) || groups.count(name)) return;
   std::vector<std::string> names;
   for (const auto& g : groups) names.push_back(g.first);
-  s.Fail(path, "'" + key.Scalar() + "' is neither a joint nor an SRDF group; joints are: " +
-                   model::Join(robot.joint_names()) + "; groups are: " + model::Join(names), key);
+  key.Fail("'" + name + "' is neither a joint nor an SRDF group; joints are: " +
+           model::Join(robot.joint_names()) + "; groups are: " + model::Join(names));
 }
 
 // The list `key` of [body, body] pairs, each a self-collision pair of the
 // robot's model (checked against `all`, every pair MuJoCo would collide).
 std::vector<std::pair<std::string, std::string>> BodyPairs(
-    const Scope& s, const std::string& key, const model::SelfCollisionGeometry& all) {
+    const YamlNode& s, const std::string& key, const model::SelfCollisionGeometry& all) {
   std::vector<std::pair<std::string, std::string>> out;
   if (!s.Has(key)) return out;
-  const YAML::Node n = s.Get(key);
+  const YamlNode n = s.Get(key);
   const std::string expected = "expected a list of body pairs [body, body]";
-  if (!n.IsSequence()) s.Fail(key, expected + ", got " + DescribeNode(n), n);
+  if (!n.IsSequence()) n.Fail(expected + ", got " + n.Describe());
   std::set<std::string> body_set;
   for (const auto& g : all.geoms()) body_set.insert(g.body_name);
   const std::vector<std::string> bodies(body_set.begin(), body_set.end());
   for (size_t i = 0; i < n.size(); ++i) {
-    const std::string path = key + "[" + std::to_string(i) + "]";
-    const YAML::Node p = n[i];
-    if (!p.IsSequence() || p.size() != 2 || !p[0].IsScalar() || !p[1].IsScalar()) {
-      s.Fail(path, expected + ", got " + DescribeNode(p) +
-                       (p.IsSequence() ? " of " + std::to_string(p.size()) : ""), p);
+    const YamlNode p = n.At(i);
+    if (!p.IsSequence() || p.size() != 2 || !p.At(0).IsScalar() || !p.At(1).IsScalar()) {
+      p.Fail(expected + ", got " + p.Describe() +
+             (p.IsSequence() ? " of " + std::to_string(p.size()) : ""));
     }
+    const std::pair<std::string, std::string> pair{p.At(0).String(), p.At(1).String()};
     for (size_t j = 0; j < 2; ++j) {
-      if (!body_set.count(p[j].Scalar())) {
-        s.Fail(path + "[" + std::to_string(j) + "]",
-               "body '" + p[j].Scalar() + "' has no self-collision geoms; the bodies with them are: " +
-                   model::Join(bodies), p[j]);
+      const std::string& body = j == 0 ? pair.first : pair.second;
+      if (!body_set.count(body)) {
+        p.At(j).Fail("body '" + body + "' has no self-collision geoms; the bodies with them are: " +
+                     model::Join(bodies));
       }
     }
-    if (all.FindPair(p[0].Scalar(), p[1].Scalar()) < 0) {
-      s.Fail(path, "bodies '" + p[0].Scalar() + "' and '" + p[1].Scalar() +
-                       "' are not a self-collision pair: MuJoCo would not collide them (an "
-                       "<exclude> of the MJCF, parent and child, or one weld body)", p);
+    if (all.FindPair(pair.first, pair.second) < 0) {
+      p.Fail("bodies '" + pair.first + "' and '" + pair.second +
+             "' are not a self-collision pair: MuJoCo would not collide them (an "
+             "<exclude> of the MJCF, parent and child, or one weld body)");
     }
-    out.emplace_back(p[0].Scalar(), p[1].Scalar());
+    out.push_back(pair);
   }
   return out;
 }
 
-std::unique_ptr<Constraint> BuildConstraint(const Scope& s, const std::string& name,
+std::unique_ptr<Constraint> BuildConstraint(const YamlNode& s, const std::string& name,
                                             const std::string& type,
                                             const model::RobotModel& robot,
                                             const LoadedStack& stack) {
@@ -350,11 +238,11 @@ std::unique_ptr<Constraint> BuildConstraint(const Scope& s, const std::string& n
     constraint = std::make_unique<JointVelocityLimits>(name, c, robot);
   } else if (type == "CartesianVelocityLimits") {
     CartesianVelocityLimits::Config c;
-    c.distal_link = s.String("distal_link");
-    ResolveFrame(s, "distal_link", c.distal_link, robot);
+    c.distal_link = s.Get("distal_link").String();
+    ResolveFrame(s.Get("distal_link"), c.distal_link, robot);
     c.linear_limit = s.Number("linear_limit", c.linear_limit, kPositive);
     c.angular_limit = s.Number("angular_limit", c.angular_limit, kPositive);
-    c.indices = s.Indices("indices", 6);
+    c.indices = Indices(s, "indices", 6);
     constraint = std::make_unique<CartesianVelocityLimits>(name, c, robot);
   } else if (type == "SelfCollisionAvoidance") {
     SelfCollisionAvoidance::Config c;
@@ -363,9 +251,9 @@ std::unique_ptr<Constraint> BuildConstraint(const Scope& s, const std::string& n
                                  "> d_safe (" + FormatNumber(c.safety_distance_m) + " m)"};
     c.detection_distance_m = s.Number("d_detect", c.detection_distance_m, above_safe);
     if (!(c.detection_distance_m > c.safety_distance_m)) {  // d_detect left at its default
-      s.Fail("d_safe", "expected a distance below d_detect (" +
-                           FormatNumber(c.detection_distance_m) + " m by default), got " +
-                           FormatNumber(c.safety_distance_m) + "; set d_detect above it");
+      s.Child("d_safe").Fail("expected a distance below d_detect (" +
+                             FormatNumber(c.detection_distance_m) + " m by default), got " +
+                             FormatNumber(c.safety_distance_m) + "; set d_detect above it");
     }
     c.gain = s.Number("gain", c.gain, kUnit);
     c.recovery_velocity = s.Number("recovery_velocity", c.recovery_velocity, kNonNegative);
@@ -382,14 +270,14 @@ std::unique_ptr<Constraint> BuildConstraint(const Scope& s, const std::string& n
     c.form = s.Choice("form", "tighten", {"tighten", "paper"}) == "tighten" ? TorqueForm::kTighten
                                                                             : TorqueForm::kPaper;
     if (c.form == TorqueForm::kPaper && c.prediction != TorquePrediction::kDynamics) {
-      s.Fail("form", "paper (eq. 8 as printed) needs `prediction: dynamics`");
+      s.Child("form").Fail("paper (eq. 8 as printed) needs `prediction: dynamics`");
     }
     if (c.form == TorqueForm::kPaper && stack.context.level != ControlLevel::kVelocity) {
-      s.Fail("form", "paper (eq. 8) is a velocity-level form; this stack is at the acceleration level");
+      s.Child("form").Fail("paper (eq. 8) is a velocity-level form; this stack is at the acceleration level");
     }
     for (const char* key : {"horizon", "velocity_alpha"}) {
       if (c.prediction == TorquePrediction::kServo && s.Has(key)) {
-        s.Fail(key, "applies to `prediction: dynamics` only (this constraint predicts the servo's torque)");
+        s.Get(key).Fail("applies to `prediction: dynamics` only (this constraint predicts the servo's torque)");
       }
     }
     c.static_gain = s.Number("static_gain", c.static_gain, kClosedUnit);
@@ -400,25 +288,22 @@ std::unique_ptr<Constraint> BuildConstraint(const Scope& s, const std::string& n
     c.alpha = s.Number("alpha", c.alpha, kUnit);
     if (s.Has("horizon")) c.horizon_s = s.Number("horizon", c.horizon_s, kPositive);
     c.velocity_alpha = s.Number("velocity_alpha", c.velocity_alpha, kUnit);
-    c.contacts = s.StringList("contacts");
+    c.contacts = OptionalNames(s, "contacts");
     for (size_t i = 0; i < c.contacts.size(); ++i) {
-      ResolveFrame(s, "contacts[" + std::to_string(i) + "]", c.contacts[i], robot);
+      ResolveFrame(s.Get("contacts").At(i), c.contacts[i], robot);
     }
     if (s.Has("limits")) {
-      const YAML::Node n = s.Get("limits");
-      if (!n.IsMap()) {
-        s.Fail("limits", "expected a map {joint or SRDF group: N m}, got " + DescribeNode(n), n);
-      }
-      for (const auto& kv : n) {
-        const std::string key = kv.first.Scalar();
-        const std::string path = "limits: " + key;
-        CheckJointOrGroup(s, path, kv.first, robot);
-        const std::optional<double> tau = ReadNumber(kv.second);
+      const YamlNode n = s.Get("limits");
+      if (!n.IsMap()) n.Fail("expected a map {joint or SRDF group: N m}, got " + n.Describe());
+      for (const YamlNode& key : n.Keys()) {
+        CheckJointOrGroup(key, robot);
+        const YamlNode value = n.Child(key.String());
+        const std::optional<double> tau = ReadNumber(value.yaml());
         if (!tau || !kPositive.Contains(*tau)) {
-          s.Fail(path, "expected a torque limit in N m > 0, got " +
-                           (tau ? FormatNumber(*tau) : DescribeNode(kv.second)), kv.second);
+          value.Fail("expected a torque limit in N m > 0, got " +
+                     (tau ? FormatNumber(*tau) : value.Describe()));
         }
-        c.limits.emplace_back(key, *tau);
+        c.limits.emplace_back(key.String(), *tau);
       }
     }
     constraint = std::make_unique<TorqueLimits>(name, c, robot);
@@ -428,23 +313,22 @@ std::unique_ptr<Constraint> BuildConstraint(const Scope& s, const std::string& n
 }
 
 // command_gains: {joint or SRDF group: {kp, kd}}, names checked against robot.
-std::vector<CommandGain> ReadCommandGains(const Scope& top, const model::RobotModel& robot) {
-  const YAML::Node n = top.Get("command_gains");
+std::vector<CommandGain> ReadCommandGains(const YamlNode& top, const model::RobotModel& robot) {
+  const YamlNode n = top.Get("command_gains");
   if (!n.IsMap()) {
-    top.Fail("command_gains", "expected a map {joint or SRDF group: {kp: .., kd: ..}}, got " +
-                                  DescribeNode(n), n);
+    n.Fail("expected a map {joint or SRDF group: {kp: .., kd: ..}}, got " + n.Describe());
   }
   std::vector<CommandGain> out;
-  for (const auto& kv : n) {
-    const std::string key = kv.first.Scalar();
-    const std::string path = "command_gains: " + key;
-    CheckJointOrGroup(top, path, kv.first, robot);
-    const Scope g(top.source(), path, kv.second);
+  for (const YamlNode& key : n.Keys()) {
+    CheckJointOrGroup(key, robot);
+    const YamlNode g = n.Child(key.String());
     CommandGain gain;
-    gain.joint_or_group = key;
+    gain.joint_or_group = key.String();
     gain.kp = g.Number("kp", 0.0, kNonNegative);
     gain.kd = g.Number("kd", 0.0, kNonNegative);
-    if (!g.Has("kp") || !g.Has("kd")) g.Fail(g.Has("kp") ? "kd" : "kp", "missing; both kp and kd are required");
+    if (!g.Has("kp") || !g.Has("kd")) {
+      g.Child(g.Has("kp") ? "kd" : "kp").Fail("missing; both kp and kd are required");
+    }
     g.CheckUnknown();
     out.push_back(gain);
   }
@@ -453,7 +337,7 @@ std::vector<CommandGain> ReadCommandGains(const Scope& top, const model::RobotMo
 
 // The robot's servos: the default gains with command_gains applied in order,
 // and servo_rate_hz as substeps of the control period.
-model::ServoModel ServoFor(const Scope& top, const model::RobotModel& robot,
+model::ServoModel ServoFor(const YamlNode& top, const model::RobotModel& robot,
                            const std::vector<CommandGain>& gains, double control_dt_s) {
   model::ServoModel servo = model::DefaultServoModel(robot);
   const auto& description = robot.description();
@@ -470,26 +354,17 @@ model::ServoModel ServoFor(const Scope& top, const model::RobotModel& robot,
   const double rate_hz = top.Number("servo_rate_hz", servo.substeps / control_dt_s, kPositive);
   const double substeps = rate_hz * control_dt_s;
   if (std::abs(substeps - std::round(substeps)) > 1e-6 || std::round(substeps) < 1.0) {
-    top.Fail("servo_rate_hz", "expected a whole multiple of the control rate (1 / control_dt = " +
+    top.Get("servo_rate_hz").Fail("expected a whole multiple of the control rate (1 / control_dt = " +
                                   FormatNumber(1.0 / control_dt_s) + " Hz), got " + FormatNumber(rate_hz));
   }
   servo.substeps = static_cast<int>(std::round(substeps));
   return servo;
 }
 
-// The list `key` of the top-level map as names, with its element paths.
-std::vector<std::string> NameList(const Scope& top, const YAML::Node& n, const std::string& path) {
-  if (!n.IsSequence() || n.size() == 0) {
-    top.Fail(path, "expected a non-empty list of names, got " + DescribeNode(n), n);
-  }
-  std::vector<std::string> out;
-  for (size_t i = 0; i < n.size(); ++i) {
-    if (!n[i].IsScalar()) {
-      top.Fail(path + "[" + std::to_string(i) + "]", "expected a name, got " + DescribeNode(n[i]), n[i]);
-    }
-    out.push_back(n[i].Scalar());
-  }
-  return out;
+// The names of a list that must not be empty.
+std::vector<std::string> NameList(const YamlNode& n) {
+  if (!n.IsSequence() || n.size() == 0) n.Fail("expected a non-empty list of names, got " + n.Describe());
+  return n.Strings();
 }
 
 LoadedStack Build(const YAML::Node& root, const std::string& source,
@@ -499,13 +374,13 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
                            "`constraints`, `solver_options` and the task definitions), got " +
                            DescribeNode(root));
   }
-  const Scope top(source, "", root);
+  const YamlNode top(root, source);
   LoadedStack out;
   out.source = source;
 
   // solver_options
   if (top.Has("solver_options")) {
-    const Scope so(source, "solver_options", top.Get("solver_options"));
+    const YamlNode so = top.Get("solver_options");
     out.options.solver.back_end = so.Choice("back_end", "ipopt", kBackEnds);
     out.options.regularisation = so.Number("regularisation", out.options.regularisation, kNonNegative);
     out.options.rank_tolerance = so.Number("rank_tolerance", out.options.rank_tolerance, kPositive);
@@ -518,10 +393,10 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
             ? KinematicState::kOpenLoop
             : KinematicState::kClosedLoop;
     if (out.kinematic_state == KinematicState::kClosedLoop) {
-      so.Fail("kinematic_state",
-              "closed_loop is not supported: commanded at the measured q, a position-servoed "
-              "robot gets no servo error and so no torque against gravity (COMAN falls within "
-              "1 s); use open_loop");
+      so.Get("kinematic_state")
+          .Fail("closed_loop is not supported: commanded at the measured q, a position-servoed "
+                "robot gets no servo error and so no torque against gravity (COMAN falls within "
+                "1 s); use open_loop");
     }
     out.options.solver.max_iterations = so.Integer("max_iterations", out.options.solver.max_iterations, 1);
     out.options.solver.tolerance = so.Number("tolerance", out.options.solver.tolerance, kPositive);
@@ -530,80 +405,69 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
   }
 
   // stack and constraints: names, and where each is referenced.
-  if (!top.Has("stack")) top.Fail("stack", "missing; expected a list of levels (lists of task names)");
-  const YAML::Node stack_node = top.Get("stack");
+  if (!top.Has("stack")) top.Child("stack").Fail("missing; expected a list of levels (lists of task names)");
+  const YamlNode stack_node = top.Get("stack");
   if (!stack_node.IsSequence() || stack_node.size() == 0) {
-    top.Fail("stack", "expected a non-empty list of levels (lists of task names), got " +
-                          DescribeNode(stack_node), stack_node);
+    stack_node.Fail("expected a non-empty list of levels (lists of task names), got " +
+                    stack_node.Describe());
   }
-  std::map<std::string, std::string> used_at;  // name -> "stack[i][j]" / "constraints[k]"
+  // Where each name is used: stack[i][j] or constraints[k].
+  std::map<std::string, YamlNode> used_at;
+  auto use = [&](const std::string& name, const YamlNode& at) {
+    const auto earlier = used_at.find(name);
+    if (earlier != used_at.end()) at.Fail("'" + name + "' is already used at " + earlier->second.path());
+    used_at.emplace(name, at);
+  };
   for (size_t i = 0; i < stack_node.size(); ++i) {
-    const std::string path = "stack[" + std::to_string(i) + "]";
-    out.levels.push_back(NameList(top, stack_node[i], path));
-    for (size_t j = 0; j < out.levels.back().size(); ++j) {
-      const std::string& name = out.levels.back()[j];
-      const std::string at = path + "[" + std::to_string(j) + "]";
-      if (used_at.count(name)) top.Fail(at, "'" + name + "' is already used at " + used_at[name], stack_node[i][j]);
-      used_at[name] = at;
-    }
+    out.levels.push_back(NameList(stack_node.At(i)));
+    for (size_t j = 0; j < out.levels.back().size(); ++j) use(out.levels.back()[j], stack_node.At(i).At(j));
   }
   if (top.Has("constraints")) {
-    out.constraint_names = NameList(top, top.Get("constraints"), "constraints");
+    out.constraint_names = NameList(top.Get("constraints"));
     for (size_t k = 0; k < out.constraint_names.size(); ++k) {
-      const std::string& name = out.constraint_names[k];
-      const std::string at = "constraints[" + std::to_string(k) + "]";
-      if (used_at.count(name)) top.Fail(at, "'" + name + "' is already used at " + used_at[name], top.Get("constraints")[k]);
-      used_at[name] = at;
+      use(out.constraint_names[k], top.Get("constraints").At(k));
     }
   }
   // Every name used is defined (or a built-in constraint) ...
-  for (size_t i = 0; i < out.levels.size(); ++i) {
-    for (size_t j = 0; j < out.levels[i].size(); ++j) {
-      const std::string& name = out.levels[i][j];
+  for (const auto& levels : out.levels) {
+    for (const std::string& name : levels) {
       if (!root[name].IsDefined()) {
-        top.Fail(used_at[name], "task '" + name + "' is not defined; add a top-level `" + name +
-                                    ": {type: ...}` (types: " + model::Join(kTaskTypes) + ")",
-                 stack_node[i][j]);
+        used_at.at(name).Fail("task '" + name + "' is not defined; add a top-level `" + name +
+                              ": {type: ...}` (types: " + model::Join(kTaskTypes) + ")");
       }
     }
   }
-  for (size_t k = 0; k < out.constraint_names.size(); ++k) {
-    const std::string& name = out.constraint_names[k];
+  for (const std::string& name : out.constraint_names) {
     if (!root[name].IsDefined() && !kBuiltinConstraints.count(name)) {
-      top.Fail("constraints[" + std::to_string(k) + "] '" + name + "'",
-               "constraint '" + name + "' is not defined; add a top-level `" + name +
-                   ": {type: ...}` (types: " + model::Join(kConstraintTypes) +
-                   "; built-in without definition: joint_limits, velocity_limits)",
-               top.Get("constraints")[k]);
+      used_at.at(name).Fail("constraint '" + name + "' is not defined; add a top-level `" + name +
+                            ": {type: ...}` (types: " + model::Join(kConstraintTypes) +
+                            "; built-in without definition: joint_limits, velocity_limits)");
     }
   }
-  // ... and every other top-level key is a definition that is used.
-  for (const auto& kv : root) {
-    const std::string key = kv.first.Scalar();
-    if (key == "solver_options" || key == "stack" || key == "constraints" ||
-        key == "command_gains" || key == "servo_rate_hz" || key == "trajectory_governor") {
+  // ... and every other top-level key is a definition that is used (so the
+  // top level needs no CheckUnknown: every key is known or refused here).
+  for (const YamlNode& key : top.Keys()) {
+    const std::string name = key.String();
+    if (name == "solver_options" || name == "stack" || name == "constraints" ||
+        name == "command_gains" || name == "servo_rate_hz" || name == "trajectory_governor") {
       continue;
     }
-    if (!used_at.count(key)) {
-      top.Fail(key, "defined but used neither in `stack` nor in `constraints` (a typo?); "
-                    "the names used are: " + [&] {
-                      std::vector<std::string> names;
-                      for (const auto& u : used_at) names.push_back(u.first);
-                      return model::Join(names);
-                    }(), kv.first);
+    if (!used_at.count(name)) {
+      std::vector<std::string> names;
+      for (const auto& u : used_at) names.push_back(u.first);
+      key.Fail("defined but used neither in `stack` nor in `constraints` (a typo?); "
+               "the names used are: " + model::Join(names));
     }
-    top.Allow({key});
   }
   if (top.Has("command_gains")) out.command_gains = ReadCommandGains(top, robot);
   out.servo = ServoFor(top, robot, out.command_gains, out.context.dt_s);
   if (top.Has("trajectory_governor")) {
-    const Scope g(source, "trajectory_governor", top.Get("trajectory_governor"));
+    const YamlNode g = top.Get("trajectory_governor");
     out.governor.enabled = g.Bool("enabled", out.governor.enabled);
     out.governor.slow_down_s = g.Number("slow_down_s", out.governor.slow_down_s, kPositive);
     out.governor.speed_up_s = g.Number("speed_up_s", out.governor.speed_up_s, kPositive);
     g.CheckUnknown();
   }
-  top.CheckUnknown();
 
   // Tasks, level by level.
   out.stack = std::make_unique<Stack>(out.options, robot.nv());
@@ -611,18 +475,17 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
     std::vector<std::unique_ptr<Task>> level;
     for (size_t j = 0; j < out.levels[i].size(); ++j) {
       const std::string& name = out.levels[i][j];
-      const std::string where = "stack[" + std::to_string(i) + "][" + std::to_string(j) + "] '" + name + "'";
-      const Scope s(source, where, root[name]);
-      const std::string type = s.String("type");
+      const YamlNode s = top.Child(name);
+      const std::string type = s.Get("type").String();
       if (!Contains(kTaskTypes, type)) {
-        s.Fail("type", "unknown task type '" + type + "'; the task types are: " + model::Join(kTaskTypes) +
+        s.Get("type").Fail("unknown task type '" + type + "'; the task types are: " + model::Join(kTaskTypes) +
                            (Contains(kConstraintTypes, type) ? " (" + type + " is a constraint: list it under `constraints`)" : ""));
       }
       std::unique_ptr<Task> task;
       try {
         task = BuildTask(s, name, type, robot);
       } catch (const std::invalid_argument& e) {
-        s.Fail("", e.what());
+        s.Fail(e.what());
       }
       s.CheckUnknown();
       out.tasks[name] = task.get();
@@ -632,24 +495,22 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
     try {
       out.stack->AddLevel(std::move(level));
     } catch (const std::invalid_argument& e) {
-      throw StackConfigError(source + ": solver_options: back_end: " + e.what());
+      top.Child("solver_options").Child("back_end").Fail(e.what());
     }
   }
 
   // Constraints.
   for (size_t k = 0; k < out.constraint_names.size(); ++k) {
     const std::string& name = out.constraint_names[k];
-    const std::string where = "constraints[" + std::to_string(k) + "] '" + name + "'";
-    YAML::Node def(YAML::NodeType::Map);
-    if (root[name].IsDefined()) {
-      def = root[name];
-    } else {
-      def["type"] = kBuiltinConstraints.at(name);  // checked above
-    }
-    const Scope s(source, where, def);
-    const std::string type = s.String("type");
+    // A built-in without a definition reads as {type: ITS_TYPE}, named by
+    // where it is used.
+    YAML::Node builtin(YAML::NodeType::Map);
+    if (!root[name].IsDefined()) builtin["type"] = kBuiltinConstraints.at(name);  // checked above
+    const YamlNode s = root[name].IsDefined() ? top.Child(name)
+                                              : YamlNode(builtin, source, used_at.at(name).path());
+    const std::string type = s.Get("type").String();
     if (!Contains(kConstraintTypes, type)) {
-      s.Fail("type", "unknown constraint type '" + type + "'; the constraint types are: " +
+      s.Get("type").Fail("unknown constraint type '" + type + "'; the constraint types are: " +
                          model::Join(kConstraintTypes) +
                          (Contains(kTaskTypes, type) ? " (" + type + " is a task: put it in `stack`)" : ""));
     }
@@ -657,13 +518,13 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
     try {
       constraint = BuildConstraint(s, name, type, robot, out);
     } catch (const std::invalid_argument& e) {
-      s.Fail("", e.what());
+      s.Fail(e.what());
     }
     s.CheckUnknown();
     if (auto* limits = dynamic_cast<TorqueLimits*>(constraint.get())) {
       if (out.torque_limits != nullptr) {
-        s.Fail("type", "a second TorqueLimits constraint; a stack has at most one (put every "
-                       "limited joint in the first one's `limits`)");
+        s.Get("type").Fail("a second TorqueLimits constraint; a stack has at most one (put every "
+                           "limited joint in the first one's `limits`)");
       }
       out.torque_limits = limits;
     }

@@ -81,12 +81,12 @@
 //     of 1 / control_dt (2 / control_dt: wbc-sim's default 2 substeps); the
 //     torque constraint's servo prediction runs the servo at it.
 //
-// Values follow yaml_values.h (shared with the scenario files): booleans
-// are true / false, numbers finite.
+// Read by YamlNode (yaml_node.h, shared with the scenario files): booleans
+// are true / false, numbers finite, a key without a value is as if absent.
 // Errors: StackConfigError (a std::runtime_error) whose message names the
 // file and line, the key path and what was expected, e.g.
-//   coman_squat.yaml:12: stack[1][0] 'left_wrist': lambda: expected a number
-//   in (0, 1], got -2
+//   coman_squat.yaml:12: left_wrist.lambda: expected a number in (0, 1],
+//   got -2
 // Unknown task types list the known types, unknown frames the frames,
 // unknown joints or groups the joints and groups.
 

@@ -84,7 +84,7 @@ TEST_CASE("broken SelfCollisionAvoidance definitions are refused", "[config][sel
     std::string definition;
     std::vector<std::string> message;
   };
-  const std::string where = "base.yaml:9: constraints[1] 'self_collision': ";
+  const std::string where = "base.yaml:9: self_collision.";
   const std::vector<Broken> cases = {
       {"negative d_safe", "{type: SelfCollisionAvoidance, d_safe: -0.01}",
        {where + "d_safe: expected a number >= 0, got -0.01"}},

@@ -141,12 +141,12 @@ TEST_CASE("torque constraint and governor keys are read and refused with reasons
   CHECK(loaded.governor.slow_down_s == 0.1);
   CHECK(loaded.governor.speed_up_s == 1.0);
   const std::vector<std::pair<std::string, std::string>> refusals = {
-      {torque + "form: paper}\n", "form: paper (eq. 8 as printed) needs `prediction: dynamics`"},
-      {torque + "horizon: 0.01}\n", "horizon: applies to `prediction: dynamics` only"},
-      {torque + "prediction: servos}\n", "prediction: expected one of servo, dynamics"},
-      {torque + "static_margin: 1}\n", "static_margin: expected a number in [0, 1)"},
-      {torque + "static_gain: 2}\n", "static_gain: expected a number in [0, 1]"},
-      {torque + "measured_tolerance: 0}\n", "measured_tolerance: expected a number > 0"},
+      {torque + "form: paper}\n", "torque.form: paper (eq. 8 as printed) needs `prediction: dynamics`"},
+      {torque + "horizon: 0.01}\n", "torque.horizon: applies to `prediction: dynamics` only"},
+      {torque + "prediction: servos}\n", "torque.prediction: expected one of servo, dynamics, got 'servos'"},
+      {torque + "static_margin: 1}\n", "torque.static_margin: expected a number in [0, 1), got 1"},
+      {torque + "static_gain: 2}\n", "torque.static_gain: expected a number in [0, 1], got 2"},
+      {torque + "measured_tolerance: 0}\n", "torque.measured_tolerance: expected a number > 0, got 0"},
   };
   for (const auto& [yaml, message] : refusals) {
     INFO(yaml);
@@ -155,7 +155,7 @@ TEST_CASE("torque constraint and governor keys are read and refused with reasons
   CHECK(loaded.torque_limits == t);
   CHECK_THROWS_WITH(
       LoadStackFromString(base + torque + "}\ntrajectory_governor: {slow_down: 1}\n", "bad.yaml", *robot),
-      Catch::Contains("trajectory_governor: slow_down"));
+      Catch::Contains("trajectory_governor.slow_down: unknown key"));
   CHECK_THROWS_WITH(
       LoadStackFromString("solver_options: {kinematic_state: closed_loop}\n" + base + torque + "}\n",
                           "bad.yaml", *robot),
@@ -278,44 +278,45 @@ TEST_CASE("broken stack files are refused with the file, the key and what was ex
   auto robot = test::LoadComan();
   const std::vector<Broken> cases = {
       {"missing key", Replace(kBase, "distal_link: l_wrist, ", ""),
-       {"stack[1][0] 'left_wrist': distal_link: missing"}},
+       {".yaml:7: left_wrist.distal_link: missing"}},
       {"wrong type", Replace(kBase, "lambda: 0.1, indices: [0, 1, 2]", "lambda: fast, indices: [0, 1, 2]"),
-       {"stack[1][0] 'left_wrist': lambda: expected a number in (0, 1], got 'fast'"}},
+       {"left_wrist.lambda: expected a number in (0, 1], got 'fast'"}},
       {"lambda out of range", Replace(kBase, "lambda: 0.1, indices: [0, 1, 2]", "lambda: -2, indices: [0, 1, 2]"),
-       {"stack[1][0] 'left_wrist': lambda: expected a number in (0, 1], got -2", ".yaml:7: stack[1][0] 'left_wrist': lambda"}},
+       {".yaml:7: left_wrist.lambda: expected a number in (0, 1], got -2"}},
       {"unknown task type", Replace(kBase, "type: Com,", "type: CoM,"),
-       {"stack[1][1] 'com_xy': type: unknown task type 'CoM'", "Cartesian, Com, Contact"}},
+       {"com_xy.type: unknown task type 'CoM'", "Cartesian, Com, Contact"}},
       {"unknown frame", Replace(kBase, "distal_link: l_wrist", "distal_link: l_hand"),
-       {"distal_link: frame 'l_hand' not found", "l_wrist"}},
+       {"left_wrist.distal_link: frame 'l_hand' not found", "l_wrist"}},
       {"unknown group in limits", Replace(kBase, "{legs: 20.0}", "{legz: 20.0}"),
-       {"constraints[1] 'torque_limits': limits: legz", "groups are", "legs", "LKneeSag"}},
+       {"torque_limits.limits.legz: 'legz' is neither a joint nor an SRDF group", "groups are", "legs",
+        "LKneeSag"}},
       {"unknown joint in disabled_joints",
        Replace(kBase, "indices: [0, 1], lambda: 0.1}", "indices: [0, 1], lambda: 0.1, disabled_joints: [LKnee]}"),
-       {"'com_xy': disabled_joints: joint 'LKnee' not found", "LKneeSag"}},
+       {"com_xy.disabled_joints[0]: joint 'LKnee' not found", "LKneeSag"}},
       {"undefined task in the stack", Replace(kBase, "[left_wrist, com_xy]", "[left_wrist, com_xy, ghost]"),
-       {"stack[1][2]", "task 'ghost' is not defined"}},
+       {".yaml:4: stack[1][2]: task 'ghost' is not defined"}},
       {"undefined constraint", Replace(kBase, "[velocity_limits, torque_limits]", "[velocity_limits, torque_limts]"),
-       {"constraints[1] 'torque_limts'", "not defined"}},
+       {".yaml:5: constraints[1]: constraint 'torque_limts' is not defined"}},
       {"two torque constraints",
        Replace(kBase, "[velocity_limits, torque_limits]", "[velocity_limits, torque_limits, more_torque]") +
            "more_torque: {type: TorqueLimits, contacts: [l_leg_ft]}\n",
-       {"constraints[2] 'more_torque': type: a second TorqueLimits constraint"}},
+       {"more_torque.type: a second TorqueLimits constraint"}},
       {"not a YAML file", "stack: [left_foot\n  - ]]: {\n", {"not a valid YAML file"}},
       {"not a stack description", "just some words\n", {"expected a stack description"}},
       {"typo in a key", Replace(kBase, "{type: Com, indices", "{type: Com, lamda: 0.1, indices"),
-       {"'com_xy': lamda: unknown key", "lambda"}},
+       {"com_xy.lamda: unknown key", "lambda"}},
       {"unused definition", kBase + "right_wrist: {type: Cartesian, distal_link: r_wrist}\n",
        {"right_wrist: defined but used neither"}},
       {"sigma out of range", Replace(kBase, "sigma: 0.85", "sigma: 1.5"),
-       {"'torque_limits': sigma: expected a number in (0, 1], got 1.5"}},
+       {"torque_limits.sigma: expected a number in (0, 1], got 1.5"}},
       {"bad level", Replace(kBase, "level: velocity", "level: torque"),
-       {"solver_options: level: expected one of velocity, acceleration, got 'torque'"}},
+       {"solver_options.level: expected one of velocity, acceleration, got 'torque'"}},
       {"bad back-end", Replace(kBase, "back_end: ipopt", "back_end: qpOASES"),
-       {"solver_options: back_end: expected one of ipopt"}},
+       {"solver_options.back_end: expected one of ipopt"}},
       {"missing stack", Replace(kBase, "stack:\n  - [left_foot]\n  - [left_wrist, com_xy]\n", ""),
        {"stack: missing"}},
       {"index out of range", Replace(kBase, "indices: [0, 1], lambda", "indices: [0, 3], lambda"),
-       {"'com_xy': indices[1]: expected a list of strictly increasing integers in [0, 3), got '3'"}},
+       {"com_xy.indices[1]: expected a list of strictly increasing integers in [0, 3), got '3'"}},
       {"task used twice", Replace(kBase, "[left_wrist, com_xy]", "[left_wrist, left_foot]"),
        {"stack[1][1]: 'left_foot' is already used at stack[0][0]"}},
       {"constraint type in the stack", Replace(kBase, "{type: Com,", "{type: TorqueLimits,"),
@@ -323,13 +324,13 @@ TEST_CASE("broken stack files are refused with the file, the key and what was ex
       {"a level that is not a list", Replace(kBase, "  - [left_foot]", "  - left_foot"),
        {"stack[0]: expected a non-empty list of names, got 'left_foot'"}},
       {"bad limit value", Replace(kBase, "{legs: 20.0}", "{legs: -5}"),
-       {"limits: legs: expected a torque limit in N m > 0, got -5"}},
+       {"torque_limits.limits.legs: expected a torque limit in N m > 0, got -5"}},
       {"unknown joint in command_gains", kBase + "command_gains: {LKnee: {kp: 1, kd: 1}}\n",
-       {"command_gains: LKnee: 'LKnee' is neither a joint nor an SRDF group", "LKneeSag", "legs"}},
+       {"command_gains.LKnee: 'LKnee' is neither a joint nor an SRDF group", "LKneeSag", "legs"}},
       {"negative command gain", kBase + "command_gains: {legs: {kp: -1, kd: 1}}\n",
-       {"command_gains: legs: kp: expected a number >= 0, got -1"}},
+       {"command_gains.legs.kp: expected a number >= 0, got -1"}},
       {"command gain without kd", kBase + "command_gains: {legs: {kp: 1}}\n",
-       {"command_gains: legs: kd: missing"}},
+       {"command_gains.legs.kd: missing"}},
       {"command_gains not a map", kBase + "command_gains: [legs]\n",
        {"command_gains: expected a map {joint or SRDF group: {kp: .., kd: ..}}"}},
   };
@@ -396,9 +397,9 @@ TEST_CASE("a stack file extends another: its keys laid over the other's", "[conf
   // Errors of the base name the base; of the merge, the derived file.
   write("broken.yaml", "stack:\n  - [posture]\nposture: {type: Postural, lambda: 7}\n");
   CHECK_THROWS_WITH(LoadStack(write("on_broken.yaml", "extends: broken.yaml\n"), *robot),
-                    Catch::Contains("broken.yaml:3: stack[0][0] 'posture': lambda"));
+                    Catch::Contains("broken.yaml:3: posture.lambda: expected a number in (0, 1], got 7"));
   CHECK_THROWS_WITH(LoadStack(write("bad_key.yaml", "extends: base.yaml\nposture: {lambdaa: 1}\n"), *robot),
-                    Catch::Contains("bad_key.yaml") && Catch::Contains("lambdaa"));
+                    Catch::Contains("bad_key.yaml") && Catch::Contains("posture.lambdaa: unknown key"));
   write("a.yaml", "extends: b.yaml\n");
   write("b.yaml", "extends: a.yaml\n");
   CHECK_THROWS_WITH(LoadStack(dir + "/a.yaml", *robot), Catch::Contains("extends itself"));
