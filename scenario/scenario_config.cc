@@ -10,118 +10,51 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "controllers/config/yaml_values.h"
+#include "controllers/config/yaml_node.h"
 #include "model/join.h"
 #include "scenario/csv_writer.h"
 
 namespace wbc::scenario {
 namespace {
 
-// A YAML node with where it is (file, line, key path) for error messages.
-class Node {
- public:
-  // lines: where the key paths of the nodes made from this one are written
-  // (ScenarioConfig::key_lines); may be null.
-  Node(YAML::Node node, std::string file, std::string key, std::map<std::string, int>* lines)
-      : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)), lines_(lines) {
-    if (lines_ && !key_.empty() && node_.Mark().line >= 0) (*lines_)[key_] = node_.Mark().line + 1;
+using controllers::YamlNode;
+
+// The line of `key` in c's file, or of its nearest enclosing key that has
+// one; 0 if none has.
+int KeyLine(const ScenarioConfig& c, const std::string& key) {
+  std::string k = key;
+  while (!k.empty()) {
+    const auto it = c.key_lines.find(k);
+    if (it != c.key_lines.end()) return it->second;
+    const auto cut = k.find_last_of(".[");
+    if (cut == std::string::npos) break;
+    k = k.substr(0, cut);
   }
+  return 0;
+}
 
-  [[noreturn]] void Fail(const std::string& what) const {
-    throw std::runtime_error(
-        controllers::ConfigErrorText(file_, controllers::LineOf(node_), key_.empty() ? "(top level)" : key_, what));
-  }
+// A message about `key` of c after parsing (the YamlNode is gone by then).
+[[noreturn]] void FailAt(const ScenarioConfig& c, const std::string& key, const std::string& what) {
+  throw controllers::ConfigError(controllers::ConfigErrorText(c.file, KeyLine(c, key), key, what));
+}
 
-  const std::string& key() const { return key_; }
-  bool IsMap() const { return node_.IsMap(); }
-  bool IsSequence() const { return node_.IsSequence(); }
-  bool IsScalar() const { return node_.IsScalar(); }
-  bool Has(const std::string& name) const { return node_.IsMap() && node_[name]; }
+// A list of n numbers into out.
+void ReadVector(const YamlNode& n, double* out, int count) {
+  if (!n.IsSequence() || static_cast<int>(n.size()) != count)
+    n.Fail("expected a list of " + std::to_string(count) + " numbers, got " + n.Describe());
+  for (int i = 0; i < count; ++i) out[i] = n.At(static_cast<std::size_t>(i)).Number();
+}
 
-  std::string Child(const std::string& name) const {
-    return key_.empty() ? name : key_ + "." + name;
-  }
-
-  Node Get(const std::string& name) const {
-    if (!node_.IsMap()) Fail("expected a map");
-    YAML::Node child = node_[name];
-    if (!child) Fail("missing key '" + name + "'");
-    return Node(child, file_, Child(name), lines_);
-  }
-
-  Node At(std::size_t i) const {
-    return Node(node_[i], file_, key_ + "[" + std::to_string(i) + "]", lines_);
-  }
-  std::size_t size() const { return node_.size(); }
-
-  // Fails when the map has a key outside `allowed`.
-  void AllowKeys(std::initializer_list<const char*> allowed) const {
-    if (!node_.IsMap()) Fail("expected a map");
-    for (const auto& kv : node_) {
-      const std::string k = kv.first.as<std::string>();
-      bool ok = false;
-      for (const char* a : allowed) ok = ok || k == a;
-      if (!ok) {
-        const std::vector<std::string> list(allowed.begin(), allowed.end());
-        Node(kv.first, file_, Child(k), nullptr).Fail("unknown key; known keys here: " + model::Join(list));
-      }
-    }
-  }
-
-  std::string String() const {
-    if (!node_.IsScalar()) Fail("expected a string");
-    return node_.as<std::string>();
-  }
-
-  double Number() const {
-    if (!node_.IsScalar()) Fail("expected a number");
-    const std::optional<double> v = controllers::ReadNumber(node_);
-    if (!v) Fail("expected a finite number, got " + controllers::DescribeNode(node_));
-    return *v;
-  }
-
-  double Positive() const {
-    const double v = Number();
-    if (!(v > 0)) Fail("expected a number > 0, got " + node_.as<std::string>());
-    return v;
-  }
-
-  double NonNegative() const {
-    const double v = Number();
-    if (!(v >= 0)) Fail("expected a number >= 0, got " + node_.as<std::string>());
-    return v;
-  }
-
-  bool Bool() const {
-    const std::optional<bool> b = controllers::ReadBool(node_);
-    if (!b) Fail("expected true or false, got " + controllers::DescribeNode(node_));
-    return *b;
-  }
-
-  std::vector<std::string> Strings() const {
-    if (node_.IsScalar()) return {String()};
-    if (!node_.IsSequence()) Fail("expected a list of strings");
-    std::vector<std::string> out;
-    for (std::size_t i = 0; i < node_.size(); ++i) out.push_back(At(i).String());
-    return out;
-  }
-
-  void Vector(double* out, int n) const {
-    if (!node_.IsSequence() || static_cast<int>(node_.size()) != n)
-      Fail("expected a list of " + std::to_string(n) + " numbers");
-    for (int i = 0; i < n; ++i) out[i] = At(static_cast<std::size_t>(i)).Number();
-  }
-
-  YAML::const_iterator begin() const { return node_.begin(); }
-  YAML::const_iterator end() const { return node_.end(); }
-  const std::string& file() const { return file_; }
-
- private:
-  YAML::Node node_;
-  std::string file_;
-  std::string key_;
-  std::map<std::string, int>* lines_;
-};
+// One of `names` (YAML spelling) -> its value; fails listing them.
+template <class E, std::size_t N>
+E Choose(const YamlNode& n, const std::pair<const char*, E> (&names)[N]) {
+  std::vector<std::string> list;
+  for (const auto& [name, value] : names) list.push_back(name);
+  const std::string v = n.Choice(list);
+  for (const auto& [name, value] : names)
+    if (v == name) return value;
+  return names[0].second;  // not reached: Choice fails for any other
+}
 
 bool ValidName(const std::string& s) {
   if (s.empty()) return false;
@@ -147,7 +80,7 @@ std::string Resolve(const std::string& dir, const std::string& path) {
   return dir + "/" + path;
 }
 
-TimeRef GetTimeRef(const Node& n) {
+TimeRef ReadTimeRef(const YamlNode& n) {
   try {
     return ParseTimeRef(n.String());
   } catch (const std::invalid_argument& e) {
@@ -155,28 +88,28 @@ TimeRef GetTimeRef(const Node& n) {
   }
 }
 
-void ParseQuaternion(const Node& n, double* q) {
-  n.Vector(q, 4);
+void ParseQuaternion(const YamlNode& n, double* q) {
+  ReadVector(n, q, 4);
   const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   if (std::abs(norm - 1.0) > 1e-6)
     n.Fail("expected a unit quaternion w x y z, its norm is " + std::to_string(norm));
 }
 
-lcmtypes::TrajectoryProfile ParseProfile(const Node& n) {
-  const std::string p = n.String();
-  for (auto k : {lcmtypes::TrajectoryProfile::kLinear, lcmtypes::TrajectoryProfile::kMinimumJerk})
-    if (p == lcmtypes::ProfileName(k)) return k;
-  n.Fail("unknown profile '" + p + "'; profiles are: linear, minimum_jerk");
+lcmtypes::TrajectoryProfile ParseProfile(const YamlNode& n) {
+  constexpr auto kLinear = lcmtypes::TrajectoryProfile::kLinear;
+  constexpr auto kJerk = lcmtypes::TrajectoryProfile::kMinimumJerk;
+  return Choose(n, {std::pair{lcmtypes::ProfileName(kLinear), kLinear},
+                    std::pair{lcmtypes::ProfileName(kJerk), kJerk}});
 }
 
-Step ParseStep(const Node& n) {
+Step ParseStep(const YamlNode& n) {
   Step s;
-  s.key = n.key();
+  s.key = n.path();
   if (!n.IsMap()) n.Fail("expected a map with one step kind (wait, settle, move, move_to, "
                          "set_pose, activate, torque_limit, posture, gains) and an optional mark");
   std::string kind;
-  for (const auto& kv : n) {
-    const std::string k = kv.first.as<std::string>();
+  for (const YamlNode& key : n.Keys()) {
+    const std::string k = key.String();
     if (k == "mark") continue;
     if (!kind.empty()) n.Fail("one step kind per step, got '" + kind + "' and '" + k + "'");
     kind = k;
@@ -188,77 +121,75 @@ Step ParseStep(const Node& n) {
       n.Get("mark").Fail("expected a name of letters, digits, '_' and '.', other than "
                          "'start' and 'end', got '" + s.mark + "'");
   }
-  const Node b = n.Get(kind);
+  const YamlNode b = n.Get(kind);
   if (kind == "wait") {
     s.kind = StepKind::kWait;
-    s.duration_s = b.Positive();
+    s.duration_s = b.Number(controllers::kPositive);
   } else if (kind == "settle") {
     s.kind = StepKind::kSettle;
-    b.AllowKeys({"max_s", "min_s", "window_s", "speed_tol"});
-    s.duration_s = b.Get("max_s").Positive();
-    s.min_s = b.Has("min_s") ? b.Get("min_s").NonNegative() : 0.0;
-    if (b.Has("window_s")) s.window_s = b.Get("window_s").NonNegative();
-    s.speed_tol = b.Has("speed_tol") ? b.Get("speed_tol").Positive() : 0.01;
+    b.CheckUnknown({"max_s", "min_s", "window_s", "speed_tol"});
+    s.duration_s = b.Get("max_s").Number(controllers::kPositive);
+    s.min_s = b.Number("min_s", 0.0, controllers::kNonNegative);
+    s.window_s = b.Number("window_s", s.window_s, controllers::kNonNegative);
+    s.speed_tol = b.Number("speed_tol", 0.01, controllers::kPositive);
     if (s.min_s + s.window_s > s.duration_s)
       b.Get("max_s").Fail("the robot can never settle: min_s + window_s (" +
                           std::to_string(s.min_s) + " + " + std::to_string(s.window_s) +
                           " s) is more than max_s; make max_s at least their sum");
   } else if (kind == "move") {
     s.kind = StepKind::kMove;
-    b.AllowKeys({"tasks", "offset", "duration_s", "wait", "profile"});
-    s.tasks = b.Get("tasks").Strings();
+    b.CheckUnknown({"tasks", "offset", "duration_s", "wait", "profile"});
+    s.tasks = b.Get("tasks").StringOrList();
     if (s.tasks.empty()) b.Get("tasks").Fail("expected at least one task");
-    b.Get("offset").Vector(s.offset, 3);
-    s.duration_s = b.Get("duration_s").Positive();
-    if (b.Has("wait")) s.wait = b.Get("wait").Bool();
+    ReadVector(b.Get("offset"), s.offset, 3);
+    s.duration_s = b.Get("duration_s").Number(controllers::kPositive);
+    s.wait = b.Bool("wait", s.wait);
     if (b.Has("profile")) s.profile = ParseProfile(b.Get("profile"));
   } else if (kind == "move_to" || kind == "set_pose") {
     s.kind = kind == "move_to" ? StepKind::kMoveTo : StepKind::kSetPose;
     if (s.kind == StepKind::kMoveTo)
-      b.AllowKeys({"task", "position", "orientation", "duration_s", "wait", "profile"});
+      b.CheckUnknown({"task", "position", "orientation", "duration_s", "wait", "profile"});
     else
-      b.AllowKeys({"task", "position", "orientation"});
+      b.CheckUnknown({"task", "position", "orientation"});
     s.tasks = {b.Get("task").String()};
-    b.Get("position").Vector(s.position, 3);
+    ReadVector(b.Get("position"), s.position, 3);
     if (b.Has("orientation")) {
       ParseQuaternion(b.Get("orientation"), s.orientation);
       s.has_orientation = true;
     }
     if (s.kind == StepKind::kMoveTo) {
-      s.duration_s = b.Get("duration_s").Positive();
-      if (b.Has("wait")) s.wait = b.Get("wait").Bool();
+      s.duration_s = b.Get("duration_s").Number(controllers::kPositive);
+      s.wait = b.Bool("wait", s.wait);
       if (b.Has("profile")) s.profile = ParseProfile(b.Get("profile"));
     }
   } else if (kind == "activate") {
     s.kind = StepKind::kActivate;
-    b.AllowKeys({"name", "active"});
+    b.CheckUnknown({"name", "active"});
     s.tasks = {b.Get("name").String()};
     s.active = b.Get("active").Bool();
   } else if (kind == "torque_limit") {
     s.kind = StepKind::kTorqueLimit;
-    b.AllowKeys({"constraint", "joints", "value"});
+    b.CheckUnknown({"constraint", "joints", "value"});
     s.tasks = {b.Get("constraint").String()};
-    s.joints = b.Get("joints").Strings();
+    s.joints = b.Get("joints").StringOrList();
     if (s.joints.empty()) b.Get("joints").Fail("expected at least one joint or group");
-    s.values = {b.Get("value").Positive()};
+    s.values = {b.Get("value").Number(controllers::kPositive)};
   } else if (kind == "posture") {
     s.kind = StepKind::kPosture;
-    b.AllowKeys({"task", "joints"});
+    b.CheckUnknown({"task", "joints"});
     s.tasks = {b.Get("task").String()};
-    const Node j = b.Get("joints");
+    const YamlNode j = b.Get("joints");
     if (!j.IsMap() || j.size() == 0) j.Fail("expected a map joint name -> rad");
-    for (const auto& kv : j) {
-      const std::string name = kv.first.as<std::string>();
-      s.joints.push_back(name);
-      s.values.push_back(j.Get(name).Number());
+    for (const YamlNode& key : j.Keys()) {
+      s.joints.push_back(key.String());
+      s.values.push_back(j.Child(key.String()).Number());
     }
   } else if (kind == "gains") {
     s.kind = StepKind::kGains;
-    b.AllowKeys({"task", "lambda", "weight"});
+    b.CheckUnknown({"task", "lambda", "weight"});
     s.tasks = {b.Get("task").String()};
-    s.lambda = b.Get("lambda").Positive();
-    if (s.lambda > 1.0) b.Get("lambda").Fail("expected a number in (0, 1]");
-    s.weight = b.Get("weight").Positive();
+    s.lambda = b.Get("lambda").Number(controllers::kUnit);
+    s.weight = b.Get("weight").Number(controllers::kPositive);
   } else {
     n.Fail("unknown step kind '" + kind + "'; kinds are: wait, settle, move, move_to, "
            "set_pose, activate, torque_limit, posture, gains");
@@ -266,7 +197,7 @@ Step ParseStep(const Node& n) {
   return s;
 }
 
-std::vector<Step> ParseSteps(const Node& n) {
+std::vector<Step> ParseSteps(const YamlNode& n) {
   if (!n.IsSequence()) n.Fail("expected a list of steps");
   std::vector<Step> steps;
   for (std::size_t i = 0; i < n.size(); ++i) steps.push_back(ParseStep(n.At(i)));
@@ -313,21 +244,9 @@ MetricKeys KeysOf(Metric m, bool z_alias) {
   return {};
 }
 
-// One of `names` (YAML spelling) -> its value; fails listing them.
-template <class E, std::size_t N>
-E Choose(const Node& n, const char* what, const std::pair<const char*, E> (&names)[N]) {
-  const std::string v = n.String();
-  std::vector<std::string> list;
-  for (const auto& [name, value] : names) {
-    if (v == name) return value;
-    list.push_back(name);
-  }
-  n.Fail("unknown " + std::string(what) + " '" + v + "'; expected one of: " + model::Join(list));
-}
-
 // Joint and group names, or the word `limited` alone.
-std::vector<std::string> ParseJoints(const Node& n, bool allow_limited, bool* limited) {
-  const std::vector<std::string> names = n.Strings();
+std::vector<std::string> ParseJoints(const YamlNode& n, bool allow_limited, bool* limited) {
+  const std::vector<std::string> names = n.StringOrList();
   if (names.empty()) n.Fail("expected at least one joint or group");
   for (const auto& j : names) {
     if (j != "limited") continue;
@@ -343,9 +262,9 @@ std::vector<std::string> ParseJoints(const Node& n, bool allow_limited, bool* li
 }
 
 // Reads the metric fields of a check or comparison map.
-MetricSpec ParseMetricSpec(const Node& n) {
+MetricSpec ParseMetricSpec(const YamlNode& n) {
   MetricSpec spec;
-  const Node metric = n.Get("metric");
+  const YamlNode metric = n.Get("metric");
   const std::string name = metric.String();
   // peak_abs_task_z_error: peak_abs_task_error with axis z, kept for files
   // that use it.
@@ -382,7 +301,7 @@ MetricSpec ParseMetricSpec(const Node& n) {
                          : ""));
     }
   }
-  for (const auto& r : keys.required) n.Get(r);  // fails with "missing key"
+  for (const auto& r : keys.required) n.Get(r);  // fails "KEY: missing"
   if (n.Has("joints")) spec.joints = ParseJoints(n.Get("joints"), true, &spec.limited_joints);
   if (n.Has("binding")) {
     bool limited = false;
@@ -390,39 +309,36 @@ MetricSpec ParseMetricSpec(const Node& n) {
   }
   if (n.Has("task")) spec.task = n.Get("task").String();
   if (n.Has("axis"))
-    spec.axis = Choose(n.Get("axis"), "axis",
+    spec.axis = Choose(n.Get("axis"),
                        {std::pair{"x", TaskAxis::kX}, std::pair{"y", TaskAxis::kY},
                         std::pair{"z", TaskAxis::kZ}, std::pair{"position", TaskAxis::kPosition},
                         std::pair{"orientation", TaskAxis::kOrientation}});
   if (n.Has("constraint")) spec.constraint = n.Get("constraint").String();
-  if (n.Has("frames")) spec.frames = n.Get("frames").Strings();
-  if (n.Has("allow_relaxed")) spec.allow_relaxed = n.Get("allow_relaxed").Bool();
+  if (n.Has("frames")) spec.frames = n.Get("frames").StringOrList();
+  spec.allow_relaxed = n.Bool("allow_relaxed", spec.allow_relaxed);
   if (n.Has("statistic"))
-    spec.statistic = Choose(n.Get("statistic"), "statistic",
+    spec.statistic = Choose(n.Get("statistic"),
                             {std::pair{"median", Statistic::kMedian},
                              std::pair{"p95", Statistic::kP95}, std::pair{"max", Statistic::kMax}});
-  if (n.Has("near_limit")) {
-    spec.near_limit = n.Get("near_limit").NonNegative();
-    if (spec.near_limit > 1.0) n.Get("near_limit").Fail("expected a fraction in [0, 1]");
-  }
+  spec.near_limit = n.Number("near_limit", spec.near_limit, controllers::kClosedUnit);
   if (n.Has("rows"))
-    spec.rows = Choose(n.Get("rows"), "rows",
+    spec.rows = Choose(n.Get("rows"),
                        {std::pair{"torque", RowSet::kTorque}, std::pair{"static", RowSet::kStatic},
                         std::pair{"relaxed", RowSet::kRelaxed}, std::pair{"any", RowSet::kAny}});
-  if (n.Has("from")) spec.from = GetTimeRef(n.Get("from"));
-  if (n.Has("to")) spec.to = GetTimeRef(n.Get("to"));
+  if (n.Has("from")) spec.from = ReadTimeRef(n.Get("from"));
+  if (n.Has("to")) spec.to = ReadTimeRef(n.Get("to"));
   return spec;
 }
 
-CheckConfig ParseCheck(const Node& n) {
-  n.AllowKeys({"name", "runs", "metric", "joints", "binding", "task", "axis", "constraint",
+CheckConfig ParseCheck(const YamlNode& n) {
+  n.CheckUnknown({"name", "runs", "metric", "joints", "binding", "task", "axis", "constraint",
                "frames", "allow_relaxed", "statistic", "near_limit", "rows", "from", "to", "max",
                "min", "above", "below"});
   CheckConfig c;
-  c.key = n.key();
+  c.key = n.path();
   c.name = n.Get("name").String();
   if (!ValidName(c.name)) n.Get("name").Fail("expected letters, digits, '_' or '-'");
-  if (n.Has("runs")) c.runs = n.Get("runs").Strings();
+  if (n.Has("runs")) c.runs = n.Get("runs").StringOrList();
   c.spec = ParseMetricSpec(n);
   int bounds = 0;
   const std::pair<const char*, BoundKind> kinds[] = {{"max", BoundKind::kMax},
@@ -439,54 +355,54 @@ CheckConfig ParseCheck(const Node& n) {
   return c;
 }
 
-ComparisonConfig ParseComparison(const Node& n) {
-  n.AllowKeys({"name", "metric", "joints", "binding", "task", "axis", "constraint", "frames",
+ComparisonConfig ParseComparison(const YamlNode& n) {
+  n.CheckUnknown({"name", "metric", "joints", "binding", "task", "axis", "constraint", "frames",
                "allow_relaxed", "statistic", "near_limit", "rows", "from", "to", "greater", "than",
                "margin"});
   ComparisonConfig c;
-  c.key = n.key();
+  c.key = n.path();
   c.name = n.Get("name").String();
   if (!ValidName(c.name)) n.Get("name").Fail("expected letters, digits, '_' or '-'");
   c.spec = ParseMetricSpec(n);
   c.greater_run = n.Get("greater").String();
   c.lesser_run = n.Get("than").String();
   if (c.greater_run == c.lesser_run) n.Get("than").Fail("expected a run other than 'greater'");
-  if (n.Has("margin")) c.margin = n.Get("margin").NonNegative();
+  c.margin = n.Number("margin", c.margin, controllers::kNonNegative);
   return c;
 }
 
-PlotConfig ParsePlot(const Node& n) {
-  n.AllowKeys({"file", "title", "ylabel", "solid", "dashed", "limit", "panels"});
+PlotConfig ParsePlot(const YamlNode& n) {
+  n.CheckUnknown({"file", "title", "ylabel", "solid", "dashed", "limit", "panels"});
   PlotConfig p;
-  p.key = n.key();
+  p.key = n.path();
   p.file = n.Get("file").String();
   if (p.file.size() < 5 || p.file.substr(p.file.size() - 4) != ".png" ||
       p.file.find('/') != std::string::npos)
     n.Get("file").Fail("expected a file name ending in .png (no directory)");
-  if (n.Has("title")) p.title = n.Get("title").String();
-  if (n.Has("ylabel")) p.ylabel = n.Get("ylabel").String();
+  p.title = n.String("title", p.title);
+  p.ylabel = n.String("ylabel", p.ylabel);
   p.solid = n.Get("solid").String();
-  if (n.Has("dashed")) p.dashed = n.Get("dashed").String();
-  if (n.Has("limit")) p.limit = n.Get("limit").NonNegative();
-  const Node panels = n.Get("panels");
+  p.dashed = n.String("dashed", p.dashed);
+  p.limit = n.Number("limit", p.limit, controllers::kNonNegative);
+  const YamlNode panels = n.Get("panels");
   if (!panels.IsSequence() || panels.size() == 0) panels.Fail("expected a list of panels");
   for (std::size_t i = 0; i < panels.size(); ++i) {
-    const Node pn = panels.At(i);
-    pn.AllowKeys({"title", "columns", "binding"});
+    const YamlNode pn = panels.At(i);
+    pn.CheckUnknown({"title", "columns", "binding"});
     PlotPanel panel;
-    if (pn.Has("title")) panel.title = pn.Get("title").String();
-    const Node columns = pn.Get("columns");
+    panel.title = pn.String("title", panel.title);
+    const YamlNode columns = pn.Get("columns");
     if (!columns.IsSequence() || columns.size() == 0)
       columns.Fail("expected a list of CSV columns (a name, or {column: NAME, with: lines | "
                    "steps | points})");
     for (std::size_t c = 0; c < columns.size(); ++c) {
-      const Node col = columns.At(c);
+      const YamlNode col = columns.At(c);
       PlotColumn pc;
       if (col.IsMap()) {
-        col.AllowKeys({"column", "with"});
+        col.CheckUnknown({"column", "with"});
         pc.column = col.Get("column").String();
         if (col.Has("with"))
-          pc.style = Choose(col.Get("with"), "style",
+          pc.style = Choose(col.Get("with"),
                             {std::pair{"lines", PlotStyle::kLines},
                              std::pair{"steps", PlotStyle::kSteps},
                              std::pair{"points", PlotStyle::kPoints}});
@@ -496,7 +412,7 @@ PlotConfig ParsePlot(const Node& n) {
       panel.columns.push_back(pc);
     }
     if (pn.Has("binding")) {
-      panel.binding = pn.Get("binding").Strings();
+      panel.binding = pn.Get("binding").StringOrList();
       if (panel.binding.empty()) pn.Get("binding").Fail("expected at least one joint or group");
     }
     p.panels.push_back(panel);
@@ -621,9 +537,9 @@ ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& fi
                              ": not valid YAML: " + e.msg);
   }
   ScenarioConfig c;
-  const Node top(root, file, "", &c.key_lines);
+  const YamlNode top(root, file, "", &c.key_lines);
   if (!top.IsMap()) top.Fail("expected a map with keys name, stack, runs, checks, ...");
-  top.AllowKeys({"name", "stack", "model", "channel_prefix", "sim", "daemon", "attach",
+  top.CheckUnknown({"name", "stack", "model", "channel_prefix", "sim", "daemon", "attach",
                  "timeout_s", "startup_timeout_s", "stop_grace_s", "daemon_startup_s", "foot_frames",
                  "tracked_tasks", "summary_joints", "parameters", "setup", "motion", "runs", "checks", "comparisons",
                  "plots"});
@@ -632,61 +548,55 @@ ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& fi
   c.name = top.Get("name").String();
   if (!ValidName(c.name)) top.Get("name").Fail("expected letters, digits, '_' or '-'");
   c.stack = Resolve(dir, top.Get("stack").String());
-  const Node model = top.Get("model");
-  model.AllowKeys({"urdf", "srdf", "mjcf"});
+  const YamlNode model = top.Get("model");
+  model.CheckUnknown({"urdf", "srdf", "mjcf"});
   c.urdf = Resolve(dir, model.Get("urdf").String());
   if (model.Has("srdf")) c.srdf = Resolve(dir, model.Get("srdf").String());
   c.mjcf = Resolve(dir, model.Get("mjcf").String());
-  if (top.Has("channel_prefix")) c.channel_prefix = top.Get("channel_prefix").String();
+  c.channel_prefix = top.String("channel_prefix", c.channel_prefix);
   if (top.Has("sim")) {
-    const Node sim = top.Get("sim");
-    sim.AllowKeys({"mode", "args"});
-    if (sim.Has("mode")) {
-      c.sim_mode = sim.Get("mode").String();
-      if (c.sim_mode != "lockstep" && c.sim_mode != "realtime" && c.sim_mode != "fast")
-        sim.Get("mode").Fail("expected lockstep, realtime or fast, got '" + c.sim_mode + "'");
-    }
-    if (sim.Has("args")) c.sim_args = sim.Get("args").Strings();
+    const YamlNode sim = top.Get("sim");
+    sim.CheckUnknown({"mode", "args"});
+    c.sim_mode = sim.Choice("mode", c.sim_mode, {"lockstep", "realtime", "fast"});
+    if (sim.Has("args")) c.sim_args = sim.Get("args").StringOrList();
   }
   if (top.Has("daemon")) {
-    const Node daemon = top.Get("daemon");
-    daemon.AllowKeys({"rate_hz", "args"});
-    if (daemon.Has("rate_hz")) c.daemon_rate_hz = daemon.Get("rate_hz").Positive();
-    if (daemon.Has("args")) c.daemon_args = daemon.Get("args").Strings();
+    const YamlNode daemon = top.Get("daemon");
+    daemon.CheckUnknown({"rate_hz", "args"});
+    c.daemon_rate_hz = daemon.Number("rate_hz", c.daemon_rate_hz, controllers::kPositive);
+    if (daemon.Has("args")) c.daemon_args = daemon.Get("args").StringOrList();
   }
-  if (top.Has("attach")) c.attach = top.Get("attach").Bool();
-  if (top.Has("timeout_s")) c.timeout_s = top.Get("timeout_s").Positive();
-  if (top.Has("startup_timeout_s"))
-    c.startup_timeout_s = top.Get("startup_timeout_s").Positive();
-  if (top.Has("stop_grace_s")) c.stop_grace_s = top.Get("stop_grace_s").Positive();
-  if (top.Has("daemon_startup_s"))
-    c.daemon_startup_s = top.Get("daemon_startup_s").NonNegative();
-  if (top.Has("foot_frames")) c.foot_frames = top.Get("foot_frames").Strings();
+  c.attach = top.Bool("attach", c.attach);
+  c.timeout_s = top.Number("timeout_s", c.timeout_s, controllers::kPositive);
+  c.startup_timeout_s = top.Number("startup_timeout_s", c.startup_timeout_s, controllers::kPositive);
+  c.stop_grace_s = top.Number("stop_grace_s", c.stop_grace_s, controllers::kPositive);
+  c.daemon_startup_s = top.Number("daemon_startup_s", c.daemon_startup_s, controllers::kNonNegative);
+  if (top.Has("foot_frames")) c.foot_frames = top.Get("foot_frames").StringOrList();
   if (top.Has("tracked_tasks")) {
-    const Node tasks = top.Get("tracked_tasks");
+    const YamlNode tasks = top.Get("tracked_tasks");
     if (!tasks.IsSequence()) tasks.Fail("expected a list of {task, distal, base}");
     for (std::size_t i = 0; i < tasks.size(); ++i) {
-      const Node t = tasks.At(i);
-      t.AllowKeys({"task", "distal", "base"});
+      const YamlNode t = tasks.At(i);
+      t.CheckUnknown({"task", "distal", "base"});
       TrackedTask tt;
       tt.task = t.Get("task").String();
       tt.distal_frame = t.Get("distal").String();
-      tt.base_frame = t.Has("base") ? t.Get("base").String() : "world";
+      tt.base_frame = t.String("base", "world");
       for (const auto& other : c.tracked_tasks)
         if (other.task == tt.task) t.Get("task").Fail("task '" + tt.task + "' tracked twice");
       c.tracked_tasks.push_back(tt);
     }
   }
-  if (top.Has("summary_joints")) c.summary_joints = top.Get("summary_joints").Strings();
+  if (top.Has("summary_joints")) c.summary_joints = top.Get("summary_joints").StringOrList();
   if (top.Has("setup")) c.setup = ParseSteps(top.Get("setup"));
   if (top.Has("motion")) c.motion = ParseSteps(top.Get("motion"));
-  const Node runs = top.Get("runs");
+  const YamlNode runs = top.Get("runs");
   if (!runs.IsSequence() || runs.size() == 0) runs.Fail("expected a list of runs");
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    const Node r = runs.At(i);
-    r.AllowKeys({"name", "stack", "steps"});
+    const YamlNode r = runs.At(i);
+    r.CheckUnknown({"name", "stack", "steps"});
     RunConfig run;
-    run.key = r.key();
+    run.key = r.path();
     run.name = r.Get("name").String();
     if (r.Has("stack")) run.stack = Resolve(dir, r.Get("stack").String());
     if (!ValidName(run.name)) r.Get("name").Fail("expected letters, digits, '_' or '-'");
@@ -696,18 +606,18 @@ ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& fi
     c.runs.push_back(run);
   }
   if (top.Has("checks")) {
-    const Node checks = top.Get("checks");
+    const YamlNode checks = top.Get("checks");
     if (!checks.IsSequence()) checks.Fail("expected a list of checks");
     for (std::size_t i = 0; i < checks.size(); ++i) c.checks.push_back(ParseCheck(checks.At(i)));
   }
   if (top.Has("comparisons")) {
-    const Node cmp = top.Get("comparisons");
+    const YamlNode cmp = top.Get("comparisons");
     if (!cmp.IsSequence()) cmp.Fail("expected a list of comparisons");
     for (std::size_t i = 0; i < cmp.size(); ++i)
       c.comparisons.push_back(ParseComparison(cmp.At(i)));
   }
   if (top.Has("plots")) {
-    const Node plots = top.Get("plots");
+    const YamlNode plots = top.Get("plots");
     if (!plots.IsSequence()) plots.Fail("expected a list of plots");
     for (std::size_t i = 0; i < plots.size(); ++i) c.plots.push_back(ParsePlot(plots.At(i)));
   }
@@ -716,8 +626,7 @@ ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& fi
     std::set<std::string> marks;
     for (const auto& s : RunSteps(c, run))
         if (!s.mark.empty() && !marks.insert(s.mark).second)
-          throw std::runtime_error(Where(c, s.key + ".mark") + ": mark '" + s.mark +
-                                   "' is used twice in run '" + run.name + "'");
+          FailAt(c, s.key + ".mark", "mark '" + s.mark + "' is used twice in run '" + run.name + "'");
   }
   return c;
 }
@@ -738,23 +647,10 @@ ScenarioConfig LoadScenarioFile(const std::string& path) {
 }
 
 std::string Where(const ScenarioConfig& config, const std::string& key) {
-  std::string k = key;
-  while (!k.empty()) {
-    const auto it = config.key_lines.find(k);
-    if (it != config.key_lines.end())
-      return config.file + ":" + std::to_string(it->second) + ": " + key;
-    const auto cut = k.find_last_of(".[");
-    if (cut == std::string::npos) break;
-    k = k.substr(0, cut);
-  }
-  return config.file + ": " + (key.empty() ? "(top level)" : key);
+  return controllers::ConfigPlace(config.file, KeyLine(config, key), key);
 }
 
 namespace {
-
-[[noreturn]] void FailAt(const ScenarioConfig& c, const std::string& key, const std::string& what) {
-  throw std::runtime_error(Where(c, key) + ": " + what);
-}
 
 // Expands joint and group names in place; fails naming the key.
 void ExpandJoints(const model::RobotDescription& robot, const ScenarioConfig& c,

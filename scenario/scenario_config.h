@@ -265,9 +265,11 @@ std::vector<Step> RunSteps(const ScenarioConfig& config, const RunConfig& run);
 
 // Parses scenario YAML text. A top-level `parameters` map is not read: it
 // holds YAML anchors (&name) that steps refer to (*name). `file` names it in error messages and anchors
-// relative paths (its directory). Throws std::runtime_error
-// "FILE:LINE: KEY: what is wrong, what is expected" for any unknown key,
-// missing field, wrong type or out-of-range value.
+// relative paths (its directory). Read by YamlNode
+// (controllers/config/yaml_node.h), as the stack files are: a key without a
+// value is as if absent. Throws std::runtime_error "FILE:LINE: KEY: what is
+// wrong, what is expected" for any unknown key, missing field, wrong type or
+// out-of-range value.
 ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& file);
 
 // Reads and parses a scenario file; throws std::runtime_error when it cannot

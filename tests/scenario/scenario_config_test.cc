@@ -141,43 +141,37 @@ TEST_CASE("errors name the file, the line and the key") {
                             "          profile: cubic"),
                     "f.yaml");
     });
-    CHECK_THAT(e, Catch::Contains("f.yaml:14"));
-    CHECK_THAT(e, Catch::Contains("runs[0].steps[1].move.profile"));
-    CHECK_THAT(e, Catch::Contains("unknown profile 'cubic'; profiles are: linear, minimum_jerk"));
+    CHECK_THAT(e, Catch::StartsWith("f.yaml:14: runs[0].steps[1].move.profile: expected one of "
+                                    "linear, minimum_jerk, got 'cubic'"));
   }
   SECTION("a profile on a step that is no move") {
     const std::string e = ErrorOf([] {
       ParseScenario(Minimal("{set_pose: {task: left_wrist, position: [0, 0, 1], profile: linear}}"),
                     "f.yaml");
     });
-    CHECK_THAT(e, Catch::Contains("runs[0].steps[0].set_pose.profile"));
-    CHECK_THAT(e, Catch::Contains("unknown key"));
+    CHECK_THAT(e, Catch::StartsWith("f.yaml:9: runs[0].steps[0].set_pose.profile: unknown key; "
+                                    "the keys here are: orientation, position, task"));
   }
   SECTION("unknown top-level key") {
     const std::string e = ErrorOf([] { ParseScenario(Minimal("{wait: 1}", "colour: red\n"), "f.yaml"); });
-    CHECK_THAT(e, Catch::Contains("f.yaml:10"));
-    CHECK_THAT(e, Catch::Contains("colour"));
-    CHECK_THAT(e, Catch::Contains("known keys"));
+    CHECK_THAT(e, Catch::StartsWith("f.yaml:10: colour: unknown key; the keys here are: "));
   }
   SECTION("negative duration") {
     const std::string e = ErrorOf([] { ParseScenario(Minimal("{wait: -1}"), "f.yaml"); });
-    CHECK_THAT(e, Catch::Contains("f.yaml:9"));
-    CHECK_THAT(e, Catch::Contains("runs[0].steps[0].wait"));
-    CHECK_THAT(e, Catch::Contains("> 0"));
+    CHECK_THAT(e, Catch::StartsWith("f.yaml:9: runs[0].steps[0].wait: expected a number > 0, got -1"));
   }
   SECTION("not a number") {
     const std::string e = ErrorOf([] {
       ParseScenario(Minimal("{move: {tasks: [left_wrist], offset: [0, 0, x], duration_s: 1}}"),
                     "f.yaml");
     });
-    CHECK_THAT(e, Catch::Contains("runs[0].steps[0].move.offset[2]"));
-    CHECK_THAT(e, Catch::Contains("'x'"));
+    CHECK_THAT(e, Catch::StartsWith("f.yaml:9: runs[0].steps[0].move.offset[2]: expected a number, "
+                                    "got 'x'"));
   }
   SECTION("missing key") {
     const std::string e =
         ErrorOf([] { ParseScenario(Minimal("{move: {tasks: [left_wrist], duration_s: 1}}"), "f.yaml"); });
-    CHECK_THAT(e, Catch::Contains("runs[0].steps[0].move"));
-    CHECK_THAT(e, Catch::Contains("missing key 'offset'"));
+    CHECK_THAT(e, Catch::StartsWith("f.yaml:9: runs[0].steps[0].move.offset: missing"));
   }
   SECTION("unknown step kind") {
     const std::string e = ErrorOf([] { ParseScenario(Minimal("{jump: 1}"), "f.yaml"); });
@@ -186,8 +180,8 @@ TEST_CASE("errors name the file, the line and the key") {
   SECTION("bad boolean") {
     const std::string e =
         ErrorOf([] { ParseScenario(Minimal("{activate: {name: c, active: maybe}}"), "f.yaml"); });
-    CHECK_THAT(e, Catch::Contains("runs[0].steps[0].activate.active"));
-    CHECK_THAT(e, Catch::Contains("true or false"));
+    CHECK_THAT(e, Catch::StartsWith("f.yaml:9: runs[0].steps[0].activate.active: expected true or "
+                                    "false, got 'maybe'"));
   }
   SECTION("bad time reference") {
     const std::string e = ErrorOf([] {
@@ -563,26 +557,28 @@ TEST_CASE("metric keys: required, refused, and the words they take") {
              Catch::Contains("checks[0].axis: metric peak_abs_task_z_error does not read 'axis'; "
                              "it reads: task (use metric peak_abs_task_error for another axis)"));
   CHECK_THAT(error("{name: c, metric: peak_abs_task_error, task: left_wrist, max: 1}"),
-             Catch::Contains("checks[0]: missing key 'axis'"));
+             Catch::Contains("f.yaml:11: checks[0].axis: missing"));
   CHECK_THAT(error("{name: c, metric: peak_abs_task_error, task: left_wrist, axis: w, max: 1}"),
-             Catch::Contains("checks[0].axis: unknown axis 'w'; expected one of: x, y, z, "
-                             "position, orientation"));
+             Catch::Contains("f.yaml:11: checks[0].axis: expected one of x, y, z, position, "
+                             "orientation, got 'w'"));
   CHECK_THAT(error("{name: c, metric: torque_prediction_error, joints: [legs], max: 1}"),
-             Catch::Contains("missing key 'statistic'"));
+             Catch::Contains("f.yaml:11: checks[0].statistic: missing"));
   CHECK_THAT(error("{name: c, metric: torque_prediction_error, joints: [legs], statistic: p99, "
                    "max: 1}"),
-             Catch::Contains("unknown statistic 'p99'; expected one of: median, p95, max"));
+             Catch::Contains("f.yaml:11: checks[0].statistic: expected one of median, p95, max, "
+                             "got 'p99'"));
   CHECK_THAT(error("{name: c, metric: torque_prediction_error, joints: [legs], statistic: max, "
                    "near_limit: 1.5, max: 1}"),
-             Catch::Contains("checks[0].near_limit: expected a fraction in [0, 1]"));
+             Catch::Contains("f.yaml:11: checks[0].near_limit: expected a number in [0, 1], got 1.5"));
   CHECK_THAT(error("{name: c, metric: binding_ticks, rows: lower, max: 1}"),
-             Catch::Contains("unknown rows 'lower'; expected one of: torque, static, relaxed, any"));
+             Catch::Contains("f.yaml:11: checks[0].rows: expected one of torque, static, relaxed, any, "
+                             "got 'lower'"));
   CHECK_THAT(error("{name: c, metric: peak_over_limit, joints: [limited, legs], max: 1}"),
              Catch::Contains("checks[0].joints: 'limited' stands alone"));
   CHECK_THAT(error("{name: c, metric: rows_bind_at_peak, joints: [legs], binding: limited, min: 1}"),
              Catch::Contains("checks[0].binding: 'limited' is not a joint here"));
   CHECK_THAT(error("{name: c, metric: peak_over_limit, max: 1}"),
-             Catch::Contains("missing key 'joints'"));
+             Catch::Contains("f.yaml:11: checks[0].joints: missing"));
   CHECK_THAT(error("{name: c, metric: torque_limit, max: 1}"),
              Catch::Contains("unknown metric 'torque_limit'; metrics are: peak_abs_tau, "));
   // Validation: names of the stack, joints of the robot.
@@ -628,8 +624,8 @@ TEST_CASE("plot panels: column styles and binding joints") {
     });
   };
   CHECK_THAT(error("{columns: [{column: tau_LKneeSag, with: bars}]}"),
-             Catch::Contains("f.yaml:14: plots[0].panels[0].columns[0].with: unknown style 'bars'; "
-                             "expected one of: lines, steps, points"));
+             Catch::Contains("f.yaml:14: plots[0].panels[0].columns[0].with: expected one of lines, "
+                             "steps, points, got 'bars'"));
   CHECK_THAT(error("{columns: [tau_LKneeSag, {column: row_Knee}]}"),
              Catch::Contains("f.yaml:14: plots[0].panels[0].columns[1]: unknown CSV column 'row_Knee'"));
   CHECK_THAT(error("{columns: [tau_LKneeSag], binding: [Knee]}"),
