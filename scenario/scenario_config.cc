@@ -540,7 +540,8 @@ ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& fi
   const YamlNode top(root, file, "", &c.key_lines);
   if (!top.IsMap()) top.Fail("expected a map with keys name, stack, runs, checks, ...");
   top.CheckUnknown({"name", "stack", "model", "channel_prefix", "sim", "daemon", "attach",
-                 "timeout_s", "startup_timeout_s", "stop_grace_s", "daemon_startup_s", "foot_frames",
+                 "timeout_s", "startup_timeout_s", "stop_grace_s", "daemon_startup_s", "settle_filter_s",
+                 "foot_frames",
                  "tracked_tasks", "summary_joints", "parameters", "setup", "motion", "runs", "checks", "comparisons",
                  "plots"});
   const std::string dir = Directory(file);
@@ -571,6 +572,7 @@ ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& fi
   c.startup_timeout_s = top.Number("startup_timeout_s", c.startup_timeout_s, controllers::kPositive);
   c.stop_grace_s = top.Number("stop_grace_s", c.stop_grace_s, controllers::kPositive);
   c.daemon_startup_s = top.Number("daemon_startup_s", c.daemon_startup_s, controllers::kNonNegative);
+  c.settle_filter_s = top.Number("settle_filter_s", c.settle_filter_s, controllers::kNonNegative);
   if (top.Has("foot_frames")) c.foot_frames = top.Get("foot_frames").StringOrList();
   if (top.Has("tracked_tasks")) {
     const YamlNode tasks = top.Get("tracked_tasks");

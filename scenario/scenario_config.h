@@ -236,6 +236,10 @@ struct ScenarioConfig {
   // state goes unanswered steps on after its timeout, which shifts t = 0 by
   // a tick and makes the runs differ). >= 0.
   double daemon_startup_s = 2.0;
+  // Settle steps judge the speeds low-passed with this time constant, s,
+  // >= 0 (0: as measured). A robot's noisy velocities (the bridge) are never
+  // all below a tight tolerance at once; their mean over 50 ms is.
+  double settle_filter_s = 0.0;
   std::vector<std::string> foot_frames{"l_sole", "r_sole"};
   std::vector<TrackedTask> tracked_tasks;
   std::vector<std::string> summary_joints;  // per-joint peaks (groups expanded)

@@ -46,7 +46,7 @@ struct Observation {
   // Measured X_BD of each tracked task (distal frame in the task's base
   // frame), TrackedTask order.
   std::vector<Eigen::Isometry3d> task_pose;
-  // Speeds low-passed over 50 ms (scenario/settle_speeds.h):
+  // Speeds low-passed as the scenario says (scenario/settle_speeds.h):
   double max_joint_speed = 0.0;  // max_j |qd_j|, rad/s
   std::string fastest_joint;     // the j of max_joint_speed (messages)
   double base_speed = 0.0;       // |base linear velocity|, m/s

@@ -86,7 +86,8 @@ class Recorder {
         kinematics_(robot, config.tracked_tasks, config.foot_frames),
         self_collision_(*robot),
         player_(config.tracked_tasks, RunSteps(config, run)),
-        lockstep_(config.sim_mode == "lockstep") {
+        lockstep_(config.sim_mode == "lockstep"),
+        speeds_(config.settle_filter_s) {
     record_.name = run.name;
     record_.joint_names = robot->joint_names();
     for (const auto& j : record_.joint_names) {
@@ -325,7 +326,7 @@ class Recorder {
   wbc::state_ack_t ack_{};
   wbc::controller_status_t status_{};
   Observation obs_;
-  SettleSpeeds speeds_;  // the settle steps' low-passed speeds
+  SettleSpeeds speeds_;  // the settle steps' (low-passed) speeds
   std::vector<wbc::task_reference_t> refs_;
   std::vector<uint8_t> buffer_;
   std::vector<Eigen::Vector3d> feet0_;

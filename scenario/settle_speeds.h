@@ -1,11 +1,10 @@
 #pragma once
 // The speeds a settle step judges: each joint's velocity and the base's
-// linear velocity, low-passed (first order, time constant kTimeConstantS)
-// so that sensor noise does not keep a still robot from settling. A real
-// robot's velocities (the bridge target: encoder quantisation, 0.01 rad/s
-// of noise) are never all below a 0.01 tolerance at once; their 50 ms mean
-// is. A noise-free simulation settles a few tens of ms later than on the
-// raw speeds.
+// linear velocity, low-passed (first order, the scenario's settle_filter_s;
+// 0: as measured) so that sensor noise does not keep a still robot from
+// settling. A real robot's velocities (the bridge target: encoder
+// quantisation, 0.01 rad/s of noise) are never all below a 0.01 tolerance
+// at once; their 50 ms mean is.
 
 #include <cstdint>
 #include <vector>
@@ -16,7 +15,7 @@ namespace wbc::scenario {
 
 class SettleSpeeds {
  public:
-  static constexpr double kTimeConstantS = 0.05;
+  explicit SettleSpeeds(double time_constant_s) : time_constant_s_(time_constant_s) {}
 
   // One state (utime increasing). The first state sets the filters. No
   // allocation after the first call.
@@ -27,6 +26,7 @@ class SettleSpeeds {
   double base_speed() const { return base_speed_; }             // m/s
 
  private:
+  double time_constant_s_;
   std::vector<double> qd_;  // filtered
   double v_[3] = {0, 0, 0};
   bool started_ = false;
