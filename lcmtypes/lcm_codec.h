@@ -96,6 +96,9 @@ inline const char* ArraySizeError(const wbc::joint_command_t& m) noexcept {
       !SizeIs(m.tau_ff, n) || !SizeIs(m.kp, n) || !SizeIs(m.kd, n))
     return "joint_command_t: joint_name, q_ref, qd_ref, tau_ff, kp, kd must "
            "each have num_joints (>= 0) entries; resize them or set num_joints";
+  if (!SizeIs(m.auth_tag, m.auth_tag_size))
+    return "joint_command_t: auth_tag must have auth_tag_size (>= 0) entries; set "
+           "auth_tag_size = 0 without a key";
   return nullptr;
 }
 

@@ -130,6 +130,9 @@ TEST_CASE("ArraySizeError finds every array that disagrees with its count",
     wbc::joint_command_t c = MakeJointCommand();
     c.kd.push_back(1.0);
     CHECK(ArraySizeError(c) != nullptr);
+    c = MakeJointCommand();
+    c.auth_tag_size = 32;  // a count without its tag
+    CHECK(ArraySizeError(c) != nullptr);
   }
   {
     wbc::task_reference_t r = MakeTaskReference();

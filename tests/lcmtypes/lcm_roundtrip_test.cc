@@ -112,6 +112,8 @@ TEST_CASE("joint_command_t round-trips", "[lcmtypes]") {
   other.tau_ff.clear();
   other.kp.clear();
   other.kd.clear();
+  other.auth_tag_size = 0;  // unsigned
+  other.auth_tag.clear();
   CheckRoundTrip(MakeJointCommand(), other);
   CheckTruncationRefused(MakeJointCommand());
 }
@@ -160,6 +162,8 @@ TEST_CASE("supervisor_status_t round-trips", "[lcmtypes]") {
   s.rejected = 7;
   s.foreign = 3;
   s.ignored = 2;
+  s.unauthenticated = 4;
+  s.replayed = 6;
   s.clamped_commands = 5;
   s.clamped_joints = 9;
   s.expired_periods = 1;
@@ -171,6 +175,8 @@ TEST_CASE("supervisor_status_t round-trips", "[lcmtypes]") {
           wbc::lcmtypes::DecodeStatus::kOk);
   CHECK(back.mode == s.mode);
   CHECK(back.foreign == 3);
+  CHECK(back.unauthenticated == 4);
+  CHECK(back.replayed == 6);
   CHECK(back.clamped_joints == 9);
   CHECK(back.estops == 1);
   CHECK(wbc::supervisor_status_t::MODE_ESTOP == 7);

@@ -84,6 +84,8 @@ inline wbc::joint_command_t MakeJointCommand() {
     c.kd.push_back(3.0 + 0.25 * i);
   }
   c.mode = wbc::joint_command_t::MODE_DAMP;
+  c.auth_tag_size = 3;  // not a real tag: any bytes round-trip
+  c.auth_tag = {0x00, 0xa5, 0xff};
   return c;
 }
 
@@ -213,6 +215,8 @@ inline void RequireEqual(const wbc::joint_command_t& a, const wbc::joint_command
   CHECK(a.kp == b.kp);
   CHECK(a.kd == b.kd);
   CHECK(a.mode == b.mode);
+  CHECK(a.auth_tag_size == b.auth_tag_size);
+  CHECK(a.auth_tag == b.auth_tag);
 }
 
 inline void RequireEqual(const wbc::task_reference_t& a, const wbc::task_reference_t& b) {

@@ -46,6 +46,7 @@ inline wbc::joint_command_t MakeCommand(const std::vector<std::string>& names,
   cmd.kp.assign(n, kp);
   cmd.kd.assign(n, kd);
   cmd.mode = wbc::joint_command_t::MODE_TRACK;
+  cmd.auth_tag_size = 0;  // unsigned
   return cmd;
 }
 
