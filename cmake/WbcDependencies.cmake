@@ -10,6 +10,11 @@ find_package(Threads REQUIRED)
 # MuJoCo, LCM and Ipopt: imported targets wbc::mujoco, wbc::lcm, wbc::ipopt
 # (shared with the installed package config).
 include(WbcImportedLibraries)
+# libsodium (crypto_auth, the commands' HMAC; supervisor/command_auth.h) as
+# wbc::sodium. Only the programs link it (through wbc_command_auth), so the
+# installed package does not need it and WbcImportedLibraries leaves it out.
+wbc_import_library(wbc::sodium SODIUM sodium.h "" sodium
+                   "libsodium (sodium.h, libsodium; Debian: libsodium-dev)")
 if(WBC_MISSING_LIBRARIES)
   string(REPLACE ";" "\n  " wbc_missing "${WBC_MISSING_LIBRARIES}")
   message(FATAL_ERROR "not found (scripts/setup installs them):\n  ${wbc_missing}")

@@ -1,8 +1,17 @@
 # supervisor/: the robot side's safety supervisor, one implementation for
-# wbc-sim and wbc-hwbridge: command checks, the start guard and the one
-# owner (CommandInbox), expiry, hold, damp, e-stop and clamps
+# wbc-sim and wbc-hwbridge: command checks, authentication, the start guard
+# and the one owner (CommandInbox), expiry, hold, damp, e-stop and clamps
 # (CommandSupervisor), fall detection, the joint reference it produces, and
 # the robot side of the bus around them (RobotBus).
+
+# The commands' key and their tags (libsodium): signed by wbcd, verified by
+# the inbox; its own library so that wbcd links it without the supervisor.
+add_library(wbc_command_auth
+  command_auth.cc
+  command_key.cc
+)
+target_link_libraries(wbc_command_auth PUBLIC wbc_lcmtypes PRIVATE wbc::sodium)
+
 add_library(wbc_supervisor
   command_check.cc
   command_inbox.cc
@@ -12,4 +21,4 @@ add_library(wbc_supervisor
   robot_bus.cc
   supervisor_options.cc
 )
-target_link_libraries(wbc_supervisor PUBLIC wbc_model wbc_lcmtypes wbc::lcm)
+target_link_libraries(wbc_supervisor PUBLIC wbc_model wbc_lcmtypes wbc_command_auth wbc::lcm)
