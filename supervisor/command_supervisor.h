@@ -33,8 +33,10 @@
 // which the last command was accepted.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
+#include "supervisor/command_key.h"
 #include "supervisor/joint_reference.h"
 #include "wbc/joint_command_t.hpp"
 #include "wbc/supervisor_status_t.hpp"
@@ -56,6 +58,10 @@ struct SupervisorConfig {
   // The applied torque's bound, N m (n x 1, or empty: the actuator's alone),
   // the reference's tau_limit whatever the mode.
   std::vector<double> tau_limit;
+  // The commands' key (--key), or none. Not the supervisor's own: it rides
+  // here from SupervisorOptions to the RobotBus, whose CommandInbox takes
+  // only commands signed with it.
+  std::optional<CommandKey> command_key;
 };
 
 enum class SupervisorMode {

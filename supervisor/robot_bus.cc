@@ -24,7 +24,9 @@ RobotBus::RobotBus(lcm::LCM* lcm, RobotBusConfig config)
     : lcm_(lcm),
       config_(std::move(config)),
       supervisor_(config_.supervisor),
-      inbox_(config_.joint_names, &supervisor_, MaxStateAge(config_.supervisor)),
+      authenticator_(config_.supervisor.command_key),
+      inbox_(config_.joint_names, &supervisor_, MaxStateAge(config_.supervisor),
+             authenticator_ ? &*authenticator_ : nullptr),
       fall_(config_.fall),
       state_channel_(config_.channel_prefix + "STATE"),
       status_channel_(config_.channel_prefix + "SUPERVISOR"),
@@ -71,6 +73,8 @@ void RobotBus::FillStatus() {
   status_.commands = inbox_.received();
   status_.rejected = inbox_.rejected();
   status_.foreign = inbox_.foreign();
+  status_.unauthenticated = inbox_.unauthenticated();
+  status_.replayed = inbox_.replayed();
   status_.ignored = supervisor_.ignored_commands();
   status_.clamped_commands = supervisor_.clamped_commands();
   status_.clamped_joints = supervisor_.clamped_joints();
@@ -80,13 +84,13 @@ void RobotBus::FillStatus() {
 }
 
 std::string RobotBus::SummaryFields() const {
-  char text[320];
+  char text[400];
   std::snprintf(text, sizeof text,
                 "commands=%" PRId64 " rejected=%" PRId64 " foreign=%" PRId64
-                " expired_periods=%" PRId64 " fallen=%d estops=%" PRId64 " ignored=%" PRId64
+                " unauthenticated=%" PRId64 " replayed=%" PRId64 " expired_periods=%" PRId64 " fallen=%d estops=%" PRId64 " ignored=%" PRId64
                 " clamped=%" PRId64 " clamped_gains=%" PRId64,
                 inbox_.received(), inbox_.rejected(), inbox_.foreign(),
-                supervisor_.expired_periods(), fall_.fallen() ? 1 : 0, supervisor_.estops(),
+                inbox_.unauthenticated(), inbox_.replayed(), supervisor_.expired_periods(), fall_.fallen() ? 1 : 0, supervisor_.estops(),
                 supervisor_.ignored_commands(), supervisor_.clamped_commands(),
                 supervisor_.clamped_gains());
   return text;

@@ -1,7 +1,8 @@
 #pragma once
 // The robot side of the bus, one implementation for wbc-sim and
-// wbc-hwbridge: <prefix>COMMAND goes through a CommandInbox (checks, the
-// start guard, one owner) into the CommandSupervisor, <prefix>ESTOP into its
+// wbc-hwbridge: <prefix>COMMAND goes through a CommandInbox (checks, with
+// the supervisor configuration's command_key authentication and the replay
+// rule, the start guard, one owner) into the CommandSupervisor, <prefix>ESTOP into its
 // e-stop, the base pose of every state into a FallDetector; it publishes
 // <prefix>STATE and <prefix>SUPERVISOR (every 100 ms of robot time and at
 // every change of mode), and says on stderr what changed (a rejection
@@ -19,11 +20,13 @@
 #include <csignal>
 #include <cstdint>
 #include <ctime>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "supervisor/command_auth.h"
 #include "supervisor/command_inbox.h"
 #include "supervisor/command_supervisor.h"
 #include "supervisor/fall_detector.h"
@@ -76,8 +79,9 @@ class RobotBus {
   const FallDetector& fall() const { return fall_; }
   // The last status published (or to be published).
   const wbc::supervisor_status_t& status() const { return status_; }
-  // "commands=.. rejected=.. foreign=.. expired_periods=.. fallen=..
-  // estops=.. ignored=.. clamped=..", for the summary line on exit.
+  // "commands=.. rejected=.. foreign=.. unauthenticated=.. replayed=..
+  // expired_periods=.. fallen=.. estops=.. ignored=.. clamped=..
+  // clamped_gains=..", for the summary line on exit.
   std::string SummaryFields() const;
 
  private:
@@ -88,6 +92,7 @@ class RobotBus {
   lcm::LCM* lcm_;
   RobotBusConfig config_;
   CommandSupervisor supervisor_;
+  std::optional<CommandAuthenticator> authenticator_;  // with a key only
   CommandInbox inbox_;
   FallDetector fall_;
   std::string state_channel_, status_channel_;

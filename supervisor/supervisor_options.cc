@@ -52,6 +52,14 @@ bool ParseSupervisorOption(model::ArgumentCursor& args, SupervisorOptions* o) {
     if (eq == 0 || !(nm > 0.0) || !std::isfinite(nm) || *end != '\0')
       throw model::UsageError(option + ": expected JOINT=NM with NM > 0, got '" + text + "'");
     o->torque_limits.emplace_back(text.substr(0, eq), nm);
+  } else if (option == "--key") {
+    try {
+      o->key = LoadCommandKey(args.Value());
+    } catch (const model::UsageError&) {
+      throw;  // no value
+    } catch (const std::invalid_argument& e) {
+      throw model::UsageError(option + ": " + e.what());
+    }
   } else {
     return false;
   }
@@ -76,7 +84,12 @@ std::string SupervisorOptionsUsage() {
       "  --tau-ff-fraction F       bound on |tau_ff| as a fraction of the joint's\n"
       "                            effort limit (default 1)\n"
       "  --torque-limit JOINT=NM   bound on the applied torque of JOINT (default its\n"
-      "                            URDF effort limit); repeatable\n";
+      "                            URDF effort limit); repeatable\n"
+      "  --key FILE                take only commands signed with this key (32\n"
+      "                            bytes, raw or hex, mode 600: make one with\n"
+      "                            " + std::string(kMakeKeyHint) + ")\n"
+      "                            and give wbcd the same --key; without it any\n"
+      "                            process that reaches the bus may command\n";
 }
 
 SupervisorConfig MakeSupervisorConfig(const SupervisorOptions& options,
@@ -104,6 +117,7 @@ SupervisorConfig MakeSupervisorConfig(const SupervisorOptions& options,
     config.tau_limit[j] = nm;
   }
   config.dt_s = dt_s;
+  config.command_key = options.key;
   return config;
 }
 

@@ -1,14 +1,17 @@
 #pragma once
 // The safety supervisor's command-line options, one set for wbc-sim and
 // wbc-hwbridge: command expiry, fall limits, default gains, bounds on the
-// commands' gains and feed-forward, per-joint torque limits.
+// commands' gains and feed-forward, per-joint torque limits, the commands'
+// key.
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "model/command_line.h"
 #include "model/robot_description.h"
+#include "supervisor/command_key.h"
 #include "supervisor/command_supervisor.h"
 #include "supervisor/fall_detector.h"
 
@@ -30,11 +33,14 @@ struct SupervisorOptions {
   double tau_ff_fraction = 1.0;  // of the effort limit, >= 0
   // --torque-limit JOINT=NM: the applied torque's bound (else the effort's).
   std::vector<std::pair<std::string, double>> torque_limits;
+  // --key FILE, read when parsed: only commands signed with it are taken.
+  std::optional<CommandKey> key;
 };
 
 // If the cursor's current option is one of the supervisor's, parses it
 // (and its value) into *options and returns true; false otherwise. Throws
-// model::UsageError for a bad value.
+// model::UsageError for a bad value (and a bad --key file, with the reason:
+// the programs exit 2 before they start).
 bool ParseSupervisorOption(model::ArgumentCursor& args, SupervisorOptions* options);
 
 // The options' --help lines.

@@ -1,5 +1,6 @@
 // Process-level tests of the wbc-sim executable: --help and a bad option,
-// and lockstep runs answered over LCM by a tiny client in this test.
+// and lockstep runs answered over LCM by a tiny client in this test; with
+// --key, forged and replayed commands refused while signed ones drive.
 
 #include <fcntl.h>
 #include <signal.h>
@@ -10,6 +11,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <chrono>
 #include <deque>
@@ -21,7 +23,9 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "lcmtypes/lcm_codec.h"
+#include "supervisor/command_auth.h"
 #include "tests/support/bus_fixtures.h"
+#include "tests/support/key_file.h"
 #include "tests/support/program_run.h"
 
 extern char** environ;
@@ -156,6 +160,7 @@ struct Answerer {
   int64_t answer_until_us = -1;  // >= 0: no answer to states from this sim time on
   bool hold_first_pose = false;   // command the first state's pose, not each state's
   std::vector<double> first_q;
+  wbc::supervisor::CommandAuthenticator* signer = nullptr;  // signs the answers (--key)
 
   void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     wbc::robot_state_t state;
@@ -172,6 +177,7 @@ struct Answerer {
     cmd.seq = states;
     cmd.state_seq = state.seq;
     cmd.utime = state.utime;
+    if (signer != nullptr) signer->Sign(&cmd);
     lcm->publish("WBC_COMMAND", &cmd);
   }
 };
@@ -218,6 +224,126 @@ TEST_CASE("wbc-sim --lockstep runs the right number of steps, answered over LCM"
   CHECK(out.find("rejected=0 ") != std::string::npos);
   CHECK(out.find("lockstep_timeouts=0 ") != std::string::npos);
   CHECK(out.find("expired_periods=0 ") != std::string::npos);
+}
+
+// A forger on the bus, for --key: answers each state before the Answerer
+// (subscribe it first) with an unsigned command and one signed with another
+// key, both claiming the Answerer's sender (1) with a far larger seq and
+// another pose, then sends the last genuine command it saw again (a replay,
+// its state still recent).
+struct Forger {
+  Forger(lcm::LCM* lcm, wbc::supervisor::CommandAuthenticator* other_key)
+      : lcm(lcm), other_key(other_key), names(wbc::test::UrdfJointNames()) {
+    lcm->subscribe("WBC_STATE", &Forger::OnState, this);
+    lcm->subscribe("WBC_COMMAND", &Forger::OnCommand, this);
+  }
+
+  static constexpr int64_t kForgedSeq = 1000000000;
+  lcm::LCM* lcm;
+  wbc::supervisor::CommandAuthenticator* other_key;
+  const std::vector<std::string> names;
+  std::vector<uint8_t> genuine;  // the last genuine command's bytes
+  int64_t forged = 0, replays = 0;
+
+  void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    wbc::robot_state_t state;
+    if (!Decode(rbuf, &state)) return;
+    auto cmd = wbc::test::MakeCommand(names, 0.3, 300.0, 5.0);
+    cmd.seq = kForgedSeq + state.seq;
+    cmd.state_seq = state.seq;
+    cmd.utime = state.utime;
+    lcm->publish("WBC_COMMAND", &cmd);
+    REQUIRE(other_key->Sign(&cmd));
+    lcm->publish("WBC_COMMAND", &cmd);
+    forged += 2;
+    if (!genuine.empty()) {
+      lcm->publish("WBC_COMMAND", genuine.data(), static_cast<unsigned>(genuine.size()));
+      ++replays;
+    }
+  }
+  void OnCommand(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    wbc::joint_command_t cmd;
+    const int size = static_cast<int>(rbuf->data_size);
+    if (wbc::lcmtypes::DecodeMessage(rbuf->data, size, &cmd) == wbc::lcmtypes::DecodeStatus::kOk &&
+        cmd.auth_tag_size > 0 && cmd.seq < kForgedSeq) {
+      const auto* bytes = static_cast<const uint8_t*>(rbuf->data);
+      genuine.assign(bytes, bytes + size);
+    }
+  }
+};
+
+TEST_CASE("wbc-sim --key takes signed commands only: forged and replayed ones are refused",
+          "[sim][process][auth]") {
+  const std::string url = "udpm://239.255.76.67:7755?ttl=0";
+  const wbc::test::KeyFile key_file("sim_key", wbc::test::RawKey(1));
+  wbc::supervisor::CommandAuthenticator key(
+      wbc::supervisor::LoadCommandKey(key_file.path()));
+  wbc::supervisor::CommandAuthenticator other_key(
+      wbc::supervisor::CommandKey(std::array<uint8_t, 32>{1, 2, 3}));
+  lcm::LCM lcm(url);
+  REQUIRE(lcm.good());
+  Forger forger(&lcm, &other_key);  // first: its commands go out before the answer
+  Answerer answerer(&lcm);
+  answerer.signer = &key;
+  struct Status {
+    wbc::supervisor_status_t last{};
+    int received = 0;
+    void OnStatus(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+      if (wbc::lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), &last) ==
+          wbc::lcmtypes::DecodeStatus::kOk)
+        ++received;
+    }
+  } status;
+  lcm.subscribe("WBC_SUPERVISOR", &Status::OnStatus, &status);
+
+  // Lockstep: a forged answer must not make the sim step on (no timeouts
+  // with a generous per-state wait), the genuine one must.
+  Child child({WBC_SIM_EXE, "--key", key_file.path(), "--lockstep", "--duration", "0.2",
+               "--lcm-url", url, "--lockstep-timeout-ms", "1000", "--mjcf",
+               wbc::test::ScenePath()},
+              LogBase("key"));
+  REQUIRE(child.started());
+  const bool exited = PumpUntilExit(child, lcm, 10, [] {});
+  const std::string out = child.Out();
+  using wbc::test::SummaryField;
+  INFO("stdout: " << out << "\nstderr: " << child.Err());
+  REQUIRE(exited);
+  CHECK(child.exit_code() == 0);
+  CHECK(answerer.states == 200);
+  CHECK(forger.forged == 400);
+  CHECK(forger.replays > 100);  // the genuine command of state k came back before state k + 1
+  CHECK(SummaryField(out, "steps") == 200);
+  CHECK(SummaryField(out, "lockstep_timeouts") == 0);
+  // Every genuine answer accepted, every forgery and replay refused.
+  CHECK(SummaryField(out, "commands") - SummaryField(out, "rejected") == 200);
+  CHECK(SummaryField(out, "unauthenticated") == forger.forged);
+  CHECK(SummaryField(out, "replayed") == forger.replays);
+  CHECK(SummaryField(out, "rejected") == forger.forged + forger.replays);
+  CHECK(SummaryField(out, "foreign") == 0);
+  CHECK_THAT(child.Err(), Catch::Contains("without an authentication tag"));
+  CHECK_THAT(child.Err(), Catch::Contains("does not verify"));
+  CHECK_THAT(child.Err(), Catch::Contains("a replay"));
+  // WBC_SUPERVISOR said so while it ran.
+  REQUIRE(status.received > 0);
+  CHECK(status.last.mode == wbc::supervisor_status_t::MODE_TRACK);
+  CHECK(status.last.unauthenticated > 0);
+  CHECK(status.last.replayed > 0);
+  CHECK(status.last.rejected == status.last.unauthenticated + status.last.replayed);
+}
+
+TEST_CASE("wbc-sim with a bad --key file exits 2 with the reason", "[sim][process][auth]") {
+  const wbc::test::KeyFile open_key("sim_open_key", wbc::test::RawKey(), 0644);
+  const wbc::test::KeyFile short_key("sim_short_key", "abc");
+  for (const auto* file : {&open_key, &short_key}) {
+    const auto run = wbc::test::RunProgram(
+        {WBC_SIM_EXE, "--key", file->path(), "--fast", "--duration", "0.01", "--lcm-url",
+         "memq://"},
+        20.0);
+    INFO("stderr: " << run.err);
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.err, Catch::Contains("--key: key file '" + file->path() + "'"));
+    CHECK(run.out.empty());  // never ran
+  }
 }
 
 // A second client for --lockstep-ack: acknowledges each state only after

@@ -3,6 +3,7 @@ wbc_add_test(supervisor_command_check_test SOURCES command_check_test.cc LIBS wb
 wbc_add_test(supervisor_command_supervisor_test SOURCES command_supervisor_test.cc LIBS wbc_supervisor wbc_model LABELS supervisor)
 wbc_add_test(supervisor_fall_detector_test SOURCES fall_detector_test.cc LIBS wbc_supervisor LABELS supervisor)
 wbc_add_test(supervisor_options_test SOURCES supervisor_options_test.cc LIBS wbc_supervisor LABELS supervisor)
+wbc_add_test(supervisor_command_inbox_test SOURCES command_inbox_test.cc LIBS wbc_supervisor wbc_model LABELS supervisor)
 wbc_add_test(supervisor_command_key_test SOURCES command_key_test.cc LIBS wbc_command_auth LABELS supervisor)
 # Counts allocations (malloc_counter.h interposes malloc): its own executable.
 # wbc::sodium: the test computes crypto_auth itself, as a third party would.

@@ -5,7 +5,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstring>
+
 #include "tests/support/bus_fixtures.h"
+#include "tests/support/key_file.h"
 
 namespace wbc::supervisor {
 namespace {
@@ -58,6 +61,31 @@ TEST_CASE("supervisor options: bad values are refused with the option's name", "
   o.torque_limits = {{"Knee", 5.0}};
   CHECK_THROWS_WITH(MakeSupervisorConfig(o, robot, std::vector<double>(robot.joints.size()), 0.001),
                     Catch::Contains("no joint 'Knee'"));
+}
+
+TEST_CASE("supervisor options: --key reads the key, which the configuration carries",
+          "[supervisor][auth]") {
+  CHECK_FALSE(Parse({}).key.has_value());
+  const test::KeyFile file("options", test::RawKey());
+  const SupervisorOptions o = Parse({"--key", file.path()});
+  REQUIRE(o.key.has_value());
+  CHECK(std::memcmp(o.key->data(), test::RawKey().data(), CommandKey::kSize) == 0);
+  const auto robot = model::LoadRobotDescription(test::UrdfPath());
+  const SupervisorConfig c =
+      MakeSupervisorConfig(o, robot, std::vector<double>(robot.joints.size()), 0.001);
+  REQUIRE(c.command_key.has_value());
+  CHECK(std::memcmp(c.command_key->data(), o.key->data(), CommandKey::kSize) == 0);
+}
+
+TEST_CASE("supervisor options: a bad --key file is a usage error with its reason",
+          "[supervisor][auth]") {
+  const test::KeyFile short_key("short", "abc");
+  const test::KeyFile open_key("open", test::RawKey(), 0644);
+  CHECK_THROWS_AS(Parse({"--key", short_key.path()}), model::UsageError);
+  CHECK_THROWS_WITH(Parse({"--key", short_key.path()}), Catch::Contains("--key: key file '") &&
+                                                          Catch::Contains("3 bytes"));
+  CHECK_THROWS_WITH(Parse({"--key=" + open_key.path()}), Catch::Contains("chmod 600"));
+  CHECK_THROWS_WITH(Parse({"--key"}), Catch::Contains("--key: expects a value"));
 }
 
 }  // namespace

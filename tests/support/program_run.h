@@ -1,7 +1,8 @@
 #pragma once
 // Test support: runs a program to its end, bounded in time, and returns its
 // exit status, stdout and stderr (for the command-line tests of the
-// programs: --help, bad options, bad input files).
+// programs: --help, bad options, bad input files), and reads their summary
+// lines.
 
 #include <fcntl.h>
 #include <signal.h>
@@ -103,6 +104,12 @@ class TemporaryFile {
  private:
   std::string path_;
 };
+
+// The number after " name=" in a program's summary line; -1 if absent.
+inline long long SummaryField(const std::string& line, const std::string& name) {
+  const auto at = line.find(" " + name + "=");
+  return at == std::string::npos ? -1 : std::atoll(line.c_str() + at + name.size() + 2);
+}
 
 // One bad command line and a text its stderr must contain.
 struct UsageErrorCase {
