@@ -10,4 +10,5 @@ add_library(wbc_daemon
 target_link_libraries(wbc_daemon PUBLIC wbc_config wbc_lcmtypes wbc_model)
 
 add_executable(wbcd wbcd_main.cc)
-target_link_libraries(wbcd PRIVATE wbc_daemon wbc_data_path)
+# wbc_command_auth: --key signs the commands (supervisor/command_auth.h).
+target_link_libraries(wbcd PRIVATE wbc_daemon wbc_data_path wbc_command_auth)

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <random>
@@ -29,6 +30,8 @@
 #include "lcmtypes/lcm_url.h"
 #include "model/command_line.h"
 #include "model/data_path.h"
+#include "supervisor/command_auth.h"
+#include "supervisor/command_key.h"
 
 namespace {
 
@@ -53,6 +56,10 @@ options:
   --stale-ms MS          state older than this (wall clock) is stale: the
                          status says so and the next state restarts the
                          kinematic state from the measured one (default 100)
+  --key FILE             sign every command with this key (32 bytes, raw or
+                         hex, mode 600: make one with
+                         head -c 32 /dev/urandom > wbc.key && chmod 600 wbc.key);
+                         give wbc-sim or wbc-hwbridge the same --key
   --urdf PATH --srdf PATH --mjcf PATH
                          robot model (default: the project's COMAN,
                          <data>/model/coman/coman.urdf and .srdf,
@@ -67,7 +74,8 @@ ticks, the tick time's median and maximum).
 
 Exit status: 0 stopped by SIGINT or SIGTERM, 1 a run-time failure (the LCM
 URL cannot be opened), 2 bad usage or an unreadable or invalid stack file,
-URDF, SRDF or MJCF (or a --rate the stack file's control_dt does not allow).
+URDF, SRDF, MJCF or key file (or a --rate the stack file's control_dt does
+not allow).
 
 )";
 
@@ -82,6 +90,7 @@ struct Options {
   std::string urdf = wbc::model::DataPath("model/coman/coman.urdf");
   std::string srdf = wbc::model::DataPath("model/coman/coman.srdf");
   std::string mjcf = wbc::model::DataPath("mjcf/coman.xml");
+  std::optional<wbc::supervisor::CommandKey> key;  // --key: sign the commands
 };
 
 [[noreturn]] void UsageError(const std::string& message) {
@@ -133,6 +142,12 @@ Options ParseOptions(int argc, char** argv) {
       o.srdf = value();
     } else if (arg == "--mjcf") {
       o.mjcf = value();
+    } else if (arg == "--key") {
+      try {
+        o.key = wbc::supervisor::LoadCommandKey(value());
+      } catch (const std::invalid_argument& e) {
+        UsageError(arg + ": " + e.what());
+      }
     } else {
       UsageError("unknown option '" + arg + "'");
     }
@@ -151,7 +166,8 @@ class Daemon {
         controller_(controller),
         lcm_(lcm),
         state_period_(controller.stack().context.dt_s),
-        run_log_(std::cerr) {
+        run_log_(std::cerr),
+        authenticator_(options.key) {
     state_.Resize(controller.robot());
     // This process's sender id: a receiver takes commands from one sender
     // at a time (joint_command_t.sender).
@@ -245,7 +261,7 @@ class Daemon {
       status_.fault = fault_;
       fault_.clear();
     }
-    Publish(command_channel_, command_);
+    PublishCommand();
     Publish(status_channel_, status_);
   }
 
@@ -282,7 +298,7 @@ class Daemon {
     if (!ticked_) return false;
     controller_.FillHold(state_, command_);
     command_.seq += 1;
-    Publish(command_channel_, command_);
+    PublishCommand();
     status_.seq = command_.seq;
     status_.mode = wbc::joint_command_t::MODE_HOLD;
     return true;
@@ -296,6 +312,15 @@ class Daemon {
       std::cerr << "wbcd: " << message << "\n";
       last_logged_fault_ = message;
     }
+  }
+
+  // command_ on <prefix>COMMAND, signed with --key when there is one.
+  void PublishCommand() {
+    if (authenticator_ && !authenticator_->Sign(&command_)) {
+      Fault("internal: could not sign a command (its arrays do not match their counts)");
+      return;
+    }
+    Publish(command_channel_, command_);
   }
 
   template <class Msg>
@@ -318,6 +343,7 @@ class Daemon {
   wbc::joint_command_t command_{};
   wbc::controller_status_t status_{};
   std::vector<uint8_t> buffer_;
+  std::optional<wbc::supervisor::CommandAuthenticator> authenticator_;  // with --key
   std::string command_channel_, status_channel_;
   std::string fault_, last_logged_fault_;
   bool have_state_ = false;
@@ -362,7 +388,8 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   Daemon daemon(options, *controller, lcm);
-  std::cerr << "wbcd: " << options.stack << " on " << options.lcm_url << ", ";
+  std::cerr << "wbcd: " << options.stack << " on " << options.lcm_url << ", "
+            << (options.key ? "commands signed (--key), " : "");
   if (options.rate_hz > 0) {
     std::cerr << options.rate_hz << " Hz\n";
   } else {

@@ -13,7 +13,7 @@ wbc_add_test(controller_allocation_test SOURCES controller_allocation_test.cc
 wbc_add_test(controller_status_test SOURCES controller_status_test.cc
   LIBS wbc_daemon wbc_sim LABELS daemon)
 
-# wbcd as a process over LCM (ports 7720-7722, 7750-7754 and 7756, one per test case).
+# wbcd as a process over LCM (ports 7720-7722, 7750-7754, 7756 and 7757, one per test case).
 wbc_add_test(wbcd_process_test SOURCES wbcd_test.cc LIBS wbc_sim wbc_lcmtypes wbc_model
   LABELS process)
 target_compile_definitions(wbcd_process_test PRIVATE WBCD_PATH="$<TARGET_FILE:wbcd>"

@@ -1,7 +1,8 @@
 // wbcd as a process: it answers states over LCM, its last command after
 // SIGTERM is a hold, and a bad stack file or a --rate that is not
 // 1 / control_dt is one line and exit status 2; --help, a bad option, an old
-// spelling and a bad MJCF.
+// spelling, a bad MJCF and a bad --key file; wbcd --key drives wbc-sim --key
+// (port 7757).
 // Bad input over LCM (ports 7750-7754, one per test): a stale state stream
 // gives a hold at the last q_ref and a resumed stream continues without a
 // jump; a malformed, reordered or non-finite WBC_STATE and a malformed or
@@ -29,6 +30,7 @@
 #include "sim/sim_scene.h"
 #include "sim/state_builder.h"
 #include "tests/support/coman.h"
+#include "tests/support/key_file.h"
 #include "tests/support/program_run.h"
 
 namespace {
@@ -224,6 +226,53 @@ TEST_CASE("wbcd with an invalid MJCF or URDF exits 2 naming the file", "[daemon]
     CHECK(run.exit_code == 2);
     CHECK_THAT(run.err, Catch::Contains(bad_xml.path()));
   }
+}
+
+TEST_CASE("wbcd with a bad --key file exits 2 with the reason", "[daemon][process][auth]") {
+  const wbc::test::KeyFile open_key("wbcd_open_key", wbc::test::RawKey(), 0640);
+  const auto run = wbc::test::RunProgram(
+      {WBCD_PATH, "--stack", wbc::test::SourcePath("controllers/config/coman_squat.yaml"),
+       "--key", open_key.path(), "--lcm-url", "memq://"},
+      20.0);
+  INFO("stderr: " << run.err);
+  CHECK(run.exit_code == 2);
+  CHECK_THAT(run.err, Catch::Contains("--key: key file '" + open_key.path() + "'") &&
+                          Catch::Contains("chmod 600"));
+}
+
+// Both sides with the same key: every command wbcd sends is signed, and
+// wbc-sim takes every one (in lockstep: one per state).
+TEST_CASE("wbcd --key drives wbc-sim --key: every command accepted", "[daemon][process][auth]") {
+  const std::string url = BusUrl(7757);
+  const wbc::test::KeyFile key("wbcd_sim_key", wbc::test::RawKey(3));
+  const std::string log = std::string(WBC_BINARY_DIR) + "/wbcd_key";
+  std::remove((log + ".daemon.err").c_str());  // a previous run's says it is ready
+  ChildGuard daemon{Spawn({WBCD_PATH, "--stack",
+                           wbc::test::SourcePath("controllers/config/coman_squat.yaml"), "--key",
+                           key.path(), "--lcm-url", url},
+                          log + ".daemon.err")};
+  // wbcd says so once it listens.
+  const auto ready_by = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (ReadFile(log + ".daemon.err").find("commands signed (--key)") == std::string::npos &&
+         std::chrono::steady_clock::now() < ready_by)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ChildGuard sim{Spawn({WBC_SIM_PATH, "--key", key.path(), "--lockstep", "--duration", "0.5",
+                        "--lockstep-timeout-ms", "1000", "--lcm-url", url},
+                       log + ".sim.err", log + ".sim.out")};
+  const int sim_status = WaitFor(sim.pid, 60.0);
+  kill(daemon.pid, SIGTERM);
+  const int daemon_status = WaitFor(daemon.pid, 10.0);
+  const std::string out = ReadFile(log + ".sim.out");
+  INFO("sim: " << out << ReadFile(log + ".sim.err") << "\nwbcd: " << ReadFile(log + ".daemon.err"));
+  CHECK(sim_status == 0);
+  CHECK(daemon_status == 0);
+  using wbc::test::SummaryField;
+  CHECK(SummaryField(out, "steps") == 500);
+  CHECK(SummaryField(out, "lockstep_timeouts") == 0);
+  CHECK(SummaryField(out, "commands") == 500);
+  CHECK(SummaryField(out, "rejected") == 0);
+  CHECK(SummaryField(out, "unauthenticated") == 0);
+  CHECK(SummaryField(out, "replayed") == 0);
 }
 
 // ---------------------------------------------------------------------------
