@@ -12,25 +12,18 @@
 
 #include "lcmtypes/lcm_codec.h"
 #include "tests/support/bus_fixtures.h"
+#include "tests/supervisor/three_joints.h"
 
 namespace wbc::supervisor {
 namespace {
 
-const std::vector<std::string> kNames = {"a", "b", "c"};
+const std::vector<std::string>& kNames = test::kThreeJointNames;
+const auto Config = test::ThreeJointConfig;
 
 CommandKey Key(uint8_t fill) {
   std::array<uint8_t, CommandKey::kSize> bytes{};
   bytes.fill(fill);
   return CommandKey(bytes);
-}
-
-SupervisorConfig Config() {
-  SupervisorConfig c;
-  c.expiry_us = 50000;
-  c.home_q = {0.1, 0.2, 0.3};
-  c.default_kp = {300.0, 300.0, 20.0};
-  c.default_kd = {5.0, 5.0, 0.5};
-  return c;
 }
 
 // An inbox (keyed or not) at 1 kHz, answering state now_us / 1000.

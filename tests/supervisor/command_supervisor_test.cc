@@ -8,20 +8,13 @@
 #include "lcmtypes/lcm_codec.h"
 #include "supervisor/command_inbox.h"
 #include "tests/support/bus_fixtures.h"
+#include "tests/supervisor/three_joints.h"
 
 namespace wbc::supervisor {
 namespace {
 
-const std::vector<std::string> kNames = {"a", "b", "c"};
-
-SupervisorConfig Config() {
-  SupervisorConfig c;
-  c.expiry_us = 50000;
-  c.home_q = {0.1, 0.2, 0.3};
-  c.default_kp = {300.0, 300.0, 20.0};
-  c.default_kd = {5.0, 5.0, 0.5};
-  return c;
-}
+const std::vector<std::string>& kNames = test::kThreeJointNames;
+const auto Config = test::ThreeJointConfig;
 
 TEST_CASE("Supervisor holds home with default gains before any command", "[sim][watchdog]") {
   CommandSupervisor s(Config());

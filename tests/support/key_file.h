@@ -2,32 +2,21 @@
 // Test support for --key: key files with given bytes and permissions.
 
 #include <sys/stat.h>
-#include <unistd.h>
 
-#include <filesystem>
-#include <fstream>
 #include <string>
+
+#include "tests/support/program_run.h"
 
 namespace wbc::test {
 
 // A file of `bytes` with permissions `mode` in the temporary directory,
 // removed with the object.
-class KeyFile {
+class KeyFile : public TemporaryFile {
  public:
   KeyFile(const std::string& name, const std::string& bytes, mode_t mode = 0600)
-      : path_((std::filesystem::temp_directory_path() /
-               ("wbc_key_" + std::to_string(::getpid()) + "_" + name))
-                  .string()) {
-    std::ofstream(path_, std::ios::binary) << bytes;
-    ::chmod(path_.c_str(), mode);
+      : TemporaryFile(name, bytes) {
+    ::chmod(path().c_str(), mode);
   }
-  ~KeyFile() { std::filesystem::remove(path_); }
-  KeyFile(const KeyFile&) = delete;
-  KeyFile& operator=(const KeyFile&) = delete;
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
 };
 
 // A 32-byte key, 7 i + seed for byte i: keys of different seeds differ.
