@@ -96,7 +96,7 @@ std::string SimUsage() {
       "\n"
       "Exit status: 0 ran for --duration or stopped by SIGINT or SIGTERM, 1 a\n"
       "run-time failure (the LCM URL cannot be opened), 2 bad usage or an\n"
-      "unreadable or invalid URDF or MJCF.\n"
+      "unreadable or invalid URDF, MJCF or --key file.\n"
       "\n" +
       model::DataDirectoryLine();
 }
