@@ -115,9 +115,10 @@ std::string BridgeUsage() {
       "  --help                    this text\n"
       "\n"
       "Exit status: 0 ran for --duration or stopped by SIGINT or SIGTERM, 1 a\n"
-      "run-time failure (LCM or the driver cannot be opened), 2 bad usage or an\n"
-      "unreadable or invalid URDF, SRDF or MJCF, or a model the driver's robot\n"
-      "does not match.\n"
+      "run-time failure (LCM or the driver cannot be opened), 2 bad usage, an\n"
+      "unreadable or invalid URDF, SRDF, MJCF or --key file, a --foot,\n"
+      "--imu-frame or --torque-limit the model does not have, or a model the\n"
+      "driver's robot does not match.\n"
       "\n" +
       model::DataDirectoryLine();
 }

@@ -89,7 +89,8 @@ void CopyReference(const wbc::supervisor::JointReference& ref, wbc::bridge::Join
 }
 
 // The robot's model (layout, supervisor) and the estimator's own copy,
-// checked against the options' frames before the robot is touched.
+// checked against the options' frames and joints (--foot, --imu-frame,
+// --torque-limit) before the robot is touched.
 struct Models {
   std::unique_ptr<wbc::model::RobotModel> robot, estimator;
 };
@@ -99,6 +100,9 @@ Models LoadModels(const wbc::bridge::BridgeOptions& options) {
                 std::make_unique<wbc::model::RobotModel>(description, options.mjcf_path)};
   wbc::bridge::SensorState check(*models.estimator, Layout(*models.robot, options),
                                  options.estimator);
+  wbc::supervisor::MakeSupervisorConfig(options.supervisor, description,
+                                        std::vector<double>(description.joints.size(), 0.0),
+                                        options.period_ms * 1e-3);
   return models;
 }
 

@@ -43,30 +43,33 @@ struct AckHandler {
   }
 };
 
-// The robot of --urdf and the scene of --mjcf with its joints, in the
-// URDF's order.
+// The scene of --mjcf with the joints of --urdf, in the URDF's order, and
+// the supervisor's configuration for them (a --torque-limit naming no joint
+// is bad input, found here).
 struct Loaded {
-  wbc::model::RobotDescription robot;
   std::unique_ptr<wbc::sim::SimScene> scene;
+  wbc::supervisor::SupervisorConfig supervisor;
 };
 Loaded LoadScene(const wbc::sim::SimOptions& options) {
-  Loaded out{wbc::model::LoadRobotDescription(options.urdf_path), nullptr};
+  const auto robot = wbc::model::LoadRobotDescription(options.urdf_path);
   std::vector<std::string> joint_names;
-  for (const auto& joint : out.robot.joints) joint_names.push_back(joint.name);
-  out.scene = std::make_unique<wbc::sim::SimScene>(options.mjcf_path, joint_names);
+  for (const auto& joint : robot.joints) joint_names.push_back(joint.name);
+  Loaded out{std::make_unique<wbc::sim::SimScene>(options.mjcf_path, joint_names), {}};
+  out.supervisor = wbc::supervisor::MakeSupervisorConfig(options.supervisor, robot,
+                                                         out.scene->home_q(),
+                                                         out.scene->timestep_s());
   return out;
 }
 
-int Run(const wbc::sim::SimOptions& options, const wbc::model::RobotDescription& robot,
-        wbc::sim::SimScene& scene) {
+int Run(const wbc::sim::SimOptions& options, wbc::sim::SimScene& scene,
+        const wbc::supervisor::SupervisorConfig& supervisor) {
   const int n = scene.num_joints();
 
   wbc::supervisor::RobotBusConfig config;
   config.program = "wbc-sim";
   config.channel_prefix = options.channel_prefix;
   config.joint_names = scene.joint_names();
-  config.supervisor = wbc::supervisor::MakeSupervisorConfig(options.supervisor, robot, scene.home_q(),
-                                                            scene.timestep_s());
+  config.supervisor = supervisor;
   config.fall = options.supervisor.fall;
 
   lcm::LCM lcm(wbc::lcmtypes::WithReceiveBuffer(options.lcm_url));
@@ -154,6 +157,6 @@ int main(int argc, char** argv) {
   return wbc::model::ProgramMain<wbc::sim::SimOptions, Loaded>(
       "wbc-sim", argc, argv, wbc::sim::ParseSimOptions, wbc::sim::SimUsage, LoadScene,
       [](const wbc::sim::SimOptions& options, Loaded& loaded) {
-        return Run(options, loaded.robot, *loaded.scene);
+        return Run(options, *loaded.scene, loaded.supervisor);
       });
 }

@@ -20,7 +20,9 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "lcmtypes/lcm_codec.h"
+#include "tests/support/bus_fixtures.h"
 #include "tests/support/child.h"
+#include "tests/support/key_file.h"
 #include "tests/support/program_run.h"
 
 namespace {
@@ -179,6 +181,42 @@ TEST_CASE("wbc-hwbridge: one owner, the daemon killed and restarted, an e-stop",
   CHECK(bridge.Out().find("wbc-hwbridge: robot_time=") != std::string::npos);
 }
 
+TEST_CASE("wbc-hwbridge --key: a spoofed command without the key is refused, the daemon drives",
+          "[bridge][process]") {
+  const wbc::test::KeyFile key("hwbridge_process.key", wbc::test::RawKey(5));
+  lcm::LCM lcm(kUrl);
+  REQUIRE(lcm.good());
+  Listener bus;
+  lcm.subscribe("WBC_SUPERVISOR", &Listener::OnSupervisor, &bus);
+  Child robot({WBC_ROBOT_EMULATOR_EXE, "--listen", "127.0.0.1:7820", "--bridge", "127.0.0.1:7821",
+               "--duration", "30"},
+              LogBase("key_robot"));
+  Child bridge({WBC_HWBRIDGE_EXE, "--lcm-url", kUrl, "--listen", "127.0.0.1:7821", "--robot",
+                "127.0.0.1:7820", "--duration", "30", "--key", key.path()},
+               LogBase("key_bridge"));
+  std::vector<std::string> daemon = Daemon();
+  daemon.insert(daemon.end(), {"--key", key.path()});
+  Child signer(daemon, LogBase("key_daemon"));
+  INFO("bridge stderr: " << bridge.Err());
+  REQUIRE(PumpFor(lcm, 20.0, [&] { return bus.have_supervisor && bus.supervisor.mode == S::MODE_TRACK; }));
+  // A spoofer who knows the protocol but not the key: well-formed commands
+  // claiming a huge seq, sent between the daemon's.
+  wbc::joint_command_t spoof = wbc::test::MakeCommand(wbc::test::UrdfJointNames(), 0.0, 5000.0, 0.0);
+  spoof.seq = int64_t{1} << 40;
+  spoof.auth_tag_size = 0;
+  std::vector<uint8_t> bytes;
+  REQUIRE(wbc::lcmtypes::EncodeMessage(spoof, &bytes) > 0);
+  const int64_t refused_before = bus.supervisor.unauthenticated;
+  for (int k = 0; k < 50; ++k) {
+    lcm.publish("WBC_COMMAND", bytes.data(), static_cast<unsigned>(bytes.size()));
+    PumpFor(lcm, 0.01, [] { return false; });
+  }
+  PumpFor(lcm, 0.5, [] { return false; });
+  CHECK(bus.supervisor.unauthenticated - refused_before >= 45);  // UDP may drop a few
+  CHECK(bus.supervisor.mode == S::MODE_TRACK);
+  CHECK(bus.supervisor.commands - bus.supervisor.rejected > 1000);  // the daemon's, taken
+}
+
 TEST_CASE("wbc-hwbridge: --help exits 0; bad usage and a bad model exit 2", "[bridge][process]") {
   const auto help = wbc::test::RunProgram({WBC_HWBRIDGE_EXE, "--help"}, 20.0);
   CHECK(help.exit_code == 0);
@@ -193,6 +231,9 @@ TEST_CASE("wbc-hwbridge: --help exits 0; bad usage and a bad model exit 2", "[br
   const auto foot = wbc::test::RunProgram({WBC_HWBRIDGE_EXE, "--foot", "l_sole=no_such_ft"}, 20.0);
   CHECK(foot.exit_code == 2);
   CHECK_THAT(foot.err, Catch::Contains("no F/T sensor 'no_such_ft'"));
+  const auto limit = wbc::test::RunProgram({WBC_HWBRIDGE_EXE, "--torque-limit", "Knee=3"}, 20.0);
+  CHECK(limit.exit_code == 2);
+  CHECK_THAT(limit.err, Catch::Contains("no joint 'Knee'"));
   const auto urdf = wbc::test::RunProgram({WBC_HWBRIDGE_EXE, "--urdf", "/no/such.urdf"}, 20.0);
   CHECK(urdf.exit_code == 2);
   CHECK_THAT(urdf.err, Catch::Contains("/no/such.urdf"));

@@ -63,6 +63,13 @@ TEST_CASE("wbc-sim refuses --model, naming --mjcf, with exit status 2", "[sim][p
   CHECK_THAT(run.err, Catch::Contains("--model is now --mjcf"));
 }
 
+TEST_CASE("wbc-sim refuses a --torque-limit naming no joint with exit status 2", "[sim][process]") {
+  const auto run = wbc::test::RunProgram(
+      {WBC_SIM_EXE, "--torque-limit", "Knee=3", "--lcm-url", "memq://"}, 20.0);
+  CHECK(run.exit_code == 2);
+  CHECK_THAT(run.err, Catch::Contains("--torque-limit: no joint 'Knee' in the URDF"));
+}
+
 TEST_CASE("wbc-sim with an invalid MJCF or URDF exits 2 naming the file", "[sim][process]") {
   const wbc::test::TemporaryFile bad_xml("wbc_sim_bad.xml", "<robot name='x'><link name=\n");
   for (const std::string option : {"--mjcf", "--urdf"}) {
