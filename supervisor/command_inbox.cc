@@ -58,8 +58,14 @@ CommandInbox::Result CommandInbox::HandlePayload(const void* data, int size) {
   const std::string problem = Problem(data, size);
   if (!problem.empty()) {
     ++rejected_;
-    const auto inserted = reported_.insert(problem);
-    if (inserted.second) result.new_problem = &*inserted.first;
+    // At most kMaxReported distinct texts are kept (a sender can make them
+    // up, e.g. with invented joint names); the rest are counted only.
+    if (reported_.size() < kMaxReported) {
+      const auto inserted = reported_.insert(problem);
+      if (inserted.second) result.new_problem = &*inserted.first;
+    } else if (reported_.count(problem) == 0) {
+      ++unreported_;
+    }
     return result;
   }
   supervisor_->Accept(cmd_, now_us_, q_);

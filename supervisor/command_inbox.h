@@ -65,12 +65,17 @@ class CommandInbox {
     // once), else nullptr. Points into the inbox; valid until destroyed.
     const std::string* new_problem = nullptr;
   };
+  // The distinct rejection texts kept and reported; beyond, rejections are
+  // counted (rejected(), unreported()) but not reported.
+  static constexpr std::size_t kMaxReported = 64;
   // Handles one payload of `size` bytes. Allocates only for a problem not
   // seen before. Throws nothing but std::bad_alloc.
   Result HandlePayload(const void* data, int size);
 
   int64_t received() const { return received_; }
   int64_t rejected() const { return rejected_; }
+  // Rejections whose text was new after kMaxReported texts were kept.
+  int64_t unreported() const { return unreported_; }
   // Rejected as coming from a sender other than the owner.
   int64_t foreign() const { return foreign_; }
   // With a key: rejected without a tag or with a tag that does not verify,
@@ -99,7 +104,8 @@ class CommandInbox {
   const std::vector<std::string>& joint_names_;
   CommandSupervisor* supervisor_;
   wbc::joint_command_t cmd_;
-  std::set<std::string> reported_;
+  std::set<std::string> reported_;  // at most kMaxReported
+  int64_t unreported_ = 0;
   int64_t now_us_ = 0;
   const double* q_ = nullptr;
   int64_t expected_state_seq_ = -1;

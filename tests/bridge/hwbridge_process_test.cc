@@ -4,7 +4,7 @@
 // stands on the supervisor's hold for 10 s), restarted (it takes over
 // without a jump), and an e-stop (damping, latched). The emulator's ground
 // truth (--truth) says where the robot really is. Ports: LCM 7775, UDP
-// 7820-7821. Bounded: every wait has a deadline, the children are killed.
+// 7820-7821; the --key case LCM 7778, UDP 7826-7827. Bounded: every wait has a deadline, the children are killed.
 
 #include <catch2/catch.hpp>
 
@@ -184,17 +184,19 @@ TEST_CASE("wbc-hwbridge: one owner, the daemon killed and restarted, an e-stop",
 TEST_CASE("wbc-hwbridge --key: a spoofed command without the key is refused, the daemon drives",
           "[bridge][process]") {
   const wbc::test::KeyFile key("hwbridge_process.key", wbc::test::RawKey(5));
-  lcm::LCM lcm(kUrl);
+  const std::string url = "udpm://239.255.76.67:7778?ttl=0";  // its own ports
+  lcm::LCM lcm(url);
   REQUIRE(lcm.good());
   Listener bus;
   lcm.subscribe("WBC_SUPERVISOR", &Listener::OnSupervisor, &bus);
-  Child robot({WBC_ROBOT_EMULATOR_EXE, "--listen", "127.0.0.1:7820", "--bridge", "127.0.0.1:7821",
+  Child robot({WBC_ROBOT_EMULATOR_EXE, "--listen", "127.0.0.1:7826", "--bridge", "127.0.0.1:7827",
                "--duration", "30"},
               LogBase("key_robot"));
-  Child bridge({WBC_HWBRIDGE_EXE, "--lcm-url", kUrl, "--listen", "127.0.0.1:7821", "--robot",
-                "127.0.0.1:7820", "--duration", "30", "--key", key.path()},
+  Child bridge({WBC_HWBRIDGE_EXE, "--lcm-url", url, "--listen", "127.0.0.1:7827", "--robot",
+                "127.0.0.1:7826", "--duration", "30", "--key", key.path()},
                LogBase("key_bridge"));
   std::vector<std::string> daemon = Daemon();
+  daemon[4] = url;  // --lcm-url's value
   daemon.insert(daemon.end(), {"--key", key.path()});
   Child signer(daemon, LogBase("key_daemon"));
   INFO("bridge stderr: " << bridge.Err());
@@ -207,6 +209,7 @@ TEST_CASE("wbc-hwbridge --key: a spoofed command without the key is refused, the
   std::vector<uint8_t> bytes;
   REQUIRE(wbc::lcmtypes::EncodeMessage(spoof, &bytes) > 0);
   const int64_t refused_before = bus.supervisor.unauthenticated;
+  const int64_t taken_before = bus.supervisor.commands - bus.supervisor.rejected;
   for (int k = 0; k < 50; ++k) {
     lcm.publish("WBC_COMMAND", bytes.data(), static_cast<unsigned>(bytes.size()));
     PumpFor(lcm, 0.01, [] { return false; });
@@ -214,7 +217,8 @@ TEST_CASE("wbc-hwbridge --key: a spoofed command without the key is refused, the
   PumpFor(lcm, 0.5, [] { return false; });
   CHECK(bus.supervisor.unauthenticated - refused_before >= 45);  // UDP may drop a few
   CHECK(bus.supervisor.mode == S::MODE_TRACK);
-  CHECK(bus.supervisor.commands - bus.supervisor.rejected > 1000);  // the daemon's, taken
+  // The daemon's commands taken all along: about one per 1 ms period.
+  CHECK(bus.supervisor.commands - bus.supervisor.rejected - taken_before > 500);
 }
 
 TEST_CASE("wbc-hwbridge: --help exits 0; bad usage and a bad model exit 2", "[bridge][process]") {

@@ -292,6 +292,27 @@ TEST_CASE("Supervisor: gains and feed-forward are clamped into their bounds in e
   CHECK_THROWS_AS(CommandSupervisor(c), std::invalid_argument);
 }
 
+TEST_CASE("Inbox: a flood of distinct bad joint names keeps a bounded set of texts",
+          "[sim][watchdog]") {
+  CommandSupervisor s(Config());
+  CommandInbox inbox(kNames, &s, 50);
+  const std::vector<double> q = {0.0, 0.0, 0.0};
+  inbox.SetNow(0, q.data());
+  inbox.SetLastPublished(0);
+  std::vector<uint8_t> bytes;
+  int reported = 0;
+  for (int k = 0; k < 1000; ++k) {
+    auto cmd = test::MakeCommand({"a", "b", "invented_" + std::to_string(k)});
+    REQUIRE(wbc::lcmtypes::EncodeMessage(cmd, &bytes) > 0);
+    const auto result = inbox.HandlePayload(bytes.data(), static_cast<int>(bytes.size()));
+    CHECK_FALSE(result.accepted);
+    reported += result.new_problem != nullptr;
+  }
+  CHECK(reported == static_cast<int>(CommandInbox::kMaxReported));
+  CHECK(inbox.rejected() == 1000);
+  CHECK(inbox.unreported() == 1000 - static_cast<int>(CommandInbox::kMaxReported));
+}
+
 TEST_CASE("Inbox: rejected payloads change nothing that is applied", "[sim][watchdog]") {
   CommandSupervisor s(Config());
   CommandInbox inbox(kNames, &s, 50);
