@@ -83,11 +83,14 @@ checks:
     runs: [with_torque_limits]
     metric: relaxed_ticks
     max: 0
-  - name: knee_torque_exceeds_22nm_without
+  # The two runs on either side of the same 21 N m: the limit and the
+  # sensors' noise. (Through the bridge the unconstrained peak is 22.3 to
+  # 23.3 N m; squat.yaml's 22 in the simulator.)
+  - name: knee_torque_exceeds_21nm_without
     runs: [without_torque_limits]
     metric: peak_abs_tau
     joints: [LKneeSag, RKneeSag]
-    above: 22.0
+    above: 21.0
   - name: waist_above_0_3m
     metric: min_base_height
     above: 0.3

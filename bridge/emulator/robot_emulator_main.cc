@@ -109,6 +109,7 @@ int Run(const emulator::EmulatorOptions& options, Setup& setup) {
   wbc::bridge::PacketInfo received, echo;  // the last targets taken, the last applied
 
   const double dt = servo.period_s();
+  const int64_t period_us = std::llround(dt * 1e6);
   const int64_t max_periods =
       options.duration_s > 0.0 ? std::max<int64_t>(1, std::llround(options.duration_s / dt)) : -1;
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(dt));
@@ -130,7 +131,7 @@ int Run(const emulator::EmulatorOptions& options, Setup& setup) {
         std::fprintf(stderr, "%s: a datagram on %s refused: %s (further ones counted in the "
                      "summary)\n", kProgram, options.listen.c_str(),
                      wbc::bridge::DecodeResultText(static_cast<wbc::bridge::DecodeResult>(r)));
-    if (reference.Update(now_us) && reference.watchdog_holds() == 1)
+    if (reference.Update(now_us, period_us) && reference.watchdog_holds() == 1)
       std::fprintf(stderr, "%s: no valid targets for %g ms at t = %.3f s: holding the last "
                    "q_ref (qd_ref 0, tau_ff 0) until targets come (further holds counted in "
                    "the summary)\n", kProgram, options.target_timeout_ms,

@@ -44,8 +44,18 @@ bool ServoReference::Accept(const JointTargets& targets, int64_t now_us) noexcep
   return true;
 }
 
-bool ServoReference::Update(int64_t now_us) noexcept {
-  if (mode_ != ServoMode::kTracking || now_us - last_targets_us_ < timeout_us_) return false;
+bool ServoReference::Update(int64_t now_us, int64_t period_us) noexcept {
+  if (mode_ != ServoMode::kTracking) return false;
+  const int64_t age_us = now_us - last_targets_us_;
+  if (age_us >= 2 * period_us && age_us < timeout_us_) {
+    const bool extrapolate = age_us <= (kExtrapolatedPeriods + 1) * period_us;
+    const double dt_s = 1e-6 * static_cast<double>(period_us);
+    for (int i = 0; i < reference_.size(); ++i) {
+      if (extrapolate) reference_.q_ref[i] += reference_.qd_ref[i] * dt_s;
+      else reference_.qd_ref[i] = 0.0;
+    }
+  }
+  if (age_us < timeout_us_) return false;
   std::fill(reference_.qd_ref.begin(), reference_.qd_ref.end(), 0.0);
   std::fill(reference_.tau_ff.begin(), reference_.tau_ff.end(), 0.0);
   mode_ = ServoMode::kWatchdogHold;

@@ -106,6 +106,31 @@ TEST_CASE("the link loses the configured fraction; a full ring drops, bounded",
   CHECK(slow.overflowed() == 3);
 }
 
+TEST_CASE("the servo reference goes on along qd_ref through a gap, not through the usual lag",
+          "[bridge][emulator]") {
+  emulator::ServoReference reference({0.0}, {50.0}, 100000);
+  wbc::bridge::JointTargets targets;
+  targets.Resize(1);
+  targets.q_ref = {0.5};
+  targets.qd_ref = {2.0};
+  targets.kp = {100.0};
+  targets.tau_limit = {40.0};
+  REQUIRE(reference.Accept(targets, 1000));
+  reference.Update(1000, 1000);  // fresh
+  reference.Update(2000, 1000);  // one period old: the normal lag, held as sent
+  CHECK(reference.reference().q_ref[0] == 0.5);
+  const int last = 1 + emulator::ServoReference::kExtrapolatedPeriods;
+  for (int k = 2; k <= last; ++k) reference.Update(1000 + 1000 * k, 1000);
+  CHECK(reference.reference().q_ref[0] == Approx(0.5 + 2.0 * 0.001 * (last - 1)));
+  reference.Update(1000 + 1000 * (last + 1), 1000);  // past the window: it stops there
+  CHECK(reference.reference().q_ref[0] == Approx(0.5 + 2.0 * 0.001 * (last - 1)));
+  CHECK(reference.reference().qd_ref[0] == 0.0);
+  CHECK(reference.mode() == emulator::ServoMode::kTracking);
+  REQUIRE(reference.Accept(targets, 20000));  // new targets: as sent again
+  CHECK(reference.reference().q_ref[0] == 0.5);
+  CHECK(reference.reference().qd_ref[0] == 2.0);
+}
+
 TEST_CASE("the servo reference: home hold, targets, then the watchdog's hold",
           "[bridge][emulator]") {
   emulator::ServoReference reference({0.1, -0.2}, {50.0, 5.0}, 100000);
@@ -113,7 +138,7 @@ TEST_CASE("the servo reference: home hold, targets, then the watchdog's hold",
   CHECK(reference.reference().q_ref == std::vector<double>{0.1, -0.2});
   CHECK(reference.reference().kp == std::vector<double>{300.0, 20.0});
   CHECK(reference.reference().kd == std::vector<double>{5.0, 0.5});
-  CHECK_FALSE(reference.Update(500000));  // startup never times out
+  CHECK_FALSE(reference.Update(500000, 1000));  // startup never times out
 
   wbc::bridge::JointTargets targets;
   targets.Resize(2);
@@ -127,14 +152,14 @@ TEST_CASE("the servo reference: home hold, targets, then the watchdog's hold",
   CHECK(reference.mode() == emulator::ServoMode::kTracking);
   CHECK(reference.reference().tau_limit == targets.tau_limit);
   CHECK(reference.reference().qd_ref == targets.qd_ref);
-  CHECK_FALSE(reference.Update(100999));
-  CHECK(reference.Update(101000));
+  CHECK_FALSE(reference.Update(100999, 1000));
+  CHECK(reference.Update(101000, 1000));
   CHECK(reference.mode() == emulator::ServoMode::kWatchdogHold);
   CHECK(reference.reference().q_ref == targets.q_ref);
   CHECK(reference.reference().qd_ref == std::vector<double>{0.0, 0.0});
   CHECK(reference.reference().tau_ff == std::vector<double>{0.0, 0.0});
   CHECK(reference.reference().kp == targets.kp);
-  CHECK_FALSE(reference.Update(200000));  // said once per hold
+  CHECK_FALSE(reference.Update(200000, 1000));  // said once per hold
   CHECK(reference.watchdog_holds() == 1);
 
   wbc::bridge::JointTargets bad = targets;

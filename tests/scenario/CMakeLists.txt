@@ -45,14 +45,6 @@ if(TARGET wbc-scenario)
               --lcm-url "udpm://239.255.76.67:${port}?ttl=0")
     set_tests_properties(${name} PROPERTIES TIMEOUT 300 LABELS acceptance RUN_SERIAL TRUE)
     list(APPEND acceptance_tests ${name})
-    # Not yet: with 5 % of the packets lost, the constrained knee peaks at
-    # 21.9 to 22.7 N m in about half the runs (limit 20, check 21; the torque
-    # prediction misses across the periods a lost packet leaves the servo on
-    # stale targets). Run it by hand: ctest -R squat_bridge --output-on-failure
-    # after removing this, or the wbc-scenario line in docs/measurements.md.
-    if(loss STREQUAL "0.05")
-      set_tests_properties(${name} PROPERTIES DISABLED TRUE)
-    endif()
     math(EXPR port "${port} + 1")
     math(EXPR link_port "${link_port} + 2")
   endforeach()
