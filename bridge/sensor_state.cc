@@ -40,7 +40,6 @@ SensorState::SensorState(model::RobotModel& robot, const RobotLayout& layout,
   q_joints_ = Eigen::VectorXd::Zero(robot.num_joints());
   q_model_ = Eigen::VectorXd::Zero(robot.nq());
   q_model_[3] = 1.0;
-  zero_v_ = Eigen::VectorXd::Zero(robot.nv());
 }
 
 void SensorState::Init(wbc::robot_state_t* state) const {
@@ -74,7 +73,7 @@ void SensorState::Fill(const SensorFrame& frame, int64_t seq, wbc::robot_state_t
   // The IMU's mounting in the base, R_BI, from the kinematics at these
   // joint angles (the IMU may sit on any link); then R_WB = R_WI R_BI^T.
   for (int j = 0; j < robot_.num_joints(); ++j) q_model_[robot_.qpos_address(j)] = q_joints_[j];
-  robot_.Update(q_model_, zero_v_);
+  robot_.UpdateFramePoses(q_model_);
   const Eigen::Matrix3d R_BI = robot_.FramePose(imu_frame_).rotation();
   const Eigen::Quaterniond R_WI(frame.imu_orientation[0], frame.imu_orientation[1],
                                 frame.imu_orientation[2], frame.imu_orientation[3]);

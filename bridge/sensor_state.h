@@ -59,7 +59,7 @@ class SensorState {
   int imu_frame_;
   std::vector<int> foot_ft_;          // per foot, its sensor's index in the layout
   std::vector<double> foot_force_N_;  // per foot, scratch
-  Eigen::VectorXd q_joints_, q_model_, zero_v_;
+  Eigen::VectorXd q_joints_, q_model_;
   bool started_ = false;
   int64_t last_time_us_ = 0;
 };

@@ -17,7 +17,6 @@ BaseEstimator::BaseEstimator(RobotModel& robot, Config config)
   contact_.assign(foot_frames_.size(), 0);
   anchor_W_.assign(foot_frames_.size(), Eigen::Vector3d::Zero());
   q_ = Eigen::VectorXd::Zero(robot_.nq());
-  zero_v_ = Eigen::VectorXd::Zero(robot_.nv());
 }
 
 void BaseEstimator::Reset(const Eigen::Vector3d& p_WB) {
@@ -44,7 +43,7 @@ void BaseEstimator::PoseAtOrigin(const Eigen::Quaterniond& R_WB,
   q_.head<3>().setZero();
   q_.segment<4>(3) << R_WB_.w(), R_WB_.x(), R_WB_.y(), R_WB_.z();
   for (int j = 0; j < robot_.num_joints(); ++j) q_[robot_.qpos_address(j)] = q_joints[j];
-  robot_.Update(q_, zero_v_);
+  robot_.UpdateFramePoses(q_);
 }
 
 void BaseEstimator::Update(const Eigen::Quaterniond& R_WB,

@@ -68,7 +68,6 @@ class BaseEstimator {
   std::vector<char> contact_;
   std::vector<Eigen::Vector3d> anchor_W_;  // a standing foot's world position
   Eigen::VectorXd q_;                      // (nq) base at the origin, R_WB, the joints
-  Eigen::VectorXd zero_v_;                 // (nv) zeros: the kinematics need no velocity
   Eigen::Vector3d p_WB_ = Eigen::Vector3d::Zero(), v_WB_ = Eigen::Vector3d::Zero();
   Eigen::Quaterniond R_WB_ = Eigen::Quaterniond::Identity();
 };

@@ -106,6 +106,11 @@ void RobotModel::Update(const Eigen::Ref<const Eigen::VectorXd>& q,
   g_valid_ = false;
 }
 
+void RobotModel::UpdateFramePoses(const Eigen::Ref<const Eigen::VectorXd>& q) {
+  for (int i = 0; i < model_->nq; ++i) data_->qpos[i] = q[i];
+  mj_kinematics(kinematics_model_, data_);
+}
+
 const Eigen::VectorXd& RobotModel::gravity() const {
   if (!g_valid_) {
     // g(q) = dV/dq = -m J_CoM^T gravity, from the whole-tree CoM Jacobian.

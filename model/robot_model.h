@@ -68,6 +68,11 @@ class RobotModel {
   // q (nq x 1), v (nv x 1).
   void Update(const Eigen::Ref<const Eigen::VectorXd>& q,
               const Eigen::Ref<const Eigen::VectorXd>& v);
+  // The frames' poses alone at q (nq x 1; MuJoCo's kinematics, a fraction
+  // of Update's cost): FramePose refers to q from then on, every other
+  // query (q(), v(), the dynamics, Jacobians, CoM) still to the last Update.
+  // For kinematics-only users such as the base estimator. No allocation.
+  void UpdateFramePoses(const Eigen::Ref<const Eigen::VectorXd>& q);
   const Eigen::VectorXd& q() const { return q_; }
   const Eigen::VectorXd& v() const { return v_; }
 
