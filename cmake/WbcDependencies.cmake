@@ -15,6 +15,14 @@ include(WbcImportedLibraries)
 # installed package does not need it and WbcImportedLibraries leaves it out.
 wbc_import_library(wbc::sodium SODIUM sodium.h "" sodium
                    "libsodium (sodium.h, libsodium; Debian: libsodium-dev)")
+# GLFW (the viewer's OpenGL context) and libpng (the filmstrip), for the
+# programs of viewer/ only, as libsodium.
+wbc_import_library(wbc::glfw GLFW GLFW/glfw3.h "" glfw
+                   "GLFW 3 (GLFW/glfw3.h, libglfw; Debian: libglfw3-dev)")
+find_package(PNG)
+if(NOT PNG_FOUND)
+  list(APPEND WBC_MISSING_LIBRARIES "libpng (png.h; Debian: libpng-dev)")
+endif()
 if(WBC_MISSING_LIBRARIES)
   string(REPLACE ";" "\n  " wbc_missing "${WBC_MISSING_LIBRARIES}")
   message(FATAL_ERROR "not found (scripts/setup installs them):\n  ${wbc_missing}")

@@ -161,11 +161,25 @@ class Writer {
       << "      <site size=\"0.005\" group=\"3\" rgba=\"1 0.3 0.3 1\"/>\n"
       << "    </default>\n"
       << "  </default>\n";
+    if (o_.scene) {
+      // A light sky, a soft headlight and the floor a 10 cm grid, for
+      // judging motion in a picture.
+      x << "  <visual>\n"
+        << "    <headlight ambient=\"0.4 0.4 0.4\" diffuse=\"0.5 0.5 0.5\" specular=\"0.1 0.1 0.1\"/>\n"
+        << "  </visual>\n";
+      x << "  <asset>\n"
+        << "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.93 0.95 0.98\" rgb2=\"0.75 0.8 0.88\""
+           " width=\"256\" height=\"1536\"/>\n"
+        << "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.86 0.86 0.86\" rgb2=\"0.78 0.78 0.8\""
+           " width=\"512\" height=\"512\" mark=\"edge\" markrgb=\"0.55 0.55 0.6\"/>\n"
+        << "    <material name=\"grid\" texture=\"grid\" texrepeat=\"10 10\" texuniform=\"true\" reflectance=\"0.05\"/>\n"
+        << "  </asset>\n";
+    }
     x << "  <worldbody>\n";
     if (o_.scene) {
       x << "    <light name=\"sun\" pos=\"0 0 3\" dir=\"0 0 -1\" directional=\"true\"/>\n";
       x << "    <geom name=\"floor\" type=\"plane\" size=\"10 10 0.1\" condim=\"3\" friction=\""
-        << Num(o_.floor_friction) << " 0.005 0.0001\" solref=\"" << Num(o_.contact_timeconst_s) << " 1\" rgba=\"0.8 0.8 0.8 1\"/>\n";
+        << Num(o_.floor_friction) << " 0.005 0.0001\" solref=\"" << Num(o_.contact_timeconst_s) << " 1\" material=\"grid\"/>\n";
     }
     WriteBody(x, d_.root_link, 2);
     x << "  </worldbody>\n";
@@ -239,6 +253,43 @@ class Writer {
 
   void Warn(const std::string& w) const {
     if (warnings_ != nullptr) warnings_->push_back(w);
+  }
+
+  // A link's body part: the smallest SRDF group holding the actuated joint
+  // nearest above the link (a chain: an arm, a leg, the torso), and that
+  // joint; "" for links above every joint (the base).
+  std::pair<std::string, std::string> PartOf(const std::string& link) const {
+    std::string joint;
+    for (urdf::LinkConstSharedPtr l = urdf_->getLink(link); l && joint.empty(); l = l->getParent()) {
+      if (!l->parent_joint) continue;
+      for (const auto& j : d_.joints)
+        if (j.name == l->parent_joint->name) joint = j.name;
+    }
+    std::string part;
+    for (const auto& [group, joints] : d_.groups) {
+      if (joint.empty() || std::find(joints.begin(), joints.end(), joint) == joints.end()) continue;
+      if (part.empty() || joints.size() < d_.groups.at(part).size()) part = group;
+    }
+    return {part, joint};
+  }
+
+  // The colour of a link's geoms: each body part its own (in the parts'
+  // sorted order), its tip links (moved by the part's last joint: a hand, a
+  // foot) darker, the base grey. Visual only: contacts and inertia do not
+  // read it.
+  std::string PartRgba(const std::string& link) const {
+    static const double kPalette[][3] = {{0.30, 0.50, 0.80}, {0.20, 0.38, 0.65}, {0.80, 0.40, 0.30},
+                                         {0.65, 0.30, 0.22}, {0.72, 0.72, 0.74}, {0.45, 0.65, 0.35},
+                                         {0.75, 0.65, 0.30}, {0.55, 0.40, 0.70}};
+    const auto [part, joint] = PartOf(link);
+    if (part.empty()) return "0.55 0.55 0.58 1";
+    std::set<std::string> parts;
+    for (const auto& l : link_order_) parts.insert(PartOf(l).first);
+    parts.erase("");
+    const auto index = std::distance(parts.begin(), parts.find(part));
+    const double* rgb = kPalette[index % (sizeof(kPalette) / sizeof(kPalette[0]))];
+    const double shade = d_.groups.at(part).back() == joint ? 0.6 : 1.0;
+    return Num(rgb[0] * shade) + " " + Num(rgb[1] * shade) + " " + Num(rgb[2] * shade) + " 1";
   }
 
   bool IsBody(const std::string& link) const {
@@ -333,7 +384,8 @@ class Writer {
             continue;
         }
         geoms_[body].push_back("<geom name=\"" + XmlEscape(ln) + "_collision" + std::to_string(index) +
-                               "\" type=\"" + type + "\" size=\"" + size + "\"" + PoseAttrs(X_BG) + "/>");
+                               "\" type=\"" + type + "\" size=\"" + size + "\"" + PoseAttrs(X_BG) +
+                               " rgba=\"" + PartRgba(ln) + "\"/>");
         ++index;
       }
     }

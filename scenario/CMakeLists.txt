@@ -14,6 +14,7 @@ add_library(wbc_scenario STATIC
   settle_speeds.cc
   state_kinematics.cc
   child_process.cc
+  filmstrip_command.cc
   scenario_runner.cc
 )
 target_link_libraries(wbc_scenario PUBLIC wbc_model wbc_lcmtypes wbc_stack_file yaml-cpp Eigen3::Eigen)

@@ -78,6 +78,10 @@ std::string ChildProcess::ExitDescription() const {
   return "ended";
 }
 
+int ChildProcess::ExitStatus() const {
+  return exited_ && WIFEXITED(status_) ? WEXITSTATUS(status_) : -1;
+}
+
 bool ChildProcess::Stop(double grace_s) {
   if (!Running()) return true;
   kill(pid_, SIGTERM);

@@ -26,6 +26,9 @@ class ChildProcess {
   // Exit description once it has exited: "exited with status 1",
   // "killed by signal 11".
   std::string ExitDescription() const;
+  // Its exit status once it has exited normally; -1 while it runs or when a
+  // signal ended it.
+  int ExitStatus() const;
   // SIGTERM, wait up to grace_s, then SIGKILL and wait. Returns true when it
   // ended within the grace period. Idempotent.
   bool Stop(double grace_s);

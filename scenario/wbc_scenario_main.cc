@@ -15,6 +15,7 @@
 #include "model/robot_description.h"
 #include "model/robot_model.h"
 #include "scenario/csv_writer.h"
+#include "scenario/filmstrip_command.h"
 #include "scenario/junit_writer.h"
 #include "scenario/plot_writer.h"
 #include "scenario/scenario_config.h"
@@ -60,6 +61,10 @@ options:
                      --emulator-arg=--loss=0.05
   --attach           do not start processes; use a running sim and daemon
   --runs A,B         run only these runs of the file (the others' checks are skipped)
+  --snapshots N      also draw DIR/filmstrip.png: one row per run, N frames
+                     at the same times from t = 0 to the end (wbc-filmstrip
+                     on the runs' logs; under xvfb-run without a display;
+                     without OpenGL one line says why there is no picture)
   --stack FILE       the daemon's stack file instead of the scenario's `stack`
                      (e.g. <data>/controllers/config/coman_squat_ipopt.yaml); a run
                      with its own `stack` keeps it
@@ -123,6 +128,7 @@ int main(int argc, char** argv) {
   std::string stack_override;
   std::string prefix_override;
   std::vector<std::string> only_runs;
+  int snapshots = 0;
   // Options take their value as the next argument or after '=' (--out=DIR).
   for (; i < args.size(); ++i) {
     const wbc::model::CommandLineArgument split = wbc::model::SplitArgument(args[i]);
@@ -175,6 +181,14 @@ int main(int argc, char** argv) {
       std::string arg;
       if (!value(&arg)) return Usage("--emulator-arg needs an argument of wbc-robot-emulator");
       options.emulator_args.push_back(arg);
+    } else if (a == "--snapshots") {
+      std::string n;
+      if (!value(&n)) return Usage("--snapshots needs a number of frames");
+      char* end = nullptr;
+      const long frames = std::strtol(n.c_str(), &end, 10);
+      if (n.empty() || *end != '\0' || frames < 1 || frames > 50)
+        return Usage("--snapshots: expected 1 to 50 frames, got '" + n + "'");
+      snapshots = static_cast<int>(frames);
     } else if (a == "--attach") {
       options.attach = true;
     } else if (a == "--stack") {
@@ -275,9 +289,24 @@ int main(int argc, char** argv) {
     for (const auto& problem : DrawPlots(config, columns, options.out_dir))
       std::cout << "plot: " << problem << "\n";
   }
+  std::string filmstrip;
+  if (snapshots > 0) {
+    FilmstripRequest request;
+    request.program = SiblingProgram(bin, "viewer", "wbc-filmstrip");
+    request.out_dir = options.out_dir;
+    request.channel_prefix = config.channel_prefix;
+    request.frames = snapshots;
+    // A run that recorded no tick (aborted at start) has no row.
+    for (const auto& record : report.runs)
+      if (!record.samples.empty()) request.logs.push_back(options.out_dir + "/" + record.name + ".lcmlog");
+    const std::string problem = request.logs.empty() ? "no run recorded a tick"
+                                                     : DrawFilmstrip(request, &filmstrip);
+    if (!problem.empty()) std::cout << "no filmstrip: " << problem << "\n";
+  }
   std::cout << "\nresults in " << options.out_dir << " (junit.xml, summary.txt, summary.json)\n";
   for (const auto& plot : config.plots) {
     std::cout << "plot: " << options.out_dir << "/" << plot.file << "\n";
   }
+  if (!filmstrip.empty()) std::cout << "filmstrip: " << filmstrip << "\n";
   return report.Passed() ? 0 : 1;
 }

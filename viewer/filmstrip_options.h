@@ -1,0 +1,28 @@
+#pragma once
+// wbc-filmstrip's command line.
+
+#include <string>
+#include <vector>
+
+#include "viewer/filmstrip.h"
+
+namespace wbc::viewer {
+
+struct FilmstripOptions {
+  bool help = false;
+  std::string out;                        // the PNG
+  std::vector<std::string> logs;          // one row each, in order
+  std::string channel_prefix = "WBC_";
+  std::string mjcf;                       // default: <data>/mjcf/coman_scene.xml
+  FilmstripLayout layout;
+};
+
+// Throws model::UsageError.
+FilmstripOptions ParseFilmstripOptions(const std::vector<std::string>& args);
+std::string FilmstripUsage();
+
+// Exit status when the machine has no OpenGL (no display, no driver): the
+// scenario runner reports it as "no picture" rather than as a failure.
+inline constexpr int kExitNoOpenGl = 3;
+
+}  // namespace wbc::viewer
