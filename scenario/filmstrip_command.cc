@@ -15,9 +15,11 @@ namespace {
 
 // wbc-filmstrip's exit status for "no OpenGL" (viewer/filmstrip_options.h).
 constexpr int kExitNoOpenGl = 3;
-// A squat's two rows of six frames take about a second under Xvfb with
-// Mesa's software renderer; a wedged X server must not hang the runner.
+// The squat's six rows of six frames take 3.5 s under Xvfb with Mesa's
+// software renderer, its video 30 frames a second of six runs about 70 ms a
+// run's frame; a wedged X server must not hang the runner.
 constexpr double kFilmstripTimeoutS = 120.0;
+constexpr double kVideoTimeoutS = 1800.0;
 
 // `name` on PATH, or "".
 std::string FindOnPath(const std::string& name) {
@@ -57,6 +59,7 @@ std::vector<std::string> FilmstripCommand(const FilmstripRequest& r, bool displa
   }
   argv.insert(argv.end(), {r.program, "--out", r.out_dir + "/filmstrip.png", "--frames",
                            std::to_string(r.frames), "--channel-prefix", r.channel_prefix});
+  if (!r.video.empty()) argv.insert(argv.end(), {"--video", r.video});
   argv.insert(argv.end(), r.logs.begin(), r.logs.end());
   return argv;
 }
@@ -69,19 +72,21 @@ std::string DrawFilmstrip(const FilmstripRequest& request, std::string* png) {
   const std::string log = request.out_dir + "/filmstrip.log";
   std::filesystem::remove(log);
   ChildProcess child(FilmstripCommand(request, display, xvfb_run), log);
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration<double>(kFilmstripTimeoutS);
+  const double timeout_s = request.video.empty() ? kFilmstripTimeoutS : kVideoTimeoutS;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (child.Running()) {
     if (std::chrono::steady_clock::now() > deadline) {
       child.Stop(2.0);
-      return "wbc-filmstrip did not finish within " + std::to_string(int(kFilmstripTimeoutS)) +
+      return "wbc-filmstrip did not finish within " + std::to_string(static_cast<int>(timeout_s)) +
              " s; see " + log;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   if (child.ExitStatus() == 0) {
     *png = request.out_dir + "/filmstrip.png";
-    return "";
+    // wbc-filmstrip's one line when the video could not be made.
+    const std::string last = LastLine(log);
+    return last.find("no video") == std::string::npos ? "" : last;
   }
   if (child.ExitStatus() == kExitNoOpenGl) return LastLine(log);
   return "wbc-filmstrip " + child.ExitDescription() + ": " + LastLine(log) + " (" + log + ")";

@@ -17,6 +17,7 @@ struct FilmstripRequest {
   std::string out_dir;            // DIR
   std::string channel_prefix;
   int frames = 6;
+  std::string video;  // also this MP4 (wbc-filmstrip --video), when not empty
 };
 
 // The command line it runs: [xvfb-run -a -n N -s ...] wbc-filmstrip ...

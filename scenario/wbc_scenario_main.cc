@@ -65,6 +65,10 @@ options:
                      at the same times from t = 0 to the end (wbc-filmstrip
                      on the runs' logs; under xvfb-run without a display;
                      without OpenGL one line says why there is no picture)
+  --video FILE.mp4   also a video of the runs side by side at real
+                     (simulated) time through ffmpeg (not installed by
+                     scripts/setup: Debian's ffmpeg); implies --snapshots 6
+                     unless given
   --stack FILE       the daemon's stack file instead of the scenario's `stack`
                      (e.g. <data>/controllers/config/coman_squat_ipopt.yaml); a run
                      with its own `stack` keeps it
@@ -129,6 +133,7 @@ int main(int argc, char** argv) {
   std::string prefix_override;
   std::vector<std::string> only_runs;
   int snapshots = 0;
+  std::string video;
   // Options take their value as the next argument or after '=' (--out=DIR).
   for (; i < args.size(); ++i) {
     const wbc::model::CommandLineArgument split = wbc::model::SplitArgument(args[i]);
@@ -189,6 +194,8 @@ int main(int argc, char** argv) {
       if (n.empty() || *end != '\0' || frames < 1 || frames > 50)
         return Usage("--snapshots: expected 1 to 50 frames, got '" + n + "'");
       snapshots = static_cast<int>(frames);
+    } else if (a == "--video") {
+      if (!value(&video)) return Usage("--video needs a file name (FILE.mp4)");
     } else if (a == "--attach") {
       options.attach = true;
     } else if (a == "--stack") {
@@ -290,18 +297,21 @@ int main(int argc, char** argv) {
       std::cout << "plot: " << problem << "\n";
   }
   std::string filmstrip;
+  if (snapshots == 0 && !video.empty()) snapshots = 6;
   if (snapshots > 0) {
     FilmstripRequest request;
     request.program = SiblingProgram(bin, "viewer", "wbc-filmstrip");
     request.out_dir = options.out_dir;
     request.channel_prefix = config.channel_prefix;
     request.frames = snapshots;
+    request.video = video;
     // A run that recorded no tick (aborted at start) has no row.
     for (const auto& record : report.runs)
       if (!record.samples.empty()) request.logs.push_back(options.out_dir + "/" + record.name + ".lcmlog");
     const std::string problem = request.logs.empty() ? "no run recorded a tick"
                                                      : DrawFilmstrip(request, &filmstrip);
-    if (!problem.empty()) std::cout << "no filmstrip: " << problem << "\n";
+    if (!problem.empty())
+      std::cout << (filmstrip.empty() ? "no filmstrip: " : "filmstrip: ") << problem << "\n";
   }
   std::cout << "\nresults in " << options.out_dir << " (junit.xml, summary.txt, summary.json)\n";
   for (const auto& plot : config.plots) {

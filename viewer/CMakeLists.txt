@@ -12,6 +12,8 @@ add_library(wbc_viewer
   task_targets.cc
   log_player.cc
   bus_feed.cc
+  load_table.cc
+  video_pipe.cc
 )
 target_link_libraries(wbc_viewer PUBLIC wbc_lcmtypes wbc::mujoco wbc::lcm Eigen3::Eigen
   PRIVATE wbc::glfw PNG::PNG)

@@ -35,6 +35,7 @@ void BusFeed::OnStatus(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     return;
   }
   NoteTorqueLimits(status, &limits_);
+  predicted_ = PredictedLoads(status);
 }
 
 void BusFeed::OnReference(const lcm::ReceiveBuffer* rbuf, const std::string&) {

@@ -25,6 +25,8 @@ class BusFeed {
   bool has_state() const { return has_state_; }
   const wbc::robot_state_t& state() const { return state_; }
   std::vector<JointLoad> Loads() const { return JointLoads(state_, limits_); }
+  // The latest status's PredictedLoads.
+  const std::vector<JointLoad>& predicted() const { return predicted_; }
   const TaskTargets& targets() const { return targets_; }
   int64_t states() const { return states_; }
   int64_t undecodable() const { return undecodable_; }
@@ -38,6 +40,7 @@ class BusFeed {
   wbc::robot_state_t state_;
   bool has_state_ = false;
   TorqueLimits limits_;
+  std::vector<JointLoad> predicted_;
   TaskTargets targets_;
   int64_t states_ = 0, undecodable_ = 0;
 };

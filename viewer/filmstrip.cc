@@ -16,6 +16,26 @@ std::string FrameText(double t_s, const wbc::robot_state_t& state) {
   return text;
 }
 
+double LongestDuration(const std::vector<LoggedRun>& runs) {
+  if (runs.empty()) throw std::invalid_argument("a filmstrip needs at least one run");
+  double duration = 0.0;
+  for (const LoggedRun& run : runs) duration = std::max(duration, run.duration_s());
+  return duration;
+}
+
+// One run's frame at t_s, labelled with the time (and, with `name`, the
+// run's name).
+Image RunFrame(const LoggedRun& run, double t_s, bool name, const FilmstripLayout& layout,
+               const mjvCamera& camera, RobotScene* scene, SceneRenderer* renderer) {
+  const LoggedState& logged = run.At(t_s);
+  const std::string error = scene->SetState(logged.state);
+  if (!error.empty()) throw std::invalid_argument(run.name + ": " + error);
+  scene->SetJointLoads(logged.loads);
+  std::vector<Label> labels{{mjGRID_TOPLEFT, mjFONT_NORMAL, FrameText(t_s, logged.state), ""}};
+  if (name) labels.push_back({mjGRID_BOTTOMLEFT, mjFONT_NORMAL, run.name, ""});
+  return renderer->RenderImage(camera, layout.frame_width, layout.frame_height, labels);
+}
+
 }  // namespace
 
 std::vector<double> FrameTimes(double duration_s, int frames) {
@@ -34,27 +54,34 @@ int FilmstripHeight(const FilmstripLayout& l, int rows) {
 
 Image MakeFilmstrip(const std::vector<LoggedRun>& runs, const FilmstripLayout& layout,
                     const mjvCamera& camera, RobotScene* scene, SceneRenderer* renderer) {
-  if (runs.empty()) throw std::invalid_argument("a filmstrip needs at least one run");
-  double duration = 0.0;
-  for (const LoggedRun& run : runs) duration = std::max(duration, run.duration_s());
-  const std::vector<double> times = FrameTimes(duration, layout.frames);
+  const std::vector<double> times = FrameTimes(LongestDuration(runs), layout.frames);
   Image strip(FilmstripWidth(layout), FilmstripHeight(layout, static_cast<int>(runs.size())),
               kBackground);
   for (size_t r = 0; r < runs.size(); ++r) {
     for (size_t f = 0; f < times.size(); ++f) {
-      const LoggedState& logged = runs[r].At(times[f]);
-      const std::string error = scene->SetState(logged.state);
-      if (!error.empty()) throw std::invalid_argument(runs[r].name + ": " + error);
-      scene->SetJointLoads(logged.loads);
-      std::vector<Label> labels{{mjGRID_TOPLEFT, mjFONT_NORMAL, FrameText(times[f], logged.state), ""}};
-      if (f == 0) labels.push_back({mjGRID_BOTTOMLEFT, mjFONT_NORMAL, runs[r].name, ""});
-      const Image frame =
-          renderer->RenderImage(camera, layout.frame_width, layout.frame_height, labels);
+      const Image frame = RunFrame(runs[r], times[f], f == 0, layout, camera, scene, renderer);
       strip.Paste(frame, layout.gap + static_cast<int>(f) * (layout.frame_width + layout.gap),
                   layout.gap + static_cast<int>(r) * (layout.frame_height + layout.gap));
     }
   }
   return strip;
+}
+
+int VideoWidth(const FilmstripLayout& l, int runs) { return (runs * l.frame_width + 1) / 2 * 2; }
+int VideoHeight(const FilmstripLayout& l) { return (l.frame_height + 1) / 2 * 2; }
+
+void MakeVideo(const std::vector<LoggedRun>& runs, const FilmstripLayout& layout, const mjvCamera& camera,
+               int fps, RobotScene* scene, SceneRenderer* renderer,
+               const std::function<void(const Image&)>& sink) {
+  const double duration = LongestDuration(runs);
+  Image frame(VideoWidth(layout, static_cast<int>(runs.size())), VideoHeight(layout), kBackground);
+  for (int k = 0; k <= static_cast<int>(duration * fps); ++k) {
+    for (size_t r = 0; r < runs.size(); ++r) {
+      frame.Paste(RunFrame(runs[r], static_cast<double>(k) / fps, true, layout, camera, scene, renderer),
+                  static_cast<int>(r) * layout.frame_width, 0);
+    }
+    sink(frame);
+  }
 }
 
 }  // namespace wbc::viewer

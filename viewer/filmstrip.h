@@ -6,6 +6,7 @@
 // name; links of joints loaded past kNearLimit of their torque limit turn
 // orange, over it red (robot_scene.h); the sensors' forces are arrows.
 
+#include <functional>
 #include <vector>
 
 #include "viewer/image.h"
@@ -34,5 +35,15 @@ int FilmstripHeight(const FilmstripLayout& layout, int rows);
 // fit the scene's model (its message).
 Image MakeFilmstrip(const std::vector<LoggedRun>& runs, const FilmstripLayout& layout,
                     const mjvCamera& camera, RobotScene* scene, SceneRenderer* renderer);
+
+// The runs as a video at real (simulated) time: each video frame the runs
+// side by side at the same time, fps frames per second from t = 0 to the
+// end of the longest run, handed to `sink`. Its size is
+// VideoWidth x VideoHeight, even numbers as H.264 wants them.
+int VideoWidth(const FilmstripLayout& layout, int runs);
+int VideoHeight(const FilmstripLayout& layout);
+void MakeVideo(const std::vector<LoggedRun>& runs, const FilmstripLayout& layout, const mjvCamera& camera,
+               int fps, RobotScene* scene, SceneRenderer* renderer,
+               const std::function<void(const Image&)>& sink);
 
 }  // namespace wbc::viewer

@@ -32,6 +32,8 @@ FilmstripOptions ParseFilmstripOptions(const std::vector<std::string>& args) {
       o.help = true;
     } else if (name == "--out") {
       o.out = a.Value();
+    } else if (name == "--video") {
+      o.video = a.Value();
     } else if (name == "--frames") {
       const double n = a.Number(1, true);
       if (n != static_cast<int>(n) || n > 50) throw model::UsageError("--frames: expected 1 to 50");
@@ -73,6 +75,10 @@ OpenGL (one line says why); 1 any other failure.
 options:
   --out FILE.png       the picture (required)
   --frames N           frames per row, 1 to 50 (default 6)
+  --video FILE.mp4     also a video at real (simulated) time, 30 frames per
+                       second, the runs side by side, through ffmpeg (not
+                       installed by scripts/setup: Debian's ffmpeg); without
+                       ffmpeg one line says so and the picture is still drawn
   --frame-size WxH     pixels per frame (default 320x420)
   --channel-prefix P   the log's channel prefix (default WBC_)
   --mjcf FILE          the scene (default <data>/mjcf/coman_scene.xml)

@@ -11,6 +11,7 @@ namespace wbc::viewer {
 struct FilmstripOptions {
   bool help = false;
   std::string out;                        // the PNG
+  std::string video;                      // and an MP4 (ffmpeg), when not empty
   std::vector<std::string> logs;          // one row each, in order
   std::string channel_prefix = "WBC_";
   std::string mjcf;                       // default: <data>/mjcf/coman_scene.xml

@@ -22,6 +22,21 @@ void NoteTorqueLimits(const wbc::controller_status_t& status, TorqueLimits* limi
   }
 }
 
+std::vector<JointLoad> PredictedLoads(const wbc::controller_status_t& status) {
+  std::vector<JointLoad> loads;
+  const int n = std::min({status.num_joints, static_cast<int>(status.joint_name.size()),
+                          static_cast<int>(status.tau_predicted.size()),
+                          static_cast<int>(status.tau_min.size()), static_cast<int>(status.tau_max.size()),
+                          static_cast<int>(status.torque_row.size())});
+  for (int j = 0; j < n; ++j) {
+    if (status.torque_row[j] == wbc::controller_status_t::TORQUE_ROW_OFF) continue;
+    const double tau = status.tau_predicted[j];
+    const double bound = std::abs(tau >= 0.0 ? status.tau_max[j] : status.tau_min[j]);
+    if (bound > 0.0 && std::isfinite(tau)) loads.push_back({status.joint_name[j], std::abs(tau) / bound});
+  }
+  return loads;
+}
+
 std::vector<JointLoad> JointLoads(const wbc::robot_state_t& state, const TorqueLimits& limits) {
   std::vector<JointLoad> loads;
   const int n = std::min({state.num_joints, static_cast<int>(state.joint_name.size()),
@@ -79,6 +94,7 @@ LoggedRun ReadLoggedRun(const std::string& path, const std::string& channel_pref
       // The state it answered is measured against the limits in force for it.
       LoggedState& s = run.states[answered->second];
       s.loads = JointLoads(s.state, limits);
+      s.predicted = PredictedLoads(status);
     } else if (event->channel == reference_channel) {
       LoggedReference logged;
       if (wbc::lcmtypes::DecodeMessage(event->data, event->datalen, &logged.reference) !=

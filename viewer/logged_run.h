@@ -30,12 +30,18 @@ void NoteTorqueLimits(const wbc::controller_status_t& status, TorqueLimits* limi
 // |tau| / limit of each joint of `state` that has a limit.
 std::vector<JointLoad> JointLoads(const wbc::robot_state_t& state, const TorqueLimits& limits);
 
+// Per joint the status's torque rows are in force on: tau_predicted against
+// the bound in force on its side (tau_max when >= 0, tau_min when below).
+std::vector<JointLoad> PredictedLoads(const wbc::controller_status_t& status);
+
 struct LoggedState {
   double t_s = 0.0;  // simulated time since t = 0
   wbc::robot_state_t state;
   // Against the limits of the status that answered the state (before it
   // came: of the latest status); none before the first status.
   std::vector<JointLoad> loads;
+  // The answering status's PredictedLoads (empty until it came).
+  std::vector<JointLoad> predicted;
 };
 
 // A WBC_REFERENCE of the log, at the time of the latest state before it.

@@ -11,6 +11,7 @@
 #include "viewer/filmstrip.h"
 #include "viewer/filmstrip_options.h"
 #include "viewer/gl_context.h"
+#include "viewer/video_pipe.h"
 
 namespace {
 
@@ -29,6 +30,30 @@ Loaded Load(const FilmstripOptions& o) {
   return loaded;
 }
 
+constexpr int kVideoFps = 30;
+
+// The video, or one line on stdout why there is none (the picture stands).
+void WriteVideo(const FilmstripOptions& o, Loaded& loaded, SceneRenderer* renderer) {
+  const int runs = static_cast<int>(loaded.runs.size());
+  VideoPipe video;
+  std::string error;
+  if (!video.Open(o.video, VideoWidth(o.layout, runs), VideoHeight(o.layout), kVideoFps, &error)) {
+    std::printf("wbc-filmstrip: %s\n", error.c_str());
+    return;
+  }
+  int frames = 0;
+  MakeVideo(loaded.runs, o.layout, DefaultCamera(), kVideoFps, loaded.scene.get(), renderer,
+            [&](const Image& frame) {
+              video.Write(frame);
+              ++frames;
+            });
+  if (!video.Close(&error)) {
+    std::printf("wbc-filmstrip: %s\n", error.c_str());
+    return;
+  }
+  std::printf("wbc-filmstrip: %s (%d frames at %d per second)\n", o.video.c_str(), frames, kVideoFps);
+}
+
 int Run(const FilmstripOptions& o, Loaded& loaded) {
   std::string error;
   // The context's own window is never shown: frames go to the offscreen buffer.
@@ -42,6 +67,7 @@ int Run(const FilmstripOptions& o, Loaded& loaded) {
   WritePng(strip, o.out);
   std::printf("wbc-filmstrip: %s (%d x %d pixels, %zu rows of %d frames)\n", o.out.c_str(),
               strip.width, strip.height, loaded.runs.size(), o.layout.frames);
+  if (!o.video.empty()) WriteVideo(o, loaded, &renderer);
   return 0;
 }
 

@@ -14,6 +14,7 @@
 #include "scenario/stack_names.h"
 #include "viewer/bus_feed.h"
 #include "viewer/gl_context.h"
+#include "viewer/load_table.h"
 #include "viewer/log_player.h"
 #include "viewer/scene_renderer.h"
 #include "viewer/viewer_options.h"
@@ -85,6 +86,13 @@ void OnScroll(GLFWwindow* window, double, double dy) {
   mjv_moveCamera(in.model, mjMOUSE_ZOOM, 0, -0.05 * dy, in.scene, &in.camera);
 }
 
+// The table of the most loaded joints, top right.
+constexpr int kLoadRows = 4;
+Label LoadLabel(const std::vector<JointLoad>& measured, const std::vector<JointLoad>& predicted) {
+  const LoadTable table = MostLoaded(measured, predicted, kLoadRows);
+  return {mjGRID_TOPRIGHT, mjFONT_NORMAL, table.joints, table.values};
+}
+
 std::string PlayerText(const LogPlayer& p) {
   char text[96];
   std::snprintf(text, sizeof(text), "t = %.3f s   speed x%g%s", p.t_s(), p.speed(),
@@ -139,6 +147,7 @@ int Run(const ViewerOptions& o, Loaded& loaded) {
       if (!problem.empty()) throw std::runtime_error(o.log + ": " + problem);
       scene.SetJointLoads(s.loads);
       scene.SetMarkers(player->Targets(loaded.base_links).Markers(scene));
+      labels.push_back(LoadLabel(s.loads, s.predicted));
       labels.push_back({mjGRID_TOPLEFT, mjFONT_NORMAL, PlayerText(*player), ""});
       labels.push_back({mjGRID_BOTTOMLEFT, mjFONT_NORMAL,
                         "space pause, right step\nup/down speed, backspace restart", ""});
@@ -149,6 +158,7 @@ int Run(const ViewerOptions& o, Loaded& loaded) {
         const std::string problem = scene.SetState(feed->state());
         scene.SetJointLoads(feed->Loads());
         scene.SetMarkers(feed->targets().Markers(scene));
+        labels.push_back(LoadLabel(feed->Loads(), feed->predicted()));
         char text[128];
         std::snprintf(text, sizeof(text), "%s   t = %.3f s   states %lld",
                       problem.empty() ? "live" : problem.c_str(), feed->state().utime * 1e-6,

@@ -218,3 +218,24 @@ TEST_CASE("wbc-scenario --snapshots leaves a filmstrip of the real run, or one l
     REQUIRE_FALSE(fs::exists(dir + "/none/filmstrip.png"));
   }
 }
+
+TEST_CASE("wbc-filmstrip --video writes an MP4 through ffmpeg, or says in one line that it cannot") {
+  const std::string dir = TestDir("video");
+  const std::string robot = StandingLog(dir, "robot", false);
+  const auto run = RunProgram(UnderXvfb(280, {WBC_FILMSTRIP_EXE, "--out", dir + "/strip.png", "--video",
+                                              dir + "/run.mp4", "--frame-size", "160x200", robot}),
+                              120.0);
+  INFO(run.out << run.err);
+  REQUIRE(run.exit_code == 0);
+  REQUIRE(fs::exists(dir + "/strip.png"));
+  // ffmpeg is optional (scripts/setup does not install it): both answers are
+  // checked, whichever this machine gives.
+  if (std::system("command -v ffmpeg > /dev/null 2>&1") == 0) {
+    // 50 states of 1 ms: t = 0 to 0.049 s, two frames at 30 per second.
+    REQUIRE(run.out.find("run.mp4 (2 frames at 30 per second)") != std::string::npos);
+    REQUIRE(fs::file_size(dir + "/run.mp4") > 1000);
+  } else {
+    REQUIRE(run.out.find("no video: ffmpeg is not installed") != std::string::npos);
+    REQUIRE_FALSE(fs::exists(dir + "/run.mp4"));
+  }
+}

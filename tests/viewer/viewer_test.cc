@@ -12,6 +12,7 @@
 #include "tests/viewer/synthetic_log.h"
 #include "viewer/filmstrip.h"
 #include "viewer/image.h"
+#include "viewer/load_table.h"
 #include "viewer/log_player.h"
 #include "viewer/logged_run.h"
 #include "viewer/robot_scene.h"
@@ -208,4 +209,25 @@ TEST_CASE("A target in a link's frame follows the link; a world target stays") {
   REQUIRE(markers[0].position.x() == Approx(1.0).margin(0.05));
   REQUIRE(markers[1].position.x() == Approx(0.0));
   REQUIRE(markers[1].position.z() == Approx(0.1));
+}
+
+TEST_CASE("The predicted load is against the bound in force on its side; rows that are off have none") {
+  wbc::controller_status_t st = wbc::test::StatusFor(0, {"A", "B", "C"});
+  st.tau_min = {-10.0, -20.0, -20.0};
+  st.tau_max = {5.0, 20.0, 20.0};
+  st.tau_predicted = {-5.0, 15.0, 30.0};
+  st.torque_row = {wbc::controller_status_t::TORQUE_ROW_FREE, wbc::controller_status_t::TORQUE_ROW_UPPER,
+                   wbc::controller_status_t::TORQUE_ROW_OFF};
+  const std::vector<JointLoad> loads = PredictedLoads(st);
+  REQUIRE(loads.size() == 2);
+  REQUIRE(loads[0].joint == "A");
+  REQUIRE(loads[0].fraction == Approx(0.5));  // -5 against tau_min = -10, not tau_max = 5
+  REQUIRE(loads[1].fraction == Approx(0.75));
+}
+
+TEST_CASE("The load table lists the most loaded joints first, measured or planned") {
+  const LoadTable table = MostLoaded({{"A", 0.2}, {"B", 0.9}, {"C", 0.5}}, {{"A", 0.95}}, 2);
+  REQUIRE(table.joints == "torque / limit\nA\nB");
+  REQUIRE(table.values == "measured  plan\n20 %  95 %\n90 %    -");
+  REQUIRE(MostLoaded({}, {}, 3).joints.empty());
 }
