@@ -38,7 +38,7 @@ function(wbc_add_test name)
   endif()
 endfunction()
 
-foreach(area lcmtypes model controllers supervisor sim bridge daemon scenario viewer bench install)
+foreach(area lcmtypes model controllers supervisor sim bridge daemon planner scenario viewer bench install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

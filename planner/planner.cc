@@ -1,0 +1,373 @@
+#include "planner/planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include "controllers/solvers/ipopt_ma27_slot.h"
+
+namespace wbc::planner {
+namespace {
+
+constexpr double kInfinity = 1e20;
+// The Hessian's forward-difference step, relative to a variable's size.
+constexpr double kHessianStep = 1e-6;
+// Rounds of adding pairs the answer brought through the margin.
+constexpr int kMaxPairRounds = 3;
+using Index = Ipopt::Index;
+using Number = Ipopt::Number;
+
+}  // namespace
+
+// A task of a level above kept where that level left it: its rows within
+// [lo, hi].
+struct KeptTask {
+  const PlanTask* task;
+  Eigen::VectorXd lo, hi;
+};
+
+namespace {
+
+// One level as Ipopt's TNLP: the level's objective, the hard rows, then the
+// rows of the tasks above (KeptTask).
+class LevelNlp final : public Ipopt::TNLP {
+ public:
+  LevelNlp(PlanProblem* p, int level, const std::vector<KeptTask>& kept, Eigen::VectorXd x0,
+           const Eigen::VectorXd* multipliers)
+      : p_(p), level_(level), kept_(kept), x0_(std::move(x0)) {
+    for (const KeptTask& k : kept_) kept_rows_ += static_cast<int>(k.lo.size());
+    if (multipliers != nullptr && multipliers->size() == num_rows()) lambda0_ = *multipliers;
+    grad_.resize(p->num_variables());
+  }
+
+  int num_rows() const { return p_->num_hard_rows() + kept_rows_; }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = p_->num_variables();
+    m = num_rows();
+    nnz_jac_g = n * m;
+    nnz_h_lag = n * (n + 1) / 2;
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
+    Eigen::VectorXd lo, hi;
+    p_->VariableBounds(&lo, &hi);
+    Eigen::Map<Eigen::VectorXd>(x_l, n) = lo;
+    Eigen::Map<Eigen::VectorXd>(x_u, n) = hi;
+    const int h = p_->num_hard_rows();
+    Eigen::Map<Eigen::VectorXd>(g_l, h) = p_->hard_lo();
+    Eigen::Map<Eigen::VectorXd>(g_u, h) = p_->hard_hi();
+    int r = h;
+    for (const KeptTask& k : kept_) {
+      for (int i = 0; i < k.lo.size(); ++i, ++r) {
+        g_l[r] = k.lo(i);
+        g_u[r] = k.hi(i);
+      }
+    }
+    return r == m;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U,
+                          Index m, bool init_lambda, Number* lambda) override {
+    if (init_x) Eigen::Map<Eigen::VectorXd>(x, n) = x0_;
+    if (init_z) {
+      std::fill(z_L, z_L + n, 0.0);
+      std::fill(z_U, z_U + n, 0.0);
+    }
+    if (init_lambda) {
+      if (lambda0_.size() == m) Eigen::Map<Eigen::VectorXd>(lambda, m) = lambda0_;
+      else std::fill(lambda, lambda + m, 0.0);
+    }
+    return true;
+  }
+
+  bool eval_f(Index n, const Number* x, bool new_x, Number& f) override {
+    Update(n, x, new_x);
+    f = f_;
+    return std::isfinite(f_);
+  }
+  bool eval_grad_f(Index n, const Number* x, bool new_x, Number* g) override {
+    Update(n, x, new_x);
+    Eigen::Map<Eigen::VectorXd>(g, n) = grad_;
+    return true;
+  }
+  bool eval_g(Index n, const Number* x, bool new_x, Index m, Number* g) override {
+    Update(n, x, new_x);
+    const int h = p_->num_hard_rows();
+    Eigen::Map<Eigen::VectorXd>(g, h) = p_->hard();
+    Eigen::Map<Eigen::VectorXd>(g + h, m - h) = kept_value_;
+    return p_->hard().allFinite() && kept_value_.allFinite();
+  }
+  bool eval_jac_g(Index n, const Number* x, bool new_x, Index m, Index, Index* iRow, Index* jCol,
+                  Number* values) override {
+    if (values == nullptr) {
+      for (Index r = 0, k = 0; r < m; ++r)
+        for (Index c = 0; c < n; ++c, ++k) {
+          iRow[k] = r;
+          jCol[k] = c;
+        }
+      return true;
+    }
+    Update(n, x, new_x);
+    const int h = p_->num_hard_rows();
+    Eigen::Map<Eigen::Matrix<Number, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(values, m, n);
+    J.topRows(h) = p_->hard_jacobian();
+    J.bottomRows(m - h) = kept_jacobian_;
+    return true;
+  }
+
+  // The Hessian of the Lagrangian obj_factor f + lambda^T g by forward
+  // differences of its gradient, which is exact (analytic Jacobians): n
+  // evaluations at x + h e_i, symmetrised; lower triangle.
+  bool eval_h(Index n, const Number* x, bool new_x, Number obj_factor, Index m, const Number* lambda, bool,
+              Index, Index* iRow, Index* jCol, Number* values) override {
+    if (values == nullptr) {
+      for (Index r = 0, k = 0; r < n; ++r)
+        for (Index c = 0; c <= r; ++c, ++k) {
+          iRow[k] = r;
+          jCol[k] = c;
+        }
+      return true;
+    }
+    const Eigen::Map<const Eigen::VectorXd> x0(x, n), l(lambda, m);
+    Update(n, x, new_x);
+    const Eigen::VectorXd g0 = LagrangianGradient(obj_factor, l);
+    Eigen::MatrixXd H(n, n);
+    Eigen::VectorXd xi = x0;
+    for (Index i = 0; i < n; ++i) {
+      const double h = kHessianStep * std::max(1.0, std::abs(x0(i)));
+      xi(i) = x0(i) + h;
+      Update(n, xi.data(), true);
+      H.col(i) = (LagrangianGradient(obj_factor, l) - g0) / h;
+      xi(i) = x0(i);
+    }
+    Update(n, x, true);  // the model back at x for the calls that follow
+    for (Index r = 0, k = 0; r < n; ++r)
+      for (Index c = 0; c <= r; ++c, ++k) values[k] = 0.5 * (H(r, c) + H(c, r));
+    return H.allFinite();
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*,
+                         Index m, const Number*, const Number* lambda, Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    lambda_ = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+  }
+
+  const Eigen::VectorXd& x() const { return x_; }
+  const Eigen::VectorXd& lambda() const { return lambda_; }
+
+ private:
+  void Update(Index n, const Number* x, bool new_x) {
+    if (!new_x && evaluated_) return;
+    p_->Evaluate(Eigen::Map<const Eigen::VectorXd>(x, n));
+    f_ = p_->Objective(level_, &grad_);
+    kept_value_.resize(kept_rows_);
+    kept_jacobian_.resize(kept_rows_, n);
+    int r = 0;
+    Eigen::VectorXd v;
+    Eigen::MatrixXd J;
+    for (const KeptTask& k : kept_) {
+      p_->TaskRows(*k.task, &v, &J);
+      kept_value_.segment(r, v.size()) = v;
+      kept_jacobian_.middleRows(r, v.size()) = J;
+      r += static_cast<int>(v.size());
+    }
+    evaluated_ = true;
+  }
+
+  // obj_factor grad f + J^T lambda at the last Update.
+  Eigen::VectorXd LagrangianGradient(double obj_factor, const Eigen::VectorXd& lambda) const {
+    const int h = p_->num_hard_rows();
+    return obj_factor * grad_ + p_->hard_jacobian().transpose() * lambda.head(h) +
+           kept_jacobian_.transpose() * lambda.tail(kept_rows_);
+  }
+
+  PlanProblem* p_;
+  int level_;
+  const std::vector<KeptTask>& kept_;
+  int kept_rows_ = 0;
+  Eigen::VectorXd x0_, lambda0_, x_, lambda_;
+  bool evaluated_ = false;
+  double f_ = 0.0;
+  Eigen::VectorXd grad_, kept_value_;
+  Eigen::MatrixXd kept_jacobian_;
+};
+
+std::string StatusName(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    default: return "Ipopt_Error_" + std::to_string(static_cast<int>(s));
+  }
+}
+
+}  // namespace
+
+struct Planner::Warm {
+  Eigen::VectorXd q, w;
+  std::vector<Eigen::VectorXd> multipliers;  // per level
+};
+
+Planner::Planner(PlanProblem* problem, PlannerOptions options)
+    : problem_(problem), options_(std::move(options)) {}
+
+Planner::~Planner() = default;
+
+PlanResult Planner::Solve(bool warm) {
+  const auto start = std::chrono::steady_clock::now();
+  PlanProblem& p = *problem_;
+  const int levels = static_cast<int>(p.plan().levels.size());
+  const bool use_warm = warm && warm_ != nullptr;
+  Eigen::VectorXd q = use_warm ? warm_->q : p.start();
+  Eigen::VectorXd w = use_warm ? warm_->w : p.BalancedWrenches(q);
+
+  controllers::ma27_slot::RegisterWithIpopt();
+  PlanResult result;
+  result.solved = true;
+  std::vector<KeptTask> kept;
+  std::vector<Eigen::VectorXd> multipliers;
+  for (int k = 0; k < levels; ++k) {
+    const auto level_start = std::chrono::steady_clock::now();
+    std::vector<int> pairs = p.SelectPairs(q, {});
+    LevelResult level;
+    // A pair the answer brought through the margin joins the rows and the
+    // level is solved again (each time with one more pair at least).
+    for (int attempt = 0;; ++attempt) {
+    p.SetChart(q);
+    const Eigen::VectorXd x0 = p.Variables(q, w);
+    const Eigen::VectorXd* lambda0 =
+        use_warm && k < static_cast<int>(warm_->multipliers.size()) ? &warm_->multipliers[k] : nullptr;
+    Ipopt::SmartPtr<LevelNlp> nlp = new LevelNlp(&p, k, kept, x0, lambda0);
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    Ipopt::OptionsList& o = *app->Options();
+    o.SetIntegerValue("print_level", 0);
+    o.SetStringValue("sb", "yes");
+    if (options_.hessian == "limited-memory") {
+      o.SetStringValue("hessian_approximation", "limited-memory");
+      o.SetIntegerValue("limited_memory_max_history", p.num_variables());
+    }
+    o.SetStringValue("mu_strategy", "adaptive");
+    o.SetNumericValue("tol", options_.tolerance);
+    o.SetNumericValue("constr_viol_tol", 1e-8);
+    o.SetIntegerValue("max_iter", options_.max_iterations);
+    const int n = p.num_variables(), m = nlp->num_rows();
+    // The dense LDL^T in MA27's slot for the small KKT systems.
+    o.SetStringValue("linear_solver", n + 2 * m <= controllers::ma27_slot::kMaxDimension ? "ma27" : "mumps");
+    if (lambda0 != nullptr) {
+      o.SetStringValue("warm_start_init_point", "yes");
+      o.SetNumericValue("warm_start_bound_push", 1e-6);
+      o.SetNumericValue("warm_start_mult_bound_push", 1e-6);
+    }
+    if (k == 0 && options_.derivative_test != "none") {
+      o.SetStringValue("derivative_test", options_.derivative_test);
+      o.SetNumericValue("derivative_test_perturbation", 1e-7);
+      o.SetNumericValue("derivative_test_tol", 1e-4);
+      o.SetStringValue("output_file", options_.derivative_test_file);
+      o.SetIntegerValue("file_print_level", 4);
+    }
+    if (app->Initialize("") != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt: cannot initialise");
+    const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+    level.status = StatusName(status);
+    level.solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+    Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
+    level.iterations += IsValid(stats) ? stats->IterationCount() : 0;
+    if (!level.solved || nlp->x().size() != n) {
+      level.row_multipliers = Eigen::VectorXd::Zero(p.num_hard_rows());
+      break;
+    }
+    const Eigen::VectorXd q_level = p.Configuration(nlp->x());
+    const std::vector<int> closer = p.PenetratingPairs(q_level, kRowTolerance);
+    std::vector<int> missing;
+    for (int pair : closer)
+      if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) missing.push_back(pair);
+    if (!missing.empty() && attempt < kMaxPairRounds) {
+      missing.insert(missing.end(), pairs.begin(), pairs.end());
+      pairs = p.SelectPairs(q, missing);
+      continue;
+    }
+    p.SetChart(q);
+    p.Evaluate(nlp->x());
+    q = q_level;
+    w = nlp->x().tail(n - p.robot().nv());
+    if (multipliers.size() <= static_cast<size_t>(k)) multipliers.resize(k + 1);
+    multipliers[k] = nlp->lambda();
+    level.row_multipliers = nlp->lambda().head(p.num_hard_rows());
+    break;
+    }
+    Eigen::VectorXd g;
+    level.objective = p.Objective(k, &g);
+    // The level's tasks kept for the levels below: each row within
+    // kRowTolerance of where this level left it (a Lowest task's height
+    // only from above).
+    double tolerance = 0.0;
+    for (const PlanTask& task : p.plan().levels[k]) {
+      Eigen::VectorXd r;
+      Eigen::MatrixXd J;
+      p.TaskRows(task, &r, &J);
+      KeptTask keep{&task, r.array() - kRowTolerance, r.array() + kRowTolerance};
+      if (task.type == PlanTask::Type::kLowest) {
+        keep.lo.setConstant(-kInfinity);
+        tolerance += task.weight * kRowTolerance;
+      } else {
+        tolerance += task.weight * (r.cwiseAbs().sum() * kRowTolerance + 0.5 * r.size() * kRowTolerance * kRowTolerance);
+      }
+      kept.push_back(std::move(keep));
+    }
+    level.tolerance = tolerance;
+    level.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - level_start).count();
+    result.solved = result.solved && level.solved;
+    result.levels.push_back(level);
+    if (!level.solved) break;
+  }
+  // The answer: the last level's, evaluated once more for the report, with
+  // every pair near it or through the margin among the rows.
+  p.SelectPairs(q, p.PenetratingPairs(q, 0.0));
+  p.SetChart(q);
+  p.Evaluate(p.Variables(q, w));
+  for (size_t k = 0; k < result.levels.size(); ++k) {
+    Eigen::VectorXd g;
+    LevelResult& level = result.levels[k];
+    level.final_objective = p.Objective(static_cast<int>(k), &g);
+    level.leakage = level.final_objective - level.objective;
+  }
+  result.q = q;
+  result.w = w;
+  result.tau = p.tau();
+  Eigen::VectorXd lo, hi;
+  p.VariableBounds(&lo, &hi);
+  const Eigen::VectorXd x = p.Variables(q, w);
+  const Eigen::VectorXd& h = p.hard();
+  result.max_hard_violation = std::max({(p.hard_lo() - h).maxCoeff(), (h - p.hard_hi()).maxCoeff(),
+                                        (lo - x).maxCoeff(), (x - hi).maxCoeff(), 0.0});
+  if (result.solved) {
+    warm_ = std::make_unique<Warm>();
+    warm_->q = q;
+    warm_->w = w;
+    warm_->multipliers = multipliers;
+  }
+  result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace wbc::planner

@@ -1,0 +1,91 @@
+#pragma once
+// The plan's priority levels solved in order as nonlinear programs through
+// Ipopt, by sequential optimality constraints: level k minimises its tasks'
+// objective f_k over x = [dv; w] (plan_problem.h) subject to the hard rows
+// and the tasks of every level above kept where their level left them:
+// each of their rows r (PlanProblem::TaskRows) within kRowTolerance of its
+// value r* at that level's answer, a Lowest task's height at most
+// kRowTolerance above. (Bounding f_i <= f_i* + tol instead is degenerate
+// when f_i* = 0, a task met exactly: the gradient of a sum of squares
+// vanishes there, and Ipopt then wanders for hundreds of iterations.) The
+// rows' room bounds how much of f_i* a lower level may take, tol_i (in
+// LevelResult), and leakage_i = f_i(x) - f_i* at the answer says how much
+// it took. Each level starts from the
+// level above's answer (its chart centred there); a call starts from the
+// previous call's answer and its multipliers (warm), or from the plan's
+// start with the static distribution of its weight (cold).
+//
+// Hessians: forward differences of the Lagrangian's exact gradient (the
+// first derivatives are analytic, plan_problem.h; the second derivatives of
+// the kinematics, the gravity torques and the distances are not cheap to
+// write), or limited-memory (PlannerOptions::hessian).
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planner/plan_problem.h"
+
+namespace wbc::planner {
+
+// m for positions and heights, rad for joints, dimensionless (about rad)
+// for orientations.
+inline constexpr double kRowTolerance = 1e-4;
+
+struct LevelResult {
+  std::string status;        // Ipopt's ("Solve_Succeeded", ...)
+  bool solved = false;       // succeeded or solved to acceptable level
+  double objective = 0.0;    // f_k at this level's answer (f_k*)
+  double final_objective = 0.0;  // f_k at the plan's answer
+  double leakage = 0.0;      // final_objective - objective
+  double tolerance = 0.0;    // tol_k: what the kept rows' room allows it to be
+  int iterations = 0;
+  double time_ms = 0.0;
+  // Per hard row, Ipopt's multiplier at this level's answer (the objective's
+  // sensitivity to the row's bound is minus its magnitude).
+  Eigen::VectorXd row_multipliers;
+};
+
+struct PlanResult {
+  bool solved = false;        // every level solved
+  Eigen::VectorXd q;          // (nq)
+  Eigen::VectorXd w;          // (6 per contact) [force; torque], world, about the frame
+  Eigen::VectorXd tau;        // (num_joints) S (g(q) - sum J_c^T w)
+  double max_hard_violation = 0.0;  // the largest violation of a hard row or bound
+  std::vector<LevelResult> levels;
+  double time_ms = 0.0;
+};
+
+struct PlannerOptions {
+  int max_iterations = 300;
+  double tolerance = 1e-7;
+  // Ipopt's derivative checker on the first level's first point ("none",
+  // "first-order"); its report goes to derivative_test_file.
+  std::string derivative_test = "none";
+  std::string derivative_test_file;
+  // "exact": Ipopt's Newton steps on the Hessian of the Lagrangian by
+  // forward differences of its exact gradient (n evaluations of the rows'
+  // Jacobians per iteration); "limited-memory": L-BFGS (cheaper
+  // iterations, many more of them: on the squat's plan its Lowest level did
+  // not converge in 300).
+  std::string hessian = "exact";
+};
+
+class Planner {
+ public:
+  Planner(PlanProblem* problem, PlannerOptions options = {});
+  ~Planner();
+
+  // Solves the plan; warm from the previous call's answer when there is one
+  // and `warm`.
+  PlanResult Solve(bool warm = true);
+
+ private:
+  struct Warm;
+  PlanProblem* problem_;
+  PlannerOptions options_;
+  std::unique_ptr<Warm> warm_;
+};
+
+}  // namespace wbc::planner

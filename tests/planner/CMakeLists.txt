@@ -1,0 +1,3 @@
+# planner/: the rows' derivatives, the answer against MuJoCo, the sweep.
+wbc_add_test(plan_problem_test SOURCES plan_problem_test.cc LIBS wbc_planner LABELS planner)
+wbc_add_test(planner_test SOURCES planner_test.cc LIBS wbc_planner wbc::mujoco LABELS planner)
