@@ -106,27 +106,27 @@ PlanProblem::PlanProblem(model::RobotModel* robot, PlanConfig plan)
   }
   first_distance_row_ = num_hard_rows();
   if (plan_.self_collision) collision_ = std::make_unique<model::SelfCollisionGeometry>(*robot);
-  SelectPairs(q_start_, {});
+  SelectPairs(q_start_, kPairSelectionDistance, {});
   tau_.resize(nj);
   G_.setZero(nj, nv_);
   w_W_.assign(num_contacts(), model::Vector6d::Zero());
   J_contact_.assign(num_contacts(), Eigen::MatrixXd::Zero(6, nv_));
   J_com_.setZero(3, nv_);
   J_task_.assign(tasks_.size(), Eigen::MatrixXd::Zero(6, nv_));
-  T_.setIdentity(nv_, nv_);
 }
 
-std::vector<int> PlanProblem::SelectPairs(const Eigen::VectorXd& q, const std::vector<int>& also) {
+std::vector<int> PlanProblem::SelectPairs(const Eigen::VectorXd& q, double within,
+                                          const std::vector<int>& also) {
   hard_lo_.conservativeResize(first_distance_row_);
   hard_hi_.conservativeResize(first_distance_row_);
   hard_names_.resize(first_distance_row_);
   pairs_.clear();
   if (collision_) {
     robot_->Update(q, Eigen::VectorXd::Zero(nv_));
-    collision_->Update(*robot_, kPairSelectionDistance);
+    collision_->Update(*robot_, within);
     for (int k = 0; k < collision_->num_pairs(); ++k) {
       const auto& d = collision_->distances()[k];
-      const bool near = d.computed && d.distance_m < kPairSelectionDistance;
+      const bool near = d.computed && d.distance_m < within;
       if (!near && std::find(also.begin(), also.end(), k) == also.end()) continue;
       pairs_.push_back(k);
       AddRow("distance " + collision_->PairName(k), plan_.self_collision_margin, kInfinity);
@@ -203,9 +203,10 @@ void PlanProblem::VariableBounds(Eigen::VectorXd* lo, Eigen::VectorXd* hi) const
   for (int c = 0; c < num_contacts(); ++c) (*lo)(nv_ + 6 * c + 2) = plan_.contacts.min_normal_force;
 }
 
-void PlanProblem::ChartJacobian(const Eigen::VectorXd& dv) {
-  T_.setIdentity();
-  T_.block<3, 3>(3, 3) = RightJacobian(dv.segment<3>(3));
+void PlanProblem::ChartJacobian(const Eigen::VectorXd& dv) { chart_rotation_ = RightJacobian(dv.segment<3>(3)); }
+
+void PlanProblem::ApplyChart(Eigen::Ref<Eigen::MatrixXd> M) const {
+  M.middleCols<3>(3) = (M.middleCols<3>(3) * chart_rotation_).eval();
 }
 
 void PlanProblem::Evaluate(const Eigen::VectorXd& x) {
@@ -218,9 +219,13 @@ void PlanProblem::Evaluate(const Eigen::VectorXd& x) {
   for (int c = 0; c < k; ++c) {
     w_W_[c] = x.segment<6>(nv_ + 6 * c);
     robot_->FrameJacobian(contact_frames_[c], J_contact_[c]);
+    ApplyChart(J_contact_[c]);
   }
-  for (size_t t = 0; t < tasks_.size(); ++t)
-    if (task_frame_[t] >= 0) robot_->FrameJacobian(task_frame_[t], J_task_[t]);
+  for (size_t t = 0; t < tasks_.size(); ++t) {
+    if (task_frame_[t] < 0) continue;
+    robot_->FrameJacobian(task_frame_[t], J_task_[t]);
+    ApplyChart(J_task_[t]);
+  }
 
   // Pose rows.
   for (int c = 0; c < k; ++c) {
@@ -234,9 +239,9 @@ void PlanProblem::Evaluate(const Eigen::VectorXd& x) {
     hard_(r + 3) = a.y() - a0.y();
     hard_(r + 4) = a.z() - a0.z();
     hard_(r + 5) = b.z() - b0.z();
-    hard_J_.block(r, 0, 3, nv_) = J_contact_[c].topRows<3>() * T_;
-    const Eigen::MatrixXd Ja = PointJacobian(J_contact_[c], a, p) * T_;
-    const Eigen::MatrixXd Jb = PointJacobian(J_contact_[c], b, p) * T_;
+    hard_J_.block(r, 0, 3, nv_) = J_contact_[c].topRows<3>();
+    const Eigen::MatrixXd Ja = PointJacobian(J_contact_[c], a, p);
+    const Eigen::MatrixXd Jb = PointJacobian(J_contact_[c], b, p);
     hard_J_.block(r + 3, 0, 2, nv_) = Ja.bottomRows<2>();
     hard_J_.block(r + 5, 0, 1, nv_) = Jb.row(2);
   }
@@ -247,6 +252,7 @@ void PlanProblem::Evaluate(const Eigen::VectorXd& x) {
   const Eigen::Vector3d gravity(m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]);
   com_ = robot_->CenterOfMass();
   robot_->CenterOfMassJacobian(J_com_);
+  ApplyChart(J_com_);
   const int rb = first_balance_row_;
   Eigen::Vector3d force = robot_->total_mass() * gravity, moment = Eigen::Vector3d::Zero();
   Eigen::MatrixXd dmoment_dv = Eigen::MatrixXd::Zero(3, nv_);
@@ -263,7 +269,7 @@ void PlanProblem::Evaluate(const Eigen::VectorXd& x) {
   }
   hard_.segment<3>(rb) = force;
   hard_.segment<3>(rb + 3) = moment;
-  hard_J_.block(rb + 3, 0, 3, nv_) = dmoment_dv * T_;
+  hard_J_.block(rb + 3, 0, 3, nv_) = dmoment_dv;
 
   // Cone rows, in each contact's start axes.
   const double mu = plan_.contacts.friction;
@@ -290,10 +296,11 @@ void PlanProblem::Evaluate(const Eigen::VectorXd& x) {
   std::vector<bool> rows(robot_->num_joints(), false);
   for (int j : limited_) rows[j] = true;
   static_torque_->Compute(*robot_, w_W_, rows, tau_, G_);
+  ApplyChart(G_);
   for (int j : limited_) {
     const int r = torque_row_[j];
     hard_(r) = tau_(j);
-    hard_J_.block(r, 0, 1, nv_) = G_.row(j) * T_;
+    hard_J_.block(r, 0, 1, nv_) = G_.row(j);
     const int dof = robot_->dof_address(j);
     for (int c = 0; c < k; ++c) hard_J_.block<1, 6>(r, nv_ + 6 * c) = -J_contact_[c].col(dof).transpose();
   }
@@ -311,7 +318,8 @@ void PlanProblem::Evaluate(const Eigen::VectorXd& x) {
       }
       hard_(r) = d.distance_m;
       collision_->DistanceJacobian(*robot_, pairs_[i], row);
-      hard_J_.block(r, 0, 1, nv_) = row * T_;
+      row.segment<3>(3) = (row.segment<3>(3) * chart_rotation_).eval();
+      hard_J_.block(r, 0, 1, nv_) = row;
     }
   }
 }
@@ -337,7 +345,7 @@ void PlanProblem::TaskRows(const PlanTask& task, Eigen::VectorXd* r, Eigen::Matr
       const Eigen::Vector3d e = robot_->FramePose(task_frame_[t]).translation() - position_target_[t];
       for (int i = 0; i < rows; ++i) {
         (*r)(i) = e(task.indices[i]);
-        J->block(i, 0, 1, nv_) = J_task_[t].row(task.indices[i]) * T_;
+        J->block(i, 0, 1, nv_) = J_task_[t].row(task.indices[i]);
       }
       return;
     }
@@ -346,7 +354,7 @@ void PlanProblem::TaskRows(const PlanTask& task, Eigen::VectorXd* r, Eigen::Matr
       // with independent gradients there.
       const Eigen::Matrix3d R = robot_->FramePose(task_frame_[t]).linear();
       const Eigen::Matrix3d& R0 = orientation_target_[t];
-      const Eigen::MatrixXd J_ang = J_task_[t].bottomRows<3>() * T_;
+      const Eigen::MatrixXd J_ang = J_task_[t].bottomRows<3>();
       const int axis[3][2] = {{0, 1}, {0, 2}, {1, 2}};
       for (int i = 0; i < 3; ++i) {
         const Eigen::Vector3d u = R.col(axis[i][0]), b = R0.col(axis[i][1]);
@@ -357,7 +365,7 @@ void PlanProblem::TaskRows(const PlanTask& task, Eigen::VectorXd* r, Eigen::Matr
     }
     case PlanTask::Type::kLowest: {
       (*r)(0) = robot_->FramePose(task_frame_[t]).translation().z();
-      J->block(0, 0, 1, nv_) = J_task_[t].row(2) * T_;
+      J->block(0, 0, 1, nv_) = J_task_[t].row(2);
       return;
     }
     case PlanTask::Type::kPosture: {

@@ -81,10 +81,10 @@ class PlanProblem {
   // Throws std::invalid_argument for a joint without a torque row.
   void SetTorqueLimit(int joint, double limit);
 
-  // The distance rows: the pairs within kPairSelectionDistance at q, and
-  // `also` (pair indices of SelfCollisionGeometry). Changes
-  // num_hard_rows(); returns the pairs.
-  std::vector<int> SelectPairs(const Eigen::VectorXd& q, const std::vector<int>& also);
+  // The distance rows: the pairs within `within` m at q (e.g.
+  // kPairSelectionDistance; 0: none), and `also` (pair indices of
+  // SelfCollisionGeometry). Changes num_hard_rows(); returns the pairs.
+  std::vector<int> SelectPairs(const Eigen::VectorXd& q, double within, const std::vector<int>& also);
   // The pairs nearer than the margin less tolerance at q (empty without
   // self-collision).
   std::vector<int> PenetratingPairs(const Eigen::VectorXd& q, double tolerance);
@@ -123,7 +123,9 @@ class PlanProblem {
 
  private:
   void AddRow(const std::string& name, double lo, double hi);
-  void ChartJacobian(const Eigen::VectorXd& dv);  // T_
+  void ChartJacobian(const Eigen::VectorXd& dv);  // chart_rotation_
+  // M (velocity coordinates) into x's: M T, T's one block applied.
+  void ApplyChart(Eigen::Ref<Eigen::MatrixXd> M) const;
 
   model::RobotModel* robot_;
   PlanConfig plan_;
@@ -145,7 +147,7 @@ class PlanProblem {
   Eigen::VectorXd hard_lo_, hard_hi_;
   std::vector<std::string> hard_names_;
   // At the last Evaluate:
-  Eigen::MatrixXd T_;                             // (nv x nv) chart
+  Eigen::Matrix3d chart_rotation_ = Eigen::Matrix3d::Identity();  // T's base rotation block
   Eigen::VectorXd q_, hard_, tau_;
   Eigen::MatrixXd hard_J_, G_;
   std::vector<model::Vector6d> w_W_;

@@ -14,6 +14,8 @@ namespace wbc::planner {
 namespace {
 
 constexpr double kInfinity = 1e20;
+// The barrier parameter a warm solve starts with.
+constexpr double kWarmBarrier = 1e-6;
 // The Hessian's forward-difference step, relative to a variable's size.
 constexpr double kHessianStep = 1e-6;
 // Rounds of adding pairs the answer brought through the margin.
@@ -40,7 +42,8 @@ class LevelNlp final : public Ipopt::TNLP {
            const Eigen::VectorXd* multipliers)
       : p_(p), level_(level), kept_(kept), x0_(std::move(x0)) {
     for (const KeptTask& k : kept_) kept_rows_ += static_cast<int>(k.lo.size());
-    if (multipliers != nullptr && multipliers->size() == num_rows()) lambda0_ = *multipliers;
+    if (multipliers != nullptr && multipliers->size() == num_rows() + 2 * p->num_variables())
+      multipliers0_ = *multipliers;
     grad_.resize(p->num_variables());
   }
 
@@ -77,12 +80,19 @@ class LevelNlp final : public Ipopt::TNLP {
   bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U,
                           Index m, bool init_lambda, Number* lambda) override {
     if (init_x) Eigen::Map<Eigen::VectorXd>(x, n) = x0_;
+    // The warm start's multipliers: [lambda (m); z_L (n); z_U (n)].
+    const bool warm = multipliers0_.size() == m + 2 * n;
     if (init_z) {
-      std::fill(z_L, z_L + n, 0.0);
-      std::fill(z_U, z_U + n, 0.0);
+      if (warm) {
+        Eigen::Map<Eigen::VectorXd>(z_L, n) = multipliers0_.segment(m, n);
+        Eigen::Map<Eigen::VectorXd>(z_U, n) = multipliers0_.segment(m + n, n);
+      } else {
+        std::fill(z_L, z_L + n, 0.0);
+        std::fill(z_U, z_U + n, 0.0);
+      }
     }
     if (init_lambda) {
-      if (lambda0_.size() == m) Eigen::Map<Eigen::VectorXd>(lambda, m) = lambda0_;
+      if (warm) Eigen::Map<Eigen::VectorXd>(lambda, m) = multipliers0_.head(m);
       else std::fill(lambda, lambda + m, 0.0);
     }
     return true;
@@ -124,8 +134,10 @@ class LevelNlp final : public Ipopt::TNLP {
   }
 
   // The Hessian of the Lagrangian obj_factor f + lambda^T g by forward
-  // differences of its gradient, which is exact (analytic Jacobians): n
-  // evaluations at x + h e_i, symmetrised; lower triangle.
+  // differences of its gradient, which is exact (analytic Jacobians), along
+  // the nv configuration directions only: every row is linear in the
+  // wrenches (plan_problem.h), so their block is zero and their cross terms
+  // are the configuration columns' wrench rows; symmetrised, lower triangle.
   bool eval_h(Index n, const Number* x, bool new_x, Number obj_factor, Index m, const Number* lambda, bool,
               Index, Index* iRow, Index* jCol, Number* values) override {
     if (values == nullptr) {
@@ -139,30 +151,36 @@ class LevelNlp final : public Ipopt::TNLP {
     const Eigen::Map<const Eigen::VectorXd> x0(x, n), l(lambda, m);
     Update(n, x, new_x);
     const Eigen::VectorXd g0 = LagrangianGradient(obj_factor, l);
-    Eigen::MatrixXd H(n, n);
+    const int nv = p_->robot().nv();
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
     Eigen::VectorXd xi = x0;
-    for (Index i = 0; i < n; ++i) {
+    for (Index i = 0; i < nv; ++i) {
       const double h = kHessianStep * std::max(1.0, std::abs(x0(i)));
       xi(i) = x0(i) + h;
       Update(n, xi.data(), true);
       H.col(i) = (LagrangianGradient(obj_factor, l) - g0) / h;
       xi(i) = x0(i);
     }
+    H.topRightCorner(nv, n - nv) = H.bottomLeftCorner(n - nv, nv).transpose();
     Update(n, x, true);  // the model back at x for the calls that follow
     for (Index r = 0, k = 0; r < n; ++r)
       for (Index c = 0; c <= r; ++c, ++k) values[k] = 0.5 * (H(r, c) + H(c, r));
     return H.allFinite();
   }
 
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*,
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L, const Number* z_U,
                          Index m, const Number*, const Number* lambda, Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
     lambda_ = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+    multipliers_.resize(m + 2 * n);
+    multipliers_ << lambda_, Eigen::Map<const Eigen::VectorXd>(z_L, n), Eigen::Map<const Eigen::VectorXd>(z_U, n);
   }
 
   const Eigen::VectorXd& x() const { return x_; }
   const Eigen::VectorXd& lambda() const { return lambda_; }
+  // lambda, z_L, z_U: what a warm start of the same rows takes.
+  const Eigen::VectorXd& multipliers() const { return multipliers_; }
 
  private:
   void Update(Index n, const Number* x, bool new_x) {
@@ -194,7 +212,7 @@ class LevelNlp final : public Ipopt::TNLP {
   int level_;
   const std::vector<KeptTask>& kept_;
   int kept_rows_ = 0;
-  Eigen::VectorXd x0_, lambda0_, x_, lambda_;
+  Eigen::VectorXd x0_, multipliers0_, x_, lambda_, multipliers_;
   bool evaluated_ = false;
   double f_ = 0.0;
   Eigen::VectorXd grad_, kept_value_;
@@ -227,6 +245,7 @@ std::string StatusName(Ipopt::ApplicationReturnStatus s) {
 struct Planner::Warm {
   Eigen::VectorXd q, w;
   std::vector<Eigen::VectorXd> multipliers;  // per level
+  std::vector<std::vector<int>> pairs;       // per level: its distance rows' pairs
 };
 
 Planner::Planner(PlanProblem* problem, PlannerOptions options)
@@ -247,9 +266,15 @@ PlanResult Planner::Solve(bool warm) {
   result.solved = true;
   std::vector<KeptTask> kept;
   std::vector<Eigen::VectorXd> multipliers;
+  std::vector<std::vector<int>> level_pairs;
   for (int k = 0; k < levels; ++k) {
     const auto level_start = std::chrono::steady_clock::now();
-    std::vector<int> pairs = p.SelectPairs(q, {});
+    // Warm: the previous call's pairs of this level, so that its
+    // multipliers fit the rows (a pair the answer then brings through the
+    // margin is added below, as in a cold solve).
+    const bool warm_level = use_warm && k < static_cast<int>(warm_->pairs.size());
+    std::vector<int> pairs = warm_level ? p.SelectPairs(q, 0.0, warm_->pairs[k])
+                                        : p.SelectPairs(q, kPairSelectionDistance, {});
     LevelResult level;
     // A pair the answer brought through the margin joins the rows and the
     // level is solved again (each time with one more pair at least).
@@ -274,8 +299,11 @@ PlanResult Planner::Solve(bool warm) {
     const int n = p.num_variables(), m = nlp->num_rows();
     // The dense LDL^T in MA27's slot for the small KKT systems.
     o.SetStringValue("linear_solver", n + 2 * m <= controllers::ma27_slot::kMaxDimension ? "ma27" : "mumps");
-    if (lambda0 != nullptr) {
+    if (lambda0 != nullptr && lambda0->size() == nlp->num_rows() + 2 * p.num_variables()) {
+      // From the previous answer and its multipliers, with the barrier
+      // where that solve ended rather than at its default 0.1.
       o.SetStringValue("warm_start_init_point", "yes");
+      o.SetNumericValue("mu_init", kWarmBarrier);
       o.SetNumericValue("warm_start_bound_push", 1e-6);
       o.SetNumericValue("warm_start_mult_bound_push", 1e-6);
     }
@@ -303,7 +331,7 @@ PlanResult Planner::Solve(bool warm) {
       if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) missing.push_back(pair);
     if (!missing.empty() && attempt < kMaxPairRounds) {
       missing.insert(missing.end(), pairs.begin(), pairs.end());
-      pairs = p.SelectPairs(q, missing);
+      pairs = p.SelectPairs(q, 0.0, missing);
       continue;
     }
     p.SetChart(q);
@@ -311,7 +339,8 @@ PlanResult Planner::Solve(bool warm) {
     q = q_level;
     w = nlp->x().tail(n - p.robot().nv());
     if (multipliers.size() <= static_cast<size_t>(k)) multipliers.resize(k + 1);
-    multipliers[k] = nlp->lambda();
+    multipliers[k] = nlp->multipliers();
+    level_pairs.push_back(pairs);
     level.row_multipliers = nlp->lambda().head(p.num_hard_rows());
     break;
     }
@@ -342,7 +371,7 @@ PlanResult Planner::Solve(bool warm) {
   }
   // The answer: the last level's, evaluated once more for the report, with
   // every pair near it or through the margin among the rows.
-  p.SelectPairs(q, p.PenetratingPairs(q, 0.0));
+  p.SelectPairs(q, kPairSelectionDistance, p.PenetratingPairs(q, 0.0));
   p.SetChart(q);
   p.Evaluate(p.Variables(q, w));
   for (size_t k = 0; k < result.levels.size(); ++k) {
@@ -365,6 +394,7 @@ PlanResult Planner::Solve(bool warm) {
     warm_->q = q;
     warm_->w = w;
     warm_->multipliers = multipliers;
+    warm_->pairs = level_pairs;
   }
   result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;
