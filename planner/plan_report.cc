@@ -66,7 +66,8 @@ void WriteText(const PlanProblem& problem, const PlanResult& result, std::ostrea
     const LevelResult& l = result.levels[k];
     out << "  level " << k + 1 << " [";
     for (size_t t = 0; t < plan.levels[k].size(); ++t) out << (t ? ", " : "") << plan.levels[k][t].name;
-    out << "]: " << l.status << ", objective " << std::setprecision(6) << l.objective << ", leakage "
+    out << "]: " << l.status << (l.met ? ", met" : ", NOT met") << " (largest residual "
+        << std::scientific << std::setprecision(1) << l.max_residual << std::fixed << "), objective " << std::setprecision(6) << l.objective << ", leakage "
         << std::scientific << std::setprecision(2) << l.leakage << " (tolerance " << l.tolerance << ")"
         << std::fixed << ", " << l.iterations << " iterations, " << std::setprecision(1) << l.time_ms << " ms\n";
   }
@@ -101,6 +102,7 @@ void WriteJson(const PlanProblem& problem, const PlanResult& result, std::ostrea
   std::vector<double> q;
   for (int j = 0; j < robot.num_joints(); ++j) q.push_back(result.q(robot.qpos_address(j)));
   out << "{\n  \"solved\": " << (result.solved ? "true" : "false") << ",\n";
+  out << "  \"met\": " << (result.met ? "true" : "false") << ",\n";
   out << "  \"time_ms\": " << Json(result.time_ms) << ",\n";
   out << "  \"max_hard_violation\": " << Json(result.max_hard_violation) << ",\n";
   out << "  \"joint_names\": " << JsonList(robot.joint_names(), [](const std::string& s) { return Json(s); }) << ",\n";
@@ -118,7 +120,8 @@ void WriteJson(const PlanProblem& problem, const PlanResult& result, std::ostrea
   out << "  \"levels\": " << JsonList(level_index, [&](int k) {
     const LevelResult& l = result.levels[k];
     return "{\"tasks\": " + JsonList(plan.levels[k], [](const PlanTask& t) { return Json(t.name); }) +
-           ", \"status\": " + Json(l.status) + ", \"objective\": " + Json(l.objective) +
+           ", \"status\": " + Json(l.status) + ", \"met\": " + (l.met ? "true" : "false") +
+           ", \"max_residual\": " + Json(l.max_residual) + ", \"objective\": " + Json(l.objective) +
            ", \"leakage\": " + Json(l.leakage) + ", \"tolerance\": " + Json(l.tolerance) +
            ", \"iterations\": " + std::to_string(l.iterations) + ", \"time_ms\": " + Json(l.time_ms) + "}";
   }) << ",\n";

@@ -253,6 +253,12 @@ Planner::Planner(PlanProblem* problem, PlannerOptions options)
 
 Planner::~Planner() = default;
 
+void Planner::SetStart(const Eigen::VectorXd& q, const Eigen::VectorXd& w) {
+  warm_ = std::make_unique<Warm>();
+  warm_->q = q;
+  warm_->w = w;
+}
+
 PlanResult Planner::Solve(bool warm) {
   const auto start = std::chrono::steady_clock::now();
   PlanProblem& p = *problem_;
@@ -379,7 +385,18 @@ PlanResult Planner::Solve(bool warm) {
     LevelResult& level = result.levels[k];
     level.final_objective = p.Objective(static_cast<int>(k), &g);
     level.leakage = level.final_objective - level.objective;
+    for (const PlanTask& task : p.plan().levels[k]) {
+      // A Lowest task has no target, a Posture is a preference.
+      if (task.type == PlanTask::Type::kLowest || task.type == PlanTask::Type::kPosture) continue;
+      Eigen::VectorXd r;
+      Eigen::MatrixXd J;
+      p.TaskRows(task, &r, &J);
+      if (r.size() > 0) level.max_residual = std::max(level.max_residual, r.cwiseAbs().maxCoeff());
+    }
+    level.met = level.max_residual <= kMetResidual;
   }
+  result.met = result.solved;
+  for (const LevelResult& level : result.levels) result.met = result.met && level.met;
   result.q = q;
   result.w = w;
   result.tau = p.tau();

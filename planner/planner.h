@@ -32,6 +32,8 @@ namespace wbc::planner {
 // m for positions and heights, rad for joints, dimensionless (about rad)
 // for orientations.
 inline constexpr double kRowTolerance = 1e-4;
+// A task row within this of its target is met (m, rad).
+inline constexpr double kMetResidual = 1e-3;
 
 struct LevelResult {
   std::string status;        // Ipopt's ("Solve_Succeeded", ...)
@@ -40,6 +42,14 @@ struct LevelResult {
   double final_objective = 0.0;  // f_k at the plan's answer
   double leakage = 0.0;      // final_objective - objective
   double tolerance = 0.0;    // tol_k: what the kept rows' room allows it to be
+  // The largest |row| of the level's Position and Orientation tasks at the
+  // plan's answer (m, rad; a Posture is a preference, a Lowest task has no
+  // target); met: at most kMetResidual. A level
+  // whose targets cannot be met together with the hard rows and the levels
+  // above is solved (its best) but not met: the plan asks for what the
+  // robot cannot statically do.
+  double max_residual = 0.0;
+  bool met = true;
   int iterations = 0;
   double time_ms = 0.0;
   // Per hard row, Ipopt's multiplier at this level's answer (the objective's
@@ -49,6 +59,7 @@ struct LevelResult {
 
 struct PlanResult {
   bool solved = false;        // every level solved
+  bool met = false;           // solved, and every level met
   Eigen::VectorXd q;          // (nq)
   Eigen::VectorXd w;          // (6 per contact) [force; torque], world, about the frame
   Eigen::VectorXd tau;        // (num_joints) S (g(q) - sum J_c^T w)
@@ -80,6 +91,10 @@ class Planner {
   // Solves the plan; warm from the previous call's answer when there is one
   // and `warm`.
   PlanResult Solve(bool warm = true);
+  // The next warm Solve starts from q (nq) and w (6 per contact), without
+  // multipliers: e.g. another plan's answer (a target checked from the
+  // deepest squat found, rather than from the start).
+  void SetStart(const Eigen::VectorXd& q, const Eigen::VectorXd& w);
 
  private:
   struct Warm;

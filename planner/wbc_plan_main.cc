@@ -33,15 +33,21 @@ lower one took) and cost, the configuration, the static torques, the
 wrenches, and the torque bounds that bind with their sensitivities.
 
 --json prints instead one JSON object: solved, time_ms, max_hard_violation,
-joint_names, q (per joint, rad), base_position (m), base_orientation (w x y
+met, joint_names, q (per joint, rad), base_position (m), base_orientation (w x y
 z), tau (N m per joint), binding (each {joint, tau, bound, sensitivity: per
-level d objective / d limit, per N m}), levels (each {tasks, status,
-objective, leakage, tolerance, iterations, time_ms}), wrenches (each
+level d objective / d limit, per N m}), levels (each {tasks, status, met,
+max_residual, objective, leakage, tolerance, iterations, time_ms}), wrenches (each
 {frame, force, torque}: what the environment applies to the robot, world
 axes, about the origin of that frame).
 
-Exit status: 0 every level solved; 1 a level was not (the answer printed
-is the last level's that was); 2 bad usage or an unreadable or invalid file.
+A level is met when each row of its Position and Orientation tasks is
+within 1 mm (1 mrad) of its target at the answer: a level that is solved
+but not met asks for what the robot cannot statically do within its limits
+(e.g. a squat deeper than the torque limits allow).
+
+Exit status: 0 every level solved and met; 1 a level was not solved (the
+answer printed is the last level's that was) or not met; 2 bad usage or an
+unreadable or invalid file.
 
 options:
   --config FILE        the plan (e.g. <data>/controllers/config/coman_squat_plan.yaml)
@@ -198,7 +204,7 @@ int main(int argc, char** argv) {
     }
     if (o.json) WriteJson(*problem, result, std::cout);
     else WriteText(*problem, result, std::cout);
-    return all ? 0 : 1;
+    return all && result.met ? 0 : 1;
   }
   for (int i = 0; i < o.repeat; ++i) {
     result = planner.Solve(/*warm=*/true);
@@ -211,5 +217,5 @@ int main(int argc, char** argv) {
   }
   if (o.json) WriteJson(*problem, result, std::cout);
   else WriteText(*problem, result, std::cout);
-  return result.solved ? 0 : 1;
+  return result.met ? 0 : 1;
 }

@@ -122,3 +122,36 @@ TEST_CASE("Ipopt's derivative checker finds no error in the plan's first level")
   CHECK(text.str().find("No errors detected by derivative checker") != std::string::npos);
   std::filesystem::remove(options.derivative_test_file);
 }
+
+TEST_CASE("From the deepest squat found, a waist 10 % deeper is not met and one 5 mm higher is") {
+  Fixture f;
+  Planner deepest(&f.problem);
+  const PlanResult squat = deepest.Solve();
+  REQUIRE(squat.met);
+  const double z_home = f.problem.start()(2), z_deepest = WaistHeight(squat);
+  // The same plan with the waist at a target height instead of as low as
+  // possible, started from the deepest answer.
+  std::ifstream in(std::string(WBC_SOURCE_DIR) + "/controllers/config/coman_squat_plan.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  auto plan_at = [&](double z) {
+    std::string yaml = text.str();
+    const std::string lowest = "waist_height: {type: Lowest, distal_link: Waist}";
+    yaml.replace(yaml.find(lowest), lowest.size(),
+                 "waist_height: {type: Position, distal_link: Waist, target: [0, 0, " + std::to_string(z) +
+                     "], indices: [2]}");
+    return ParsePlan(yaml, "target.yaml", f.robot.description());
+  };
+  for (const auto& [z, met] : {std::pair<double, bool>{z_deepest - 0.1 * (z_home - z_deepest), false},
+                               std::pair<double, bool>{z_deepest + 0.005, true}}) {
+    PlanProblem problem(&f.robot, plan_at(z));
+    Planner planner(&problem);
+    planner.SetStart(squat.q, squat.w);
+    const PlanResult r = planner.Solve();
+    INFO("waist target " << z << " m (deepest " << z_deepest << " m): level 2 residual " << r.levels[1].max_residual);
+    REQUIRE(r.solved);
+    CHECK(r.levels[0].met);
+    CHECK(r.levels[1].met == met);
+    CHECK(r.met == met);
+  }
+}
