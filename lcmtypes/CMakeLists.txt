@@ -18,6 +18,7 @@ set(WBC_LCM_TYPES
   estop_t
   supervisor_status_t
   bridge_status_t
+  plan_check_t
 )
 
 set(wbc_lcm_files "")

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "wbc/bridge_status_t.hpp"
+#include "wbc/plan_check_t.hpp"
 #include "wbc/controller_status_t.hpp"
 #include "wbc/estop_t.hpp"
 #include "wbc/joint_command_t.hpp"
@@ -140,6 +141,10 @@ inline const char* ArraySizeError(const wbc::state_ack_t&) noexcept { return nul
 inline const char* ArraySizeError(const wbc::estop_t&) noexcept { return nullptr; }
 inline const char* ArraySizeError(const wbc::supervisor_status_t&) noexcept { return nullptr; }
 inline const char* ArraySizeError(const wbc::bridge_status_t&) noexcept { return nullptr; }
+inline const char* ArraySizeError(const wbc::plan_check_t& m) noexcept {
+  return internal::SizeIs(m.binding, m.num_binding) ? nullptr
+                                          : "plan_check_t: binding must have num_binding (>= 0) entries";
+}
 
 // Encodes msg (a generated wbc type) into *buffer, resized to the encoded
 // length: buffer->size() == the returned byte count.

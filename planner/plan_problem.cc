@@ -155,6 +155,15 @@ void PlanProblem::AddRow(const std::string& name, double lo, double hi) {
   hard_hi_(hard_hi_.size() - 1) = hi;
 }
 
+bool PlanProblem::SetPositionTarget(const std::string& task, const Eigen::Vector3d& target) {
+  for (size_t t = 0; t < tasks_.size(); ++t) {
+    if (tasks_[t]->name != task || tasks_[t]->type != PlanTask::Type::kPosition) continue;
+    position_target_[t] = target;
+    return true;
+  }
+  return false;
+}
+
 double PlanProblem::torque_bound(int joint) const { return plan_.sigma * limit_[joint]; }
 
 void PlanProblem::SetTorqueLimit(int joint, double limit) {

@@ -90,6 +90,10 @@ class PlanProblem {
   std::vector<int> PenetratingPairs(const Eigen::VectorXd& q, double tolerance);
   const std::vector<int>& pairs() const { return pairs_; }
 
+  // The Position task named `task`'s target (world, m), for the next
+  // solves; false when the plan has no such task.
+  bool SetPositionTarget(const std::string& task, const Eigen::Vector3d& target);
+
   void SetChart(const Eigen::VectorXd& q_centre) { q_centre_ = q_centre; }
   const Eigen::VectorXd& chart() const { return q_centre_; }
   Eigen::VectorXd Configuration(const Eigen::VectorXd& x) const;
