@@ -133,6 +133,11 @@ inline const char* ArraySizeError(const wbc::controller_status_t& m) noexcept {
   if (!SizeIs(m.task_name, m.num_tasks) || !SizeIs(m.task_error, m.num_tasks))
     return "controller_status_t: task_name and task_error must each have "
            "num_tasks (>= 0) entries";
+  const int32_t r = m.num_references;
+  if (!SizeIs(m.reference_utime, r) || !SizeIs(m.reference_task, r) ||
+      !SizeIs(m.reference_accepted, r) || !SizeIs(m.reference_error, r))
+    return "controller_status_t: reference_utime, reference_task, reference_accepted, "
+           "reference_error must each have num_references (>= 0) entries";
   return nullptr;
 }
 

@@ -155,6 +155,12 @@ TEST_CASE("ArraySizeError finds every array that disagrees with its count",
     st = MakeControllerStatus();
     st.task_error.push_back(0.0);
     CHECK(ArraySizeError(st) != nullptr);
+    st = MakeControllerStatus();
+    st.reference_error.pop_back();  // an acknowledgement without its reason
+    CHECK(ArraySizeError(st) != nullptr);
+    st = MakeControllerStatus();
+    st.num_references = 3;
+    CHECK(ArraySizeError(st) != nullptr);
   }
 }
 

@@ -135,6 +135,16 @@ TEST_CASE("controller_status_t round-trips, with and without a fault", "[lcmtype
   no_fault.fault = "";
   no_fault.relaxed = false;
   CheckRoundTrip(no_fault, status);
+
+  // Most statuses acknowledge no reference.
+  wbc::controller_status_t no_references = status;
+  no_references.num_references = 0;
+  no_references.reference_utime.clear();
+  no_references.reference_task.clear();
+  no_references.reference_accepted.clear();
+  no_references.reference_error.clear();
+  no_references.references_unreported = 0;
+  CheckRoundTrip(no_references, status);
 }
 
 TEST_CASE("state_ack_t round-trips", "[lcmtypes]") {

@@ -161,6 +161,14 @@ inline wbc::controller_status_t MakeControllerStatus() {
   st.num_tasks = 2;
   st.task_name = {"left_foot", "com"};
   st.task_error = {Sample(15, 0), Sample(15, 1)};
+  st.num_references = 2;
+  st.reference_utime = {1700000000123456LL, 0};
+  st.reference_task = {"left_wrist", ""};
+  st.reference_accepted = {true, false};
+  st.reference_error = {"", "malformed WBC_REFERENCE (trailing bytes)"};
+  st.references_unreported = 3;
+  st.references_accepted = 41;
+  st.references_refused = 7;
   return st;
 }
 
@@ -276,6 +284,14 @@ inline void RequireEqual(const wbc::controller_status_t& a,
   CHECK(a.num_tasks == b.num_tasks);
   CHECK(a.task_name == b.task_name);
   CHECK(a.task_error == b.task_error);
+  CHECK(a.num_references == b.num_references);
+  CHECK(a.reference_utime == b.reference_utime);
+  CHECK(a.reference_task == b.reference_task);
+  CHECK(a.reference_accepted == b.reference_accepted);
+  CHECK(a.reference_error == b.reference_error);
+  CHECK(a.references_unreported == b.references_unreported);
+  CHECK(a.references_accepted == b.references_accepted);
+  CHECK(a.references_refused == b.references_refused);
 }
 
 }  // namespace test

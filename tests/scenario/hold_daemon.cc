@@ -95,6 +95,7 @@ class Holder {
     st.constraint_enabled = {true};
     st.constraint_binding = {binding};
     st.num_tasks = 0;
+    st.num_references = 0;  // references are not taken (none acknowledged)
     // wbcd's order: the command, then the status.
     if (wbc::lcmtypes::EncodeMessage(cmd, &buffer_) > 0)
       lcm_->publish(prefix_ + "COMMAND", buffer_.data(), static_cast<unsigned>(buffer_.size()));
