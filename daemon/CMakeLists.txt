@@ -4,6 +4,7 @@ add_library(wbc_daemon
   measured_state.cc
   state_period_monitor.cc
   pose_trajectory.cc
+  reference_acks.cc
   run_log.cc
   trajectory_sequence.cc
 )

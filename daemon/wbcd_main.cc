@@ -24,6 +24,7 @@
 
 #include "daemon/controller.h"
 #include "daemon/measured_state.h"
+#include "daemon/reference_acks.h"
 #include "daemon/run_log.h"
 #include "daemon/state_period_monitor.h"
 #include "lcmtypes/lcm_codec.h"
@@ -241,11 +242,16 @@ class Daemon {
     wbc::task_reference_t reference{};
     const auto status = wbc::lcmtypes::DecodeMessage(rbuf->data, rbuf->data_size, &reference);
     if (status != wbc::lcmtypes::DecodeStatus::kOk) {
+      const std::string error =
+          std::string("malformed WBC_REFERENCE (") + wbc::lcmtypes::DecodeStatusName(status) + ")";
       run_log_.ReferenceRefused();
-      Fault(std::string("malformed WBC_REFERENCE (") + wbc::lcmtypes::DecodeStatusName(status) + ")");
+      acks_.Record(0, "", error);
+      Fault(error);
       return;
     }
     const std::string error = controller_.ApplyReference(reference, state_.utime * 1e-6);
+    // Acknowledged in the next status, taken or not (reference_acks.h).
+    acks_.Record(reference.utime, reference.task, error);
     if (!error.empty()) {
       run_log_.ReferenceRefused();
       Fault("reference for '" + reference.task + "' refused: " + error);
@@ -262,7 +268,7 @@ class Daemon {
       fault_.clear();
     }
     PublishCommand();
-    Publish(status_channel_, status_);
+    PublishStatus();
   }
 
   void CheckStale(Clock::time_point now) {
@@ -281,13 +287,13 @@ class Daemon {
     for (int8_t& s : status_.level_status) s = wbc::controller_status_t::STATUS_STALE_STATE;
     status_.fault = fault_;
     fault_.clear();
-    Publish(status_channel_, status_);
+    PublishStatus();
   }
 
   void PublishHold() {
     if (!PublishHoldCommand()) return;
     status_.fault = "wbcd stopped: holding";
-    Publish(status_channel_, status_);
+    PublishStatus();
   }
 
   // Publishes a hold command (the controller's FillHold: the last commanded
@@ -323,6 +329,14 @@ class Daemon {
     Publish(command_channel_, command_);
   }
 
+  // status_ on <prefix>STATUS with the references handled since the last
+  // one (every status carries them once: the tick's, the stale hold's, the
+  // last hold's).
+  void PublishStatus() {
+    acks_.MoveInto(status_);
+    Publish(status_channel_, status_);
+  }
+
   template <class Msg>
   void Publish(const std::string& channel, const Msg& msg) {
     const int size = wbc::lcmtypes::EncodeMessage(msg, &buffer_);
@@ -342,6 +356,7 @@ class Daemon {
   wbc::daemon::RunLog run_log_;
   wbc::joint_command_t command_{};
   wbc::controller_status_t status_{};
+  wbc::daemon::ReferenceAcks acks_;  // the references since the last status
   std::vector<uint8_t> buffer_;
   std::optional<wbc::supervisor::CommandAuthenticator> authenticator_;  // with --key
   std::string command_channel_, status_channel_;

@@ -6,6 +6,8 @@ endforeach()
 
 # wbcd's event lines and summary; counts allocations (malloc_counter.h): its own executable.
 wbc_add_test(run_log_test SOURCES run_log_test.cc LIBS wbc_daemon LABELS daemon)
+# The references acknowledged in the statuses; counts allocations too.
+wbc_add_test(reference_acks_test SOURCES reference_acks_test.cc LIBS wbc_daemon LABELS daemon)
 
 # Links the sim library as the test's physics (the daemon itself never does).
 wbc_add_test(controller_allocation_test SOURCES controller_allocation_test.cc

@@ -7,7 +7,9 @@
 // gives a hold at the last q_ref and a resumed stream continues without a
 // jump; a malformed, reordered or non-finite WBC_STATE and a malformed or
 // refused WBC_REFERENCE are refused with a fault in the next status, nothing
-// else changes; states at another period than control_dt are reported once.
+// else changes; every reference is acknowledged once, taken or refused with
+// the reason, in the next status (a tick's or the stale hold's); states at
+// another period than control_dt are reported once.
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -475,6 +477,16 @@ TEST_CASE("wbcd holds the last q_ref when the state stream goes stale, and resum
   const wbc::joint_command_t last = *f.bus.CommandFor(f.state().seq);
   REQUIRE(f.bus.StatusFor(f.state().seq)->fault.empty());
   REQUIRE(last.q_ref[wrist] - home[wrist] > 0.01);  // it moved
+  // A reference after the last tick (the stack's own postural gains: nothing
+  // changes) is acknowledged by the stale hold's status.
+  wbc::task_reference_t gains{};
+  gains.utime = 201;
+  gains.task = "postural";
+  gains.kind = wbc::task_reference_t::KIND_GAINS;
+  gains.orientation[0] = 1.0;
+  gains.lambda = 0.05;
+  gains.weight = 1.0;
+  f.Publish("WBC_REFERENCE", gains);
   const auto last_answered = SteadyClock::now();
   const size_t commands_before = f.bus.commands.size();
   const size_t statuses_before = f.bus.statuses.size();
@@ -498,6 +510,10 @@ TEST_CASE("wbcd holds the last q_ref when the state stream goes stale, and resum
   for (int8_t s : stale.level_status) CHECK(s == wbc::controller_status_t::STATUS_STALE_STATE);
   CHECK_THAT(stale.fault, Catch::Contains("stale"));
   CHECK_THAT(stale.fault, Catch::Contains("WBC_STATE"));
+  REQUIRE(stale.num_references == 1);
+  CHECK(stale.reference_utime[0] == 201);
+  CHECK(stale.reference_accepted[0]);
+  CHECK(stale.references_accepted == 2);  // the posture and the gains
   const wbc::joint_command_t hold = f.bus.commands[commands_before];
   CHECK(hold.mode == wbc::joint_command_t::MODE_HOLD);
   CHECK(hold.seq > last.seq);
@@ -523,6 +539,7 @@ TEST_CASE("wbcd holds the last q_ref when the state stream goes stale, and resum
   const wbc::controller_status_t* resumed = f.bus.StatusFor(f.state().seq);
   REQUIRE(resumed != nullptr);
   CHECK(resumed->mode == wbc::joint_command_t::MODE_TRACK);
+  CHECK(resumed->num_references == 0);  // acknowledged once, by the hold's
   for (int8_t s : resumed->level_status) CHECK(s != wbc::controller_status_t::STATUS_STALE_STATE);
   std::vector<double> previous = first->q_ref;
   for (int k = 0; k < 10; ++k) {
@@ -647,18 +664,20 @@ TEST_CASE("wbcd reports states that come at another period than control_dt, and 
   CHECK(f.Stop() == 0);
 }
 
-TEST_CASE("wbcd reports a malformed or refused WBC_REFERENCE and keeps tracking",
+TEST_CASE("wbcd reports a malformed or refused WBC_REFERENCE and keeps tracking, and acknowledges each",
           "[daemon][process]") {
   BadInputFixture f("bad-reference", 2000.0, 7753);
   f.WaitUntilUp();
   for (int k = 0; k < 5; ++k) REQUIRE(f.Step() != nullptr);
 
   wbc::task_reference_t unknown{};
+  unknown.utime = 101;
   unknown.task = "no_such_task";
   unknown.kind = wbc::task_reference_t::KIND_POSE;
   unknown.orientation[0] = 1.0;
   unknown.num_joints = 0;
   wbc::task_reference_t wrong_kind = unknown;  // a pose for the postural task
+  wrong_kind.utime = 102;
   wrong_kind.task = "postural";
   std::vector<uint8_t> malformed;
   REQUIRE(wbc::lcmtypes::EncodeMessage(unknown, &malformed) > 0);
@@ -667,10 +686,14 @@ TEST_CASE("wbcd reports a malformed or refused WBC_REFERENCE and keeps tracking"
   struct Case {
     const char* what;
     const char* fault;
+    int64_t utime;     // acknowledged with this utime and task
+    const char* task;
+    const char* reason;
   };
-  for (const Case& c : {Case{"unknown task", "no_such_task"},
-                        Case{"pose for a postural task", "not a Cartesian task"},
-                        Case{"malformed", "malformed WBC_REFERENCE"}}) {
+  for (const Case& c :
+       {Case{"unknown task", "no_such_task", 101, "no_such_task", "no task or constraint named 'no_such_task'"},
+        Case{"pose for a postural task", "not a Cartesian task", 102, "postural", "not a Cartesian task"},
+        Case{"malformed", "malformed WBC_REFERENCE", 0, "", "malformed WBC_REFERENCE (trailing bytes)"}}) {
     INFO(c.what);
     const std::string what = c.what;
     if (what == "unknown task") f.Publish("WBC_REFERENCE", unknown);
@@ -685,13 +708,43 @@ TEST_CASE("wbcd reports a malformed or refused WBC_REFERENCE and keeps tracking"
     CHECK(status->mode == wbc::joint_command_t::MODE_TRACK);
     CHECK_THAT(status->fault, Catch::Contains(c.fault));
     if (what != "malformed") CHECK_THAT(status->fault, Catch::Contains("refused"));
+    // Acknowledged, refused with the reason, in the status that follows it.
+    REQUIRE(status->num_references == 1);
+    CHECK(status->reference_utime[0] == c.utime);
+    CHECK(status->reference_task[0] == c.task);
+    CHECK_FALSE(status->reference_accepted[0]);
+    CHECK(status->reference_error[0] == c.reason);
   }
+  // A reference taken: acknowledged with an empty reason (the stack's own
+  // gains of the postural task: nothing changes).
+  wbc::task_reference_t gains{};
+  gains.utime = 103;
+  gains.task = "postural";
+  gains.kind = wbc::task_reference_t::KIND_GAINS;
+  gains.orientation[0] = 1.0;
+  gains.lambda = 0.05;
+  gains.weight = 1.0;
+  f.Publish("WBC_REFERENCE", gains);
+  REQUIRE(f.Step() != nullptr);
+  const wbc::controller_status_t* taken = f.bus.StatusFor(f.state().seq);
+  REQUIRE(taken != nullptr);
+  CHECK(taken->fault.empty());
+  REQUIRE(taken->num_references == 1);
+  CHECK(taken->reference_utime[0] == 103);
+  CHECK(taken->reference_task[0] == "postural");
+  CHECK(taken->reference_accepted[0]);
+  CHECK(taken->reference_error[0].empty());
+  CHECK(taken->references_accepted == 1);
+  CHECK(taken->references_refused == 3);
+  CHECK(taken->references_unreported == 0);
   // Keeps ticking, tracking, with the fault reported once.
   for (int k = 0; k < 10; ++k) {
     const wbc::joint_command_t* c = f.Step();
     REQUIRE(c != nullptr);
     CHECK(c->mode == wbc::joint_command_t::MODE_TRACK);
     CHECK(f.bus.StatusFor(f.state().seq)->fault.empty());
+    CHECK(f.bus.StatusFor(f.state().seq)->num_references == 0);  // acknowledged once
+    CHECK(f.bus.StatusFor(f.state().seq)->references_refused == 3);
   }
   CHECK(f.Running());
   CHECK(f.Stop() == 0);
