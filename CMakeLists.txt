@@ -42,6 +42,7 @@ add_subdirectory(sim)
 add_subdirectory(bridge)
 add_subdirectory(daemon)
 add_subdirectory(scenario)
+add_subdirectory(ctl)
 add_subdirectory(viewer)
 add_subdirectory(bench)
 # install(): the programs, their data, the libraries and the package (wbc::...).

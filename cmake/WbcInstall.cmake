@@ -3,10 +3,10 @@
 #   find_package(wbc REQUIRED)
 #   target_link_libraries(its_target PRIVATE wbc::config)
 # Layout under the prefix:
-#   bin/                     wbcd, wbc-sim, wbc-scenario, wbc-model-info,
-#                            wbc-urdf2mjcf, wbc-bench, wbc-self-collision-bench,
-#                            wbc-robot-emulator, wbc-hwbridge, wbc-filmstrip,
-#                            wbc-viewer
+#   bin/                     wbcd, wbc-sim, wbc-estop, wbc-scenario, wbc-ctl,
+#                            wbc-model-info, wbc-urdf2mjcf, wbc-bench,
+#                            wbc-self-collision-bench, wbc-robot-emulator,
+#                            wbc-hwbridge, wbc-filmstrip, wbc-viewer
 #   share/wbc/               model/coman/*, mjcf/*.xml, controllers/config/*.yaml,
 #                            scenarios/*.yaml (laid out as in the repository; the
 #                            installed programs read their defaults here,
@@ -23,7 +23,7 @@ set(WBC_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/wbc)
 set(WBC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/wbc)
 
 # Programs.
-install(TARGETS wbcd wbc-sim wbc-estop wbc-scenario wbc-model-info wbc-urdf2mjcf wbc-bench
+install(TARGETS wbcd wbc-sim wbc-estop wbc-scenario wbc-ctl wbc-model-info wbc-urdf2mjcf wbc-bench
                 wbc-self-collision-bench wbc-robot-emulator wbc-hwbridge wbc-filmstrip wbc-viewer
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

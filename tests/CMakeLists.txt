@@ -15,15 +15,20 @@ endif()
 add_library(wbc_catch_main STATIC catch_main.cc)
 target_link_libraries(wbc_catch_main PUBLIC Catch2::Catch2)
 
-# wbc_add_test(NAME SOURCES a.cc b.cc LIBS lib1 lib2 [LABELS l])
-# One executable per test file group; every TEST_CASE becomes a ctest test.
+# wbc_add_test(NAME SOURCES a.cc b.cc LIBS lib1 lib2 [LABELS l] [TIMEOUT s])
+# One executable per test file group; every TEST_CASE becomes a ctest test
+# (TIMEOUT: each one's bound, for tests that start processes).
 function(wbc_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE wbc_catch_main ${T_LIBS})
   target_compile_definitions(${name} PRIVATE
     WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" WBC_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  catch_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}")
+  if(T_TIMEOUT)
+    catch_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+  else()
+    catch_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}")
+  endif()
   if(WBC_SANITIZE)
     # The sanitizer options on every test of this executable (and so on the
     # wbcd, wbc-sim and wbc-scenario processes it starts). Discovered tests
@@ -38,7 +43,7 @@ function(wbc_add_test name)
   endif()
 endfunction()
 
-foreach(area lcmtypes model controllers supervisor sim bridge daemon scenario viewer bench install)
+foreach(area lcmtypes model controllers supervisor sim bridge daemon scenario ctl viewer bench install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -41,7 +41,7 @@ run("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFIX}
 
 set(data ${PREFIX}/share/wbc)
 foreach(file
-    bin/wbcd bin/wbc-sim bin/wbc-estop bin/wbc-scenario bin/wbc-model-info bin/wbc-urdf2mjcf bin/wbc-bench
+    bin/wbcd bin/wbc-sim bin/wbc-estop bin/wbc-scenario bin/wbc-ctl bin/wbc-model-info bin/wbc-urdf2mjcf bin/wbc-bench
     bin/wbc-self-collision-bench bin/wbc-robot-emulator bin/wbc-hwbridge bin/wbc-filmstrip bin/wbc-viewer
     share/wbc/model/coman/coman.urdf share/wbc/model/coman/coman.srdf
     share/wbc/mjcf/coman.xml share/wbc/mjcf/coman_scene.xml
@@ -63,7 +63,7 @@ foreach(private model/urdf_pose.h model/data_path.h)
 endforeach()
 
 # The installed programs read their files from the prefix.
-foreach(program wbcd wbc-sim wbc-scenario wbc-model-info wbc-bench wbc-self-collision-bench
+foreach(program wbcd wbc-sim wbc-scenario wbc-ctl wbc-model-info wbc-bench wbc-self-collision-bench
     wbc-robot-emulator wbc-hwbridge)
   run("${program} --help" ${PREFIX}/bin/${program} --help)
   expect("${program} --help" "${output}" "<data> is ${data}\n")
