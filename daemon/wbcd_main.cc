@@ -22,7 +22,9 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "controllers/tasks/cartesian_task.h"
 #include "daemon/controller.h"
+#include "daemon/feasibility_checker.h"
 #include "daemon/measured_state.h"
 #include "daemon/reference_acks.h"
 #include "daemon/run_log.h"
@@ -61,6 +63,14 @@ options:
                          hex, mode 600: make one with
                          head -c 32 /dev/urandom > wbc.key && chmod 600 wbc.key);
                          give wbc-sim or wbc-hwbridge the same --key
+  --plan PLAN.yaml       ask the planner, on a thread of its own, whether
+                         each pose or trajectory reference of a task the plan
+                         has as a Position task is statically feasible (e.g.
+                         <data>/controllers/config/coman_feasibility_plan.yaml);
+                         the answers go out on <prefix>PLAN (wbc.plan_check_t),
+                         the references are executed either way
+  --plan-mjcf PATH       the planner's scene, whose keyframe the plan's
+                         `start` names (default <data>/mjcf/coman_scene.xml)
   --urdf PATH --srdf PATH --mjcf PATH
                          robot model (default: the project's COMAN,
                          <data>/model/coman/coman.urdf and .srdf,
@@ -92,6 +102,8 @@ struct Options {
   std::string srdf = wbc::model::DataPath("model/coman/coman.srdf");
   std::string mjcf = wbc::model::DataPath("mjcf/coman.xml");
   std::optional<wbc::supervisor::CommandKey> key;  // --key: sign the commands
+  std::string plan;  // --plan: check hand references with the planner
+  std::string plan_mjcf = wbc::model::DataPath("mjcf/coman_scene.xml");
 };
 
 [[noreturn]] void UsageError(const std::string& message) {
@@ -143,6 +155,10 @@ Options ParseOptions(int argc, char** argv) {
       o.srdf = value();
     } else if (arg == "--mjcf") {
       o.mjcf = value();
+    } else if (arg == "--plan") {
+      o.plan = value();
+    } else if (arg == "--plan-mjcf") {
+      o.plan_mjcf = value();
     } else if (arg == "--key") {
       try {
         o.key = wbc::supervisor::LoadCommandKey(value());
@@ -162,10 +178,13 @@ using Clock = std::chrono::steady_clock;
 // Everything the LCM handlers touch, preallocated.
 class Daemon {
  public:
-  Daemon(const Options& options, wbc::daemon::Controller& controller, lcm::LCM& lcm)
+  // checker: --plan's, or null.
+  Daemon(const Options& options, wbc::daemon::Controller& controller, lcm::LCM& lcm,
+         wbc::daemon::FeasibilityChecker* checker)
       : options_(options),
         controller_(controller),
         lcm_(lcm),
+        checker_(checker),
         state_period_(controller.stack().context.dt_s),
         run_log_(std::cerr),
         authenticator_(options.key) {
@@ -252,6 +271,14 @@ class Daemon {
     const std::string error = controller_.ApplyReference(reference, state_.utime * 1e-6);
     // Acknowledged in the next status, taken or not (reference_acks.h).
     acks_.Record(reference.utime, reference.task, error);
+    // The planner's advice on a target taken, from its own thread
+    // (plan_check_t.lcm); the tick does not wait for it.
+    if (error.empty() && checker_ != nullptr &&
+        (reference.kind == wbc::task_reference_t::KIND_POSE ||
+         reference.kind == wbc::task_reference_t::KIND_TRAJECTORY))
+      checker_->Request(reference.task,
+                        Eigen::Vector3d(reference.position[0], reference.position[1], reference.position[2]),
+                        reference.utime);
     if (!error.empty()) {
       run_log_.ReferenceRefused();
       Fault("reference for '" + reference.task + "' refused: " + error);
@@ -358,6 +385,7 @@ class Daemon {
   wbc::controller_status_t status_{};
   wbc::daemon::ReferenceAcks acks_;  // the references since the last status
   std::vector<uint8_t> buffer_;
+  wbc::daemon::FeasibilityChecker* checker_;
   std::optional<wbc::supervisor::CommandAuthenticator> authenticator_;  // with --key
   std::string command_channel_, status_channel_;
   std::string fault_, last_logged_fault_;
@@ -367,6 +395,37 @@ class Daemon {
   Clock::time_point last_state_time_;
   Clock::time_point stale_since_;  // the last state before the stream went stale
 };
+
+// --plan's checker: a plan Position task that is also one of the stack's
+// Cartesian tasks must name the same distal frame in the world (the
+// reference's position is what the planner gets). Throws std::invalid_argument.
+std::unique_ptr<wbc::daemon::FeasibilityChecker> MakeChecker(const Options& options,
+                                                             const wbc::daemon::Controller& controller,
+                                                             lcm::LCM* plan_lcm) {
+  auto description = wbc::model::LoadRobotDescription(options.urdf, options.srdf);
+  wbc::planner::PlanConfig plan = wbc::planner::LoadPlanFile(options.plan, description);
+  for (const auto& level : plan.levels) {
+    for (const auto& task : level) {
+      if (task.type != wbc::planner::PlanTask::Type::kPosition) continue;
+      auto* stack_task = controller.stack().stack->FindTask(task.name);
+      if (stack_task == nullptr) continue;
+      auto* cartesian = dynamic_cast<wbc::controllers::CartesianTask*>(stack_task);
+      if (cartesian == nullptr || !cartesian->world_base() ||
+          cartesian->cartesian_config().distal_link != task.frame)
+        throw std::invalid_argument("--plan " + options.plan + ": task '" + task.name +
+                                    "' is not the stack's Cartesian task of " + task.frame +
+                                    " in the world");
+    }
+  }
+  auto robot = std::make_unique<wbc::model::RobotModel>(std::move(description), options.plan_mjcf);
+  const std::string channel = options.prefix + "PLAN";
+  return std::make_unique<wbc::daemon::FeasibilityChecker>(
+      std::move(robot), std::move(plan), [plan_lcm, channel](const wbc::plan_check_t& check) {
+        std::vector<uint8_t> buffer;
+        const int size = wbc::lcmtypes::EncodeMessage(check, &buffer);
+        if (size > 0) plan_lcm->publish(channel, buffer.data(), size);
+      });
+}
 
 // The stack integrates and bounds the torques over one control_dt, so a
 // fixed --rate must tick once per control_dt.
@@ -400,11 +459,24 @@ int main(int argc, char** argv) {
     std::cerr << "wbcd: cannot open LCM at '" << options.lcm_url << "'\n";
     return 1;
   }
+  // The checker publishes from its own thread, on an LCM instance of its own.
+  std::unique_ptr<lcm::LCM> plan_lcm;
+  std::unique_ptr<wbc::daemon::FeasibilityChecker> checker;
+  if (!options.plan.empty()) {
+    plan_lcm = std::make_unique<lcm::LCM>(options.lcm_url);
+    try {
+      checker = MakeChecker(options, *controller, plan_lcm.get());
+    } catch (const std::exception& e) {
+      std::cerr << "wbcd: " << e.what() << "\n";
+      return 2;
+    }
+  }
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
-  Daemon daemon(options, *controller, lcm);
+  Daemon daemon(options, *controller, lcm, checker.get());
   std::cerr << "wbcd: " << options.stack << " on " << options.lcm_url << ", "
-            << (options.key ? "commands signed (--key), " : "");
+            << (options.key ? "commands signed (--key), " : "")
+            << (checker ? "references checked by " + options.plan + ", " : std::string());
   if (options.rate_hz > 0) {
     std::cerr << options.rate_hz << " Hz\n";
   } else {

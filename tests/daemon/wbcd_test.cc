@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <random>
 #include <string>
 #include <thread>
@@ -34,6 +35,7 @@
 #include "tests/support/coman.h"
 #include "tests/support/key_file.h"
 #include "tests/support/program_run.h"
+#include "wbc/plan_check_t.hpp"
 
 namespace {
 
@@ -823,6 +825,86 @@ TEST_CASE("the robot stays up for 10 s after wbcd is killed mid-squat", "[daemon
   CHECK(watcher.lowest_before_kill < watcher.start_z - 0.01);  // it was squatting
   CHECK(watcher.lowest_after_kill > 0.8 * watcher.start_z);    // and stayed up
   CHECK(out.find("fallen=0 ") != std::string::npos);
+}
+
+// --plan: the planner's advice on references, from its own thread, while
+// the daemon keeps ticking: a hand 5 cm down is feasible, 1 m ahead is not.
+TEST_CASE("wbcd --plan answers hand references on WBC_PLAN, feasible or not, and keeps ticking",
+          "[daemon][process]") {
+  const std::string url = BusUrl(7758);
+  lcm::LCM lcm(url);
+  REQUIRE(lcm.good());
+  const std::string log = std::string(WBC_BINARY_DIR) + "/wbcd_plan";
+  ChildGuard daemon{Spawn({WBCD_PATH, "--stack", wbc::test::SourcePath("controllers/config/coman_squat.yaml"),
+                           "--plan", wbc::test::SourcePath("controllers/config/coman_feasibility_plan.yaml"),
+                           "--lcm-url", url},
+                          log + ".daemon.err")};
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // wbcd loads and listens
+  ChildGuard sim{Spawn({WBC_SIM_PATH, "--realtime", "--duration", "5", "--lcm-url", url},
+                       log + ".sim.err", log + ".sim.out")};
+  auto robot = wbc::test::LoadComan(false);
+  struct Watcher {
+    wbc::model::RobotModel* robot;
+    lcm::LCM* lcm;
+    int sent = 0;
+    int statuses_after_answer = 0;
+    std::map<int64_t, wbc::plan_check_t> answers;
+    void Send(const wbc::robot_state_t& s, const Eigen::Vector3d& offset, int kind) {
+      Eigen::VectorXd q(robot->nq());
+      q.head<3>() = Eigen::Map<const Eigen::Vector3d>(s.base_position);
+      q.segment<4>(3) = Eigen::Map<const Eigen::Vector4d>(s.base_orientation);
+      for (int j = 0; j < robot->num_joints(); ++j) q[robot->qpos_address(j)] = s.q[j];
+      robot->Update(q, Eigen::VectorXd::Zero(robot->nv()));
+      const Eigen::Isometry3d X = robot->FramePose(robot->FrameIndex("l_wrist"));
+      wbc::task_reference_t r{};
+      r.utime = 1000 + sent;  // the answer names it
+      r.task = "left_wrist";
+      r.kind = static_cast<int8_t>(kind);
+      for (int a = 0; a < 3; ++a) r.position[a] = X.translation()[a] + offset[a];
+      const Eigen::Quaterniond R(X.linear());
+      r.orientation[0] = R.w();
+      r.orientation[1] = R.x();
+      r.orientation[2] = R.y();
+      r.orientation[3] = R.z();
+      r.duration_s = 1.0;
+      lcm->publish("WBC_REFERENCE", &r);
+      ++sent;
+    }
+    void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+      wbc::robot_state_t s{};
+      if (wbc::lcmtypes::DecodeMessage(rbuf->data, rbuf->data_size, &s) != wbc::lcmtypes::DecodeStatus::kOk)
+        return;
+      if (sent == 0 && s.utime >= 500000) Send(s, {0, 0, -0.05}, wbc::task_reference_t::KIND_TRAJECTORY);
+      if (sent == 1 && s.utime >= 3000000) Send(s, {1.0, 0, 0}, wbc::task_reference_t::KIND_POSE);
+    }
+    void OnPlan(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+      wbc::plan_check_t c{};
+      if (wbc::lcmtypes::DecodeMessage(rbuf->data, rbuf->data_size, &c) == wbc::lcmtypes::DecodeStatus::kOk)
+        answers[c.reference_utime] = c;
+    }
+    void OnStatus(const lcm::ReceiveBuffer*, const std::string&) {
+      if (!answers.empty()) ++statuses_after_answer;
+    }
+  } watcher{robot.get(), &lcm};
+  lcm.subscribe("WBC_STATE", &Watcher::OnState, &watcher);
+  lcm.subscribe("WBC_PLAN", &Watcher::OnPlan, &watcher);
+  lcm.subscribe("WBC_STATUS", &Watcher::OnStatus, &watcher);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(40);
+  while (waitpid(sim.pid, nullptr, WNOHANG) == 0 && std::chrono::steady_clock::now() < deadline) {
+    lcm.handleTimeout(20);
+  }
+  INFO("wbcd: " << ReadFile(log + ".daemon.err"));
+  REQUIRE(watcher.sent == 2);
+  REQUIRE(watcher.answers.count(1000) == 1);
+  REQUIRE(watcher.answers.count(1001) == 1);
+  const wbc::plan_check_t& down = watcher.answers[1000];
+  const wbc::plan_check_t& ahead = watcher.answers[1001];
+  CHECK(down.task == "left_wrist");
+  CHECK(down.feasible);
+  CHECK(down.max_residual <= 1e-3);
+  CHECK_FALSE(ahead.feasible);
+  CHECK(ahead.max_residual > 0.1);
+  CHECK(watcher.statuses_after_answer > 500);  // the tick went on at 1 kHz
 }
 
 }  // namespace
