@@ -24,7 +24,7 @@
 
 #include "controllers/tasks/cartesian_task.h"
 #include "daemon/controller.h"
-#include "daemon/feasibility_checker.h"
+#include "planner/feasibility_checker.h"
 #include "daemon/measured_state.h"
 #include "daemon/reference_acks.h"
 #include "daemon/run_log.h"
@@ -180,7 +180,7 @@ class Daemon {
  public:
   // checker: --plan's, or null.
   Daemon(const Options& options, wbc::daemon::Controller& controller, lcm::LCM& lcm,
-         wbc::daemon::FeasibilityChecker* checker)
+         wbc::planner::FeasibilityChecker* checker)
       : options_(options),
         controller_(controller),
         lcm_(lcm),
@@ -385,7 +385,7 @@ class Daemon {
   wbc::controller_status_t status_{};
   wbc::daemon::ReferenceAcks acks_;  // the references since the last status
   std::vector<uint8_t> buffer_;
-  wbc::daemon::FeasibilityChecker* checker_;
+  wbc::planner::FeasibilityChecker* checker_;
   std::optional<wbc::supervisor::CommandAuthenticator> authenticator_;  // with --key
   std::string command_channel_, status_channel_;
   std::string fault_, last_logged_fault_;
@@ -399,7 +399,7 @@ class Daemon {
 // --plan's checker: a plan Position task that is also one of the stack's
 // Cartesian tasks must name the same distal frame in the world (the
 // reference's position is what the planner gets). Throws std::invalid_argument.
-std::unique_ptr<wbc::daemon::FeasibilityChecker> MakeChecker(const Options& options,
+std::unique_ptr<wbc::planner::FeasibilityChecker> MakeChecker(const Options& options,
                                                              const wbc::daemon::Controller& controller,
                                                              lcm::LCM* plan_lcm) {
   auto description = wbc::model::LoadRobotDescription(options.urdf, options.srdf);
@@ -419,7 +419,7 @@ std::unique_ptr<wbc::daemon::FeasibilityChecker> MakeChecker(const Options& opti
   }
   auto robot = std::make_unique<wbc::model::RobotModel>(std::move(description), options.plan_mjcf);
   const std::string channel = options.prefix + "PLAN";
-  return std::make_unique<wbc::daemon::FeasibilityChecker>(
+  return std::make_unique<wbc::planner::FeasibilityChecker>(
       std::move(robot), std::move(plan), [plan_lcm, channel](const wbc::plan_check_t& check) {
         std::vector<uint8_t> buffer;
         const int size = wbc::lcmtypes::EncodeMessage(check, &buffer);
@@ -461,7 +461,7 @@ int main(int argc, char** argv) {
   }
   // The checker publishes from its own thread, on an LCM instance of its own.
   std::unique_ptr<lcm::LCM> plan_lcm;
-  std::unique_ptr<wbc::daemon::FeasibilityChecker> checker;
+  std::unique_ptr<wbc::planner::FeasibilityChecker> checker;
   if (!options.plan.empty()) {
     plan_lcm = std::make_unique<lcm::LCM>(options.lcm_url);
     try {

@@ -21,7 +21,3 @@ wbc_add_test(wbcd_process_test SOURCES wbcd_test.cc LIBS wbc_sim wbc_lcmtypes wb
 target_compile_definitions(wbcd_process_test PRIVATE WBCD_PATH="$<TARGET_FILE:wbcd>"
   WBC_SIM_PATH="$<TARGET_FILE:wbc-sim>")
 add_dependencies(wbcd_process_test wbcd wbc-sim)
-
-# The planner's feasibility check of references, on its own thread.
-wbc_add_test(feasibility_checker_test SOURCES feasibility_checker_test.cc LIBS wbc_feasibility
-  LABELS "daemon;planner")

@@ -21,18 +21,17 @@
 #include "wbc/plan_check_t.hpp"
 
 namespace wbc::planner {
+
 class PlanProblem;
 class Planner;
-}  // namespace wbc::planner
 
-namespace wbc::daemon {
 
 class FeasibilityChecker {
  public:
   using Publish = std::function<void(const wbc::plan_check_t&)>;
 
   // Starts the thread. Throws what PlanProblem's constructor throws.
-  FeasibilityChecker(std::unique_ptr<model::RobotModel> robot, planner::PlanConfig plan, Publish publish);
+  FeasibilityChecker(std::unique_ptr<model::RobotModel> robot, PlanConfig plan, Publish publish);
   // Stops the thread after the solve in progress.
   ~FeasibilityChecker();
   FeasibilityChecker(const FeasibilityChecker&) = delete;
@@ -56,8 +55,8 @@ class FeasibilityChecker {
   wbc::plan_check_t Check(const Job& job);
 
   std::unique_ptr<model::RobotModel> robot_;
-  std::unique_ptr<planner::PlanProblem> problem_;
-  std::unique_ptr<planner::Planner> planner_;
+  std::unique_ptr<PlanProblem> problem_;
+  std::unique_ptr<Planner> planner_;
   Publish publish_;
   std::vector<std::string> tasks_;
   std::mutex mutex_;
@@ -67,4 +66,4 @@ class FeasibilityChecker {
   std::thread thread_;
 };
 
-}  // namespace wbc::daemon
+}  // namespace wbc::planner

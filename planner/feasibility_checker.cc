@@ -1,20 +1,20 @@
-#include "daemon/feasibility_checker.h"
+#include "planner/feasibility_checker.h"
 
 #include <algorithm>
 
 #include "planner/plan_report.h"
 #include "planner/planner.h"
 
-namespace wbc::daemon {
+namespace wbc::planner {
 
-FeasibilityChecker::FeasibilityChecker(std::unique_ptr<model::RobotModel> robot, planner::PlanConfig plan,
+FeasibilityChecker::FeasibilityChecker(std::unique_ptr<model::RobotModel> robot, PlanConfig plan,
                                        Publish publish)
     : robot_(std::move(robot)), publish_(std::move(publish)) {
   for (const auto& level : plan.levels)
-    for (const planner::PlanTask& t : level)
-      if (t.type == planner::PlanTask::Type::kPosition) tasks_.push_back(t.name);
-  problem_ = std::make_unique<planner::PlanProblem>(robot_.get(), std::move(plan));
-  planner_ = std::make_unique<planner::Planner>(problem_.get());
+    for (const PlanTask& t : level)
+      if (t.type == PlanTask::Type::kPosition) tasks_.push_back(t.name);
+  problem_ = std::make_unique<PlanProblem>(robot_.get(), std::move(plan));
+  planner_ = std::make_unique<Planner>(problem_.get());
   thread_ = std::thread(&FeasibilityChecker::Run, this);
 }
 
@@ -56,23 +56,23 @@ wbc::plan_check_t FeasibilityChecker::Check(const Job& job) {
   problem_->SetPositionTarget(job.task, job.target);
   // Warm from the last answer: the robot near where the previous reference
   // left it.
-  const planner::PlanResult r = planner_->Solve(/*warm=*/true);
+  const PlanResult r = planner_->Solve(/*warm=*/true);
   wbc::plan_check_t out{};
   out.reference_utime = job.reference_utime;
   out.task = job.task;
   out.solved = r.solved;
   out.feasible = r.met;
-  for (const planner::LevelResult& l : r.levels) {
+  for (const LevelResult& l : r.levels) {
     out.max_residual = std::max(out.max_residual, l.max_residual);
     out.iterations += l.iterations;
     out.status = l.status;
     if (!l.solved) break;
   }
-  for (const planner::Binding& b : planner::BindingJoints(*problem_, r))
+  for (const Binding& b : BindingJoints(*problem_, r))
     out.binding.push_back(robot_->joint_names()[b.joint]);
   out.num_binding = static_cast<int32_t>(out.binding.size());
   out.solve_time_ms = r.time_ms;
   return out;
 }
 
-}  // namespace wbc::daemon
+}  // namespace wbc::planner

@@ -7,12 +7,12 @@
 
 #include <catch2/catch.hpp>
 
-#include "daemon/feasibility_checker.h"
+#include "planner/feasibility_checker.h"
 #include "model/robot_description.h"
 
 namespace {
 
-using wbc::daemon::FeasibilityChecker;
+using wbc::planner::FeasibilityChecker;
 
 struct Answers {
   std::mutex mutex;
