@@ -1,27 +1,10 @@
 #include "viewer/filmstrip_options.h"
 
-#include <cstdio>
-
 #include "model/command_line.h"
 #include "model/data_path.h"
+#include "viewer/pixel_size.h"
 
 namespace wbc::viewer {
-namespace {
-
-// "WxH" -> width, height (each in [16, 4096]).
-void ParseSize(const std::string& text, int* width, int* height) {
-  int w = 0, h = 0;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 16 || h < 16 || w > 4096 ||
-      h > 4096)
-    throw model::UsageError("--frame-size: expected WIDTHxHEIGHT in pixels (16 to 4096), got '" +
-                            text + "'");
-  *width = w;
-  *height = h;
-}
-
-}  // namespace
-
 FilmstripOptions ParseFilmstripOptions(const std::vector<std::string>& args) {
   FilmstripOptions o;
   o.mjcf = model::DataPath("mjcf/coman_scene.xml");
@@ -39,7 +22,7 @@ FilmstripOptions ParseFilmstripOptions(const std::vector<std::string>& args) {
       if (n != static_cast<int>(n) || n > 50) throw model::UsageError("--frames: expected 1 to 50");
       o.layout.frames = static_cast<int>(n);
     } else if (name == "--frame-size") {
-      ParseSize(a.Value(), &o.layout.frame_width, &o.layout.frame_height);
+      ParsePixelSize(name, a.Value(), 16, 4096, &o.layout.frame_width, &o.layout.frame_height);
     } else if (name == "--channel-prefix") {
       o.channel_prefix = a.Value();
     } else if (name == "--mjcf") {
@@ -66,8 +49,9 @@ camera. The robot is posed from the logged states (kinematics only: the
 picture shows what was logged, no physics runs); the force/torque sensors'
 forces are green arrows (a foot's from its centre of pressure), and a link
 whose joint's measured torque passes 60 % of its limit in the torque
-constraint turns towards orange, over the limit red. Needs OpenGL: on a machine without
-a display run it under xvfb-run (Debian: xvfb, libgl1-mesa-dri).
+constraint turns towards orange, over the limit red. Needs OpenGL: on a
+machine without a display run it under xvfb-run (Debian: xvfb, xauth,
+libgl1-mesa-dri).
 
 Exit status: 0 written; 2 bad usage or an unreadable log or model; 3 no
 OpenGL (one line says why); 1 any other failure.

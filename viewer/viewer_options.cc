@@ -1,9 +1,8 @@
 #include "viewer/viewer_options.h"
 
-#include <cstdio>
-
 #include "model/command_line.h"
 #include "model/data_path.h"
+#include "viewer/pixel_size.h"
 
 namespace wbc::viewer {
 
@@ -30,11 +29,7 @@ ViewerOptions ParseViewerOptions(const std::vector<std::string>& args) {
     } else if (name == "--stack") {
       o.stack = a.Value();
     } else if (name == "--size") {
-      const std::string text = a.Value();
-      char tail = 0;
-      if (std::sscanf(text.c_str(), "%dx%d%c", &o.width, &o.height, &tail) != 2 || o.width < 64 ||
-          o.height < 64 || o.width > 4096 || o.height > 4096)
-        throw model::UsageError("--size: expected WIDTHxHEIGHT in pixels (64 to 4096), got '" + text + "'");
+      ParsePixelSize(name, a.Value(), 64, 4096, &o.width, &o.height);
     } else if (name == "--screenshot") {
       o.screenshot = a.Value();
     } else if (name == "--timeout") {

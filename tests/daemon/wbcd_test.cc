@@ -752,6 +752,53 @@ TEST_CASE("wbcd reports a malformed or refused WBC_REFERENCE and keeps tracking,
   CHECK(f.Stop() == 0);
 }
 
+// wbcd on the squat stack (with extra arguments), then, once it listens,
+// wbc-sim in real time for duration_s, on url; their output in log.*.
+struct DaemonAndSim {
+  DaemonAndSim(const std::string& url, const std::string& log, const std::vector<std::string>& daemon_args,
+               const std::string& duration_s)
+      : daemon{Spawn(Args({WBCD_PATH, "--stack", wbc::test::SourcePath("controllers/config/coman_squat.yaml"),
+                           "--lcm-url", url},
+                          daemon_args),
+                     log + ".daemon.err")},
+        sim{(std::this_thread::sleep_for(std::chrono::milliseconds(1500)),  // wbcd loads and listens
+             Spawn({WBC_SIM_PATH, "--realtime", "--duration", duration_s, "--lcm-url", url}, log + ".sim.err",
+                   log + ".sim.out"))} {}
+  static std::vector<std::string> Args(std::vector<std::string> args, const std::vector<std::string>& more) {
+    args.insert(args.end(), more.begin(), more.end());
+    return args;
+  }
+  ChildGuard daemon;
+  ChildGuard sim;
+};
+
+// A reference moving the Cartesian task `task` (frame `frame`, world base)
+// to where the measured state puts the frame, plus `offset`, keeping its
+// measured orientation.
+wbc::task_reference_t ReferenceFromState(wbc::model::RobotModel* robot, const wbc::robot_state_t& s,
+                                         const std::string& task, const std::string& frame,
+                                         const Eigen::Vector3d& offset, int8_t kind, double duration_s) {
+  Eigen::VectorXd q(robot->nq());
+  q.head<3>() = Eigen::Map<const Eigen::Vector3d>(s.base_position);
+  q.segment<4>(3) = Eigen::Map<const Eigen::Vector4d>(s.base_orientation);
+  for (int j = 0; j < robot->num_joints(); ++j) q[robot->qpos_address(j)] = s.q[j];
+  robot->Update(q, Eigen::VectorXd::Zero(robot->nv()));
+  const Eigen::Isometry3d X = robot->FramePose(robot->FrameIndex(frame));
+  wbc::task_reference_t r{};
+  r.utime = s.utime;
+  r.task = task;
+  r.kind = kind;
+  r.profile = wbc::task_reference_t::PROFILE_LINEAR;
+  for (int a = 0; a < 3; ++a) r.position[a] = X.translation()[a] + offset[a];
+  const Eigen::Quaterniond R(X.linear());
+  r.orientation[0] = R.w();
+  r.orientation[1] = R.x();
+  r.orientation[2] = R.y();
+  r.orientation[3] = R.z();
+  r.duration_s = duration_s;
+  return r;
+}
+
 // The controller dies mid-squat and is not restarted: the robot side holds
 // the last commanded position, stiff, and the robot still stands 10 s later
 // (wbc-sim used to damp 0.5 s after the commands stopped, and it fell).
@@ -760,12 +807,9 @@ TEST_CASE("the robot stays up for 10 s after wbcd is killed mid-squat", "[daemon
   lcm::LCM lcm(url);
   REQUIRE(lcm.good());
   const std::string log = std::string(WBC_BINARY_DIR) + "/wbcd_killed";
-  ChildGuard daemon{Spawn({WBCD_PATH, "--stack", wbc::test::SourcePath("controllers/config/coman_squat.yaml"),
-                           "--lcm-url", url},
-                          log + ".daemon.err")};
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // wbcd loads and listens
-  ChildGuard sim{Spawn({WBC_SIM_PATH, "--realtime", "--duration", "12", "--lcm-url", url},
-                       log + ".sim.err", log + ".sim.out")};
+  DaemonAndSim processes(url, log, {}, "12");
+  ChildGuard& daemon = processes.daemon;
+  ChildGuard& sim = processes.sim;
   auto robot = wbc::test::LoadComan(false);
   struct Watcher {
     wbc::model::RobotModel* robot;
@@ -784,26 +828,10 @@ TEST_CASE("the robot stays up for 10 s after wbcd is killed mid-squat", "[daemon
           std::min(killed ? lowest_after_kill : lowest_before_kill, s.base_position[2]);
       if (!moved && s.utime >= 1000000) {  // both wrists 0.18 m down over 1 s
         moved = true;
-        Eigen::VectorXd q(robot->nq());
-        q.head<3>() = Eigen::Map<const Eigen::Vector3d>(s.base_position);
-        q.segment<4>(3) = Eigen::Map<const Eigen::Vector4d>(s.base_orientation);
-        for (int j = 0; j < robot->num_joints(); ++j) q[robot->qpos_address(j)] = s.q[j];
-        robot->Update(q, Eigen::VectorXd::Zero(robot->nv()));
         for (const char* task : {"left_wrist", "right_wrist"}) {
           const std::string frame = std::string(task) == "left_wrist" ? "l_wrist" : "r_wrist";
-          const Eigen::Isometry3d X = robot->FramePose(robot->FrameIndex(frame));
-          wbc::task_reference_t r{};
-          r.utime = s.utime;
-          r.task = task;
-          r.kind = wbc::task_reference_t::KIND_TRAJECTORY;
-          r.profile = wbc::task_reference_t::PROFILE_LINEAR;
-          for (int a = 0; a < 3; ++a) r.position[a] = X.translation()[a] - (a == 2 ? 0.18 : 0.0);
-          const Eigen::Quaterniond R(X.linear());
-          r.orientation[0] = R.w();
-          r.orientation[1] = R.x();
-          r.orientation[2] = R.y();
-          r.orientation[3] = R.z();
-          r.duration_s = 1.0;
+          wbc::task_reference_t r = ReferenceFromState(robot, s, task, frame, {0, 0, -0.18},
+                                                       wbc::task_reference_t::KIND_TRAJECTORY, 1.0);
           lcm->publish("WBC_REFERENCE", &r);
         }
       }
@@ -835,13 +863,9 @@ TEST_CASE("wbcd --plan answers hand references on WBC_PLAN, feasible or not, and
   lcm::LCM lcm(url);
   REQUIRE(lcm.good());
   const std::string log = std::string(WBC_BINARY_DIR) + "/wbcd_plan";
-  ChildGuard daemon{Spawn({WBCD_PATH, "--stack", wbc::test::SourcePath("controllers/config/coman_squat.yaml"),
-                           "--plan", wbc::test::SourcePath("controllers/config/coman_feasibility_plan.yaml"),
-                           "--lcm-url", url},
-                          log + ".daemon.err")};
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // wbcd loads and listens
-  ChildGuard sim{Spawn({WBC_SIM_PATH, "--realtime", "--duration", "5", "--lcm-url", url},
-                       log + ".sim.err", log + ".sim.out")};
+  DaemonAndSim processes(
+      url, log, {"--plan", wbc::test::SourcePath("controllers/config/coman_feasibility_plan.yaml")}, "5");
+  ChildGuard& sim = processes.sim;
   auto robot = wbc::test::LoadComan(false);
   struct Watcher {
     wbc::model::RobotModel* robot;
@@ -849,24 +873,9 @@ TEST_CASE("wbcd --plan answers hand references on WBC_PLAN, feasible or not, and
     int sent = 0;
     int statuses_after_answer = 0;
     std::map<int64_t, wbc::plan_check_t> answers;
-    void Send(const wbc::robot_state_t& s, const Eigen::Vector3d& offset, int kind) {
-      Eigen::VectorXd q(robot->nq());
-      q.head<3>() = Eigen::Map<const Eigen::Vector3d>(s.base_position);
-      q.segment<4>(3) = Eigen::Map<const Eigen::Vector4d>(s.base_orientation);
-      for (int j = 0; j < robot->num_joints(); ++j) q[robot->qpos_address(j)] = s.q[j];
-      robot->Update(q, Eigen::VectorXd::Zero(robot->nv()));
-      const Eigen::Isometry3d X = robot->FramePose(robot->FrameIndex("l_wrist"));
-      wbc::task_reference_t r{};
+    void Send(const wbc::robot_state_t& s, const Eigen::Vector3d& offset, int8_t kind) {
+      wbc::task_reference_t r = ReferenceFromState(robot, s, "left_wrist", "l_wrist", offset, kind, 1.0);
       r.utime = 1000 + sent;  // the answer names it
-      r.task = "left_wrist";
-      r.kind = static_cast<int8_t>(kind);
-      for (int a = 0; a < 3; ++a) r.position[a] = X.translation()[a] + offset[a];
-      const Eigen::Quaterniond R(X.linear());
-      r.orientation[0] = R.w();
-      r.orientation[1] = R.x();
-      r.orientation[2] = R.y();
-      r.orientation[3] = R.z();
-      r.duration_s = 1.0;
       lcm->publish("WBC_REFERENCE", &r);
       ++sent;
     }

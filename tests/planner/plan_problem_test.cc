@@ -6,24 +6,15 @@
 
 #include <catch2/catch.hpp>
 
-#include "model/data_path.h"
-#include "planner/plan_config.h"
+#include "tests/planner/coman_plan.h"
+
 #include "planner/plan_problem.h"
 
 namespace {
 
 using namespace wbc::planner;
 
-struct Fixture {
-  Fixture()
-      : robot(wbc::model::LoadRobotDescription(std::string(WBC_SOURCE_DIR) + "/model/coman/coman.urdf",
-                                               std::string(WBC_SOURCE_DIR) + "/model/coman/coman.srdf"),
-              std::string(WBC_SOURCE_DIR) + "/mjcf/coman_scene.xml"),
-        problem(&robot, LoadPlanFile(std::string(WBC_SOURCE_DIR) + "/controllers/config/coman_squat_plan.yaml",
-                                     robot.description())) {}
-  wbc::model::RobotModel robot;
-  PlanProblem problem;
-};
+using Fixture = wbc::test::ComanSquatPlan;
 
 // A point away from the start: every coordinate moved, the base rotated
 // by about 0.2 rad, the wrenches the balanced ones plus noise.

@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include <catch2/catch.hpp>
+
+#include "tests/planner/coman_plan.h"
 #include <mujoco/mujoco.h>
 
 #include "planner/plan_report.h"
@@ -19,16 +21,7 @@ namespace {
 
 using namespace wbc::planner;
 
-struct Fixture {
-  Fixture()
-      : robot(wbc::model::LoadRobotDescription(std::string(WBC_SOURCE_DIR) + "/model/coman/coman.urdf",
-                                               std::string(WBC_SOURCE_DIR) + "/model/coman/coman.srdf"),
-              std::string(WBC_SOURCE_DIR) + "/mjcf/coman_scene.xml"),
-        problem(&robot, LoadPlanFile(std::string(WBC_SOURCE_DIR) + "/controllers/config/coman_squat_plan.yaml",
-                                     robot.description())) {}
-  wbc::model::RobotModel robot;
-  PlanProblem problem;
-};
+using Fixture = wbc::test::ComanSquatPlan;
 
 // The waist's height: the Lowest task's value at the answer.
 double WaistHeight(const PlanResult& r) { return r.levels[1].final_objective; }
