@@ -26,6 +26,14 @@ if(WBC_SANITIZE)
   add_link_options(${wbc_sanitize_flags})
 endif()
 
+option(WBC_FUZZ "Build the fuzz targets with clang's libFuzzer (scripts/test-fuzz)" OFF)
+if(WBC_FUZZ)
+  # Coverage for libFuzzer and AddressSanitizer in everything the targets
+  # link; tests/fuzz/ links -fsanitize=fuzzer into the targets themselves.
+  add_compile_options(-fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(WbcDependencies)
 include(GNUInstallDirs)

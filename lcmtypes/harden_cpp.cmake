@@ -6,7 +6,11 @@
 # of crashing or allocating gigabytes:
 #   1. A string length read from the wire must be >= 1 (it counts the
 #      terminating NUL). lcm-gen checks only the upper bound, and then calls
-#      assign(p, len - 1): len == INT32_MIN overflows to a 2 GB copy.
+#      assign(p, len - 1): len == INT32_MIN overflows to a 2 GB copy. Its
+#      first NUL must be its last byte: lcm-gen's encoder measures a string
+#      with strlen, so one with a NUL inside (decoded as it came) could not be
+#      sent on again, e.g. a task name wbcd echoes in its status
+#      (tests/fuzz/lcm_messages_fuzz.cc found it).
 #   2. An array count read from the wire must be in [0, bytes left]: every
 #      element of every wbc type takes at least one byte. lcm-gen resizes the
 #      vector to the count first (a negative count throws, a huge one
@@ -34,7 +38,7 @@ foreach(type ${TYPES})
          string_checks "${text}")
   string(REGEX REPLACE
          "if\\((__[A-Za-z0-9_]+) > maxlen - pos\\) return -1;"
-         "if(\\1 < 1 || \\1 > maxlen - pos) return -1;"
+         "if(\\1 < 1 || \\1 > maxlen - pos ||\n       memchr((const char*)buf + offset + pos, 0, \\1) != (const char*)buf + offset + pos + \\1 - 1) return -1;"
          text "${text}")
   string(REGEX MATCHALL "\\.assign\\(" assigns "${text}")
 
