@@ -1,6 +1,7 @@
 # daemon/: wbcd, the controller daemon (LCM I/O, control loop, status).
 add_library(wbc_daemon
   controller.cc
+  state_gate.cc
   measured_state.cc
   state_period_monitor.cc
   pose_trajectory.cc

@@ -6,6 +6,8 @@
 #include <cstdio>
 
 #include "controllers/tasks/cartesian_task.h"
+#include "controllers/tasks/com_task.h"
+#include "controllers/tasks/contact_task.h"
 #include "controllers/tasks/postural_task.h"
 
 namespace wbc::daemon {
@@ -245,6 +247,19 @@ void Controller::AdvanceTrajectories(double t_s) {
     // Read at acceleration level only (the velocity level has no a_ff).
     motion.task->SetTargetAcceleration(r * r * target.acceleration);
   }
+}
+
+void Controller::StartOver() {
+  synchronised_ = false;
+  for (const auto& [name, task] : stack_.tasks) {
+    if (auto* cartesian = dynamic_cast<controllers::CartesianTask*>(task)) cartesian->ClearTarget();
+    if (auto* contact = dynamic_cast<controllers::ContactTask*>(task)) contact->ResetReference();
+    if (auto* com = dynamic_cast<controllers::ComTask*>(task)) com->ClearTarget();
+  }
+  motions_.clear();
+  has_clock_ = false;
+  trajectory_rate_ = 1.0;
+  has_reference_ = false;
 }
 
 void Controller::UpdateGovernor(const wbc::controller_status_t& status) {

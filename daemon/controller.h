@@ -70,6 +70,13 @@ class Controller {
   // Marks the state stream as interrupted: the next Tick restarts q_d from
   // the measured q.
   void Resynchronise() { synchronised_ = false; }
+  // A new stream (another sender session: a restarted sim or bridge): as
+  // Resynchronise, and the Cartesian, contact and CoM tasks capture their
+  // targets again from the measured state at the next Tick, the running
+  // trajectories are dropped and their clock restarts, and a hold is at the
+  // measured state until a new command. (A postural task keeps its target:
+  // the stack file's, or the last reference's.)
+  void StartOver();
 
   // A hold command at the last reference (or at `state` if none was sent).
   void FillHold(const MeasuredState& state, wbc::joint_command_t& command) const;

@@ -28,6 +28,7 @@
 #include "daemon/measured_state.h"
 #include "daemon/reference_acks.h"
 #include "daemon/run_log.h"
+#include "daemon/state_gate.h"
 #include "daemon/state_period_monitor.h"
 #include "lcmtypes/lcm_codec.h"
 #include "lcmtypes/lcm_url.h"
@@ -184,11 +185,13 @@ class Daemon {
       : options_(options),
         controller_(controller),
         lcm_(lcm),
-        checker_(checker),
+        gate_(controller.robot()),
         state_period_(controller.stack().context.dt_s),
         run_log_(std::cerr),
+        checker_(checker),
         authenticator_(options.key) {
     state_.Resize(controller.robot());
+    candidate_.Resize(controller.robot());
     // This process's sender id: a receiver takes commands from one sender
     // at a time (joint_command_t.sender).
     std::random_device entropy;
@@ -235,11 +238,31 @@ class Daemon {
       Fault(std::string("malformed WBC_STATE (") + wbc::lcmtypes::DecodeStatusName(status) + ")");
       return;
     }
-    const std::string error = wbc::daemon::DecodeState(state_msg_, controller_.robot(), state_);
+    // Decoded and judged aside (state_gate.h): a refused state reaches
+    // neither the controller nor the hold.
+    const std::string error = wbc::daemon::DecodeState(state_msg_, controller_.robot(), candidate_);
     if (!error.empty()) {
       run_log_.StateRefused();
       Fault(error);
       return;
+    }
+    std::string why;
+    const Gate::Verdict verdict = gate_.Check(state_msg_.session, candidate_, &why);
+    if (verdict != Gate::Verdict::kAccepted && verdict != Gate::Verdict::kNewSession) {
+      run_log_.StateRefused();
+      // On stderr the 1st, 2nd, 4th, 8th ... of each kind: a flood of
+      // forged states cannot flood the log.
+      const int64_t n = gate_.count(verdict);
+      Fault(why + " (" + Gate::Name(verdict) + " #" + std::to_string(n) + ")", (n & (n - 1)) == 0);
+      return;
+    }
+    std::swap(state_, candidate_);
+    if (verdict == Gate::Verdict::kNewSession) {
+      // Another sender's stream (a restarted sim or bridge): start over on it.
+      controller_.StartOver();
+      if (have_state_)
+        std::cerr << "wbcd: new state session at seq " << state_.seq
+                  << ": targets captured again, running trajectories dropped\n";
     }
     last_state_time_ = Clock::now();
     have_state_ = true;
@@ -304,6 +327,7 @@ class Daemon {
     if (age_ms <= options_.stale_ms) return;
     stale_ = true;
     stale_since_ = last_state_time_;
+    gate_.Resume();  // the next state may leap in time and in posture
     run_log_.StreamStale(state_.utime, age_ms);
     Fault("state stream stale: no WBC_STATE for " + std::to_string(static_cast<int>(age_ms)) + " ms",
           /*log=*/false);
@@ -379,6 +403,9 @@ class Daemon {
   lcm::LCM& lcm_;
   wbc::robot_state_t state_msg_{};
   wbc::daemon::MeasuredState state_;
+  wbc::daemon::MeasuredState candidate_;  // a state being judged
+  using Gate = wbc::daemon::StateGate;
+  Gate gate_;
   wbc::daemon::StatePeriodMonitor state_period_;
   wbc::daemon::RunLog run_log_;
   wbc::joint_command_t command_{};

@@ -3,6 +3,7 @@
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <stdexcept>
 
 #include "lcmtypes/lcm_codec.h"
@@ -18,10 +19,19 @@ int64_t MaxStateAge(const SupervisorConfig& config) {
   return std::max<int64_t>(0, config.expiry_us / period_us);
 }
 
+// A random non-zero session id (robot_state_t.session).
+int64_t DrawSession() {
+  std::random_device entropy;
+  int64_t session = 0;
+  while (session == 0) session = (static_cast<int64_t>(entropy()) << 32) ^ entropy();
+  return session;
+}
+
 }  // namespace
 
 RobotBus::RobotBus(lcm::LCM* lcm, RobotBusConfig config)
     : lcm_(lcm),
+      session_(DrawSession()),
       config_(std::move(config)),
       supervisor_(config_.supervisor),
       authenticator_(config_.supervisor.command_key),
@@ -36,8 +46,9 @@ RobotBus::RobotBus(lcm::LCM* lcm, RobotBusConfig config)
   lcm_->subscribe(config_.channel_prefix + "ESTOP", &RobotBus::OnEstop, this);
 }
 
-void RobotBus::BeginPeriod(int64_t now_us, const double* q, const wbc::robot_state_t& state) {
+void RobotBus::BeginPeriod(int64_t now_us, const double* q, wbc::robot_state_t& state) {
   now_us_ = now_us;
+  state.session = session_;
   q_ = q;
   inbox_.SetNow(now_us, q);
   if (!fall_.fallen() && fall_.Update(state.base_position, state.base_orientation)) {

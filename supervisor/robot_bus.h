@@ -57,7 +57,11 @@ class RobotBus {
   // (its base pose checked for a fall) is published on <prefix>STATE and
   // becomes the newest state a command may answer. Allocates only when the
   // encoding grows.
-  void BeginPeriod(int64_t now_us, const double* q, const wbc::robot_state_t& state);
+  // `state` gets this bus's session (robot_state_t.session) before it goes
+  // out.
+  void BeginPeriod(int64_t now_us, const double* q, wbc::robot_state_t& state);
+  // The session every published state carries: drawn at construction.
+  int64_t session() const { return session_; }
 
   // Handles the messages that arrive before `deadline` (only those already
   // queued when deadline <= now), returning early when done() or *stop.
@@ -90,6 +94,7 @@ class RobotBus {
   void FillStatus();
 
   lcm::LCM* lcm_;
+  int64_t session_;
   RobotBusConfig config_;
   CommandSupervisor supervisor_;
   std::optional<CommandAuthenticator> authenticator_;  // with a key only

@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <map>
 #include <random>
@@ -136,6 +137,7 @@ TEST_CASE("wbcd answers states, and its last command after SIGTERM is a hold", "
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   for (int seq = 0; listener.received < 20 && std::chrono::steady_clock::now() < deadline; ++seq) {
     wbc::sim::FillRobotState(scene, seq, &state);
+    state.utime = seq * 1000;  // a stream's time grows (the scene is not stepped)
     const int size = wbc::lcmtypes::EncodeMessage(state, &buffer);
     lcm.publish("WBC_STATE", buffer.data(), size);
     lcm.handleTimeout(20);
@@ -894,7 +896,7 @@ TEST_CASE("wbcd --plan answers hand references on WBC_PLAN, feasible or not, and
     void OnStatus(const lcm::ReceiveBuffer*, const std::string&) {
       if (!answers.empty()) ++statuses_after_answer;
     }
-  } watcher{robot.get(), &lcm};
+  } watcher{robot.get(), &lcm, 0, 0, {}};
   lcm.subscribe("WBC_STATE", &Watcher::OnState, &watcher);
   lcm.subscribe("WBC_PLAN", &Watcher::OnPlan, &watcher);
   lcm.subscribe("WBC_STATUS", &Watcher::OnStatus, &watcher);
@@ -914,6 +916,82 @@ TEST_CASE("wbcd --plan answers hand references on WBC_PLAN, feasible or not, and
   CHECK_FALSE(ahead.feasible);
   CHECK(ahead.max_residual > 0.1);
   CHECK(watcher.statuses_after_answer > 500);  // the tick went on at 1 kHz
+}
+
+// The sim dies mid-move and a new one starts (a new session, its clock from
+// 0): wbcd starts over on it, with the targets captured from the new
+// robot, and does not replay the interrupted move on the new clock.
+TEST_CASE("wbcd starts over on a restarted sim's session and does not replay the interrupted move",
+          "[daemon][process]") {
+  const std::string url = BusUrl(7759);
+  lcm::LCM lcm(url);
+  REQUIRE(lcm.good());
+  const std::string log = std::string(WBC_BINARY_DIR) + "/wbcd_new_session";
+  DaemonAndSim processes(url, log, {}, "30");
+  auto robot = wbc::test::LoadComan(false);
+  struct Watcher {
+    wbc::model::RobotModel* robot;
+    lcm::LCM* lcm;
+    int64_t session = 0;
+    int sessions = 0;
+    bool sent = false;
+    double wrist_z_start = 0.0;          // the new session's first state
+    double wrist_z_lowest_new = 1e9;     // over the new session
+    double wrist_z_before_kill = 1e9;
+    int64_t new_session_utime = 0;
+    double WristZ(const wbc::robot_state_t& s) {
+      const wbc::task_reference_t r =
+          ReferenceFromState(robot, s, "left_wrist", "l_wrist", Eigen::Vector3d::Zero(), 0, 0.0);
+      return r.position[2];
+    }
+    void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+      wbc::robot_state_t s{};
+      if (wbc::lcmtypes::DecodeMessage(rbuf->data, rbuf->data_size, &s) != wbc::lcmtypes::DecodeStatus::kOk)
+        return;
+      if (s.session != session) {
+        session = s.session;
+        ++sessions;
+        if (sessions == 2) wrist_z_start = WristZ(s);
+      }
+      if (sessions == 1) {
+        if (!sent && s.utime >= 500000) {  // the left hand 0.15 m down over 3 s
+          wbc::task_reference_t r = ReferenceFromState(robot, s, "left_wrist", "l_wrist", {0, 0, -0.15},
+                                                       wbc::task_reference_t::KIND_TRAJECTORY, 3.0);
+          lcm->publish("WBC_REFERENCE", &r);
+          sent = true;
+        }
+        wrist_z_before_kill = WristZ(s);
+      } else {
+        new_session_utime = s.utime;
+        wrist_z_lowest_new = std::min(wrist_z_lowest_new, WristZ(s));
+      }
+    }
+  } watcher{robot.get(), &lcm};
+  lcm.subscribe("WBC_STATE", &Watcher::OnState, &watcher);
+  auto pump = [&](double seconds, const std::function<bool()>& done) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < until && !done()) lcm.handleTimeout(20);
+  };
+  // Kill the sim 1 s into the 3 s move (the hand a third of the way down).
+  pump(30.0, [&] { return watcher.sent; });
+  pump(1.5, [] { return false; });
+  kill(processes.sim.pid, SIGKILL);
+  waitpid(processes.sim.pid, nullptr, 0);
+  processes.sim.pid = -1;
+  pump(0.5, [] { return false; });
+  ChildGuard second{Spawn({WBC_SIM_PATH, "--realtime", "--duration", "4", "--lcm-url", url}, log + ".sim2.err",
+                          log + ".sim2.out")};
+  // The new session for 3 s of its time: the old move had 2 s left.
+  pump(20.0, [&] { return watcher.new_session_utime >= 3000000; });
+  INFO("wbcd: " << ReadFile(log + ".daemon.err"));
+  REQUIRE(watcher.sessions == 2);
+  REQUIRE(watcher.new_session_utime >= 3000000);
+  // The new robot's hand stays where it started (the move was not replayed:
+  // it would take it 0.1 m further down).
+  INFO("wrist z at the new session's start " << watcher.wrist_z_start << " m, lowest after "
+                                            << watcher.wrist_z_lowest_new << " m");
+  CHECK(watcher.wrist_z_lowest_new > watcher.wrist_z_start - 0.01);
+  CHECK_THAT(ReadFile(log + ".daemon.err"), Catch::Contains("new state session"));
 }
 
 }  // namespace

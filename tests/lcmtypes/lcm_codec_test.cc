@@ -18,8 +18,8 @@ using wbc::lcmtypes::DecodeStatus;
 using wbc::lcmtypes::EncodeMessage;
 using namespace wbc::lcmtypes::test;
 
-// Byte offset of robot_state_t.num_joints: fingerprint, utime, seq (8 each).
-constexpr size_t kNumJointsOffset = 24;
+// Byte offset of robot_state_t.num_joints: fingerprint, utime, seq, session (8 each).
+constexpr size_t kNumJointsOffset = 32;
 
 void PutBigEndian32(int32_t value, uint8_t* out) {
   const uint32_t u = static_cast<uint32_t>(value);

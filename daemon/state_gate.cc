@@ -1,0 +1,113 @@
+#include "daemon/state_gate.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace wbc::daemon {
+namespace {
+
+constexpr double kGravity = 9.81;
+
+std::string Format(const char* format, const std::string& name, double a, double b) {
+  char text[256];
+  std::snprintf(text, sizeof(text), format, name.c_str(), a, b);
+  return text;
+}
+
+}  // namespace
+
+const char* StateGate::Name(Verdict v) {
+  switch (v) {
+    case Verdict::kAccepted: return "accepted";
+    case Verdict::kNewSession: return "new_session";
+    case Verdict::kSeqNotGrowing: return "seq_not_growing";
+    case Verdict::kUtimeNotGrowing: return "utime_not_growing";
+    case Verdict::kUtimeLeap: return "utime_leap";
+    case Verdict::kJointOutsideLimits: return "joint_outside_limits";
+    case Verdict::kJointTooFast: return "joint_too_fast";
+    case Verdict::kForceTooLarge: return "force_too_large";
+    case Verdict::kBaseJump: return "base_jump";
+  }
+  return "unknown";
+}
+
+StateGate::StateGate(const model::RobotModel& robot, StateGateLimits limits)
+    : robot_(robot), limits_(limits), q_(Eigen::VectorXd::Zero(robot.nq())) {
+  if (limits_.max_force_n <= 0.0) limits_.max_force_n = 10.0 * robot.total_mass() * kGravity;
+}
+
+int64_t StateGate::refused() const {
+  int64_t n = 0;
+  for (int v = static_cast<int>(Verdict::kSeqNotGrowing); v < kNumVerdicts; ++v) n += counts_[v];
+  return n;
+}
+
+StateGate::Verdict StateGate::Refuse(Verdict v, std::string text, std::string* why) {
+  ++counts_[static_cast<int>(v)];
+  *why = "state seq " + text;
+  return v;
+}
+
+StateGate::Verdict StateGate::Check(int64_t session, const MeasuredState& s, std::string* why) {
+  const bool new_session = !has_last_ || session != session_;
+  const std::string seq = std::to_string(s.seq) + " refused: ";
+  if (!new_session) {
+    if (s.seq <= seq_) return Refuse(Verdict::kSeqNotGrowing, seq + "seq not above the last accepted " + std::to_string(seq_), why);
+    if (s.utime <= utime_)
+      return Refuse(Verdict::kUtimeNotGrowing, seq + "utime not above the last accepted state's", why);
+    if (!resumed_ && (s.utime - utime_) * 1e-6 > limits_.max_step_s)
+      return Refuse(Verdict::kUtimeLeap,
+                    seq + Format("%sutime %.3f s after the last accepted state's (at most %.3f s)", "",
+                                 (s.utime - utime_) * 1e-6, limits_.max_step_s),
+                    why);
+  }
+  const double dt = new_session ? 0.0 : (s.utime - utime_) * 1e-6;
+  const auto& joints = robot_.description().joints;
+  for (int j = 0; j < robot_.num_joints(); ++j) {
+    const double q = s.q(robot_.qpos_address(j));
+    const auto& l = joints[j].limits;
+    if (q < l.lower - limits_.joint_margin_rad || q > l.upper + limits_.joint_margin_rad)
+      return Refuse(Verdict::kJointOutsideLimits,
+                    seq + Format("%s at %.4f rad, outside its limits by more than %.2f rad", robot_.joint_names()[j], q,
+                                 limits_.joint_margin_rad),
+                    why);
+    const double v_max = limits_.speed_factor * l.velocity;
+    const double qd = s.v(robot_.dof_address(j));
+    if (std::abs(qd) > v_max)
+      return Refuse(Verdict::kJointTooFast,
+                    seq + Format("%s at %.3f rad/s (at most %.3f)", robot_.joint_names()[j], qd, v_max), why);
+    if (!new_session && !resumed_) {
+      const double step = std::abs(q - q_(robot_.qpos_address(j)));
+      if (step > v_max * dt + limits_.joint_margin_rad * 0.1)
+        return Refuse(Verdict::kJointTooFast,
+                      seq + Format("%s moved %.4f rad since the last accepted state (at most %.4f)",
+                                   robot_.joint_names()[j], step, v_max * dt + limits_.joint_margin_rad * 0.1),
+                      why);
+    }
+  }
+  for (const MeasuredWrench& w : s.wrenches) {
+    if (w.force_S.norm() > limits_.max_force_n)
+      return Refuse(Verdict::kForceTooLarge,
+                    seq + Format("%s reads %.1f N (at most %.1f)", w.frame, w.force_S.norm(), limits_.max_force_n),
+                    why);
+  }
+  if (!new_session && !resumed_) {
+    const double base_step = (s.q.head<3>() - q_.head<3>()).norm();
+    if (base_step > limits_.max_base_step_m)
+      return Refuse(Verdict::kBaseJump,
+                    seq + Format("%sthe base moved %.3f m since the last accepted state (at most %.3f)", "",
+                                 base_step, limits_.max_base_step_m),
+                    why);
+  }
+  has_last_ = true;
+  resumed_ = false;
+  session_ = session;
+  seq_ = s.seq;
+  utime_ = s.utime;
+  q_ = s.q;
+  const Verdict v = new_session ? Verdict::kNewSession : Verdict::kAccepted;
+  ++counts_[static_cast<int>(v)];
+  return v;
+}
+
+}  // namespace wbc::daemon

@@ -1,0 +1,73 @@
+#pragma once
+// The daemon's check of each decoded state against the stream it claims to
+// continue, before the controller sees it. Within a session
+// (robot_state_t.session) seq and utime must grow, utime by at most
+// max_step_s; every state's joints must be within their limits plus
+// joint_margin_rad and move no faster than speed_factor times their
+// velocity limits (in qd and from the last accepted state), its forces
+// below max_force_n and its base within max_base_step_m of the last
+// accepted one. A refused state changes nothing: the stream that follows is
+// judged against the last accepted state, so a forged state never blocks
+// it. A state of another session is a new stream (Verdict::kNewSession):
+// the caller resynchronises on it; after a stale period (Resume) the next
+// state may leap in time.
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "daemon/measured_state.h"
+#include "model/robot_model.h"
+
+namespace wbc::daemon {
+
+struct StateGateLimits {
+  double joint_margin_rad = 0.1;
+  double speed_factor = 3.0;         // x each joint's URDF velocity limit
+  double max_step_s = 0.1;           // utime's largest step within a session
+  double max_force_n = 0.0;          // 0: ten times the robot's weight
+  double max_base_step_m = 0.05;     // base position, per state
+};
+
+class StateGate {
+ public:
+  enum class Verdict {
+    kAccepted,
+    kNewSession,        // accepted, as the first state of a new stream
+    kSeqNotGrowing,
+    kUtimeNotGrowing,
+    kUtimeLeap,
+    kJointOutsideLimits,
+    kJointTooFast,      // qd, or the step from the last accepted state
+    kForceTooLarge,
+    kBaseJump,
+  };
+  static constexpr int kNumVerdicts = static_cast<int>(Verdict::kBaseJump) + 1;
+  // "seq_not_growing", ... for counts and messages.
+  static const char* Name(Verdict v);
+
+  StateGate(const model::RobotModel& robot, StateGateLimits limits = {});
+
+  // Judges `state` of `session`; on kAccepted and kNewSession it becomes
+  // the last accepted state. *why: one line for a refusal (set only then).
+  Verdict Check(int64_t session, const MeasuredState& state, std::string* why);
+  // The stream was stale: the next state may leap in time (not back).
+  void Resume() { resumed_ = true; }
+
+  int64_t count(Verdict v) const { return counts_[static_cast<int>(v)]; }
+  int64_t refused() const;
+
+ private:
+  Verdict Refuse(Verdict v, std::string text, std::string* why);
+
+  const model::RobotModel& robot_;
+  StateGateLimits limits_;
+  std::array<int64_t, kNumVerdicts> counts_{};
+  bool has_last_ = false, resumed_ = false;
+  int64_t session_ = 0, seq_ = 0, utime_ = 0;
+  Eigen::VectorXd q_;  // (nq) the last accepted state's
+};
+
+}  // namespace wbc::daemon

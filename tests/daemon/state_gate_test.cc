@@ -1,0 +1,106 @@
+// The daemon's state gate: what it refuses within a session, that a refusal
+// never blocks the stream that follows, and a new session as a new stream.
+
+#include <catch2/catch.hpp>
+
+#include "daemon/state_gate.h"
+#include "tests/support/coman.h"
+
+namespace {
+
+using wbc::daemon::MeasuredState;
+using Gate = wbc::daemon::StateGate;
+using V = Gate::Verdict;
+
+struct Stream {
+  Stream() : robot(wbc::test::LoadComan(true)), gate(*robot) {
+    s.Resize(*robot);
+    s.q = robot->Keyframe("home");
+    s.v.setZero();
+    s.utime = 1000000;
+    s.seq = 100;
+  }
+  // The next state, 1 ms later.
+  MeasuredState Next() {
+    MeasuredState n = s;
+    n.utime += 1000;
+    n.seq += 1;
+    return n;
+  }
+  V Send(const MeasuredState& state, int64_t session = 7) {
+    std::string why;
+    const V v = gate.Check(session, state, &why);
+    if (v == V::kAccepted || v == V::kNewSession) s = state;
+    else last_why = why;
+    return v;
+  }
+  std::unique_ptr<wbc::model::RobotModel> robot;
+  Gate gate;
+  MeasuredState s;
+  std::string last_why;
+};
+
+}  // namespace
+
+TEST_CASE("The state gate takes a stream that grows and refuses what does not, without blocking it") {
+  Stream st;
+  REQUIRE(st.Send(st.s) == V::kNewSession);
+  REQUIRE(st.Send(st.Next()) == V::kAccepted);
+
+  MeasuredState echo = st.s;  // the same instant again with a higher seq
+  echo.seq += 5;
+  CHECK(st.Send(echo) == V::kUtimeNotGrowing);
+  MeasuredState old = st.s;  // an old state
+  old.seq -= 10;
+  old.utime -= 10000;
+  CHECK(st.Send(old) == V::kSeqNotGrowing);
+  MeasuredState leap = st.Next();  // 1e12 us ahead
+  leap.utime += 1000000000000;
+  CHECK(st.Send(leap) == V::kUtimeLeap);
+  MeasuredState absurd = st.Next();
+  absurd.q(st.robot->qpos_address(3)) = 1e308;
+  CHECK(st.Send(absurd) == V::kJointOutsideLimits);
+  CHECK(st.last_why.find(st.robot->joint_names()[3]) != std::string::npos);
+  MeasuredState jump = st.Next();  // 0.3 rad in 1 ms
+  jump.q(st.robot->qpos_address(2)) += 0.3;
+  CHECK(st.Send(jump) == V::kJointTooFast);
+  MeasuredState fast = st.Next();
+  fast.v(st.robot->dof_address(2)) = 100.0;
+  CHECK(st.Send(fast) == V::kJointTooFast);
+  MeasuredState force = st.Next();
+  force.wrenches.push_back({"l_leg_ft", Eigen::Vector3d(0, 0, 1e5), Eigen::Vector3d::Zero()});
+  CHECK(st.Send(force) == V::kForceTooLarge);
+  MeasuredState base = st.Next();
+  base.q(0) += 0.5;
+  CHECK(st.Send(base) == V::kBaseJump);
+
+  // None of them moved the stream: the next real state is taken.
+  CHECK(st.Send(st.Next()) == V::kAccepted);
+  CHECK(st.gate.refused() == 8);
+  CHECK(st.gate.count(V::kJointTooFast) == 2);
+}
+
+TEST_CASE("Another session is a new stream; after a stale period the next state may leap in time") {
+  Stream st;
+  REQUIRE(st.Send(st.s) == V::kNewSession);
+  REQUIRE(st.Send(st.Next()) == V::kAccepted);
+  // A restarted sim: its clock and seq start over.
+  MeasuredState restart = st.s;
+  restart.seq = 0;
+  restart.utime = 0;
+  CHECK(st.Send(restart, 8) == V::kNewSession);
+  CHECK(st.Send(st.Next(), 8) == V::kAccepted);
+  // The same session after a pause: a leap is taken once, after Resume.
+  MeasuredState later = st.Next();
+  later.utime += 5000000;
+  CHECK(st.Send(later, 8) == V::kUtimeLeap);
+  st.gate.Resume();
+  CHECK(st.Send(later, 8) == V::kAccepted);
+  MeasuredState leap = st.Next();
+  leap.utime += 5000000;
+  CHECK(st.Send(leap, 8) == V::kUtimeLeap);
+  // Absolute bounds hold for a new session's first state too.
+  MeasuredState absurd = st.Next();
+  absurd.q(st.robot->qpos_address(0)) = 10.0;
+  CHECK(st.Send(absurd, 9) == V::kJointOutsideLimits);
+}
