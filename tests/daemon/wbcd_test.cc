@@ -95,6 +95,19 @@ int Occurrences(const std::string& text, const std::string& what) {
 }
 
 // Kills the child if the test ends before it was waited for.
+// A reference wbcd takes and that changes nothing: the postural task's own
+// gains (coman_squat.yaml), stamped utime.
+wbc::task_reference_t PosturalGains(int64_t utime) {
+  wbc::task_reference_t gains{};
+  gains.utime = utime;
+  gains.task = "postural";
+  gains.kind = wbc::task_reference_t::KIND_GAINS;
+  gains.orientation[0] = 1.0;
+  gains.lambda = 0.05;
+  gains.weight = 1.0;
+  return gains;
+}
+
 struct ChildGuard {
   ~ChildGuard() {
     if (pid > 0 && waitpid(pid, nullptr, WNOHANG) == 0) {
@@ -483,14 +496,7 @@ TEST_CASE("wbcd holds the last q_ref when the state stream goes stale, and resum
   REQUIRE(last.q_ref[wrist] - home[wrist] > 0.01);  // it moved
   // A reference after the last tick (the stack's own postural gains: nothing
   // changes) is acknowledged by the stale hold's status.
-  wbc::task_reference_t gains{};
-  gains.utime = 201;
-  gains.task = "postural";
-  gains.kind = wbc::task_reference_t::KIND_GAINS;
-  gains.orientation[0] = 1.0;
-  gains.lambda = 0.05;
-  gains.weight = 1.0;
-  f.Publish("WBC_REFERENCE", gains);
+  f.Publish("WBC_REFERENCE", PosturalGains(201));
   const auto last_answered = SteadyClock::now();
   const size_t commands_before = f.bus.commands.size();
   const size_t statuses_before = f.bus.statuses.size();
@@ -721,14 +727,7 @@ TEST_CASE("wbcd reports a malformed or refused WBC_REFERENCE and keeps tracking,
   }
   // A reference taken: acknowledged with an empty reason (the stack's own
   // gains of the postural task: nothing changes).
-  wbc::task_reference_t gains{};
-  gains.utime = 103;
-  gains.task = "postural";
-  gains.kind = wbc::task_reference_t::KIND_GAINS;
-  gains.orientation[0] = 1.0;
-  gains.lambda = 0.05;
-  gains.weight = 1.0;
-  f.Publish("WBC_REFERENCE", gains);
+  f.Publish("WBC_REFERENCE", PosturalGains(103));
   REQUIRE(f.Step() != nullptr);
   const wbc::controller_status_t* taken = f.bus.StatusFor(f.state().seq);
   REQUIRE(taken != nullptr);
