@@ -8,9 +8,10 @@ namespace {
 
 constexpr double kGravity = 9.81;
 
-std::string Format(const char* format, const std::string& name, double a, double b) {
+template <class... Args>
+std::string Format(const char* format, Args... args) {
   char text[256];
-  std::snprintf(text, sizeof(text), format, name.c_str(), a, b);
+  std::snprintf(text, sizeof(text), format, args...);
   return text;
 }
 
@@ -42,23 +43,24 @@ int64_t StateGate::refused() const {
   return n;
 }
 
-StateGate::Verdict StateGate::Refuse(Verdict v, std::string text, std::string* why) {
+StateGate::Verdict StateGate::Refuse(Verdict v, int64_t seq, const std::string& what, std::string* why) {
   ++counts_[static_cast<int>(v)];
-  *why = "state seq " + text;
+  *why = "state seq " + std::to_string(seq) + " refused: " + what;
   return v;
 }
 
 StateGate::Verdict StateGate::Check(int64_t session, const MeasuredState& s, std::string* why) {
+  // Texts are built for refusals only: an accepted state costs no allocation.
   const bool new_session = !has_last_ || session != session_;
-  const std::string seq = std::to_string(s.seq) + " refused: ";
   if (!new_session) {
-    if (s.seq <= seq_) return Refuse(Verdict::kSeqNotGrowing, seq + "seq not above the last accepted " + std::to_string(seq_), why);
+    if (s.seq <= seq_)
+      return Refuse(Verdict::kSeqNotGrowing, s.seq, "seq not above the last accepted " + std::to_string(seq_), why);
     if (s.utime <= utime_)
-      return Refuse(Verdict::kUtimeNotGrowing, seq + "utime not above the last accepted state's", why);
+      return Refuse(Verdict::kUtimeNotGrowing, s.seq, "utime not above the last accepted state's", why);
     if (!resumed_ && (s.utime - utime_) * 1e-6 > limits_.max_step_s)
-      return Refuse(Verdict::kUtimeLeap,
-                    seq + Format("%sutime %.3f s after the last accepted state's (at most %.3f s)", "",
-                                 (s.utime - utime_) * 1e-6, limits_.max_step_s),
+      return Refuse(Verdict::kUtimeLeap, s.seq,
+                    Format("utime %.3f s after the last accepted state's (at most %.3f s)",
+                           (s.utime - utime_) * 1e-6, limits_.max_step_s),
                     why);
   }
   const double dt = new_session ? 0.0 : (s.utime - utime_) * 1e-6;
@@ -67,35 +69,36 @@ StateGate::Verdict StateGate::Check(int64_t session, const MeasuredState& s, std
     const double q = s.q(robot_.qpos_address(j));
     const auto& l = joints[j].limits;
     if (q < l.lower - limits_.joint_margin_rad || q > l.upper + limits_.joint_margin_rad)
-      return Refuse(Verdict::kJointOutsideLimits,
-                    seq + Format("%s at %.4f rad, outside its limits by more than %.2f rad", robot_.joint_names()[j], q,
+      return Refuse(Verdict::kJointOutsideLimits, s.seq,
+                    Format("%s at %.4f rad, outside its limits by more than %.2f rad", robot_.joint_names()[j].c_str(), q,
                                  limits_.joint_margin_rad),
                     why);
     const double v_max = limits_.speed_factor * l.velocity;
     const double qd = s.v(robot_.dof_address(j));
     if (std::abs(qd) > v_max)
-      return Refuse(Verdict::kJointTooFast,
-                    seq + Format("%s at %.3f rad/s (at most %.3f)", robot_.joint_names()[j], qd, v_max), why);
+      return Refuse(Verdict::kJointTooFast, s.seq,
+                    Format("%s at %.3f rad/s (at most %.3f)", robot_.joint_names()[j].c_str(), qd, v_max), why);
     if (!new_session && !resumed_) {
       const double step = std::abs(q - q_(robot_.qpos_address(j)));
-      if (step > v_max * dt + limits_.joint_margin_rad * 0.1)
-        return Refuse(Verdict::kJointTooFast,
-                      seq + Format("%s moved %.4f rad since the last accepted state (at most %.4f)",
-                                   robot_.joint_names()[j], step, v_max * dt + limits_.joint_margin_rad * 0.1),
+      const double max_step = v_max * dt + limits_.step_margin_rad;
+      if (step > max_step)
+        return Refuse(Verdict::kJointTooFast, s.seq,
+                      Format("%s moved %.4f rad since the last accepted state (at most %.4f)",
+                             robot_.joint_names()[j].c_str(), step, max_step),
                       why);
     }
   }
   for (const MeasuredWrench& w : s.wrenches) {
     if (w.force_S.norm() > limits_.max_force_n)
-      return Refuse(Verdict::kForceTooLarge,
-                    seq + Format("%s reads %.1f N (at most %.1f)", w.frame, w.force_S.norm(), limits_.max_force_n),
+      return Refuse(Verdict::kForceTooLarge, s.seq,
+                    Format("%s reads %.1f N (at most %.1f)", w.frame.c_str(), w.force_S.norm(), limits_.max_force_n),
                     why);
   }
   if (!new_session && !resumed_) {
     const double base_step = (s.q.head<3>() - q_.head<3>()).norm();
     if (base_step > limits_.max_base_step_m)
-      return Refuse(Verdict::kBaseJump,
-                    seq + Format("%sthe base moved %.3f m since the last accepted state (at most %.3f)", "",
+      return Refuse(Verdict::kBaseJump, s.seq,
+                    Format("the base moved %.3f m since the last accepted state (at most %.3f)",
                                  base_step, limits_.max_base_step_m),
                     why);
   }

@@ -26,6 +26,7 @@ namespace wbc::daemon {
 struct StateGateLimits {
   double joint_margin_rad = 0.1;
   double speed_factor = 3.0;         // x each joint's URDF velocity limit
+  double step_margin_rad = 0.01;     // added to a joint's largest step (sensor noise)
   double max_step_s = 0.1;           // utime's largest step within a session
   double max_force_n = 0.0;          // 0: ten times the robot's weight
   double max_base_step_m = 0.05;     // base position, per state
@@ -60,7 +61,8 @@ class StateGate {
   int64_t refused() const;
 
  private:
-  Verdict Refuse(Verdict v, std::string text, std::string* why);
+  // Counts a refusal and writes "state seq N refused: <what>" into *why.
+  Verdict Refuse(Verdict v, int64_t seq, const std::string& what, std::string* why);
 
   const model::RobotModel& robot_;
   StateGateLimits limits_;

@@ -1,4 +1,4 @@
-foreach(t measured_state pose_trajectory trajectory_sequence controller state_period_monitor state_gate)
+foreach(t measured_state pose_trajectory trajectory_sequence controller state_period_monitor)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}_test.cc)
     wbc_add_test(${t}_test SOURCES ${t}_test.cc LIBS wbc_daemon LABELS daemon)
   endif()
@@ -6,6 +6,8 @@ endforeach()
 
 # wbcd's event lines and summary; counts allocations (malloc_counter.h): its own executable.
 wbc_add_test(run_log_test SOURCES run_log_test.cc LIBS wbc_daemon LABELS daemon)
+# The state gate; counts allocations too.
+wbc_add_test(state_gate_test SOURCES state_gate_test.cc LIBS wbc_daemon LABELS daemon)
 # The references acknowledged in the statuses; counts allocations too.
 wbc_add_test(reference_acks_test SOURCES reference_acks_test.cc LIBS wbc_daemon LABELS daemon)
 

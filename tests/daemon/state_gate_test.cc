@@ -5,6 +5,7 @@
 
 #include "daemon/state_gate.h"
 #include "tests/support/coman.h"
+#include "tests/support/malloc_counter.h"
 
 namespace {
 
@@ -103,4 +104,21 @@ TEST_CASE("Another session is a new stream; after a stale period the next state 
   MeasuredState absurd = st.Next();
   absurd.q(st.robot->qpos_address(0)) = 10.0;
   CHECK(st.Send(absurd, 9) == V::kJointOutsideLimits);
+}
+
+TEST_CASE("The state gate takes an accepted state without allocating") {
+  Stream st;
+  REQUIRE(st.Send(st.s) == V::kNewSession);
+  MeasuredState next = st.Next();
+  std::string why;
+  int accepted = 0;
+  const long allocations = wbc::test::CountAllocations([&] {
+    for (int k = 0; k < 100; ++k) {
+      next.seq += 1;
+      next.utime += 1000;
+      accepted += st.gate.Check(7, next, &why) == V::kAccepted;
+    }
+  });
+  CHECK(accepted == 100);
+  CHECK(allocations == 0);
 }
