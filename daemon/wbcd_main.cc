@@ -16,7 +16,6 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -32,6 +31,7 @@
 #include "daemon/state_period_monitor.h"
 #include "lcmtypes/lcm_codec.h"
 #include "lcmtypes/lcm_url.h"
+#include "lcmtypes/random_id.h"
 #include "model/command_line.h"
 #include "model/data_path.h"
 #include "supervisor/command_auth.h"
@@ -194,8 +194,7 @@ class Daemon {
     candidate_.Resize(controller.robot());
     // This process's sender id: a receiver takes commands from one sender
     // at a time (joint_command_t.sender).
-    std::random_device entropy;
-    controller.SetSender((static_cast<int64_t>(entropy()) << 32) ^ entropy());
+    controller.SetSender(wbc::lcmtypes::RandomId());
     command_channel_ = options.prefix + "COMMAND";
     status_channel_ = options.prefix + "STATUS";
     buffer_.reserve(1 << 16);

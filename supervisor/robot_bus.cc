@@ -3,10 +3,10 @@
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
-#include <random>
 #include <stdexcept>
 
 #include "lcmtypes/lcm_codec.h"
+#include "lcmtypes/random_id.h"
 
 namespace wbc::supervisor {
 namespace {
@@ -19,19 +19,11 @@ int64_t MaxStateAge(const SupervisorConfig& config) {
   return std::max<int64_t>(0, config.expiry_us / period_us);
 }
 
-// A random non-zero session id (robot_state_t.session).
-int64_t DrawSession() {
-  std::random_device entropy;
-  int64_t session = 0;
-  while (session == 0) session = (static_cast<int64_t>(entropy()) << 32) ^ entropy();
-  return session;
-}
-
 }  // namespace
 
 RobotBus::RobotBus(lcm::LCM* lcm, RobotBusConfig config)
     : lcm_(lcm),
-      session_(DrawSession()),
+      session_(wbc::lcmtypes::RandomId()),
       config_(std::move(config)),
       supervisor_(config_.supervisor),
       authenticator_(config_.supervisor.command_key),
