@@ -60,6 +60,10 @@ PlanProblem::PlanProblem(model::RobotModel* robot, PlanConfig plan)
     for (const PlanTask& t : level) {
       tasks_.push_back(&t);
       task_frame_.push_back(t.frame.empty() ? -1 : robot->FrameIndex(t.frame));
+      std::vector<int> joints;
+      for (const std::string& name : t.joints)
+        joints.push_back(robot->description().JointIndex(name));
+      task_joints_.push_back(std::move(joints));
       Eigen::Vector3d target = Eigen::Vector3d::Zero();
       if (t.type == PlanTask::Type::kPosition)
         target = t.has_target ? t.target : robot->FramePose(task_frame_.back()).translation() + t.offset;
@@ -379,8 +383,7 @@ void PlanProblem::TaskRows(const PlanTask& task, Eigen::VectorXd* r, Eigen::Matr
     }
     case PlanTask::Type::kPosture: {
       for (int i = 0; i < rows; ++i) {
-        const int j = static_cast<int>(std::find(robot_->joint_names().begin(), robot_->joint_names().end(),
-                                                 task.joints[i]) - robot_->joint_names().begin());
+        const int j = task_joints_[t][i];
         (*r)(i) = q_(robot_->qpos_address(j)) - q_start_(robot_->qpos_address(j));
         (*J)(i, robot_->dof_address(j)) = 1.0;
       }
@@ -394,20 +397,20 @@ double PlanProblem::TaskValue(const PlanTask& task, Eigen::VectorXd* gradient) c
   Eigen::MatrixXd J;
   TaskRows(task, &r, &J);
   if (task.type == PlanTask::Type::kLowest) {
-    *gradient = task.weight * J.row(0).transpose();
+    if (gradient != nullptr) *gradient = task.weight * J.row(0).transpose();
     return task.weight * r(0);
   }
-  *gradient = task.weight * J.transpose() * r;
+  if (gradient != nullptr) *gradient = task.weight * J.transpose() * r;
   return 0.5 * task.weight * r.squaredNorm();
 }
 
 double PlanProblem::Objective(int level, Eigen::VectorXd* gradient) const {
-  gradient->setZero(num_variables());
-  Eigen::VectorXd g(num_variables());
+  if (gradient != nullptr) gradient->setZero(num_variables());
+  Eigen::VectorXd g;
   double value = 0.0;
   for (const PlanTask& task : plan_.levels[level]) {
-    value += TaskValue(task, &g);
-    *gradient += g;
+    value += TaskValue(task, gradient != nullptr ? &g : nullptr);
+    if (gradient != nullptr) *gradient += g;
   }
   return value;
 }

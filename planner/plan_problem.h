@@ -111,11 +111,12 @@ class PlanProblem {
   const Eigen::VectorXd& hard() const { return hard_; }            // (num_hard_rows)
   const Eigen::MatrixXd& hard_jacobian() const { return hard_J_; } // (rows x n)
   const Eigen::VectorXd& tau() const { return tau_; }              // (num_joints) static torques
-  // The level's objective and its gradient (n) at the last Evaluate.
-  double Objective(int level, Eigen::VectorXd* gradient) const;
+  // The level's objective and, when gradient is not null, its gradient (n)
+  // at the last Evaluate.
+  double Objective(int level, Eigen::VectorXd* gradient = nullptr) const;
   // One task's value (Objective is the sum over the level): 0.5 w |r|^2 of
   // its rows, or for Lowest w r.
-  double TaskValue(const PlanTask& task, Eigen::VectorXd* gradient) const;
+  double TaskValue(const PlanTask& task, Eigen::VectorXd* gradient = nullptr) const;
   // A task's rows r and their Jacobian (rows x n) at the last Evaluate:
   // Position the origin's error along its indices, Orientation (R e_x).(R0
   // e_y), (R e_x).(R0 e_z), (R e_y).(R0 e_z), Lowest the height, Posture
@@ -141,6 +142,7 @@ class PlanProblem {
   std::vector<Eigen::Matrix3d> orientation_target_;  // per task: its frame's start orientation
   std::vector<const PlanTask*> tasks_;            // levels flattened
   std::vector<int> task_frame_;
+  std::vector<std::vector<int>> task_joints_;     // per task: a Posture's joint indices
   std::vector<int> limited_, torque_row_;
   std::vector<double> limit_;                     // per joint, 0: none
   std::unique_ptr<model::StaticTorque> static_torque_;

@@ -23,16 +23,12 @@ constexpr int kMaxPairRounds = 3;
 using Index = Ipopt::Index;
 using Number = Ipopt::Number;
 
-}  // namespace
-
 // A task of a level above kept where that level left it: its rows within
 // [lo, hi].
 struct KeptTask {
   const PlanTask* task;
   Eigen::VectorXd lo, hi;
 };
-
-namespace {
 
 // One level as Ipopt's TNLP: the level's objective, the hard rows, then the
 // rows of the tasks above (KeptTask).
@@ -240,6 +236,111 @@ std::string StatusName(Ipopt::ApplicationReturnStatus s) {
   }
 }
 
+// One level's solve, as Ipopt answered it.
+struct LevelSolve {
+  Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
+  int iterations = 0;
+  bool solved = false;
+  Eigen::VectorXd x, lambda, multipliers;  // when solved: LevelNlp's
+};
+
+// Ipopt's options for a level of n variables and m rows.
+void SetOptions(const PlannerOptions& options, int n, int m, bool warm, bool derivative_test,
+                Ipopt::OptionsList* o) {
+  o->SetIntegerValue("print_level", 0);
+  o->SetStringValue("sb", "yes");
+  if (options.hessian == "limited-memory") {
+    o->SetStringValue("hessian_approximation", "limited-memory");
+    o->SetIntegerValue("limited_memory_max_history", n);
+  }
+  o->SetStringValue("mu_strategy", "adaptive");
+  o->SetNumericValue("tol", options.tolerance);
+  o->SetNumericValue("constr_viol_tol", 1e-8);
+  o->SetIntegerValue("max_iter", options.max_iterations);
+  // The dense LDL^T in MA27's slot for the small KKT systems.
+  o->SetStringValue("linear_solver", n + 2 * m <= controllers::ma27_slot::kMaxDimension ? "ma27" : "mumps");
+  if (warm) {
+    // From the previous answer and its multipliers, with the barrier where
+    // that solve ended rather than at its default 0.1.
+    o->SetStringValue("warm_start_init_point", "yes");
+    o->SetNumericValue("mu_init", kWarmBarrier);
+    o->SetNumericValue("warm_start_bound_push", 1e-6);
+    o->SetNumericValue("warm_start_mult_bound_push", 1e-6);
+  }
+  if (derivative_test) {
+    o->SetStringValue("derivative_test", options.derivative_test);
+    o->SetNumericValue("derivative_test_perturbation", 1e-7);
+    o->SetNumericValue("derivative_test_tol", 1e-4);
+    o->SetStringValue("output_file", options.derivative_test_file);
+    o->SetIntegerValue("file_print_level", 4);
+  }
+}
+
+// Level k from (q, w), with the rows of the levels above (kept); warm from
+// multipliers when they fit its rows.
+LevelSolve SolveOnce(PlanProblem& p, int k, const std::vector<KeptTask>& kept, const Eigen::VectorXd& q,
+                     const Eigen::VectorXd& w, const Eigen::VectorXd* multipliers,
+                     const PlannerOptions& options) {
+  p.SetChart(q);
+  Ipopt::SmartPtr<LevelNlp> nlp = new LevelNlp(&p, k, kept, p.Variables(q, w), multipliers);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  const int n = p.num_variables(), m = nlp->num_rows();
+  const bool warm = multipliers != nullptr && multipliers->size() == m + 2 * n;
+  SetOptions(options, n, m, warm, k == 0 && options.derivative_test != "none", app->Options().operator->());
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt: cannot initialise");
+  LevelSolve solve;
+  solve.status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+  Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
+  solve.iterations = IsValid(stats) ? stats->IterationCount() : 0;
+  solve.solved = (solve.status == Ipopt::Solve_Succeeded || solve.status == Ipopt::Solved_To_Acceptable_Level) &&
+                 nlp->x().size() == n;
+  if (solve.solved) {
+    solve.x = nlp->x();
+    solve.lambda = nlp->lambda();
+    solve.multipliers = nlp->multipliers();
+  }
+  return solve;
+}
+
+// Level k's tasks kept for the levels below (appended to *kept): each row
+// within kRowTolerance of where its level left it, a Lowest task's height
+// only from above. Returns the leakage bound those rows allow (tol_k).
+double KeepLevel(const PlanProblem& p, int k, std::vector<KeptTask>* kept) {
+  double tolerance = 0.0;
+  for (const PlanTask& task : p.plan().levels[k]) {
+    Eigen::VectorXd r;
+    Eigen::MatrixXd J;
+    p.TaskRows(task, &r, &J);
+    KeptTask keep{&task, r.array() - kRowTolerance, r.array() + kRowTolerance};
+    if (task.type == PlanTask::Type::kLowest) {
+      keep.lo.setConstant(-kInfinity);
+      tolerance += task.weight * kRowTolerance;
+    } else {
+      tolerance += task.weight * (r.cwiseAbs().sum() * kRowTolerance + 0.5 * r.size() * kRowTolerance * kRowTolerance);
+    }
+    kept->push_back(std::move(keep));
+  }
+  return tolerance;
+}
+
+// The largest |row| of level k's Position and Orientation tasks at the last
+// Evaluate (a Lowest task has no target, a Posture is a preference).
+double MaxResidual(const PlanProblem& p, int k) {
+  double largest = 0.0;
+  for (const PlanTask& task : p.plan().levels[k]) {
+    if (task.type == PlanTask::Type::kLowest || task.type == PlanTask::Type::kPosture) continue;
+    Eigen::VectorXd r;
+    Eigen::MatrixXd J;
+    p.TaskRows(task, &r, &J);
+    if (r.size() > 0) largest = std::max(largest, r.cwiseAbs().maxCoeff());
+  }
+  return largest;
+}
+
+double MillisecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
 
 struct Planner::Warm {
@@ -262,7 +363,6 @@ void Planner::SetStart(const Eigen::VectorXd& q, const Eigen::VectorXd& w) {
 PlanResult Planner::Solve(bool warm) {
   const auto start = std::chrono::steady_clock::now();
   PlanProblem& p = *problem_;
-  const int levels = static_cast<int>(p.plan().levels.size());
   const bool use_warm = warm && warm_ != nullptr;
   Eigen::VectorXd q = use_warm ? warm_->q : p.start();
   Eigen::VectorXd w = use_warm ? warm_->w : p.BalancedWrenches(q);
@@ -271,149 +371,81 @@ PlanResult Planner::Solve(bool warm) {
   PlanResult result;
   result.solved = true;
   std::vector<KeptTask> kept;
-  std::vector<Eigen::VectorXd> multipliers;
-  std::vector<std::vector<int>> level_pairs;
-  for (int k = 0; k < levels; ++k) {
+  auto next = std::make_unique<Warm>();  // this call's answer, for the next
+  for (int k = 0; k < static_cast<int>(p.plan().levels.size()); ++k) {
     const auto level_start = std::chrono::steady_clock::now();
     // Warm: the previous call's pairs of this level, so that its
-    // multipliers fit the rows (a pair the answer then brings through the
-    // margin is added below, as in a cold solve).
+    // multipliers fit the rows.
     const bool warm_level = use_warm && k < static_cast<int>(warm_->pairs.size());
     std::vector<int> pairs = warm_level ? p.SelectPairs(q, 0.0, warm_->pairs[k])
                                         : p.SelectPairs(q, kPairSelectionDistance, {});
-    LevelResult level;
-    // A pair the answer brought through the margin joins the rows and the
-    // level is solved again (each time with one more pair at least).
-    for (int attempt = 0;; ++attempt) {
-    p.SetChart(q);
-    const Eigen::VectorXd x0 = p.Variables(q, w);
-    const Eigen::VectorXd* lambda0 =
+    const Eigen::VectorXd* multipliers =
         use_warm && k < static_cast<int>(warm_->multipliers.size()) ? &warm_->multipliers[k] : nullptr;
-    Ipopt::SmartPtr<LevelNlp> nlp = new LevelNlp(&p, k, kept, x0, lambda0);
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-    Ipopt::OptionsList& o = *app->Options();
-    o.SetIntegerValue("print_level", 0);
-    o.SetStringValue("sb", "yes");
-    if (options_.hessian == "limited-memory") {
-      o.SetStringValue("hessian_approximation", "limited-memory");
-      o.SetIntegerValue("limited_memory_max_history", p.num_variables());
-    }
-    o.SetStringValue("mu_strategy", "adaptive");
-    o.SetNumericValue("tol", options_.tolerance);
-    o.SetNumericValue("constr_viol_tol", 1e-8);
-    o.SetIntegerValue("max_iter", options_.max_iterations);
-    const int n = p.num_variables(), m = nlp->num_rows();
-    // The dense LDL^T in MA27's slot for the small KKT systems.
-    o.SetStringValue("linear_solver", n + 2 * m <= controllers::ma27_slot::kMaxDimension ? "ma27" : "mumps");
-    if (lambda0 != nullptr && lambda0->size() == nlp->num_rows() + 2 * p.num_variables()) {
-      // From the previous answer and its multipliers, with the barrier
-      // where that solve ended rather than at its default 0.1.
-      o.SetStringValue("warm_start_init_point", "yes");
-      o.SetNumericValue("mu_init", kWarmBarrier);
-      o.SetNumericValue("warm_start_bound_push", 1e-6);
-      o.SetNumericValue("warm_start_mult_bound_push", 1e-6);
-    }
-    if (k == 0 && options_.derivative_test != "none") {
-      o.SetStringValue("derivative_test", options_.derivative_test);
-      o.SetNumericValue("derivative_test_perturbation", 1e-7);
-      o.SetNumericValue("derivative_test_tol", 1e-4);
-      o.SetStringValue("output_file", options_.derivative_test_file);
-      o.SetIntegerValue("file_print_level", 4);
-    }
-    if (app->Initialize("") != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt: cannot initialise");
-    const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
-    level.status = StatusName(status);
-    level.solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
-    Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
-    level.iterations += IsValid(stats) ? stats->IterationCount() : 0;
-    if (!level.solved || nlp->x().size() != n) {
-      level.row_multipliers = Eigen::VectorXd::Zero(p.num_hard_rows());
-      break;
-    }
-    const Eigen::VectorXd q_level = p.Configuration(nlp->x());
-    const std::vector<int> closer = p.PenetratingPairs(q_level, kRowTolerance);
-    std::vector<int> missing;
-    for (int pair : closer)
-      if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) missing.push_back(pair);
-    if (!missing.empty() && attempt < kMaxPairRounds) {
+    LevelResult level;
+    LevelSolve solve = SolveOnce(p, k, kept, q, w, multipliers, options_);
+    level.iterations = solve.iterations;
+    // A pair the answer brought through the margin joins the rows and the
+    // level is solved again (each round with one more pair at least).
+    for (int round = 0; solve.solved && round < kMaxPairRounds; ++round) {
+      std::vector<int> missing;
+      for (int pair : p.PenetratingPairs(p.Configuration(solve.x), kRowTolerance))
+        if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) missing.push_back(pair);
+      if (missing.empty()) break;
       missing.insert(missing.end(), pairs.begin(), pairs.end());
       pairs = p.SelectPairs(q, 0.0, missing);
-      continue;
+      solve = SolveOnce(p, k, kept, q, w, multipliers, options_);
+      level.iterations += solve.iterations;
     }
-    p.SetChart(q);
-    p.Evaluate(nlp->x());
-    q = q_level;
-    w = nlp->x().tail(n - p.robot().nv());
-    if (multipliers.size() <= static_cast<size_t>(k)) multipliers.resize(k + 1);
-    multipliers[k] = nlp->multipliers();
-    level_pairs.push_back(pairs);
-    level.row_multipliers = nlp->lambda().head(p.num_hard_rows());
-    break;
+    level.status = StatusName(solve.status);
+    level.solved = solve.solved;
+    if (level.solved) {
+      p.SetChart(q);  // the chart the answer's x is in
+      p.Evaluate(solve.x);
+      q = p.Configuration(solve.x);
+      w = solve.x.tail(p.num_variables() - p.robot().nv());
+      level.row_multipliers = solve.lambda.head(p.num_hard_rows());
+      level.objective = p.Objective(k);
+      level.tolerance = KeepLevel(p, k, &kept);
+      next->multipliers.push_back(solve.multipliers);
+      next->pairs.push_back(pairs);
+    } else {
+      level.row_multipliers = Eigen::VectorXd::Zero(p.num_hard_rows());
+      level.objective = p.Objective(k);  // at Ipopt's last iterate
     }
-    Eigen::VectorXd g;
-    level.objective = p.Objective(k, &g);
-    // The level's tasks kept for the levels below: each row within
-    // kRowTolerance of where this level left it (a Lowest task's height
-    // only from above).
-    double tolerance = 0.0;
-    for (const PlanTask& task : p.plan().levels[k]) {
-      Eigen::VectorXd r;
-      Eigen::MatrixXd J;
-      p.TaskRows(task, &r, &J);
-      KeptTask keep{&task, r.array() - kRowTolerance, r.array() + kRowTolerance};
-      if (task.type == PlanTask::Type::kLowest) {
-        keep.lo.setConstant(-kInfinity);
-        tolerance += task.weight * kRowTolerance;
-      } else {
-        tolerance += task.weight * (r.cwiseAbs().sum() * kRowTolerance + 0.5 * r.size() * kRowTolerance * kRowTolerance);
-      }
-      kept.push_back(std::move(keep));
-    }
-    level.tolerance = tolerance;
-    level.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - level_start).count();
+    level.time_ms = MillisecondsSince(level_start);
     result.solved = result.solved && level.solved;
     result.levels.push_back(level);
     if (!level.solved) break;
   }
-  // The answer: the last level's, evaluated once more for the report, with
-  // every pair near it or through the margin among the rows.
+  // The answer: the last solved level's, evaluated once more for the
+  // report, with every pair near it or through the margin among the rows.
   p.SelectPairs(q, kPairSelectionDistance, p.PenetratingPairs(q, 0.0));
   p.SetChart(q);
-  p.Evaluate(p.Variables(q, w));
-  for (size_t k = 0; k < result.levels.size(); ++k) {
-    Eigen::VectorXd g;
-    LevelResult& level = result.levels[k];
-    level.final_objective = p.Objective(static_cast<int>(k), &g);
-    level.leakage = level.final_objective - level.objective;
-    for (const PlanTask& task : p.plan().levels[k]) {
-      // A Lowest task has no target, a Posture is a preference.
-      if (task.type == PlanTask::Type::kLowest || task.type == PlanTask::Type::kPosture) continue;
-      Eigen::VectorXd r;
-      Eigen::MatrixXd J;
-      p.TaskRows(task, &r, &J);
-      if (r.size() > 0) level.max_residual = std::max(level.max_residual, r.cwiseAbs().maxCoeff());
-    }
-    level.met = level.max_residual <= kMetResidual;
-  }
+  const Eigen::VectorXd x = p.Variables(q, w);
+  p.Evaluate(x);
   result.met = result.solved;
-  for (const LevelResult& level : result.levels) result.met = result.met && level.met;
+  for (size_t k = 0; k < result.levels.size(); ++k) {
+    LevelResult& level = result.levels[k];
+    level.final_objective = p.Objective(static_cast<int>(k));
+    level.leakage = level.final_objective - level.objective;
+    level.max_residual = MaxResidual(p, static_cast<int>(k));
+    level.met = level.max_residual <= kMetResidual;
+    result.met = result.met && level.met;
+  }
   result.q = q;
   result.w = w;
   result.tau = p.tau();
   Eigen::VectorXd lo, hi;
   p.VariableBounds(&lo, &hi);
-  const Eigen::VectorXd x = p.Variables(q, w);
   const Eigen::VectorXd& h = p.hard();
   result.max_hard_violation = std::max({(p.hard_lo() - h).maxCoeff(), (h - p.hard_hi()).maxCoeff(),
                                         (lo - x).maxCoeff(), (x - hi).maxCoeff(), 0.0});
   if (result.solved) {
-    warm_ = std::make_unique<Warm>();
-    warm_->q = q;
-    warm_->w = w;
-    warm_->multipliers = multipliers;
-    warm_->pairs = level_pairs;
+    next->q = q;
+    next->w = w;
+    warm_ = std::move(next);
   }
-  result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  result.time_ms = MillisecondsSince(start);
   return result;
 }
 

@@ -93,8 +93,13 @@ TEST_CASE("A lower leg limit never lets the waist go lower, and the multipliers 
       if (!binds) CHECK(multiplier < 1e-6);
     }
     if (nm == 20.0) {
+      // The squat is torque limited: a binding bound costs the Lowest level
+      // height (a joint merely at its bound may have none, weakly active).
       REQUIRE_FALSE(binding.empty());
-      for (const Binding& b : binding) CHECK(std::abs(r.levels[1].row_multipliers(f.problem.torque_row(b.joint))) >= 0.0);
+      double largest = 0.0;
+      for (const Binding& b : binding)
+        largest = std::max(largest, std::abs(r.levels[1].row_multipliers(f.problem.torque_row(b.joint))));
+      CHECK(largest > 1e-6);
     }
   }
 }
