@@ -9,12 +9,11 @@
 #include <thread>
 
 #include "scenario/child_process.h"
+#include "viewer/exit_codes.h"
 
 namespace wbc::scenario {
 namespace {
 
-// wbc-filmstrip's exit status for "no OpenGL" (viewer/filmstrip_options.h).
-constexpr int kExitNoOpenGl = 3;
 // The squat's six rows of six frames take 3.5 s under Xvfb with Mesa's
 // software renderer, its video 30 frames a second of six runs about 70 ms a
 // run's frame; a wedged X server must not hang the runner.
@@ -88,7 +87,7 @@ std::string DrawFilmstrip(const FilmstripRequest& request, std::string* png) {
     const std::string last = LastLine(log);
     return last.find("no video") == std::string::npos ? "" : last;
   }
-  if (child.ExitStatus() == kExitNoOpenGl) return LastLine(log);
+  if (child.ExitStatus() == wbc::viewer::kExitNoOpenGl) return LastLine(log);
   return "wbc-filmstrip " + child.ExitDescription() + ": " + LastLine(log) + " (" + log + ")";
 }
 

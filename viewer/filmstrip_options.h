@@ -22,8 +22,4 @@ struct FilmstripOptions {
 FilmstripOptions ParseFilmstripOptions(const std::vector<std::string>& args);
 std::string FilmstripUsage();
 
-// Exit status when the machine has no OpenGL (no display, no driver): the
-// scenario runner reports it as "no picture" rather than as a failure.
-inline constexpr int kExitNoOpenGl = 3;
-
 }  // namespace wbc::viewer

@@ -44,6 +44,8 @@ class SceneRenderer {
 
   // MuJoCo's visualisation flags (e.g. show the sites).
   mjvOption& option() { return option_; }
+  // The scene last drawn (its cameras: what mjv_moveCamera scales by).
+  const mjvScene* scene() const { return &mjv_scene_; }
 
  private:
   void Draw(const mjvCamera& camera, const mjrRect& viewport, const std::vector<Label>& labels);

@@ -9,6 +9,7 @@
 
 #include "model/program_main.h"
 #include "viewer/filmstrip.h"
+#include "viewer/exit_codes.h"
 #include "viewer/filmstrip_options.h"
 #include "viewer/gl_context.h"
 #include "viewer/video_pipe.h"

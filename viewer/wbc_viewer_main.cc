@@ -13,6 +13,7 @@
 #include "model/program_main.h"
 #include "scenario/stack_names.h"
 #include "viewer/bus_feed.h"
+#include "viewer/exit_codes.h"
 #include "viewer/gl_context.h"
 #include "viewer/load_table.h"
 #include "viewer/log_player.h"
@@ -23,7 +24,6 @@ namespace {
 
 using namespace wbc::viewer;
 using Clock = std::chrono::steady_clock;
-constexpr int kExitNoDisplay = 3;
 constexpr int kExitNoState = 4;
 
 struct Loaded {
@@ -47,7 +47,7 @@ struct Input {
   bool left = false, right = false;
   double x = 0, y = 0;
   mjModel* model = nullptr;
-  mjvScene* scene = nullptr;  // for mjv_moveCamera's scaling
+  const mjvScene* scene = nullptr;  // the last drawn: mjv_moveCamera scales by its camera
 };
 
 void OnKey(GLFWwindow* window, int key, int, int action, int) {
@@ -106,7 +106,7 @@ int Run(const ViewerOptions& o, Loaded& loaded) {
   const auto gl = GlContext::Open(o.width, o.height, /*visible=*/!shot, "wbc-viewer", &error);
   if (!gl) {
     std::fprintf(stderr, "wbc-viewer: %s\n", error.c_str());
-    return kExitNoDisplay;
+    return kExitNoOpenGl;
   }
   RobotScene& scene = *loaded.scene;
   SceneRenderer renderer(scene, o.width, o.height);
@@ -124,9 +124,7 @@ int Run(const ViewerOptions& o, Loaded& loaded) {
   Input input;
   input.player = player.get();
   input.model = scene.model();
-  mjvScene move_scene;  // mjv_moveCamera reads only its frustum settings
-  mjv_defaultScene(&move_scene);
-  input.scene = &move_scene;
+  input.scene = renderer.scene();
   GLFWwindow* window = gl->window();
   glfwSetWindowUserPointer(window, &input);
   glfwSetKeyCallback(window, OnKey);
