@@ -37,56 +37,6 @@ double Number(const std::string& what, const std::string& text) {
   return value;
 }
 
-// The command's arguments after its name: positionals in order, and its own
-// options (which may come anywhere among them).
-class CommandArguments {
- public:
-  CommandArguments(const std::string& command, const std::vector<std::string>& args,
-                   std::size_t first)
-      : command_(command), args_(args), next_(first) {}
-
-  // Walks the arguments; for each option calls on_option(name, cursor) and
-  // collects the positionals.
-  template <class OnOption>
-  std::vector<std::string> Collect(OnOption on_option) {
-    std::vector<std::string> positionals;
-    while (next_ < args_.size()) {
-      const std::string arg = args_[next_++];
-      if (!IsOption(arg)) {
-        positionals.push_back(arg);
-        continue;
-      }
-      current_ = model::SplitArgument(arg);
-      if (current_.name == "--help" || current_.name == "-h") {
-        NoValue();
-        help_ = true;
-      } else if (IsGlobalOption(current_.name)) {
-        throw UsageError(current_.name + " is a global option: give it before the command");
-      } else if (!on_option(current_.name)) {
-        throw UsageError(command_ + ": unknown option '" + arg + "'");
-      }
-    }
-    return positionals;
-  }
-
-  std::string Value() {
-    if (current_.has_value) return current_.value;
-    if (next_ >= args_.size()) throw UsageError(current_.name + ": expects a value");
-    return args_[next_++];
-  }
-  void NoValue() const {
-    if (current_.has_value) throw UsageError(current_.name + ": takes no value");
-  }
-  bool help() const { return help_; }
-
- private:
-  std::string command_;
-  const std::vector<std::string>& args_;
-  std::size_t next_;
-  model::CommandLineArgument current_;
-  bool help_ = false;
-};
-
 constexpr std::size_t kAny = static_cast<std::size_t>(-1);  // no upper bound
 
 void RequireCount(const std::string& command, const std::vector<std::string>& positionals,
@@ -105,19 +55,29 @@ NamedValue ParseNamedValue(const std::string& command, const std::string& text,
   return {text.substr(0, eq), Number(command + ": " + text.substr(0, eq), text.substr(eq + 1))};
 }
 
+// The command's arguments after its name (args[first..]): positionals in
+// order, and its own options, which may come anywhere among them.
 Command ParseCommand(CommandKind kind, const std::vector<std::string>& args, std::size_t first,
                      bool* help) {
   Command c;
   c.kind = kind;
   const std::string name = CommandName(kind);
-  CommandArguments a(name, args, first);
-  const std::vector<std::string> p = a.Collect([&](const std::string& option) {
-    if (kind == CommandKind::kMove && option == "--duration") {
+  const std::vector<std::string> rest(args.begin() + static_cast<std::ptrdiff_t>(first), args.end());
+  std::vector<std::string> p;  // the positionals
+  *help = false;
+  for (model::ArgumentCursor a(rest); a.Next();) {
+    const std::string& option = a.name();
+    if (!IsOption(option)) {
+      p.push_back(option);
+    } else if (option == "--help" || option == "-h") {
+      a.NoValue();
+      *help = true;
+    } else if (IsGlobalOption(option)) {
+      throw UsageError(option + " is a global option: give it before the command");
+    } else if (kind == CommandKind::kMove && option == "--duration") {
       c.duration_s = Number("--duration", a.Value());
       if (!(c.duration_s > 0)) throw UsageError("--duration: expected a number > 0 (s)");
-      return true;
-    }
-    if (kind == CommandKind::kMove && option == "--profile") {
+    } else if (kind == CommandKind::kMove && option == "--profile") {
       const std::string profile = a.Value();
       if (profile == "linear") {
         c.profile = wbc::task_reference_t::PROFILE_LINEAR;
@@ -126,16 +86,13 @@ Command ParseCommand(CommandKind kind, const std::vector<std::string>& args, std
       } else {
         throw UsageError("--profile: expected linear or minimum-jerk, got '" + profile + "'");
       }
-      return true;
-    }
-    if (kind == CommandKind::kStatus && option == "--once") {
+    } else if (kind == CommandKind::kStatus && option == "--once") {
       a.NoValue();
       c.once = true;
-      return true;
+    } else {
+      throw UsageError(name + ": unknown option '" + option + "'");
     }
-    return false;
-  });
-  *help = a.help();
+  }
   if (*help) return c;
   switch (kind) {
     case CommandKind::kMove:
