@@ -773,18 +773,24 @@ struct DaemonAndSim {
   ChildGuard sim;
 };
 
+// Where the state puts the frame, X_WF.
+Eigen::Isometry3d MeasuredFramePose(wbc::model::RobotModel* robot, const wbc::robot_state_t& s,
+                                    const std::string& frame) {
+  Eigen::VectorXd q(robot->nq());
+  q.head<3>() = Eigen::Map<const Eigen::Vector3d>(s.base_position);
+  q.segment<4>(3) = Eigen::Map<const Eigen::Vector4d>(s.base_orientation);
+  for (int j = 0; j < robot->num_joints(); ++j) q[robot->qpos_address(j)] = s.q[j];
+  robot->UpdateFramePoses(q);
+  return robot->FramePose(robot->FrameIndex(frame));
+}
+
 // A reference moving the Cartesian task `task` (frame `frame`, world base)
 // to where the measured state puts the frame, plus `offset`, keeping its
 // measured orientation.
 wbc::task_reference_t ReferenceFromState(wbc::model::RobotModel* robot, const wbc::robot_state_t& s,
                                          const std::string& task, const std::string& frame,
                                          const Eigen::Vector3d& offset, int8_t kind, double duration_s) {
-  Eigen::VectorXd q(robot->nq());
-  q.head<3>() = Eigen::Map<const Eigen::Vector3d>(s.base_position);
-  q.segment<4>(3) = Eigen::Map<const Eigen::Vector4d>(s.base_orientation);
-  for (int j = 0; j < robot->num_joints(); ++j) q[robot->qpos_address(j)] = s.q[j];
-  robot->Update(q, Eigen::VectorXd::Zero(robot->nv()));
-  const Eigen::Isometry3d X = robot->FramePose(robot->FrameIndex(frame));
+  const Eigen::Isometry3d X = MeasuredFramePose(robot, s, frame);
   wbc::task_reference_t r{};
   r.utime = s.utime;
   r.task = task;
@@ -938,11 +944,7 @@ TEST_CASE("wbcd starts over on a restarted sim's session and does not replay the
     double wrist_z_lowest_new = 1e9;     // over the new session
     double wrist_z_before_kill = 1e9;
     int64_t new_session_utime = 0;
-    double WristZ(const wbc::robot_state_t& s) {
-      const wbc::task_reference_t r =
-          ReferenceFromState(robot, s, "left_wrist", "l_wrist", Eigen::Vector3d::Zero(), 0, 0.0);
-      return r.position[2];
-    }
+    double WristZ(const wbc::robot_state_t& s) { return MeasuredFramePose(robot, s, "l_wrist").translation().z(); }
     void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
       wbc::robot_state_t s{};
       if (wbc::lcmtypes::DecodeMessage(rbuf->data, rbuf->data_size, &s) != wbc::lcmtypes::DecodeStatus::kOk)
