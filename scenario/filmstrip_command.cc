@@ -15,7 +15,7 @@ namespace wbc::scenario {
 namespace {
 
 // The squat's six rows of six frames take 3.5 s under Xvfb with Mesa's
-// software renderer, its video 30 frames a second of six runs about 70 ms a
+// software renderer, its video 30 frames a second of six runs about 80 ms a
 // run's frame; a wedged X server must not hang the runner.
 constexpr double kFilmstripTimeoutS = 120.0;
 constexpr double kVideoTimeoutS = 1800.0;
