@@ -43,6 +43,7 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 
 enable_testing()
 add_subdirectory(lcmtypes)
+add_subdirectory(faults)
 add_subdirectory(model)
 add_subdirectory(controllers)
 add_subdirectory(supervisor)

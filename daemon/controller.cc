@@ -182,6 +182,7 @@ void Controller::Tick(const MeasuredState& state, wbc::joint_command_t& command,
   command.seq += 1;
   command.state_seq = state.seq;
   command.sender = sender_;
+  status.sender = sender_;
   if (usable) {
     x_ = result.x;
     PredictTorques();

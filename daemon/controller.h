@@ -63,8 +63,9 @@ class Controller {
   // Returns an empty string, or one line saying why it was refused.
   std::string ApplyReference(const wbc::task_reference_t& reference, double now_s);
 
-  // The sender id every command carries (joint_command_t.sender; wbcd draws
-  // one at start). 0 until set.
+  // The sender id every command and status carries (joint_command_t.sender,
+  // controller_status_t.sender; wbcd draws one at start, or takes --sender).
+  // 0 until set.
   void SetSender(int64_t sender) { sender_ = sender; }
 
   // Marks the state stream as interrupted: the next Tick restarts q_d from

@@ -6,6 +6,7 @@
 #include <poll.h>
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -72,6 +73,10 @@ options:
                          the references are executed either way
   --plan-mjcf PATH       the planner's scene, whose keyframe the plan's
                          `start` names (default <data>/mjcf/coman_scene.xml)
+  --sender ID            the id every command and status carries
+                         (joint_command_t.sender, controller_status_t.sender),
+                         a non-zero integer (default: drawn at random); a
+                         runner that starts wbcd gives one to know its answers
   --urdf PATH --srdf PATH --mjcf PATH
                          robot model (default: the project's COMAN,
                          <data>/model/coman/coman.urdf and .srdf,
@@ -104,6 +109,7 @@ struct Options {
   std::string mjcf = wbc::model::DataPath("mjcf/coman.xml");
   std::optional<wbc::supervisor::CommandKey> key;  // --key: sign the commands
   std::string plan;  // --plan: check hand references with the planner
+  int64_t sender = 0;  // --sender; 0: drawn at random
   std::string plan_mjcf = wbc::model::DataPath("mjcf/coman_scene.xml");
 };
 
@@ -158,6 +164,13 @@ Options ParseOptions(int argc, char** argv) {
       o.mjcf = value();
     } else if (arg == "--plan") {
       o.plan = value();
+    } else if (arg == "--sender") {
+      const std::string text = value();
+      char* end = nullptr;
+      errno = 0;
+      o.sender = std::strtoll(text.c_str(), &end, 0);
+      if (text.empty() || *end != '\0' || errno != 0 || o.sender == 0)
+        UsageError(arg + ": expected a non-zero integer, got '" + text + "'");
     } else if (arg == "--plan-mjcf") {
       o.plan_mjcf = value();
     } else if (arg == "--key") {
@@ -194,7 +207,7 @@ class Daemon {
     candidate_.Resize(controller.robot());
     // This process's sender id: a receiver takes commands from one sender
     // at a time (joint_command_t.sender).
-    controller.SetSender(wbc::lcmtypes::RandomId());
+    controller.SetSender(options.sender != 0 ? options.sender : wbc::lcmtypes::RandomId());
     command_channel_ = options.prefix + "COMMAND";
     status_channel_ = options.prefix + "STATUS";
     buffer_.reserve(1 << 16);
