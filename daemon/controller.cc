@@ -90,7 +90,10 @@ void AppendTorqueFault(const std::string& joint, int8_t fault, double predicted,
 }  // namespace
 
 Controller::Controller(std::unique_ptr<model::RobotModel> robot, controllers::LoadedStack stack)
-    : robot_(std::move(robot)), stack_(std::move(stack)), torque_limits_(stack_.torque_limits) {
+    : robot_(std::move(robot)),
+      stack_(std::move(stack)),
+      torque_limits_(stack_.torque_limits),
+      reference_policy_(*robot_, stack_) {
   controllers::Measurements& m = measurements_;
   m.q = Eigen::VectorXd::Zero(robot_->nq());
   m.v = Eigen::VectorXd::Zero(robot_->nv());
@@ -425,6 +428,8 @@ std::string Controller::ApplyReference(const wbc::task_reference_t& reference, d
         return "unknown profile " + std::to_string(reference.profile) +
                "; profiles are PROFILE_LINEAR (0) and PROFILE_MINIMUM_JERK (1)";
       }
+      const std::string out_of_bounds = reference_policy_.CheckTarget(*cartesian, p, synchronised_);
+      if (!out_of_bounds.empty()) return out_of_bounds;
       Eigen::Isometry3d X_goal = Eigen::Isometry3d::Identity();
       X_goal.translation() = p;
       X_goal.linear() = Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized().toRotationMatrix();
@@ -447,6 +452,8 @@ std::string Controller::ApplyReference(const wbc::task_reference_t& reference, d
       if (postural == nullptr) return "not a postural task";
       for (int k = 0; k < reference.num_joints; ++k) {
         if (!std::isfinite(reference.value[k])) return "non-finite joint target";
+        const std::string outside = reference_policy_.CheckPostureTarget(reference.joint_name[k], reference.value[k]);
+        if (!outside.empty()) return outside;
         try {
           postural->SetJointTarget(*robot_, reference.joint_name[k], reference.value[k]);
         } catch (const std::exception& e) {
@@ -455,14 +462,19 @@ std::string Controller::ApplyReference(const wbc::task_reference_t& reference, d
       }
       return "";
     }
-    case R::KIND_ACTIVATION:
+    case R::KIND_ACTIVATION: {
+      const std::string unprivileged = reference_policy_.CheckActivation(reference.task, reference.active);
+      if (!unprivileged.empty()) return unprivileged;
       if (task != nullptr) task->mutable_config().active = reference.active;
       if (constraint != nullptr) constraint->set_active(reference.active);
       return "";
+    }
     case R::KIND_GAINS: {
       if (task == nullptr) return "gains apply to tasks only";
       if (!(reference.lambda > 0 && reference.lambda <= 1)) return "lambda must be in (0, 1]";
       if (!(reference.weight > 0 && std::isfinite(reference.weight))) return "weight must be > 0";
+      const std::string outside = reference_policy_.CheckGains(reference.task, reference.lambda, reference.weight);
+      if (!outside.empty()) return outside;
       task->mutable_config().lambda = reference.lambda;
       task->mutable_config().weight = reference.weight;
       return "";
@@ -474,6 +486,8 @@ std::string Controller::ApplyReference(const wbc::task_reference_t& reference, d
         if (!(reference.value[k] > 0 && std::isfinite(reference.value[k]))) {
           return "torque limit of '" + reference.joint_name[k] + "' must be > 0";
         }
+        const std::string outside = reference_policy_.CheckTorqueLimit(reference.joint_name[k], reference.value[k]);
+        if (!outside.empty()) return outside;
       }
       try {
         for (int k = 0; k < reference.num_joints; ++k) {

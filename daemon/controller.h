@@ -24,6 +24,7 @@
 
 #include "controllers/config/stack_loader.h"
 #include "daemon/measured_state.h"
+#include "daemon/reference_policy.h"
 #include "daemon/trajectory_sequence.h"
 #include "model/robot_model.h"
 #include "wbc/controller_status_t.hpp"
@@ -60,7 +61,9 @@ class Controller {
   // time of the latest tick). KIND_POSE and KIND_TRAJECTORY start a segment
   // of the task's TrajectorySequence (trajectory_sequence.h: a move that
   // arrives as the task's previous move ends joins it in time and space).
-  // Returns an empty string, or one line saying why it was refused.
+  // A reference outside the stack file's `references` bounds is refused
+  // (reference_policy.h). Returns an empty string, or one line saying why
+  // it was refused.
   std::string ApplyReference(const wbc::task_reference_t& reference, double now_s);
 
   // The sender id every command and status carries (joint_command_t.sender,
@@ -117,6 +120,7 @@ class Controller {
   std::unique_ptr<model::RobotModel> robot_;
   controllers::LoadedStack stack_;
   controllers::TorqueLimits* torque_limits_;  // stack_'s, nullptr if none
+  ReferencePolicy reference_policy_;          // stack_'s references bounds
   controllers::Measurements measurements_;  // the stack's per-tick input
   std::vector<int> wrench_slot_;  // per wrench of the state: its Measurements slot (-1: unused)
   std::vector<controllers::TorqueRowState> row_states_;  // (num_joints) scratch

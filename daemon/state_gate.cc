@@ -21,6 +21,7 @@ const char* StateGate::Name(Verdict v) {
   switch (v) {
     case Verdict::kAccepted: return "accepted";
     case Verdict::kNewSession: return "new_session";
+    case Verdict::kOtherSession: return "other_session";
     case Verdict::kSeqNotGrowing: return "seq_not_growing";
     case Verdict::kUtimeNotGrowing: return "utime_not_growing";
     case Verdict::kUtimeLeap: return "utime_leap";
@@ -39,7 +40,7 @@ StateGate::StateGate(const model::RobotModel& robot, StateGateLimits limits)
 
 int64_t StateGate::refused() const {
   int64_t n = 0;
-  for (int v = static_cast<int>(Verdict::kSeqNotGrowing); v < kNumVerdicts; ++v) n += counts_[v];
+  for (int v = static_cast<int>(Verdict::kOtherSession); v < kNumVerdicts; ++v) n += counts_[v];
   return n;
 }
 
@@ -52,6 +53,12 @@ StateGate::Verdict StateGate::Refuse(Verdict v, int64_t seq, const std::string& 
 StateGate::Verdict StateGate::Check(int64_t session, const MeasuredState& s, std::string* why) {
   // Texts are built for refusals only: an accepted state costs no allocation.
   const bool new_session = !has_last_ || session != session_;
+  if (new_session && has_last_ && !resumed_)
+    return Refuse(Verdict::kOtherSession, s.seq,
+                  Format("session %llx while session %llx's stream is live (a new session is taken "
+                         "once the current one went stale)",
+                         static_cast<unsigned long long>(session), static_cast<unsigned long long>(session_)),
+                  why);
   if (!new_session) {
     if (s.seq <= seq_)
       return Refuse(Verdict::kSeqNotGrowing, s.seq, "seq not above the last accepted " + std::to_string(seq_), why);

@@ -8,9 +8,19 @@
 // below max_force_n and its base within max_base_step_m of the last
 // accepted one. A refused state changes nothing: the stream that follows is
 // judged against the last accepted state, so a forged state never blocks
-// it. A state of another session is a new stream (Verdict::kNewSession):
-// the caller resynchronises on it; after a stale period (Resume) the next
-// state may leap in time.
+// it. A state of another session is refused while the current session's
+// stream is live (a forged session id cannot take the robot over, nor
+// reset the controller); once it went stale (Resume: a sim or bridge that
+// stopped) the next state may be of a new session (Verdict::kNewSession),
+// and the caller resynchronises on it, or of the same one, which may then
+// leap in time.
+//
+// What it cannot tell: a state forged with the live session's id and a
+// plausible next seq and utime is a state like any other (states are not
+// signed). The rules bound what one can do: it must stay within the limits
+// and the speeds of the last accepted state, and the real states it
+// displaces (their seq or utime no longer above it) are at most max_step_s
+// of the stream.
 
 #include <array>
 #include <cstdint>
@@ -37,6 +47,7 @@ class StateGate {
   enum class Verdict {
     kAccepted,
     kNewSession,        // accepted, as the first state of a new stream
+    kOtherSession,      // another session while the current one is live
     kSeqNotGrowing,
     kUtimeNotGrowing,
     kUtimeLeap,
@@ -54,7 +65,8 @@ class StateGate {
   // Judges `state` of `session`; on kAccepted and kNewSession it becomes
   // the last accepted state. *why: one line for a refusal (set only then).
   Verdict Check(int64_t session, const MeasuredState& state, std::string* why);
-  // The stream was stale: the next state may leap in time (not back).
+  // The stream was stale: the next state may leap in time (not back), or
+  // be of another session.
   void Resume() { resumed_ = true; }
 
   int64_t count(Verdict v) const { return counts_[static_cast<int>(v)]; }

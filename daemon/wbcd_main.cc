@@ -30,6 +30,8 @@
 #include "daemon/run_log.h"
 #include "daemon/state_gate.h"
 #include "daemon/state_period_monitor.h"
+#include "faults/fault_log.h"
+#include "faults/status_faults.h"
 #include "lcmtypes/lcm_codec.h"
 #include "lcmtypes/lcm_url.h"
 #include "lcmtypes/random_id.h"
@@ -247,7 +249,7 @@ class Daemon {
     const auto status = wbc::lcmtypes::DecodeMessage(rbuf->data, rbuf->data_size, &state_msg_);
     if (status != wbc::lcmtypes::DecodeStatus::kOk) {
       run_log_.StateRefused();
-      Fault(std::string("malformed WBC_STATE (") + wbc::lcmtypes::DecodeStatusName(status) + ")");
+      Fault("malformed_state", std::string("malformed WBC_STATE (") + wbc::lcmtypes::DecodeStatusName(status) + ")");
       return;
     }
     // Decoded and judged aside (state_gate.h): a refused state reaches
@@ -255,17 +257,14 @@ class Daemon {
     const std::string error = wbc::daemon::DecodeState(state_msg_, controller_.robot(), candidate_);
     if (!error.empty()) {
       run_log_.StateRefused();
-      Fault(error);
+      Fault("invalid_state", error);
       return;
     }
     std::string why;
     const Gate::Verdict verdict = gate_.Check(state_msg_.session, candidate_, &why);
     if (verdict != Gate::Verdict::kAccepted && verdict != Gate::Verdict::kNewSession) {
       run_log_.StateRefused();
-      // On stderr the 1st, 2nd, 4th, 8th ... of each kind: a flood of
-      // forged states cannot flood the log.
-      const int64_t n = gate_.count(verdict);
-      Fault(why + " (" + Gate::Name(verdict) + " #" + std::to_string(n) + ")", (n & (n - 1)) == 0);
+      Fault(Gate::Name(verdict), why);
       return;
     }
     std::swap(state_, candidate_);
@@ -281,7 +280,7 @@ class Daemon {
     if (options_.rate_hz <= 0) {
       // One tick per state: the states must come once per control_dt.
       const std::string period_fault = state_period_.Observe(state_.utime);
-      if (!period_fault.empty()) Fault(period_fault);
+      if (!period_fault.empty()) Fault("state_period", period_fault);
     }
     if (stale_) {
       stale_ = false;
@@ -300,7 +299,7 @@ class Daemon {
           std::string("malformed WBC_REFERENCE (") + wbc::lcmtypes::DecodeStatusName(status) + ")";
       run_log_.ReferenceRefused();
       acks_.Record(0, "", error);
-      Fault(error);
+      Fault("malformed_reference", error);
       return;
     }
     const std::string error = controller_.ApplyReference(reference, state_.utime * 1e-6);
@@ -316,7 +315,7 @@ class Daemon {
                         reference.utime);
     if (!error.empty()) {
       run_log_.ReferenceRefused();
-      Fault("reference for '" + reference.task + "' refused: " + error);
+      Fault("reference_refused", "reference for '" + reference.task + "' refused: " + error);
     }
   }
 
@@ -325,10 +324,6 @@ class Daemon {
     // The controller's own status, before a fault of wbcd's replaces its text.
     run_log_.Tick(status_, controller_.stack().stack->result().relaxed_constraints);
     ticked_ = true;
-    if (!fault_.empty()) {
-      status_.fault = fault_;
-      fault_.clear();
-    }
     PublishCommand();
     PublishStatus();
   }
@@ -341,20 +336,20 @@ class Daemon {
     stale_since_ = last_state_time_;
     gate_.Resume();  // the next state may leap in time and in posture
     run_log_.StreamStale(state_.utime, age_ms);
-    Fault("state stream stale: no WBC_STATE for " + std::to_string(static_cast<int>(age_ms)) + " ms",
-          /*log=*/false);
+    // Counted here, logged by the run log (with its resumption).
+    faults_.Record("state_stale", "state stream stale: no WBC_STATE for " +
+                                      std::to_string(static_cast<int>(age_ms)) + " ms");
     // The receiver gets an explicit hold at the last commanded q_ref (not
     // just a status): its last TRACK command carried a velocity reference
     // it must stop following. Once per stale period, not per tick.
     if (!PublishHoldCommand()) return;
     for (int8_t& s : status_.level_status) s = wbc::controller_status_t::STATUS_STALE_STATE;
-    status_.fault = fault_;
-    fault_.clear();
     PublishStatus();
   }
 
   void PublishHold() {
     if (!PublishHoldCommand()) return;
+    faults_published_ = faults_.total();  // the recent texts keep any pending one
     status_.fault = "wbcd stopped: holding";
     PublishStatus();
   }
@@ -373,20 +368,14 @@ class Daemon {
     return true;
   }
 
-  // Faults are reported in the next status and (log) once on stderr per
-  // distinct text.
-  void Fault(const std::string& message, bool log = true) {
-    fault_ = message;
-    if (log && message != last_logged_fault_) {
-      std::cerr << "wbcd: " << message << "\n";
-      last_logged_fault_ = message;
-    }
-  }
+  // Faults are counted per kind, the latest is the next status's `fault`,
+  // and stderr gets them rate-limited (faults/fault_log.h).
+  void Fault(const char* kind, const std::string& message) { faults_.Report(kind, message); }
 
   // command_ on <prefix>COMMAND, signed with --key when there is one.
   void PublishCommand() {
     if (authenticator_ && !authenticator_->Sign(&command_)) {
-      Fault("internal: could not sign a command (its arrays do not match their counts)");
+      Fault("internal", "internal: could not sign a command (its arrays do not match their counts)");
       return;
     }
     Publish(command_channel_, command_);
@@ -394,9 +383,15 @@ class Daemon {
 
   // status_ on <prefix>STATUS with the references handled since the last
   // one (every status carries them once: the tick's, the stale hold's, the
-  // last hold's).
+  // last hold's) and the faults: the text of the latest since the last
+  // status (replacing the controller's), the counts, the recent texts.
   void PublishStatus() {
     acks_.MoveInto(status_);
+    if (faults_.total() != faults_published_) {
+      status_.fault = faults_.recent(faults_.num_recent() - 1);
+      faults_published_ = faults_.total();
+    }
+    wbc::faults::FillStatusFaults(faults_, &status_);
     Publish(status_channel_, status_);
   }
 
@@ -404,7 +399,7 @@ class Daemon {
   void Publish(const std::string& channel, const Msg& msg) {
     const int size = wbc::lcmtypes::EncodeMessage(msg, &buffer_);
     if (size < 0) {
-      Fault("internal: could not encode a message for " + channel);
+      Fault("internal", "internal: could not encode a message for " + channel);
       return;
     }
     lcm_.publish(channel, buffer_.data(), static_cast<unsigned int>(size));
@@ -427,7 +422,8 @@ class Daemon {
   wbc::planner::FeasibilityChecker* checker_;
   std::optional<wbc::supervisor::CommandAuthenticator> authenticator_;  // with --key
   std::string command_channel_, status_channel_;
-  std::string fault_, last_logged_fault_;
+  wbc::faults::FaultLog faults_{"wbcd", &std::cerr};
+  int64_t faults_published_ = 0;  // faults_.total() at the last status
   bool have_state_ = false;
   bool stale_ = false;
   bool ticked_ = false;  // command_ and status_ are sized (a Tick ran)

@@ -46,20 +46,26 @@ bool FaultLog::MayWrite(int64_t count_of_kind) {
   return true;
 }
 
-bool FaultLog::Report(const char* kind, const std::string& text) {
+FaultLog::Kind& FaultLog::Keep(const char* kind, const std::string& text) {
   Kind& k = Find(kind);
   ++k.count;
   ++total_;
-  std::string& slot = recent_[next_recent_];
-  slot.assign(text, 0, kMaxTextLength);
+  recent_[next_recent_].assign(text, 0, kMaxTextLength);
   next_recent_ = (next_recent_ + 1) % kMaxRecent;
   if (num_recent_ < kMaxRecent) ++num_recent_;
+  return k;
+}
+
+void FaultLog::Record(const char* kind, const std::string& text) { Keep(kind, text); }
+
+bool FaultLog::Report(const char* kind, const std::string& text) {
+  const Kind& k = Keep(kind, text);
   if (!MayWrite(k.count)) {
     ++suppressed_;
     ++suppressed_unsaid_;
     return false;
   }
-  *err_ << program_ << ": " << slot;
+  *err_ << program_ << ": " << recent(num_recent_ - 1);
   if (k.count > 1) *err_ << " (" << kind << " #" << k.count << ")";
   // What was held back since the last line written is said once.
   if (suppressed_unsaid_ > 0) *err_ << " [" << suppressed_unsaid_ << " more not shown]";

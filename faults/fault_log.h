@@ -36,6 +36,9 @@ class FaultLog {
   // Counts a fault of `kind`, keeps `text` among the recent ones and writes
   // it when the rate limit allows. Returns whether it was written.
   bool Report(const char* kind, const std::string& text);
+  // Counts and keeps it as Report does, but never writes it (the caller
+  // logs it in a form of its own).
+  void Record(const char* kind, const std::string& text);
 
   int64_t total() const { return total_; }
   // The count of `kind` (0 when it never occurred).
@@ -59,6 +62,7 @@ class FaultLog {
     int64_t count = 0;
   };
   Kind& Find(const char* kind);
+  Kind& Keep(const char* kind, const std::string& text);  // counted, kept
   bool MayWrite(int64_t count_of_kind);
 
   std::string program_;

@@ -139,6 +139,11 @@ inline const char* ArraySizeError(const wbc::controller_status_t& m) noexcept {
       !SizeIs(m.reference_accepted, r) || !SizeIs(m.reference_error, r))
     return "controller_status_t: reference_utime, reference_task, reference_accepted, "
            "reference_error must each have num_references (>= 0) entries";
+  if (!SizeIs(m.fault_kind, m.num_fault_kinds) || !SizeIs(m.fault_count, m.num_fault_kinds))
+    return "controller_status_t: fault_kind and fault_count must each have num_fault_kinds "
+           "(>= 0) entries";
+  if (!SizeIs(m.recent_fault, m.num_recent_faults))
+    return "controller_status_t: recent_fault must have num_recent_faults (>= 0) entries";
   return nullptr;
 }
 

@@ -8,6 +8,7 @@ add_library(wbc_model
   servo_model.cc
   mjcf_writer.cc
   self_collision_geometry.cc
+  frame_reach.cc
 )
 target_link_libraries(wbc_model PUBLIC Eigen3::Eigen wbc::mujoco
   PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)

@@ -138,6 +138,12 @@ void RobotModel::ComputeCenterOfMassJacobian() const {
   J_com_valid_ = true;
 }
 
+Eigen::Vector3d RobotModel::FrameOffset(int frame) const {
+  const Frame& f = frames_[frame];
+  if (!f.is_site) return Eigen::Vector3d::Zero();
+  return Eigen::Map<const Eigen::Vector3d>(model_->site_pos + 3 * f.id);
+}
+
 Eigen::Isometry3d RobotModel::FramePose(int frame) const {
   const Frame& f = frames_[frame];
   const mjtNum* p = f.is_site ? data_->site_xpos + 3 * f.id : data_->xpos + 3 * f.id;

@@ -63,6 +63,8 @@ class RobotModel {
   const std::vector<std::string>& frame_names() const { return frame_names_; }
   // The MuJoCo body a frame is fixed to.
   int FrameBody(int frame) const { return frames_[frame].body; }
+  // The frame's origin in that body's frame (zero for a body's own frame).
+  Eigen::Vector3d FrameOffset(int frame) const;
 
   // Sets the state; every query below refers to the last Update.
   // q (nq x 1), v (nv x 1).

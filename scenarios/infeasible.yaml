@@ -47,6 +47,7 @@ runs:
   - name: with_torque_limits
     steps: []
   - name: without_torque_limits
+    stack: ../controllers/config/coman_squat_unguarded.yaml
     steps:
       - activate: {name: torque_limits, active: false}
 

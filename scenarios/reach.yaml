@@ -54,6 +54,7 @@ runs:
         mark: return
       - wait: 0.5
   - name: forward_left_free
+    stack: ../controllers/config/coman_squat_unguarded.yaml
     steps:
       - torque_limit: {constraint: torque_limits, joints: [left_arm], value: *arm_limit}
       - activate: {name: torque_limits, active: false}
@@ -71,6 +72,7 @@ runs:
         mark: return
       - wait: 0.5
   - name: forward_right_free
+    stack: ../controllers/config/coman_squat_unguarded.yaml
     steps:
       - torque_limit: {constraint: torque_limits, joints: [right_arm], value: *arm_limit}
       - activate: {name: torque_limits, active: false}
@@ -88,6 +90,7 @@ runs:
         mark: return
       - wait: 0.5
   - name: side_left_free
+    stack: ../controllers/config/coman_squat_unguarded.yaml
     steps:
       - torque_limit: {constraint: torque_limits, joints: [left_arm], value: *arm_limit}
       - activate: {name: torque_limits, active: false}
@@ -105,6 +108,7 @@ runs:
         mark: return
       - wait: 0.5
   - name: side_right_free
+    stack: ../controllers/config/coman_squat_unguarded.yaml
     steps:
       - torque_limit: {constraint: torque_limits, joints: [right_arm], value: *arm_limit}
       - activate: {name: torque_limits, active: false}

@@ -98,11 +98,12 @@ runs:
       - torque_limit: {constraint: torque_limits, joints: [legs], value: *leg_limit}
       - activate: {name: torque_limits, active: true}
   - name: acceleration_level_without
-    stack: ../controllers/config/coman_squat_acceleration.yaml
+    stack: ../controllers/config/coman_squat_acceleration_unguarded.yaml
     steps:
       - torque_limit: {constraint: torque_limits, joints: [legs], value: *leg_limit}
       - activate: {name: torque_limits, active: false}
   - name: without_torque_limits
+    stack: ../controllers/config/coman_squat_unguarded.yaml
     steps:
       - torque_limit: {constraint: torque_limits, joints: [legs], value: *leg_limit}
       - activate: {name: torque_limits, active: false}

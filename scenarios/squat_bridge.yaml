@@ -61,6 +61,7 @@ runs:
     steps:
       - torque_limit: {constraint: torque_limits, joints: [legs], value: *leg_limit}
   - name: without_torque_limits
+    stack: ../controllers/config/coman_squat_unguarded.yaml
     steps:
       - torque_limit: {constraint: torque_limits, joints: [legs], value: *leg_limit}
       - activate: {name: torque_limits, active: false}

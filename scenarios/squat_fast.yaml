@@ -61,6 +61,7 @@ runs:
       - torque_limit: {constraint: torque_limits, joints: [torso, arms], value: *free_limit}
       - activate: {name: torque_limits, active: true}
   - name: without_torque_limits
+    stack: ../controllers/config/coman_squat_unguarded.yaml
     steps:
       - torque_limit: {constraint: torque_limits, joints: [legs], value: *leg_limit}
       - activate: {name: torque_limits, active: false}

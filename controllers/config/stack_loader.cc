@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -312,6 +313,36 @@ std::unique_ptr<Constraint> BuildConstraint(const YamlNode& s, const std::string
   return constraint;
 }
 
+// references: the bounds of a WBC_REFERENCE; may_deactivate names checked
+// against the stack's Contact tasks and TorqueLimits constraints.
+ReferenceLimits ReadReferenceLimits(const YamlNode& n, const LoadedStack& stack) {
+  ReferenceLimits r;
+  r.workspace_margin_m = n.Number("workspace_margin_m", r.workspace_margin_m, kNonNegative);
+  r.max_target_step_m = n.Number("max_target_step_m", r.max_target_step_m, kPositive);
+  if (n.Has("lambda")) {
+    const YamlNode range = n.Get("lambda");
+    if (!range.IsSequence() || range.size() != 2) range.Fail("expected [min, max], got " + range.Describe());
+    r.lambda_min = range.At(0).Number(kUnit);
+    r.lambda_max = range.At(1).Number(kUnit);
+    if (r.lambda_min > r.lambda_max) range.Fail("min above max");
+  }
+  const NumberRange at_least_one{1.0, std::numeric_limits<double>::infinity(), false, true, ">= 1"};
+  r.weight_ratio = n.Number("weight_ratio", r.weight_ratio, at_least_one);
+  r.min_torque_limit_nm = n.Number("min_torque_limit_nm", r.min_torque_limit_nm, kPositive);
+  r.may_deactivate = OptionalNames(n, "may_deactivate");
+  for (size_t i = 0; i < r.may_deactivate.size(); ++i) {
+    const std::string& name = r.may_deactivate[i];
+    const bool contact = stack.types.count(name) && stack.types.at(name) == "Contact";
+    const bool torque = stack.types.count(name) && stack.types.at(name) == "TorqueLimits";
+    if (!contact && !torque) {
+      n.Get("may_deactivate").At(i).Fail("'" + name + "' is neither a Contact task nor a TorqueLimits "
+                                         "constraint of this stack (every other one may be switched off)");
+    }
+  }
+  n.CheckUnknown();
+  return r;
+}
+
 // command_gains: {joint or SRDF group: {kp, kd}}, names checked against robot.
 std::vector<CommandGain> ReadCommandGains(const YamlNode& top, const model::RobotModel& robot) {
   const YamlNode n = top.Get("command_gains");
@@ -449,7 +480,8 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
   for (const YamlNode& key : top.Keys()) {
     const std::string name = key.String();
     if (name == "solver_options" || name == "stack" || name == "constraints" ||
-        name == "command_gains" || name == "servo_rate_hz" || name == "trajectory_governor") {
+        name == "command_gains" || name == "servo_rate_hz" || name == "trajectory_governor" ||
+        name == "references") {
       continue;
     }
     if (!used_at.count(name)) {
@@ -532,6 +564,8 @@ LoadedStack Build(const YAML::Node& root, const std::string& source,
     out.types[name] = type;
     out.stack->AddConstraint(std::move(constraint));
   }
+  // After the tasks and constraints: may_deactivate names some of them.
+  if (top.Has("references")) out.references = ReadReferenceLimits(top.Get("references"), out);
   return out;
 }
 

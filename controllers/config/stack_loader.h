@@ -77,6 +77,11 @@
 //   command_gains (optional): {joint or SRDF group: {kp: N m/rad >= 0,
 //     kd: N m s/rad >= 0}}, in order, later entries winning: the joint servo
 //     gains sent with every command (absent: model::DefaultServoModel's).
+//   references (optional): what a WBC_REFERENCE may ask (ReferenceLimits):
+//     {workspace_margin_m >= 0 (0.05), max_target_step_m > 0 (0.5),
+//     lambda: [min, max] in (0, 1] ([0.001, 0.5]), weight_ratio >= 1 (1000),
+//     min_torque_limit_nm > 0 (1), may_deactivate: [Contact task or
+//     TorqueLimits constraint names] ([])}.
 //   servo_rate_hz (optional): the robot's joint servo rate, a whole multiple
 //     of 1 / control_dt (2 / control_dt: wbc-sim's default 2 substeps); the
 //     torque constraint's servo prediction runs the servo at it.
@@ -126,6 +131,24 @@ struct TrajectoryGovernor {
   double speed_up_s = 0.5;    // s, > 0
 };
 
+// The bounds the daemon holds a WBC_REFERENCE to (daemon/reference_policy.h):
+// a Cartesian target within the reach of the task's chain plus
+// workspace_margin_m, and at most max_target_step_m from the task's
+// current target; a task's gain within [lambda_min, lambda_max] and its
+// weight within weight_ratio of the file's; a torque limit within
+// [min_torque_limit_nm, the joint's effort]. Contact tasks and TorqueLimits
+// constraints are switched off only when may_deactivate names them: a
+// stack that lets a reference drop the feet or the torque bounds says so.
+struct ReferenceLimits {
+  double workspace_margin_m = 0.05;
+  double max_target_step_m = 0.5;
+  double lambda_min = 0.001;
+  double lambda_max = 0.5;
+  double weight_ratio = 1000.0;
+  double min_torque_limit_nm = 1.0;
+  std::vector<std::string> may_deactivate;
+};
+
 // Servo gains for a joint or an SRDF group (command_gains).
 struct CommandGain {
   std::string joint_or_group;
@@ -150,6 +173,7 @@ struct LoadedStack {
   // servo_rate_hz; the gains every command carries.
   model::ServoModel servo;
   TrajectoryGovernor governor;                   // trajectory_governor
+  ReferenceLimits references;                    // references
   // The stack's TorqueLimits constraint (at most one), nullptr if none; its
   // contacts are the force/torque frames the caller measures.
   TorqueLimits* torque_limits = nullptr;

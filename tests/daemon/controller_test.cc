@@ -9,40 +9,11 @@
 
 #include "controllers/constraints/torque_limits.h"
 #include "controllers/tasks/cartesian_task.h"
+#include "tests/daemon/standing_controller.h"
 #include "tests/support/coman.h"
 
 namespace wbc::daemon {
 namespace {
-
-// The squat stack ticked on one measured state that never moves: the
-// reference integrates away from it, the servo's predicted error grows, and
-// torque rows bind. The trajectory governor would then slow the
-// trajectories these tests follow tick by tick; it is off unless a test
-// switches it on.
-struct Fixture {
-  explicit Fixture(bool governor = false) {
-    auto robot = test::LoadComan(false);
-    auto stack = controllers::LoadStack(test::SourcePath("controllers/config/coman_squat.yaml"), *robot);
-    stack.governor.enabled = governor;
-    controller = std::make_unique<Controller>(std::move(robot), std::move(stack));
-    const model::RobotModel& r = controller->robot();
-    state.Resize(r);
-    state.q = test::LoadComan(true)->Keyframe("home");
-    state.v.setZero();
-    state.tau.setZero();
-    // Each ankle carries half the weight: +z in the sensor frame.
-    for (const char* frame : {"l_leg_ft", "r_leg_ft"}) {
-      MeasuredWrench w;
-      w.frame = frame;
-      w.force_S.z() = 0.5 * r.total_mass() * 9.81;
-      state.wrenches.push_back(w);
-    }
-  }
-  std::unique_ptr<Controller> controller;
-  MeasuredState state;
-  wbc::joint_command_t command;
-  wbc::controller_status_t status;
-};
 
 // A 0.5 s straight-line trajectory of the left wrist `dz_m` down from where
 // it is (world-aligned orientation).
@@ -60,7 +31,7 @@ wbc::task_reference_t LeftWristDown(const model::RobotModel& robot, double dz_m)
 }
 
 TEST_CASE("at home with nothing to do the command holds the measured posture", "[daemon]") {
-  Fixture f;
+  StandingController f;
   for (int tick = 0; tick < 5; ++tick) {
     f.state.utime = 1000 * tick;
     f.state.seq = tick;
@@ -83,7 +54,7 @@ TEST_CASE("at home with nothing to do the command holds the measured posture", "
 }
 
 TEST_CASE("a trajectory reference moves the wrist target and the command follows", "[daemon]") {
-  Fixture f;
+  StandingController f;
   f.controller->Tick(f.state, f.command, f.status);
   const model::RobotModel& robot = f.controller->robot();
   REQUIRE(f.controller->ApplyReference(LeftWristDown(robot, 0.05), 0.0).empty());
@@ -96,7 +67,7 @@ TEST_CASE("a trajectory reference moves the wrist target and the command follows
 
 TEST_CASE("open loop, the model runs at the last command's velocity, not the measured one",
           "[daemon]") {
-  Fixture f;
+  StandingController f;
   f.controller->Tick(f.state, f.command, f.status);
   const model::RobotModel& robot = f.controller->robot();
   CHECK(robot.v().isZero());  // nothing commanded yet
@@ -117,7 +88,7 @@ TEST_CASE("consecutive trajectories hand over with no zero-velocity tick", "[dae
   // The squat's down-then-up, shortened to 30 ms each way: the second
   // reference is applied at the tick the first ends, as wbcd handles
   // wbc-scenario's next step (lockstep: before the next state).
-  Fixture f;
+  StandingController f;
   auto* wrist = dynamic_cast<controllers::CartesianTask*>(
       f.controller->stack().stack->FindTask("left_wrist"));
   REQUIRE(wrist != nullptr);
@@ -152,7 +123,7 @@ TEST_CASE("consecutive trajectories hand over with no zero-velocity tick", "[dae
 }
 
 TEST_CASE("a minimum-jerk trajectory reaches the task with its twist", "[daemon]") {
-  Fixture f;
+  StandingController f;
   auto* wrist = dynamic_cast<controllers::CartesianTask*>(
       f.controller->stack().stack->FindTask("left_wrist"));
   REQUIRE(wrist != nullptr);
@@ -175,7 +146,7 @@ TEST_CASE("a minimum-jerk trajectory reaches the task with its twist", "[daemon]
 }
 
 TEST_CASE("bad references are refused with a reason", "[daemon]") {
-  Fixture f;
+  StandingController f;
   wbc::task_reference_t ref{};
   ref.task = "no_such_task";
   ref.kind = wbc::task_reference_t::KIND_POSE;
@@ -195,6 +166,10 @@ TEST_CASE("bad references are refused with a reason", "[daemon]") {
   CHECK_THAT(refused, Catch::Contains("PROFILE_MINIMUM_JERK (1)"));
   CHECK(refused.find('\n') == std::string::npos);
   ref.kind = wbc::task_reference_t::KIND_POSE;  // reads no profile
+  f.controller->Tick(f.state, f.command, f.status);  // a target needs the robot's pose
+  const model::RobotModel& robot = f.controller->robot();
+  const Eigen::Vector3d p = robot.FramePose(robot.FrameIndex("l_wrist")).translation();
+  for (int i = 0; i < 3; ++i) ref.position[i] = p[i];
   CHECK(f.controller->ApplyReference(ref, 0.0).empty());
   ref.task = "torque_limits";
   ref.kind = wbc::task_reference_t::KIND_TORQUE_LIMIT;
@@ -205,7 +180,7 @@ TEST_CASE("bad references are refused with a reason", "[daemon]") {
 }
 
 TEST_CASE("a state without the wrenches the torque limits need gives a hold", "[daemon]") {
-  Fixture f;
+  StandingController f;
   f.controller->Tick(f.state, f.command, f.status);
   f.state.wrenches.pop_back();
   f.state.utime = 1000;

@@ -81,14 +81,20 @@ TEST_CASE("The state gate takes a stream that grows and refuses what does not, w
   CHECK(st.gate.count(V::kJointTooFast) == 2);
 }
 
-TEST_CASE("Another session is a new stream; after a stale period the next state may leap in time") {
+TEST_CASE("Another session is taken once the live one went stale; then the next state may leap in time") {
   Stream st;
   REQUIRE(st.Send(st.s) == V::kNewSession);
   REQUIRE(st.Send(st.Next()) == V::kAccepted);
-  // A restarted sim: its clock and seq start over.
+  // A restarted sim: its clock and seq start over. While session 7 is live
+  // another session's state is refused and changes nothing ...
   MeasuredState restart = st.s;
   restart.seq = 0;
   restart.utime = 0;
+  CHECK(st.Send(restart, 8) == V::kOtherSession);
+  CHECK(st.gate.count(V::kOtherSession) == 1);
+  CHECK(st.Send(st.Next()) == V::kAccepted);
+  // ... once it went stale, it is a new stream.
+  st.gate.Resume();
   CHECK(st.Send(restart, 8) == V::kNewSession);
   CHECK(st.Send(st.Next(), 8) == V::kAccepted);
   // The same session after a pause: a leap is taken once, after Resume.
@@ -101,6 +107,7 @@ TEST_CASE("Another session is a new stream; after a stale period the next state 
   leap.utime += 5000000;
   CHECK(st.Send(leap, 8) == V::kUtimeLeap);
   // Absolute bounds hold for a new session's first state too.
+  st.gate.Resume();
   MeasuredState absurd = st.Next();
   absurd.q(st.robot->qpos_address(0)) = 10.0;
   CHECK(st.Send(absurd, 9) == V::kJointOutsideLimits);

@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <fstream>
 #include <map>
 #include <random>
 #include <string>
@@ -864,14 +865,20 @@ TEST_CASE("the robot stays up for 10 s after wbcd is killed mid-squat", "[daemon
 
 // --plan: the planner's advice on references, from its own thread, while
 // the daemon keeps ticking: a hand 5 cm down is feasible, 1 m ahead is not.
+// (The squat stack refuses a target 1 m from the current one: this test's
+// stack lets it through, to the planner.)
 TEST_CASE("wbcd --plan answers hand references on WBC_PLAN, feasible or not, and keeps ticking",
           "[daemon][process]") {
   const std::string url = BusUrl(7758);
   lcm::LCM lcm(url);
   REQUIRE(lcm.good());
   const std::string log = std::string(WBC_BINARY_DIR) + "/wbcd_plan";
+  const std::string stack = log + ".stack.yaml";
+  std::ofstream(stack) << "extends: " << wbc::test::SourcePath("controllers/config/coman_squat.yaml")
+                       << "\nreferences: {max_target_step_m: 2.0}\n";
   DaemonAndSim processes(
-      url, log, {"--plan", wbc::test::SourcePath("controllers/config/coman_feasibility_plan.yaml")}, "5");
+      url, log, {"--stack", stack, "--plan", wbc::test::SourcePath("controllers/config/coman_feasibility_plan.yaml")},
+      "5");
   ChildGuard& sim = processes.sim;
   auto robot = wbc::test::LoadComan(false);
   struct Watcher {

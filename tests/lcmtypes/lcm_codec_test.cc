@@ -161,6 +161,12 @@ TEST_CASE("ArraySizeError finds every array that disagrees with its count",
     st = MakeControllerStatus();
     st.num_references = 3;
     CHECK(ArraySizeError(st) != nullptr);
+    st = MakeControllerStatus();
+    st.fault_count.pop_back();  // a kind without its count
+    CHECK(ArraySizeError(st) != nullptr);
+    st = MakeControllerStatus();
+    st.num_recent_faults = 2;
+    CHECK(ArraySizeError(st) != nullptr);
   }
 }
 

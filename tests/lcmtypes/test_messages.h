@@ -169,6 +169,12 @@ inline wbc::controller_status_t MakeControllerStatus() {
   st.references_unreported = 3;
   st.references_accepted = 41;
   st.references_refused = 7;
+  st.sender = 0x5eed;
+  st.num_fault_kinds = 2;
+  st.fault_kind = {"utime_leap", "reference_refused"};
+  st.fault_count = {3, 7};
+  st.num_recent_faults = 1;
+  st.recent_fault = {"reference for 'x' refused: no task or constraint named 'x'"};
   return st;
 }
 

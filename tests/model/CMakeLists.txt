@@ -1,6 +1,6 @@
 # One test executable per source file of model/.
 foreach(t robot_description robot_model robot_model_allocation mjcf_writer coman_standing
-          static_torque self_collision_geometry)
+          static_torque self_collision_geometry frame_reach)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}_test.cc)
     wbc_add_test(${t}_test SOURCES ${t}_test.cc LIBS wbc_model LABELS model)
   endif()

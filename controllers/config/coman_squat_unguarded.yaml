@@ -1,0 +1,7 @@
+# The squat stack whose torque constraint a reference may switch off: for
+# the scenario runs that compare the robot with and without it (the
+# paper's experiment). Every other stack refuses that reference; a stack
+# for a robot leaves may_deactivate out.
+extends: coman_squat.yaml
+references:
+  may_deactivate: [torque_limits]
