@@ -1,6 +1,7 @@
 #pragma once
 // Command-line options of wbc-hwbridge, parsed and validated in one place.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@ struct BridgeOptions {
   supervisor::SupervisorOptions supervisor;
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
   std::string channel_prefix = "WBC_";
+  int64_t session = 0;  // --session: every state's robot_state_t.session; 0: drawn at random
   double duration_s = 0.0;  // wall seconds, >= 0; 0 = until SIGINT/SIGTERM
   bool help = false;
 };

@@ -161,6 +161,7 @@ int Run(const wbc::bridge::BridgeOptions& options, wbc::model::RobotModel& robot
   config.supervisor = wbc::supervisor::MakeSupervisorConfig(options.supervisor, robot.description(),
                                                             frame.q, layout.period_s);
   config.fall = options.supervisor.fall;
+  config.session = options.session;
   wbc::supervisor::RobotBus bus(&lcm, config);
   BridgeStatus status(&lcm, options.channel_prefix + "BRIDGE", options.driver);
 

@@ -3,7 +3,9 @@
 // the next argument or after '=' (--lcm-url=URL); a bad command line is a
 // UsageError naming the option and what it expects.
 
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -65,6 +67,19 @@ class ArgumentCursor {
     if (min_inclusive ? value < min : value <= min)
       throw UsageError(current_.name + ": expected a number " + (min_inclusive ? ">= " : "> ") +
                        std::to_string(min) + ", got " + text);
+    return value;
+  }
+  // An id of the wbc messages (robot_state_t.session,
+  // controller_status_t.sender): a non-zero 64-bit integer, decimal, 0x hex
+  // or 0 octal (strtoll base 0), 0 being the messages' "none".
+  int64_t Id() {
+    const std::string text = Value();
+    char* end = nullptr;
+    errno = 0;
+    const long long value = std::strtoll(text.c_str(), &end, 0);
+    if (text.empty() || end != text.c_str() + text.size() || errno != 0 || value == 0)
+      throw UsageError(current_.name + ": expected a non-zero integer (decimal or 0x hex), got '" +
+                       text + "'");
     return value;
   }
   // Refuses the current argument as unknown.

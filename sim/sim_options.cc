@@ -43,6 +43,8 @@ SimOptions ParseSimOptions(const std::vector<std::string>& args) {
       o.lcm_url = a.Value();
     } else if (option == "--channel-prefix") {
       o.channel_prefix = a.Value();
+    } else if (option == "--session") {
+      o.session = a.Id();
     } else if (option == "--duration") {
       o.duration_s = a.Number(0.0, true);
     } else if (option == "--servo-substeps") {
@@ -90,6 +92,11 @@ std::string SimUsage() {
       supervisor::SupervisorOptionsUsage() +
       "  --lcm-url URL             (default udpm://239.255.76.67:7667?ttl=0)\n"
       "  --channel-prefix PREFIX   channel name prefix (default WBC_)\n"
+      "  --session ID              the session every state carries\n"
+      "                            (robot_state_t.session), a non-zero integer\n"
+      "                            (decimal or 0x hex), so that a client can tell\n"
+      "                            this process's states from others' (wbc-scenario\n"
+      "                            gives its own; default: drawn at random)\n"
       "  --duration SECONDS        simulated time to run; 0 = until SIGINT/SIGTERM\n"
       "                            (default 0)\n"
       "  --help                    this text\n"

@@ -71,6 +71,7 @@ int Run(const wbc::sim::SimOptions& options, wbc::sim::SimScene& scene,
   config.joint_names = scene.joint_names();
   config.supervisor = supervisor;
   config.fall = options.supervisor.fall;
+  config.session = options.session;
 
   lcm::LCM lcm(wbc::lcmtypes::WithReceiveBuffer(options.lcm_url));
   if (!lcm.good()) {

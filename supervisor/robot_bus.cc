@@ -23,7 +23,7 @@ int64_t MaxStateAge(const SupervisorConfig& config) {
 
 RobotBus::RobotBus(lcm::LCM* lcm, RobotBusConfig config)
     : lcm_(lcm),
-      session_(wbc::lcmtypes::RandomId()),
+      session_(config.session != 0 ? config.session : wbc::lcmtypes::RandomId()),
       config_(std::move(config)),
       supervisor_(config_.supervisor),
       authenticator_(config_.supervisor.command_key),

@@ -42,6 +42,7 @@ struct RobotBusConfig {
   std::vector<std::string> joint_names;  // the bus order
   SupervisorConfig supervisor;
   FallLimits fall;
+  int64_t session = 0;  // every state's robot_state_t.session; 0: drawn at random
 };
 
 class RobotBus {
@@ -60,7 +61,8 @@ class RobotBus {
   // `state` gets this bus's session (robot_state_t.session) before it goes
   // out.
   void BeginPeriod(int64_t now_us, const double* q, wbc::robot_state_t& state);
-  // The session every published state carries: drawn at construction.
+  // The session every published state carries: the configuration's, or
+  // drawn at construction.
   int64_t session() const { return session_; }
 
   // Handles the messages that arrive before `deadline` (only those already

@@ -5,6 +5,7 @@ wbc_add_test(bridge_udp_protocol_test SOURCES udp_protocol_test.cc LIBS wbc_brid
   LABELS bridge)
 wbc_add_test(bridge_udp_driver_test SOURCES udp_driver_test.cc LIBS wbc_bridge_link
   LABELS bridge)
+wbc_add_test(bridge_options_test SOURCES bridge_options_test.cc LIBS wbc_bridge LABELS bridge)
 wbc_add_test(bridge_emulator_models_test SOURCES emulator_models_test.cc LIBS wbc_robot_emulator
   LABELS bridge)
 

@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdint>
+
 namespace wbc::sim {
 namespace {
 
@@ -11,6 +13,7 @@ TEST_CASE("Options: defaults", "[sim][options]") {
   CHECK(o.lcm_url == "udpm://239.255.76.67:7667?ttl=0");
   CHECK(o.channel_prefix == "WBC_");
   CHECK(o.duration_s == 0.0);
+  CHECK(o.session == 0);  // drawn at random by the bus
   CHECK(o.lockstep_timeout_ms == 100.0);
   CHECK_FALSE(o.lockstep_ack);
   CHECK(o.supervisor.command_expiry_ms == 50.0);
@@ -42,6 +45,16 @@ TEST_CASE("Options: values, both spellings", "[sim][options]") {
   CHECK(ParseSimOptions({"--fast"}).mode == StepMode::kFast);
   CHECK(ParseSimOptions({"--lockstep-ack", "--lockstep"}).lockstep_ack);
   CHECK(ParseSimOptions({"--help"}).help);
+}
+
+TEST_CASE("Options: --session takes a non-zero integer, decimal or 0x hex", "[sim][options]") {
+  CHECK(ParseSimOptions({"--session", "42"}).session == 42);
+  CHECK(ParseSimOptions({"--session=-7"}).session == -7);
+  CHECK(ParseSimOptions({"--session", "0x7fffffffffffffff"}).session == INT64_MAX);
+  for (const char* bad : {"0", "", "12ab", "0x", "1e3", "99999999999999999999"})
+    CHECK_THROWS_WITH(ParseSimOptions({"--session", bad}),
+                      Catch::Contains("--session: expected a non-zero integer"));
+  CHECK_THROWS_AS(ParseSimOptions({"--session"}), UsageError);
 }
 
 TEST_CASE("Options: bad command lines throw UsageError", "[sim][options]") {
