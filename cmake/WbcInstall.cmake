@@ -40,7 +40,7 @@ install(FILES ${wbc_scenario_files} DESTINATION ${WBC_INSTALL_DATADIR}/scenarios
 
 # Libraries, exported as wbc::<name without wbc_>: wbc::model, wbc::config, ...
 set(wbc_exported_libraries wbc_lcmtypes wbc_model wbc_solvers wbc_stack wbc_tasks
-    wbc_constraints wbc_stack_file wbc_config wbc_daemon)
+    wbc_constraints wbc_stack_file wbc_config wbc_state_gate wbc_daemon)
 foreach(library ${wbc_exported_libraries})
   string(REGEX REPLACE "^wbc_" "" name ${library})
   set_target_properties(${library} PROPERTIES EXPORT_NAME ${name})
