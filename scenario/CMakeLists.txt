@@ -12,12 +12,16 @@ add_library(wbc_scenario STATIC
   plot_writer.cc
   scenario_player.cc
   settle_speeds.cc
+  source_filter.cc
   state_kinematics.cc
   child_process.cc
   filmstrip_command.cc
   scenario_runner.cc
 )
-target_link_libraries(wbc_scenario PUBLIC wbc_model wbc_lcmtypes wbc_stack_file yaml-cpp Eigen3::Eigen)
+# wbc_state_gate: the states judged as wbcd judges them (source_filter.h);
+# wbc_faults: what is ignored, counted and said rate-limited.
+target_link_libraries(wbc_scenario PUBLIC wbc_model wbc_lcmtypes wbc_stack_file wbc_state_gate
+                      wbc_faults yaml-cpp Eigen3::Eigen)
 
 add_executable(wbc-scenario wbc_scenario_main.cc)
 # `wbc-scenario squat` runs <data>/scenarios/squat.yaml (model/data_path.h).

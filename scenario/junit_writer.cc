@@ -48,12 +48,29 @@ std::string CountAttributes(const Counts& n) {
          "\"";
 }
 
+// A testsuite's <property>: "ignored_states.other_session" = "20".
+struct Property {
+  std::string name;
+  int64_t value;
+};
+
+void AddIgnored(const std::string& prefix, const std::vector<IgnoredCount>& counts,
+                std::vector<Property>* properties) {
+  for (const auto& c : counts) properties->push_back({prefix + c.kind, c.count});
+}
+
 void Suite(std::ostream& out, const std::string& name, const std::vector<const CheckResult*>& cases,
-           double time_s, const std::string& system_err) {
+           double time_s, const std::string& system_err, const std::vector<Property>& properties) {
   Counts n;
   for (const auto* c : cases) n.Add(*c);
   out << "  <testsuite name=\"" << XmlEscape(name) << "\" " << CountAttributes(n) << " time=\""
       << Seconds(time_s) << "\">\n";
+  if (!properties.empty()) {
+    out << "    <properties>\n";
+    for (const auto& p : properties)
+      out << "      <property name=\"" << XmlEscape(p.name) << "\" value=\"" << p.value << "\"/>\n";
+    out << "    </properties>\n";
+  }
   for (const auto* c : cases) {
     out << "    <testcase classname=\"" << XmlEscape(name) << "\" name=\"" << XmlEscape(c->name)
         << "\" time=\"" << Seconds(c->time_s) << "\">\n";
@@ -92,17 +109,20 @@ void WriteJUnit(const ScenarioReport& report, std::ostream& out) {
       if (c.run == name) cases.push_back(&c);
     double time_s = 0.0;
     std::string err;
+    std::vector<Property> properties;  // what the runner ignored, by kind
     for (const auto& r : report.runs)
       if (r.name == name) {
         time_s = r.wall_time_s;
         if (r.aborted) err = "run aborted: " + r.abort_reason;
+        AddIgnored("ignored_states.", r.ignored_states, &properties);
+        AddIgnored("ignored_statuses.", r.ignored_statuses, &properties);
       }
-    Suite(out, report.scenario + "." + name, cases, time_s, err);
+    Suite(out, report.scenario + "." + name, cases, time_s, err, properties);
   }
   if (!report.comparisons.empty()) {
     std::vector<const CheckResult*> cases;
     for (const auto& c : report.comparisons) cases.push_back(&c);
-    Suite(out, report.scenario + ".comparisons", cases, 0.0, "");
+    Suite(out, report.scenario + ".comparisons", cases, 0.0, "", {});
   }
   out << "</testsuites>\n";
   if (!out) throw std::runtime_error("writing the JUnit XML failed (disk full or closed stream?)");

@@ -86,6 +86,13 @@ struct Sample {
   std::vector<int> constraint_binding;
 };
 
+// A kind of message the runner ignored (scenario/source_filter.h:
+// "other_session", "utime_leap", "other_sender", ...) and how many.
+struct IgnoredCount {
+  std::string kind;
+  int64_t count = 0;
+};
+
 struct RunRecord {
   std::string name;
   std::vector<std::string> joint_names;  // order of Sample::q, qd, tau, ...
@@ -100,6 +107,9 @@ struct RunRecord {
   std::string abort_reason;   // why, when aborted
   double wall_time_s = 0.0;   // wall-clock duration of the run
   int num_states_before_start = 0;  // states received before t = 0
+  // The states and statuses ignored as not the run's children's (or not
+  // continuing their stream), by kind, first seen first.
+  std::vector<IgnoredCount> ignored_states, ignored_statuses;
 };
 
 // Index of `name` in `names`, or -1.

@@ -101,6 +101,12 @@ std::string FaultKind(const std::string& fault) {
   return out;
 }
 
+int64_t Total(const std::vector<IgnoredCount>& counts) {
+  int64_t n = 0;
+  for (const auto& c : counts) n += c.count;
+  return n;
+}
+
 RunSummary Summarize(const ScenarioConfig& config, const RunRecord& record) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   RunSummary s;
@@ -110,6 +116,8 @@ RunSummary Summarize(const ScenarioConfig& config, const RunRecord& record) {
   s.wall_time_s = record.wall_time_s;
   s.aborted = record.aborted;
   s.abort_reason = record.abort_reason;
+  s.ignored_states = record.ignored_states;
+  s.ignored_statuses = record.ignored_statuses;
   for (const auto& j : config.summary_joints) {
     const int i = IndexOf(record.joint_names, j);
     double peak = nan;

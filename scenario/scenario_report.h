@@ -76,7 +76,12 @@ struct RunSummary {
   double min_trajectory_rate = 0.0;  // NaN: no status
   int trajectory_slowed_ticks = 0;
   std::vector<FaultSummary> faults;  // the kinds of fault lines, first seen first
+  // The messages the runner ignored, by kind (RunRecord's).
+  std::vector<IgnoredCount> ignored_states, ignored_statuses;
 };
+
+// The sum of the counts.
+int64_t Total(const std::vector<IgnoredCount>& counts);
 
 RunSummary Summarize(const ScenarioConfig& config, const RunRecord& record);
 

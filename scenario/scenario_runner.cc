@@ -1,5 +1,6 @@
 #include "scenario/scenario_runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,12 +13,15 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "faults/fault_log.h"
 #include "lcmtypes/lcm_codec.h"
+#include "lcmtypes/random_id.h"
 #include "model/self_collision_geometry.h"
 #include "lcmtypes/lcm_url.h"
 #include "scenario/child_process.h"
 #include "scenario/scenario_player.h"
 #include "scenario/settle_speeds.h"
+#include "scenario/source_filter.h"
 #include "scenario/state_kinematics.h"
 
 namespace wbc::scenario {
@@ -42,6 +46,24 @@ int64_t WallMicros() {
   return std::chrono::duration_cast<std::chrono::microseconds>(
              std::chrono::system_clock::now().time_since_epoch())
       .count();
+}
+
+double SteadySeconds() {
+  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+}
+
+// The children's ids: drawn when the runner starts them, 0 (follow the
+// first heard) when it attaches.
+struct ChildIds {
+  int64_t session = 0;  // the robot side's (--session)
+  int64_t sender = 0;   // wbcd's (--sender)
+};
+
+// A log's counts by kind, first seen first.
+std::vector<IgnoredCount> Counts(const faults::FaultLog& log) {
+  std::vector<IgnoredCount> out;
+  for (int i = 0; i < log.num_kinds(); ++i) out.push_back({log.kind(i), log.count(i)});
+  return out;
 }
 
 // What a status says, in the record's joint and constraint order.
@@ -74,11 +96,13 @@ void Scatter(const std::vector<U>& in, const std::vector<int>& map, std::size_t 
     if (map[i] >= 0) (*out)[static_cast<std::size_t>(map[i])] = static_cast<T>(in[i]);
 }
 
-// Receives the four channels, logs them, and builds the samples.
+// Receives the four channels, logs them, and builds the samples from the
+// states and statuses of the run's own children (source_filter.h); the
+// others are counted by kind, and said on progress rate-limited.
 class Recorder {
  public:
   Recorder(const ScenarioConfig& config, const RunConfig& run, model::RobotModel* robot,
-           lcm::LCM* lcm, lcm::LogFile* log)
+           lcm::LCM* lcm, lcm::LogFile* log, ChildIds ids, std::ostream* progress)
       : config_(config),
         lcm_(lcm),
         log_(log),
@@ -87,6 +111,10 @@ class Recorder {
         self_collision_(*robot),
         player_(config.tracked_tasks, RunSteps(config, run)),
         lockstep_(config.sim_mode == "lockstep"),
+        filter_(*robot, ids.session, ids.sender),
+        progress_(progress),
+        ignored_states_("  ignored " + config.channel_prefix + "STATE", progress),
+        ignored_statuses_("  ignored " + config.channel_prefix + "STATUS", progress),
         speeds_(config.settle_filter_s) {
     record_.name = run.name;
     record_.joint_names = robot->joint_names();
@@ -135,6 +163,14 @@ class Recorder {
   bool last_status_arrived() const {
     return record_.samples.empty() || statuses_.count(record_.samples.back().seq) > 0;
   }
+  // "; ignored: 12 WBC_STATE, 3 WBC_STATUS" (empty when none), for the
+  // reasons a run did not start.
+  std::string IgnoredNote() const {
+    if (ignored_states_.total() + ignored_statuses_.total() == 0) return "";
+    return "; ignored: " + std::to_string(ignored_states_.total()) + " " + state_channel_ + ", " +
+           std::to_string(ignored_statuses_.total()) + " " + status_channel_ +
+           " (not from the run's children, or not continuing their stream)";
+  }
 
   RunRecord Finish() {
     for (auto& s : record_.samples) {
@@ -157,6 +193,8 @@ class Recorder {
       s.constraint_binding = std::move(info.constraint_binding);
     }
     record_.marks = player_.marks();
+    record_.ignored_states = Counts(ignored_states_);
+    record_.ignored_statuses = Counts(ignored_statuses_);
     return std::move(record_);
   }
 
@@ -172,6 +210,14 @@ class Recorder {
       ++bad_messages_;
       return;
     }
+    const bool knew = filter_.knows_sender();
+    if (const char* kind = filter_.JudgeStatus(status_, AnswersTakenState(status_.state_seq), &why_)) {
+      ignored_statuses_.Report(kind, why_);
+      return;
+    }
+    if (!knew && progress_)
+      *progress_ << "  following wbcd's sender " << filter_.sender() << " (the first "
+                 << status_channel_ << " heard that answers a state taken)" << std::endl;
     seen_status_ = true;
     if (status_.joint_name != status_joints_) {
       status_joints_ = status_.joint_name;
@@ -197,6 +243,7 @@ class Recorder {
     Scatter(status_.torque_fault, joint_map_, n, int8_t{0}, &info.torque_fault);
     Scatter(status_.constraint_binding, constraint_map_, record_.constraint_names.size(), -1,
             &info.constraint_binding);
+    // At most one entry per state taken (AnswersTakenState).
     statuses_[status_.state_seq] = std::move(info);
     if (pending_ && status_.state_seq == state_.seq) HandleState();
   }
@@ -207,11 +254,32 @@ class Recorder {
       ++bad_messages_;
       return;
     }
+    const bool knew = filter_.knows_session();
+    if (const char* kind = filter_.JudgeState(incoming_, SteadySeconds(), &why_)) {
+      // The robot side itself runs another robot than the scenario's: throws
+      // with the difference, and the run aborts.
+      if (kind == SourceFilter::kMalformed && knew && incoming_.session == filter_.session())
+        kinematics_.CheckJointNames(incoming_);
+      ignored_states_.Report(kind, why_);
+      return;
+    }
+    if (!knew && progress_)
+      *progress_ << "  following the robot side's session " << filter_.session() << " (the first "
+                 << state_channel_ << " heard)" << std::endl;
     seen_state_ = true;
     if (pending_) HandleState();  // its status did not come in time
     std::swap(state_, incoming_);
     pending_ = true;
-    if (statuses_.count(state_.seq) > 0) HandleState();
+  }
+
+  // Whether seq is that of a state taken: the one handled now or next, or a
+  // recorded one (in increasing seq: the filter's stream grows).
+  bool AnswersTakenState(int64_t seq) const {
+    if (seen_state_ && seq == state_.seq) return true;
+    const auto& samples = record_.samples;
+    const auto it = std::lower_bound(samples.begin(), samples.end(), seq,
+                                     [](const Sample& s, int64_t v) { return s.seq < v; });
+    return it != samples.end() && it->seq == seq;
   }
 
   void HandleState() {
@@ -237,11 +305,8 @@ class Recorder {
         ++record_.num_states_before_start;
         return;
       }
-      kinematics_.CheckJointNames(state_);
       started_ = true;
       utime0_ = state_.utime;
-    } else if (state_.num_joints != static_cast<int32_t>(record_.joint_names.size())) {
-      kinematics_.CheckJointNames(state_);  // throws with the reason
     }
     kinematics_.Update(state_);
     const int n_tasks = static_cast<int>(config_.tracked_tasks.size());
@@ -319,8 +384,12 @@ class Recorder {
   ScenarioPlayer player_;
   RunRecord record_;
   const bool lockstep_;
+  SourceFilter filter_;
+  std::ostream* progress_;
+  faults::FaultLog ignored_states_, ignored_statuses_;  // by kind; progress lines rate-limited
+  std::string why_;  // why the message at hand is ignored
   std::string state_channel_, status_channel_, reference_channel_, ack_channel_;
-  wbc::robot_state_t state_{};     // the state handled now or next
+  wbc::robot_state_t state_{};     // the state handled now or next (once seen_state_)
   wbc::robot_state_t incoming_{};  // decoding target
   bool pending_ = false;           // state_ not handled yet
   wbc::state_ack_t ack_{};
@@ -335,6 +404,7 @@ class Recorder {
   // record (a status may list other joints, or fewer, than the model).
   std::vector<std::string> status_joints_, status_constraints_;
   std::vector<int> joint_map_, constraint_map_;
+  // seen_*: a message of the run's children taken.
   bool seen_status_ = false, seen_state_ = false, started_ = false, finished_ = false;
   int64_t utime0_ = 0;
   int bad_messages_ = 0;
@@ -368,13 +438,14 @@ bool StopRequested() { return g_stop != 0; }
 // RUN.truth.csv) and wbc-hwbridge on the UDP ports link_port, link_port + 1.
 std::vector<std::unique_ptr<ChildProcess>> RobotSideChildren(const ScenarioConfig& config,
                                                              const RunConfig& run,
-                                                             const RunnerOptions& options) {
+                                                             const RunnerOptions& options,
+                                                             int64_t session) {
   const std::string base = options.out_dir + "/" + run.name;
   std::vector<std::unique_ptr<ChildProcess>> children;
   if (options.target == Target::kSim) {
     std::vector<std::string> sargs{options.sim_bin, "--" + config.sim_mode, "--lcm-url",
                                    options.lcm_url, "--channel-prefix", config.channel_prefix,
-                                   "--mjcf", config.mjcf};
+                                   "--mjcf", config.mjcf, "--session", std::to_string(session)};
     if (config.sim_mode == "lockstep") sargs.push_back("--lockstep-ack");
     sargs.insert(sargs.end(), config.sim_args.begin(), config.sim_args.end());
     children.push_back(std::make_unique<ChildProcess>(sargs, base + ".sim.log"));
@@ -390,7 +461,7 @@ std::vector<std::unique_ptr<ChildProcess>> RobotSideChildren(const ScenarioConfi
   std::vector<std::string> bargs{options.bridge_bin, "--lcm-url", options.lcm_url,
                                  "--channel-prefix", config.channel_prefix, "--urdf", config.urdf,
                                  "--srdf", config.srdf, "--mjcf", config.mjcf, "--listen", bridge,
-                                 "--robot", robot};
+                                 "--robot", robot, "--session", std::to_string(session)};
   children.push_back(std::make_unique<ChildProcess>(bargs, base + ".bridge.log"));
   return children;
 }
@@ -408,18 +479,21 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
   lcm::LogFile log(log_path, "w");
   if (!log.good()) throw std::runtime_error(log_path + ": cannot open the LCM log for writing");
 
-  Recorder recorder(config, run, robot, &lcm, &log);
+  const bool attach = options.attach || config.attach;
+  ChildIds ids;
+  if (!attach) ids = {lcmtypes::RandomId(), lcmtypes::RandomId()};
+  Recorder recorder(config, run, robot, &lcm, &log, ids, options.progress);
   for (const char* suffix : {"STATE", "COMMAND", "REFERENCE", "STATUS", "SUPERVISOR", "BRIDGE"})
     lcm.subscribe(config.channel_prefix + suffix, &Recorder::OnMessage, &recorder);
 
   std::string abort_reason;
   std::unique_ptr<ChildProcess> daemon;
   std::vector<std::unique_ptr<ChildProcess>> robot_side;  // wbc-sim, or the emulator and bridge
-  const bool attach = options.attach || config.attach;
   if (!attach) {
     try {
       std::vector<std::string> dargs{options.daemon_bin, "--stack", RunStack(config, run), "--lcm-url",
-                                     options.lcm_url, "--channel-prefix", config.channel_prefix};
+                                     options.lcm_url, "--channel-prefix", config.channel_prefix,
+                                     "--sender", std::to_string(ids.sender)};
       if (config.daemon_rate_hz > 0) {
         dargs.push_back("--rate");
         dargs.push_back(std::to_string(config.daemon_rate_hz));
@@ -434,14 +508,15 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
         throw std::runtime_error(daemon->name() + " " + daemon->ExitDescription() +
                                  " at start-up; see " + options.out_dir + "/" + run.name +
                                  ".daemon.log");
-      for (auto& child : RobotSideChildren(config, run, options))
+      for (auto& child : RobotSideChildren(config, run, options, ids.session))
         robot_side.push_back(std::move(child));
       for (const auto& child : robot_side) Say(options, "  started " + child->CommandLine());
     } catch (const std::exception& e) {
       abort_reason = e.what();
     }
   } else {
-    Say(options, "  attaching to a running robot side and wbcd on " + options.lcm_url);
+    Say(options, "  attaching to a running robot side and wbcd on " + options.lcm_url +
+                     ": following the first session and sender heard");
   }
 
   bool finishing = false;
@@ -475,7 +550,8 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
                      Seconds(config.startup_timeout_s) + ": " +
                      (recorder.seen_state() ? "WBC_STATE seen" : "no WBC_STATE") + ", " +
                      (recorder.seen_status() ? "WBC_STATUS seen" : "no WBC_STATUS") +
-                     " on " + config.channel_prefix + "* at " + options.lcm_url;
+                     " on " + config.channel_prefix + "* at " + options.lcm_url +
+                     recorder.IgnoredNote();
       break;
     }
     if (recorder.finished() && !finishing) {

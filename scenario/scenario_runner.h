@@ -4,6 +4,13 @@
 // the four channels to an lcm-logger file, plays the run's steps against
 // simulated time and turns every WBC_STATE tick into a Sample.
 //
+// Trust: only the children's messages count (source_filter.h): the runner
+// starts the robot side with --session and wbcd with --sender, ids it draws
+// (attached, it follows the first heard), and takes only the states of that
+// session that continue its stream and the statuses of that sender that
+// answer them; the others are counted by kind in the record and said on
+// progress rate-limited.
+//
 // Time: t = 0 is the utime of the first WBC_STATE whose WBC_STATUS (the
 // daemon's answer) arrived; samples are recorded from t = 0 on; t = (utime - utime_0) / 1e6. A run ends when
 // its last step has completed (then it waits up to 1 s for the status of the

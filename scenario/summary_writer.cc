@@ -46,6 +46,21 @@ void Pairs(std::ostream& out, const std::vector<std::pair<std::string, double>>&
   out << "}";
 }
 
+// "40 (other_session 20, utime_leap 20)", "0".
+std::string IgnoredText(const std::vector<IgnoredCount>& counts) {
+  std::string out = std::to_string(Total(counts));
+  for (std::size_t i = 0; i < counts.size(); ++i)
+    out += (i ? ", " : " (") + counts[i].kind + " " + std::to_string(counts[i].count);
+  return counts.empty() ? out : out + ")";
+}
+
+void IgnoredJson(std::ostream& out, const std::vector<IgnoredCount>& counts) {
+  out << "{";
+  for (std::size_t i = 0; i < counts.size(); ++i)
+    out << (i ? ", " : "") << JsonString(counts[i].kind) << ": " << counts[i].count;
+  out << "}";
+}
+
 const char* Outcome(const CheckResult& c) {
   return c.passed ? "PASS" : c.skipped ? "SKIP" : c.error ? "ERROR" : "FAIL";
 }
@@ -114,6 +129,8 @@ void WriteSummaryTable(const ScenarioReport& report, std::ostream& out) {
   row("least self distance [m]", [](const RunSummary& s) { return Num(s.min_self_distance_m); });
   row("lowest trajectory rate", [](const RunSummary& s) { return Num(s.min_trajectory_rate, "%.3f"); });
   row("slowed ticks", [](const RunSummary& s) { return std::to_string(s.trajectory_slowed_ticks); });
+  row("ignored states", [](const RunSummary& s) { return std::to_string(Total(s.ignored_states)); });
+  row("ignored statuses", [](const RunSummary& s) { return std::to_string(Total(s.ignored_statuses)); });
   std::size_t w0 = 0;
   for (const auto& l : labels) w0 = std::max(w0, l.size());
   std::vector<std::size_t> w;
@@ -177,6 +194,10 @@ void WriteSummaryText(const ScenarioReport& report, std::ostream& out) {
         << "), relaxed-row ticks " << s.relaxed_row_ticks << ", torque-fault ticks " << s.fault_ticks
         << ", lowest trajectory rate " << Num(s.min_trajectory_rate, "%.3f") << " ("
         << s.trajectory_slowed_ticks << " ticks slowed)\n";
+    if (Total(s.ignored_states) + Total(s.ignored_statuses) > 0)
+      out << "  ignored (not from the run's children, or not continuing their stream): states "
+          << IgnoredText(s.ignored_states) << ", statuses " << IgnoredText(s.ignored_statuses)
+          << "\n";
     for (const auto& f : s.faults)
       out << "  fault in " << f.ticks << " ticks from " << Num(f.first_t_s, "%.3f") << " to "
           << Num(f.last_t_s, "%.3f") << " s, first: " << f.fault << "\n";
@@ -228,7 +249,11 @@ void WriteSummaryJson(const ScenarioReport& report, std::ostream& out) {
           << ", \"first_t_s\": " << Json(s.faults[f].first_t_s)
           << ", \"last_t_s\": " << Json(s.faults[f].last_t_s)
           << ", \"ticks\": " << s.faults[f].ticks << "}";
-    out << "]\n    }";
+    out << "],\n      \"ignored_states\": ";
+    IgnoredJson(out, s.ignored_states);
+    out << ",\n      \"ignored_statuses\": ";
+    IgnoredJson(out, s.ignored_statuses);
+    out << "\n    }";
   }
   out << "\n  },\n  \"checks\": [";
   for (std::size_t i = 0; i < report.checks.size(); ++i) {

@@ -33,7 +33,12 @@ constexpr const char* kUsage = R"(usage:
 Each run of the scenario starts its own wbcd and wbc-sim (lockstep by default)
 on the LCM URL, plays the run's timed steps (simulated time, t = 0 at the
 first WBC_STATE wbcd answered), records every tick and
-evaluates the checks. Writes into DIR: RUN.lcmlog (lcm-logger format), RUN.csv,
+evaluates the checks. It takes only its children's messages: the states of
+the session it gives the sim (--session) that continue their stream (seq and
+utime growing, utime by at most 0.1 s, ...) and the statuses of the sender it
+gives wbcd (--sender); the others are ignored, counted by kind in
+summary.txt, summary.json and junit.xml, and said on the output (the 1st,
+2nd, 4th, 8th ... of each kind). Writes into DIR: RUN.lcmlog (lcm-logger format), RUN.csv,
 RUN.sim.log, RUN.daemon.log, junit.xml, summary.txt, summary.json and the
 scenario's plots (gnuplot). Exit status: 0 all checks passed, 1 a check failed
 or a run aborted, 2 bad usage or an unreadable or invalid scenario file (or a
@@ -59,7 +64,8 @@ options:
                      P + 1 (default 7800)
   --emulator-arg ARG an option for wbc-robot-emulator (repeatable), e.g.
                      --emulator-arg=--loss=0.05
-  --attach           do not start processes; use a running sim and daemon
+  --attach           do not start processes; use a running sim and daemon,
+                     following the first session and sender heard
   --runs A,B         run only these runs of the file (the others' checks are skipped)
   --snapshots N      also draw DIR/filmstrip.png: one row per run, N frames
                      at the same times from t = 0 to the end (wbc-filmstrip

@@ -11,10 +11,12 @@
 // URDF effort) for the others; bounds in force 0.85 of them; torque_row
 // UPPER / LOWER where the prediction is beyond a bound, FREE otherwise; no
 // faults; one constraint, torque_limits, binding on as many joints;
-// trajectory_rate 1. Accepts wbcd's command line (--stack, --lcm-url, --rate,
-// --channel-prefix); --stack is ignored. Stops on SIGTERM / SIGINT.
+// trajectory_rate 1; sender the --sender id. Accepts wbcd's command line
+// (--stack, --lcm-url, --rate, --channel-prefix, --sender); --stack and
+// --rate are ignored. Stops on SIGTERM / SIGINT.
 
 #include <csignal>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -31,7 +33,8 @@ extern "C" void OnSignal(int) { g_stop = 1; }
 
 class Holder {
  public:
-  Holder(lcm::LCM* lcm, std::string prefix) : lcm_(lcm), prefix_(std::move(prefix)) {}
+  Holder(lcm::LCM* lcm, std::string prefix, int64_t sender)
+      : lcm_(lcm), prefix_(std::move(prefix)), sender_(sender) {}
 
   void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     if (wbc::lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), &state_) !=
@@ -59,6 +62,7 @@ class Holder {
     cmd.mode = wbc::joint_command_t::MODE_TRACK;
     wbc::controller_status_t st{};
     st.utime = state_.utime;
+    st.sender = sender_;
     st.seq = seq_;
     st.state_seq = state_.seq;
     st.mode = cmd.mode;
@@ -106,6 +110,7 @@ class Holder {
  private:
   lcm::LCM* lcm_;
   std::string prefix_;
+  int64_t sender_;
   wbc::robot_state_t state_{};
   int64_t seq_ = 0;
   std::vector<double> q_hold_;
@@ -116,10 +121,12 @@ class Holder {
 
 int main(int argc, char** argv) {
   std::string url = "udpm://239.255.76.67:7667?ttl=0", prefix = "WBC_";
+  int64_t sender = 1;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--lcm-url") url = argv[i + 1];
     else if (a == "--channel-prefix") prefix = argv[i + 1];
+    else if (a == "--sender") sender = std::strtoll(argv[i + 1], nullptr, 0);
     else if (a != "--stack" && a != "--rate") {
       std::cerr << "hold_daemon: unknown option " << a << "\n";
       return 2;
@@ -132,7 +139,7 @@ int main(int argc, char** argv) {
     std::cerr << "hold_daemon: cannot open LCM " << url << "\n";
     return 1;
   }
-  Holder holder(&lcm, prefix);
+  Holder holder(&lcm, prefix, sender);
   lcm.subscribe(prefix + "STATE", &Holder::OnState, &holder);
   while (!g_stop) lcm.handleTimeout(50);
   return 0;

@@ -466,4 +466,33 @@ TEST_CASE("summary: per-run numbers and JSON") {
   CHECK_THAT(text.str(), Catch::Contains("PASS weak / torque_below_8"));
 }
 
+TEST_CASE("the messages a run ignored, by kind: summary text, JSON and JUnit properties") {
+  const ScenarioConfig config = TwoRunConfig();
+  std::vector<RunRecord> runs{test::MakeRecord("strong", 11), test::MakeRecord("weak", 11)};
+  runs[0].ignored_states = {{"other_session", 20}, {"utime_leap", 3}};
+  runs[0].ignored_statuses = {{"other_sender", 7}};
+  const ScenarioReport report = EvaluateScenario(config, runs);
+  CHECK(Total(report.summaries[0].ignored_states) == 23);
+  std::ostringstream json, text, xml;
+  WriteSummaryJson(report, json);
+  WriteSummaryText(report, text);
+  WriteJUnit(report, xml);
+  CHECK_THAT(json.str(), Catch::Contains(
+                             "\"ignored_states\": {\"other_session\": 20, \"utime_leap\": 3},\n"
+                             "      \"ignored_statuses\": {\"other_sender\": 7}"));
+  CHECK_THAT(json.str(), Catch::Contains("\"ignored_states\": {},\n      \"ignored_statuses\": {}"));
+  CHECK_THAT(text.str(), Catch::Contains("states 23 (other_session 20, utime_leap 3), statuses 7 "
+                                         "(other_sender 7)"));
+  // Once: the weak run ignored nothing.
+  CHECK(text.str().find("ignored (") == text.str().rfind("ignored ("));
+  tinyxml2::XMLDocument doc;
+  REQUIRE(doc.Parse(xml.str().c_str()) == tinyxml2::XML_SUCCESS);
+  const auto* suite = doc.FirstChildElement("testsuites")->FirstChildElement("testsuite");
+  const auto* property = suite->FirstChildElement("properties")->FirstChildElement("property");
+  REQUIRE(property != nullptr);
+  CHECK(std::string(property->Attribute("name")) == "ignored_states.other_session");
+  CHECK(property->Int64Attribute("value") == 20);
+  CHECK(suite->NextSiblingElement("testsuite")->FirstChildElement("properties") == nullptr);
+}
+
 }  // namespace wbc::scenario
