@@ -56,8 +56,9 @@ endif()
 add_executable(scenario_hold_daemon hold_daemon.cc)
 target_link_libraries(scenario_hold_daemon PRIVATE wbc_lcmtypes)
 if(TARGET wbc-sim AND TARGET wbc-scenario)
+  # forged_messages_process_test.cc: LCM port 7790.
   wbc_add_test(scenario_process_test
-    SOURCES scenario_process_test.cc
+    SOURCES scenario_process_test.cc forged_messages_process_test.cc
     LIBS wbc_scenario tinyxml2::tinyxml2
     LABELS process)
   target_compile_definitions(scenario_process_test PRIVATE
