@@ -112,8 +112,9 @@ class TypedChannel final : public ChannelFuzzer {
     return true;
   }
   // As message_fuzz.h says: retimed to the live stream and nudged (when a
-  // live message was heard), mutated, or nudged with the recorded identity,
-  // seq and utime.
+  // live message was heard), mutated and nudged (a mutation may find
+  // nothing to change: no wrenches to scale), or nudged with the recorded
+  // identity, seq and utime.
   bool EncodeReplayed(const void* data, int size, FuzzRandom& r,
                       std::vector<uint8_t>* out) override {
     if (lcmtypes::DecodeMessage(data, size, &scratch_) != lcmtypes::DecodeStatus::kOk) return false;
@@ -123,6 +124,7 @@ class TypedChannel final : public ChannelFuzzer {
       Nudge(r, &scratch_);
     } else if (draw < 0.75) {
       Mutate(r, &scratch_);
+      Nudge(r, &scratch_);
     } else {
       Nudge(r, &scratch_);
     }

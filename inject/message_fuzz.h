@@ -27,7 +27,7 @@
 //       (garbage_payloads.h); -1 for a type without counts.
 //
 // A spoof is Retime + Nudge of a copy of the live message; a replay is a
-// logged message, as recorded, retimed, nudged or mutated.
+// logged message retimed, mutated or nudged (TypedChannel::EncodeReplayed).
 
 #include <cstdint>
 #include <string>

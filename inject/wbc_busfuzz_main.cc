@@ -62,7 +62,8 @@ int Run(const BusfuzzOptions& options, Loaded& loaded) {
       continue;
     }
     const auto wait_ms = std::chrono::duration_cast<std::chrono::milliseconds>(next - now).count();
-    if (lcm.handleTimeout(static_cast<int>(wait_ms) + 1) < 0) {
+    // A signal interrupts the wait (EINTR): the loop ends, not an error.
+    if (lcm.handleTimeout(static_cast<int>(wait_ms) + 1) < 0 && !wbc::model::StopRequested()) {
       std::cerr << "wbc-busfuzz: LCM receive failed\n";
       return 1;
     }

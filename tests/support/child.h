@@ -43,6 +43,7 @@ class Child {
     }
   }
   bool started() const { return pid_ > 0; }
+  pid_t pid() const { return pid_; }
   // Sends sig (SIGKILL: the process dies at once, as in a crash).
   void Signal(int sig) {
     if (running()) kill(pid_, sig);
