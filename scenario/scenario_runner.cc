@@ -256,9 +256,11 @@ class Recorder {
     }
     const bool knew = filter_.knows_session();
     if (const char* kind = filter_.JudgeState(incoming_, SteadySeconds(), &why_)) {
-      // The robot side itself runs another robot than the scenario's: throws
-      // with the difference, and the run aborts.
-      if (kind == SourceFilter::kMalformed && knew && incoming_.session == filter_.session())
+      // The robot side itself runs another robot than the scenario's (its
+      // first states do not fit the model): throws with the difference, and
+      // the run aborts. Once one of its states was taken, a misfit with its
+      // session is a forgery (a copy of a state heard), ignored like others.
+      if (kind == SourceFilter::kMalformed && knew && !seen_state_ && incoming_.session == filter_.session())
         kinematics_.CheckJointNames(incoming_);
       ignored_states_.Report(kind, why_);
       return;
