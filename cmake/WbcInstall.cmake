@@ -6,7 +6,8 @@
 #   bin/                     wbcd, wbc-sim, wbc-estop, wbc-scenario, wbc-ctl,
 #                            wbc-model-info, wbc-urdf2mjcf, wbc-bench,
 #                            wbc-self-collision-bench, wbc-robot-emulator,
-#                            wbc-hwbridge, wbc-filmstrip, wbc-viewer, wbc-plan
+#                            wbc-hwbridge, wbc-filmstrip, wbc-viewer, wbc-plan,
+#                            wbc-relay
 #   share/wbc/               model/coman/*, mjcf/*.xml, controllers/config/*.yaml,
 #                            scenarios/*.yaml (laid out as in the repository; the
 #                            installed programs read their defaults here,
@@ -25,6 +26,7 @@ set(WBC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/wbc)
 # Programs.
 install(TARGETS wbcd wbc-sim wbc-estop wbc-scenario wbc-ctl wbc-model-info wbc-urdf2mjcf wbc-bench
                 wbc-self-collision-bench wbc-robot-emulator wbc-hwbridge wbc-filmstrip wbc-viewer wbc-plan
+                wbc-relay
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Data: the robot, its MJCF, the shipped stack files and the scenarios. The

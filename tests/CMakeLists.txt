@@ -43,7 +43,7 @@ function(wbc_add_test name)
   endif()
 endfunction()
 
-foreach(area lcmtypes model controllers supervisor sim bridge daemon planner scenario ctl viewer bench install fuzz)
+foreach(area lcmtypes model controllers supervisor sim bridge daemon planner scenario inject ctl viewer bench install fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -43,6 +43,7 @@ set(data ${PREFIX}/share/wbc)
 foreach(file
     bin/wbcd bin/wbc-sim bin/wbc-estop bin/wbc-scenario bin/wbc-ctl bin/wbc-model-info bin/wbc-urdf2mjcf bin/wbc-bench
     bin/wbc-self-collision-bench bin/wbc-robot-emulator bin/wbc-hwbridge bin/wbc-filmstrip bin/wbc-viewer bin/wbc-plan
+    bin/wbc-relay
     share/wbc/model/coman/coman.urdf share/wbc/model/coman/coman.srdf
     share/wbc/mjcf/coman.xml share/wbc/mjcf/coman_scene.xml
     share/wbc/controllers/config/coman_squat.yaml share/wbc/controllers/config/coman_squat_ipopt.yaml
