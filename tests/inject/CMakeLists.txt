@@ -14,5 +14,34 @@ wbc_add_test(wbc_relay_process_test SOURCES wbc_relay_process_test.cc LIBS wbc_r
 target_compile_definitions(wbc_relay_process_test PRIVATE WBC_RELAY_EXE="$<TARGET_FILE:wbc-relay>")
 add_dependencies(wbc_relay_process_test wbc-relay)
 
+# The squat in real time with 10 % of the states and commands dropped by
+# wbc-relay between wbc-sim (port 7795) and wbcd (port 7796), wbc-scenario
+# attached on the sim's side. Alone on the machine: real time on two cores
+# shared with other tests would time the daemon's ticks against the load.
+if(TARGET wbc-scenario AND TARGET wbc-sim AND TARGET wbcd)
+  add_test(NAME squat_relay_drop_acceptance
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/relay_squat_test.sh ${PROJECT_BINARY_DIR}
+            ${PROJECT_BINARY_DIR}/squat-relay-test 0.1 7795 7796)
+  set_tests_properties(squat_relay_drop_acceptance PROPERTIES
+    TIMEOUT 240 LABELS acceptance RUN_SERIAL TRUE)
+  if(WBC_SANITIZE)
+    set_tests_properties(squat_relay_drop_acceptance PROPERTIES ENVIRONMENT "${WBC_SANITIZER_ENV}")
+  endif()
+endif()
 # --- end wbc-relay -------------------------------------------------------
 
+# --- two hosts -----------------------------------------------------------
+# The squat with wbc-sim and wbc-scenario in one network namespace and wbcd
+# in another, joined by a veth pair (udpm, ttl=1, port 7799); skipped (exit
+# 77) where namespaces cannot be made, e.g. without root.
+if(TARGET wbc-scenario AND TARGET wbc-sim AND TARGET wbcd)
+  add_test(NAME squat_two_hosts_acceptance
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_squat_test.sh ${PROJECT_BINARY_DIR}
+            ${PROJECT_BINARY_DIR}/squat-netns-test 7799)
+  set_tests_properties(squat_two_hosts_acceptance PROPERTIES
+    TIMEOUT 240 LABELS acceptance RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+  if(WBC_SANITIZE)
+    set_tests_properties(squat_two_hosts_acceptance PROPERTIES ENVIRONMENT "${WBC_SANITIZER_ENV}")
+  endif()
+endif()
+# --- end two hosts -------------------------------------------------------
