@@ -21,7 +21,6 @@ skip() {
   exit 77
 }
 command -v ip >/dev/null || skip "no 'ip' command (Debian: apt-get install iproute2)"
-[ "$(id -u)" -eq 0 ] || skip "network namespaces need root (or CAP_NET_ADMIN); running as uid $(id -u)"
 
 robot_ns="wbc-robot-$$" controller_ns="wbc-controller-$$"
 robot_if="wbcr$$" controller_if="wbcc$$"  # at most 15 characters
@@ -33,7 +32,8 @@ cleanup() {
 trap cleanup EXIT
 trap 'exit 130' INT TERM
 
-err=$(ip netns add "$robot_ns" 2>&1) || skip "cannot create a network namespace: $err"
+err=$(ip netns add "$robot_ns" 2>&1) ||
+  skip "cannot create a network namespace (it needs root or CAP_NET_ADMIN; uid $(id -u)): $err"
 ip netns add "$controller_ns"
 err=$(ip link add "$robot_if" type veth peer name "$controller_if" 2>&1) ||
   skip "cannot create a veth pair: $err"
@@ -68,8 +68,9 @@ for p in wbcd sim; do
 done
 
 rc=0
-"${in_robot[@]}" timeout -k 5 150 "$build/scenario/wbc-scenario" run "$here/squat_attached.yaml" \
-  --lcm-url "$url" --out "$out/scenario" || rc=$?
+run scenario "$out/scenario.log" 150 "${in_robot[@]}" "$build/scenario/wbc-scenario" run \
+  "$here/squat_attached.yaml" --lcm-url "$url" --out "$out/scenario" || rc=$?
+cat "$out/scenario.log"
 echo "wbc-scenario exit status $rc"
 stop sim || true
 stop wbcd || true

@@ -5,6 +5,10 @@
 #   start NAME LOG CMD...   starts CMD in the background (after any prefix
 #                           such as `ip netns exec NS`), logs to LOG; its pid
 #                           in PIDS[NAME]
+#   run NAME LOG SECONDS CMD...
+#                           starts CMD as start does and waits for it, at most
+#                           SECONDS (then stops it); returns its exit status,
+#                           124 when it ran out of time
 #   stop NAME [SIG]         SIG (TERM) to NAME's group, then KILL after
 #                           $STOP_GRACE_S; returns its exit status
 #   stop_all                stop every process still running (the EXIT trap)
@@ -26,6 +30,27 @@ start() {
 running() {
   local pid=${PIDS[$1]:-}
   [ -n "$pid" ] && kill -0 "$pid" 2>/dev/null
+}
+
+# The driver waits in short sleeps rather than on the process, so that a
+# SIGINT or SIGTERM to the driver runs its trap at once (bash runs a trap
+# only once the foreground command has ended).
+run() {
+  local name=$1 log=$2 seconds=$3 rc=0
+  shift 3
+  start "$name" "$log" "$@"
+  local pid=${PIDS[$name]} deadline=$((SECONDS + seconds))
+  while kill -0 "$pid" 2>/dev/null; do
+    if [ "$SECONDS" -ge "$deadline" ]; then
+      echo "$name still running after $seconds s: stopped"
+      stop "$name" || true
+      return 124
+    fi
+    sleep 0.2
+  done
+  wait "$pid" 2>/dev/null || rc=$?
+  unset "PIDS[$name]"
+  return $rc
 }
 
 stop() {

@@ -8,8 +8,8 @@
 #
 #   relay_squat_test.sh BUILD_DIR OUT_DIR [DROP] [PORT_A] [PORT_B]
 #
-# Every process is stopped by the driver within a bound: the scenario under
-# `timeout`, the others by SIGTERM then SIGKILL (processes.sh), also when
+# Every process is stopped by the driver within a bound: the scenario after
+# 150 s, the others by SIGTERM then SIGKILL (processes.sh), also when
 # the driver is interrupted.
 set -euo pipefail
 
@@ -37,8 +37,9 @@ for p in wbcd relay sim; do
 done
 
 rc=0
-timeout -k 5 150 "$build/scenario/wbc-scenario" run "$here/squat_attached.yaml" \
-  --lcm-url "$url_a" --out "$out/scenario" || rc=$?
+run scenario "$out/scenario.log" 150 "$build/scenario/wbc-scenario" run \
+  "$here/squat_attached.yaml" --lcm-url "$url_a" --out "$out/scenario" || rc=$?
+cat "$out/scenario.log"
 echo "wbc-scenario exit status $rc"
 
 # The robot side first, so that wbcd's summary counts no stale period after
