@@ -72,6 +72,8 @@ run scenario "$out/scenario.log" 150 "${in_robot[@]}" "$build/scenario/wbc-scena
   "$here/squat_attached.yaml" --lcm-url "$url" --out "$out/scenario" || rc=$?
 cat "$out/scenario.log"
 echo "wbc-scenario exit status $rc"
+python3 "$here/command_lag.py" "$out/scenario" with_torque_limits || true
+echo "load after the run: $(uptime)"
 stop sim || true
 stop wbcd || true
 echo "--- wbcd (stderr events, summary)"; tail -n 30 "$out/wbcd.log"

@@ -41,6 +41,8 @@ run scenario "$out/scenario.log" 150 "$build/scenario/wbc-scenario" run \
   "$here/squat_attached.yaml" --lcm-url "$url_a" --out "$out/scenario" || rc=$?
 cat "$out/scenario.log"
 echo "wbc-scenario exit status $rc"
+python3 "$here/command_lag.py" "$out/scenario" with_torque_limits || true
+echo "load after the run: $(uptime)"
 
 # The robot side first, so that wbcd's summary counts no stale period after
 # the run; the relay's summary counts what went through until then.
