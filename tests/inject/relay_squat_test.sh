@@ -44,8 +44,8 @@ echo "wbc-scenario exit status $rc"
 python3 "$here/command_lag.py" "$out/scenario" with_torque_limits || true
 echo "load after the run: $(uptime)"
 
-# The robot side first, so that wbcd's summary counts no stale period after
-# the run; the relay's summary counts what went through until then.
+# The sim first, so that the relay's and wbcd's summaries count the same
+# states (wbcd's one stale period in its summary is this stop).
 stop sim || true
 stop relay || true
 stop wbcd || true
