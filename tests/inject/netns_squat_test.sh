@@ -28,6 +28,7 @@ cleanup() {
   stop_all
   ip netns del "$robot_ns" 2>/dev/null || true
   ip netns del "$controller_ns" 2>/dev/null || true
+  ip link del "$robot_if" 2>/dev/null || true  # still here if moving it failed
 }
 trap cleanup EXIT
 trap 'exit 130' INT TERM
@@ -50,8 +51,6 @@ setup_side "$robot_ns" "$robot_if" 10.77.99.1
 setup_side "$controller_ns" "$controller_if" 10.77.99.2
 in_robot=(ip netns exec "$robot_ns")
 in_controller=(ip netns exec "$controller_ns")
-"${in_robot[@]}" ping -c 1 -W 2 10.77.99.2 >/dev/null 2>&1 ||
-  echo "note: no ping answer across the veth pair (ping missing or ICMP filtered)"
 
 url="udpm://239.255.76.67:${port}?ttl=1"
 rm -rf "$out" && mkdir -p "$out"
