@@ -60,7 +60,9 @@ int main(int argc, char** argv) {
     std::vector<std::string> dropped;
     for (const std::string& suffix : options.drop_channels)
       dropped.push_back(options.channel_prefix + suffix);
-    dropping = "dropping " + std::to_string(options.drop) + " of " + Join(dropped) + " (seed " +
+    char fraction[32];
+    std::snprintf(fraction, sizeof fraction, "%g", options.drop);
+    dropping = std::string("dropping ") + fraction + " of " + Join(dropped) + " (seed " +
                std::to_string(options.seed) + ")";
   }
   std::fprintf(stderr, "wbc-relay: robot %s -> controller %s: %s; controller -> robot: %s; %s\n",

@@ -47,6 +47,8 @@ echo "load after the run: $(uptime)"
 # The sim first, so that the relay's and wbcd's summaries count the same
 # states (wbcd's one stale period in its summary is this stop).
 stop sim || true
+# Its memory does not grow with the traffic: the peak resident size.
+grep -h VmHWM "/proc/${PIDS[relay]}/status" | sed 's/^/wbc-relay /' || true
 stop relay || true
 stop wbcd || true
 echo "--- wbc-relay"; cat "$out/relay.log"

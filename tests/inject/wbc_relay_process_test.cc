@@ -32,7 +32,7 @@ std::string SummaryLine(const std::string& out, const std::string& channel) {
   return at == std::string::npos ? "" : out.substr(at, out.find('\n', at) - at);
 }
 
-TEST_CASE("wbc-relay: --help and bad usage", "[inject][relay][process]") {
+TEST_CASE("wbc-relay: --help, bad usage, a URL that cannot be opened", "[inject][relay][process]") {
   const auto help = test::RunProgram({kRelay, "--help"});
   CHECK(help.exit_code == 0);
   CHECK_THAT(help.out, Catch::Contains("usage: wbc-relay --robot-url"));
@@ -46,6 +46,10 @@ TEST_CASE("wbc-relay: --help and bad usage", "[inject][relay][process]") {
        {{"--robot-url", kRobotUrl, "--controller-url", kControllerUrl, "--bogus"},
         "unknown option '--bogus'"}},
       true);
+  const auto bad_url =
+      test::RunProgram({kRelay, "--robot-url", "nosuch://", "--controller-url", kControllerUrl});
+  CHECK(bad_url.exit_code == 1);
+  CHECK_THAT(bad_url.err, Catch::Contains("cannot open LCM at 'nosuch://'"));
 }
 
 TEST_CASE("wbc-relay: forwards, drops about the fraction asked, sums up at SIGTERM",
