@@ -7,7 +7,7 @@
 #                            wbc-model-info, wbc-urdf2mjcf, wbc-bench,
 #                            wbc-self-collision-bench, wbc-robot-emulator,
 #                            wbc-hwbridge, wbc-filmstrip, wbc-viewer, wbc-plan,
-#                            wbc-relay
+#                            wbc-busfuzz, wbc-relay
 #   share/wbc/               model/coman/*, mjcf/*.xml, controllers/config/*.yaml,
 #                            scenarios/*.yaml (laid out as in the repository; the
 #                            installed programs read their defaults here,
@@ -25,7 +25,7 @@ set(WBC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/wbc)
 
 # Programs.
 install(TARGETS wbcd wbc-sim wbc-estop wbc-scenario wbc-ctl wbc-model-info wbc-urdf2mjcf wbc-bench
-                wbc-self-collision-bench wbc-robot-emulator wbc-hwbridge wbc-filmstrip wbc-viewer wbc-plan
+                wbc-self-collision-bench wbc-robot-emulator wbc-hwbridge wbc-filmstrip wbc-viewer wbc-plan wbc-busfuzz
                 wbc-relay
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
@@ -42,7 +42,7 @@ install(FILES ${wbc_scenario_files} DESTINATION ${WBC_INSTALL_DATADIR}/scenarios
 
 # Libraries, exported as wbc::<name without wbc_>: wbc::model, wbc::config, ...
 set(wbc_exported_libraries wbc_lcmtypes wbc_model wbc_solvers wbc_stack wbc_tasks
-    wbc_constraints wbc_stack_file wbc_config wbc_daemon)
+    wbc_constraints wbc_stack_file wbc_config wbc_state_gate wbc_daemon)
 foreach(library ${wbc_exported_libraries})
   string(REGEX REPLACE "^wbc_" "" name ${library})
   set_target_properties(${library} PROPERTIES EXPORT_NAME ${name})
