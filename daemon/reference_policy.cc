@@ -107,10 +107,11 @@ std::string ReferencePolicy::CheckTorqueLimit(const std::string& joint_or_group,
     const auto j = std::find_if(d.joints.begin(), d.joints.end(),
                                 [&](const model::ActuatedJoint& a) { return a.name == joint; });
     if (j == d.joints.end()) continue;
-    if (tau_nm < limits_.min_torque_limit_nm || tau_nm > j->limits.effort) {
+    const double max_nm = limits_.max_torque_limit_factor * j->limits.effort;
+    if (tau_nm < limits_.min_torque_limit_nm || tau_nm > max_nm) {
       std::ostringstream out;
       out << "torque limit " << tau_nm << " N m of " << joint << " outside [" << limits_.min_torque_limit_nm
-          << ", " << j->limits.effort << "] (min_torque_limit_nm, the joint's effort)";
+          << ", " << max_nm << "] (min_torque_limit_nm, max_torque_limit_factor times the joint's effort)";
       return out.str();
     }
   }

@@ -18,7 +18,8 @@
 //    session a target is refused.
 //  - Gains within [lambda_min, lambda_max] and a weight within weight_ratio
 //    of the task's weight in the file. Torque limits within
-//    [min_torque_limit_nm, the joint's effort] (every joint of a group).
+//    [min_torque_limit_nm, max_torque_limit_factor times the joint's effort]
+//    (every joint of a group).
 //    Posture targets within the joint's limits.
 //  - Switching off a Contact task or a TorqueLimits constraint only when
 //    the file's may_deactivate names it; switching anything on is allowed.

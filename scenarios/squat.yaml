@@ -81,6 +81,7 @@ runs:
       - activate: {name: torque_limits, active: true}
   # The torso's and arms' rows out of reach: only the legs' can bind.
   - name: only_leg_rows
+    stack: ../controllers/config/coman_squat_unguarded.yaml  # limits beyond the actuators' effort
     steps:
       - torque_limit: {constraint: torque_limits, joints: [legs], value: *leg_limit}
       - torque_limit: {constraint: torque_limits, joints: [torso, arms], value: *free_limit}

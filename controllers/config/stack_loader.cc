@@ -329,6 +329,7 @@ ReferenceLimits ReadReferenceLimits(const YamlNode& n, const LoadedStack& stack)
   const NumberRange at_least_one{1.0, std::numeric_limits<double>::infinity(), false, true, ">= 1"};
   r.weight_ratio = n.Number("weight_ratio", r.weight_ratio, at_least_one);
   r.min_torque_limit_nm = n.Number("min_torque_limit_nm", r.min_torque_limit_nm, kPositive);
+  r.max_torque_limit_factor = n.Number("max_torque_limit_factor", r.max_torque_limit_factor, kPositive);
   r.may_deactivate = OptionalNames(n, "may_deactivate");
   for (size_t i = 0; i < r.may_deactivate.size(); ++i) {
     const std::string& name = r.may_deactivate[i];

@@ -80,7 +80,8 @@
 //   references (optional): what a WBC_REFERENCE may ask (ReferenceLimits):
 //     {workspace_margin_m >= 0 (0.05), max_target_step_m > 0 (0.5),
 //     lambda: [min, max] in (0, 1] ([0.001, 0.5]), weight_ratio >= 1 (1000),
-//     min_torque_limit_nm > 0 (1), may_deactivate: [Contact task or
+//     min_torque_limit_nm > 0 (1), max_torque_limit_factor > 0 (1: a limit at
+//     most the joint's effort), may_deactivate: [Contact task or
 //     TorqueLimits constraint names] ([])}.
 //   servo_rate_hz (optional): the robot's joint servo rate, a whole multiple
 //     of 1 / control_dt (2 / control_dt: wbc-sim's default 2 substeps); the
@@ -136,7 +137,9 @@ struct TrajectoryGovernor {
 // workspace_margin_m, and at most max_target_step_m from the task's
 // current target; a task's gain within [lambda_min, lambda_max] and its
 // weight within weight_ratio of the file's; a torque limit within
-// [min_torque_limit_nm, the joint's effort]. Contact tasks and TorqueLimits
+// [min_torque_limit_nm, max_torque_limit_factor times the joint's effort]
+// (a limit beyond the effort switches the joint's rows off in effect, so
+// by default it is refused as a deactivation would be). Contact tasks and TorqueLimits
 // constraints are switched off only when may_deactivate names them: a
 // stack that lets a reference drop the feet or the torque bounds says so.
 struct ReferenceLimits {
@@ -146,6 +149,7 @@ struct ReferenceLimits {
   double lambda_max = 0.5;
   double weight_ratio = 1000.0;
   double min_torque_limit_nm = 1.0;
+  double max_torque_limit_factor = 1.0;
   std::vector<std::string> may_deactivate;
 };
 

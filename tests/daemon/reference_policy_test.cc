@@ -128,6 +128,9 @@ TEST_CASE("gains, torque limits and posture targets within their configured rang
   // Above the joint's effort (COMAN's knees: 50 N m), alone or in a group.
   CHECK_THAT(c.ApplyReference(TorqueLimit("LKneeSag", 500.0), 0.0), Catch::Contains("the joint's effort"));
   CHECK_THAT(c.ApplyReference(TorqueLimit("legs", 500.0), 0.0), Catch::Contains("the joint's effort"));
+  // A stack may let a limit go beyond the effort (no row can bind there).
+  StandingController loose(false, "references: {max_torque_limit_factor: 100}\n");
+  CHECK(loose.controller->ApplyReference(TorqueLimit("arms", 500.0), 0.0).empty());
 
   R posture{};
   posture.task = "postural";

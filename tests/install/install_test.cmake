@@ -43,10 +43,11 @@ set(data ${PREFIX}/share/wbc)
 foreach(file
     bin/wbcd bin/wbc-sim bin/wbc-estop bin/wbc-scenario bin/wbc-ctl bin/wbc-model-info bin/wbc-urdf2mjcf bin/wbc-bench
     bin/wbc-self-collision-bench bin/wbc-robot-emulator bin/wbc-hwbridge bin/wbc-filmstrip bin/wbc-viewer bin/wbc-plan
-    bin/wbc-relay
+    bin/wbc-relay bin/wbc-busfuzz
     share/wbc/model/coman/coman.urdf share/wbc/model/coman/coman.srdf
     share/wbc/mjcf/coman.xml share/wbc/mjcf/coman_scene.xml
     share/wbc/controllers/config/coman_squat.yaml share/wbc/controllers/config/coman_squat_ipopt.yaml
+    share/wbc/controllers/config/coman_squat_unguarded.yaml
     share/wbc/scenarios/squat.yaml share/wbc/scenarios/reach.yaml
     include/wbc/controllers/config/stack_loader.h include/wbc/model/robot_model.h
     include/wbc/daemon/controller.h include/wbc/lcmtypes/lcm_codec.h

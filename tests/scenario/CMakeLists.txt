@@ -10,7 +10,9 @@ wbc_add_test(scenario_test
 # Every scenario file, each through the real processes over UDP multicast on
 # a port of its own (active-set back-end, lockstep; each file's header says
 # what it judges). The squat again on the ipopt back-end: its runs that
-# name no stack file of their own take coman_squat_ipopt.yaml.
+# name no stack file of their own take coman_squat_ipopt.yaml (with_torque_limits;
+# the runs that switch the constraint off or loosen it name the unguarded
+# active-set stacks).
 if(TARGET wbc-scenario)
   set(port 7760)
   foreach(scenario squat reach lean squat_fast infeasible)
