@@ -21,4 +21,4 @@ add_library(wbc_supervisor
   robot_bus.cc
   supervisor_options.cc
 )
-target_link_libraries(wbc_supervisor PUBLIC wbc_model wbc_lcmtypes wbc_command_auth wbc::lcm)
+target_link_libraries(wbc_supervisor PUBLIC wbc_model wbc_lcmtypes wbc_command_auth wbc_faults wbc::lcm)

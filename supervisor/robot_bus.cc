@@ -3,6 +3,7 @@
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <stdexcept>
 
 #include "lcmtypes/lcm_codec.h"
@@ -30,6 +31,7 @@ RobotBus::RobotBus(lcm::LCM* lcm, RobotBusConfig config)
       inbox_(config_.joint_names, &supervisor_, MaxStateAge(config_.supervisor),
              authenticator_ ? &*authenticator_ : nullptr),
       fall_(config_.fall),
+      faults_(config_.program, &std::cerr),
       state_channel_(config_.channel_prefix + "STATE"),
       status_channel_(config_.channel_prefix + "SUPERVISOR"),
       last_mode_(supervisor_.mode()),
@@ -133,8 +135,9 @@ void RobotBus::OnEstop(const lcm::ReceiveBuffer* rbuf, const std::string& channe
                    "command\n",
                    program, t, msg.reason.c_str());
   } else {
-    std::fprintf(stderr, "%s: %s: unknown action %d; ignored\n", program, channel.c_str(),
-                 static_cast<int>(msg.action));
+    // Counted; on stderr rate-limited (a flood of them is bounded).
+    faults_.Report("unknown_estop_action", channel + ": unknown action " +
+                                               std::to_string(static_cast<int>(msg.action)) + "; ignored");
   }
 }
 

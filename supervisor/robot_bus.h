@@ -26,6 +26,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "faults/fault_log.h"
 #include "supervisor/command_auth.h"
 #include "supervisor/command_inbox.h"
 #include "supervisor/command_supervisor.h"
@@ -102,6 +103,7 @@ class RobotBus {
   std::optional<CommandAuthenticator> authenticator_;  // with a key only
   CommandInbox inbox_;
   FallDetector fall_;
+  faults::FaultLog faults_;  // what is neither a command nor a valid e-stop
   std::string state_channel_, status_channel_;
   std::vector<uint8_t> state_buffer_, status_buffer_;
   wbc::supervisor_status_t status_{};
