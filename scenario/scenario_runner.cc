@@ -211,7 +211,8 @@ class Recorder {
       return;
     }
     const bool knew = filter_.knows_sender();
-    if (const char* kind = filter_.JudgeStatus(status_, AnswersTakenState(status_.state_seq), &why_)) {
+    const int64_t seq = status_.state_seq;
+    if (const char* kind = filter_.JudgeStatus(status_, AnswersTakenState(seq) || AnswersNextStates(seq), &why_)) {
       ignored_statuses_.Report(kind, why_);
       return;
     }
@@ -243,7 +244,8 @@ class Recorder {
     Scatter(status_.torque_fault, joint_map_, n, int8_t{0}, &info.torque_fault);
     Scatter(status_.constraint_binding, constraint_map_, record_.constraint_names.size(), -1,
             &info.constraint_binding);
-    // At most one entry per state taken (AnswersTakenState).
+    // At most one entry per state taken (AnswersTakenState), and
+    // kStatusesAhead for the states about to be (AnswersNextStates).
     statuses_[status_.state_seq] = std::move(info);
     if (pending_ && status_.state_seq == state_.seq) HandleState();
   }
@@ -272,10 +274,20 @@ class Recorder {
     if (pending_) HandleState();  // its status did not come in time
     std::swap(state_, incoming_);
     pending_ = true;
+    // Its status may have come first (LCM delivered the status, a single
+    // datagram, before the state's last fragment).
+    if (statuses_.count(state_.seq) > 0) HandleState();
   }
 
   // Whether seq is that of a state taken: the one handled now or next, or a
   // recorded one (in increasing seq: the filter's stream grows).
+  // Whether seq is that of one of the next kStatusesAhead states, whose
+  // status can arrive before the state itself.
+  static constexpr int64_t kStatusesAhead = 4;
+  bool AnswersNextStates(int64_t seq) const {
+    return seen_state_ && seq > state_.seq && seq <= state_.seq + kStatusesAhead;
+  }
+
   bool AnswersTakenState(int64_t seq) const {
     if (seen_state_ && seq == state_.seq) return true;
     const auto& samples = record_.samples;

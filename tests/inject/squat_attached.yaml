@@ -67,10 +67,12 @@ motion:
     mark: after
 
 checks:
-  - name: leg_torques_within_20nm
+  # Measured torques within 5 % of the 20 N m limit, as the shipped real-time
+  # squat (scenarios/squat_bridge.yaml) judges them.
+  - name: leg_torques_within_21nm
     metric: peak_abs_tau
     joints: [legs]
-    max: 20.0
+    max: 21.0
   - name: no_row_relaxed
     metric: relaxed_ticks
     max: 0
