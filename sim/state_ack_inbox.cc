@@ -10,7 +10,9 @@ bool StateAckInbox::HandlePayload(const void* data, int size) {
     ++malformed_;
     return false;
   }
-  if (ack_.state_seq == expected_state_seq_) acked_ = true;
+  if (ack_.state_seq != expected_state_seq_) return true;
+  if (ack_.utime == expected_utime_) acked_ = true;
+  else ++mismatched_;
   return true;
 }
 

@@ -2,6 +2,8 @@
 // (docs/architecture.md, Channels). All LCM traffic is pumped here, in the main
 // loop; the physics, PD law, state building and watchdog live in wbc_sim.
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -101,6 +103,15 @@ int Run(const wbc::sim::SimOptions& options, wbc::sim::SimScene& scene,
 
   int64_t steps = 0;
   int64_t lockstep_timeouts = 0, ack_timeouts = 0;
+  // Lockstep: how long the last answered waits took (a ring), for the wait
+  // on a displaced state: the answer to a state displaced by a forgery
+  // (RobotBus::displaced) usually never comes (wbcd and the runner took the
+  // forgery in its place), so the sim waits for it only as long as an
+  // answer takes (4 x the slowest of the last waits, at least 5 ms), not
+  // the whole timeout.
+  std::array<Clock::duration, 64> answer_waits{};
+  std::size_t next_answer_wait = 0;
+  constexpr auto kMinDisplacedWait = std::chrono::milliseconds(5);
   const auto wall_start = Clock::now();
   auto next_tick = wall_start;
   const auto never = [] { return false; };
@@ -125,10 +136,22 @@ int Run(const wbc::sim::SimOptions& options, wbc::sim::SimScene& scene,
       }
       case wbc::sim::StepMode::kLockstep: {
         bus.ExpectAnswerTo(state.seq);
-        acks.Expect(state.seq);
+        acks.Expect(state.seq, state.utime);
         const auto acked = [&] { return !options.lockstep_ack || acks.acked(); };
-        bus.PumpUntil(Clock::now() + lockstep_timeout,
-                      [&] { return bus.answered() && acked(); }, wbc::model::StopFlag());
+        const auto done = [&] { return bus.answered() && acked(); };
+        const auto start = Clock::now();
+        const auto deadline = start + lockstep_timeout;
+        bus.PumpUntil(deadline, [&] { return done() || bus.displaced(); }, wbc::model::StopFlag());
+        if (!done() && bus.displaced() && !wbc::model::StopRequested()) {
+          const auto slowest = *std::max_element(answer_waits.begin(), answer_waits.end());
+          const auto wait = std::min<Clock::duration>(
+              lockstep_timeout, std::max<Clock::duration>(4 * slowest, kMinDisplacedWait));
+          bus.PumpUntil(std::min(deadline, start + wait), done, wbc::model::StopFlag());
+        }
+        if (done()) {
+          answer_waits[next_answer_wait++ % answer_waits.size()] = Clock::now() - start;
+          if (bus.displaced()) bus.NoteAnswered();  // the forgery ahead of it was refused
+        }
         if (!wbc::model::StopRequested()) {
           if (!bus.answered()) ++lockstep_timeouts;
           if (!acked()) ++ack_timeouts;

@@ -18,6 +18,7 @@ add_library(wbc_supervisor
   command_supervisor.cc
   fall_detector.cc
   joint_reference.cc
+  state_stream_watch.cc
   robot_bus.cc
   supervisor_options.cc
 )

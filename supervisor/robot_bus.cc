@@ -30,12 +30,14 @@ RobotBus::RobotBus(lcm::LCM* lcm, RobotBusConfig config)
       inbox_(config_.joint_names, &supervisor_, MaxStateAge(config_.supervisor),
              authenticator_ ? &*authenticator_ : nullptr),
       fall_(config_.fall),
+      stream_(session_),
       state_channel_(config_.channel_prefix + "STATE"),
       status_channel_(config_.channel_prefix + "SUPERVISOR"),
       last_mode_(supervisor_.mode()),
       last_status_us_(-kStatusPeriodUs) {
   lcm_->subscribe(config_.channel_prefix + "COMMAND", &RobotBus::OnCommand, this);
   lcm_->subscribe(config_.channel_prefix + "ESTOP", &RobotBus::OnEstop, this);
+  lcm_->subscribe(state_channel_, &RobotBus::OnState, this);
 }
 
 void RobotBus::BeginPeriod(int64_t now_us, const double* q, wbc::robot_state_t& state) {
@@ -54,6 +56,7 @@ void RobotBus::BeginPeriod(int64_t now_us, const double* q, wbc::robot_state_t& 
   if (wbc::lcmtypes::EncodeMessage(state, &state_buffer_) > 0) {
     lcm_->publish(state_channel_, state_buffer_.data(), static_cast<unsigned>(state_buffer_.size()));
     inbox_.SetLastPublished(state.seq);
+    stream_.Published(state.seq, state_buffer_);
   }
 }
 
@@ -91,12 +94,17 @@ std::string RobotBus::SummaryFields() const {
   std::snprintf(text, sizeof text,
                 "commands=%" PRId64 " rejected=%" PRId64 " foreign=%" PRId64
                 " unauthenticated=%" PRId64 " replayed=%" PRId64 " expired_periods=%" PRId64 " fallen=%d estops=%" PRId64 " ignored=%" PRId64
-                " clamped=%" PRId64 " clamped_gains=%" PRId64,
+                " clamped=%" PRId64 " clamped_gains=%" PRId64 " forged_states=%" PRId64
+                " displaced=%" PRId64,
                 inbox_.received(), inbox_.rejected(), inbox_.foreign(),
                 inbox_.unauthenticated(), inbox_.replayed(), supervisor_.expired_periods(), fall_.fallen() ? 1 : 0, supervisor_.estops(),
                 supervisor_.ignored_commands(), supervisor_.clamped_commands(),
-                supervisor_.clamped_gains());
+                supervisor_.clamped_gains(), stream_.forged(), stream_.displaced_states());
   return text;
+}
+
+void RobotBus::OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+  stream_.HandlePayload(rbuf->data, static_cast<int>(rbuf->data_size));
 }
 
 void RobotBus::OnCommand(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
@@ -132,9 +140,10 @@ void RobotBus::OnEstop(const lcm::ReceiveBuffer* rbuf, const std::string& channe
                    "%s: e-stop reset at t = %.3f s (%s): holding the measured position until a "
                    "command\n",
                    program, t, msg.reason.c_str());
-  } else {
-    std::fprintf(stderr, "%s: %s: unknown action %d; ignored\n", program, channel.c_str(),
-                 static_cast<int>(msg.action));
+  } else if (unknown_estops_++ == 0 || (unknown_estops_ & (unknown_estops_ - 1)) == 0) {
+    // The first, then the 2nd, 4th, 8th...: a flood does not fill the log.
+    std::fprintf(stderr, "%s: %s: unknown action %d; ignored (#%" PRId64 ")\n", program,
+                 channel.c_str(), static_cast<int>(msg.action), unknown_estops_);
   }
 }
 

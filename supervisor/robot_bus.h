@@ -30,6 +30,7 @@
 #include "supervisor/command_inbox.h"
 #include "supervisor/command_supervisor.h"
 #include "supervisor/fall_detector.h"
+#include "supervisor/state_stream_watch.h"
 #include "wbc/estop_t.hpp"
 #include "wbc/robot_state_t.hpp"
 #include "wbc/supervisor_status_t.hpp"
@@ -79,6 +80,12 @@ class RobotBus {
   // Lockstep: answered() turns true when a command names state_seq.
   void ExpectAnswerTo(int64_t state_seq) { inbox_.ExpectAnswerTo(state_seq); }
   bool answered() const { return inbox_.answered(); }
+  // The state published last was displaced on the bus by a forgery of this
+  // session (state_stream_watch.h): its answer may never come.
+  bool displaced() const { return stream_.displaced(); }
+  // Its answer came all the same: forget the forgeries heard so far.
+  void NoteAnswered() { stream_.Answered(); }
+  const StateStreamWatch& stream() const { return stream_; }
 
   const CommandSupervisor& supervisor() const { return supervisor_; }
   const CommandInbox& inbox() const { return inbox_; }
@@ -87,12 +94,14 @@ class RobotBus {
   const wbc::supervisor_status_t& status() const { return status_; }
   // "commands=.. rejected=.. foreign=.. unauthenticated=.. replayed=..
   // expired_periods=.. fallen=.. estops=.. ignored=.. clamped=..
-  // clamped_gains=..", for the summary line on exit.
+  // clamped_gains=.. forged_states=.. displaced=..", for the summary line
+  // on exit.
   std::string SummaryFields() const;
 
  private:
   void OnCommand(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   void OnEstop(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void OnState(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   void FillStatus();
 
   lcm::LCM* lcm_;
@@ -102,6 +111,7 @@ class RobotBus {
   std::optional<CommandAuthenticator> authenticator_;  // with a key only
   CommandInbox inbox_;
   FallDetector fall_;
+  StateStreamWatch stream_;  // this session's states heard on the bus
   std::string state_channel_, status_channel_;
   std::vector<uint8_t> state_buffer_, status_buffer_;
   wbc::supervisor_status_t status_{};
@@ -110,6 +120,7 @@ class RobotBus {
   int64_t last_status_us_;
   const double* q_ = nullptr;
   int64_t malformed_estops_ = 0;
+  int64_t unknown_estops_ = 0;
 };
 
 template <class Done>

@@ -26,7 +26,7 @@ int Size(const std::vector<uint8_t>& b) { return static_cast<int>(b.size()); }
 
 TEST_CASE("the acknowledgement of the expected state, and only it, acks", "[sim]") {
   wbc::sim::StateAckInbox inbox;
-  inbox.Expect(7);
+  inbox.Expect(7, 7000);
   CHECK_FALSE(inbox.acked());
 
   const auto earlier = EncodeAck(6);
@@ -38,7 +38,7 @@ TEST_CASE("the acknowledgement of the expected state, and only it, acks", "[sim]
   CHECK(inbox.acked());
 
   // The next state is not acknowledged by the previous acknowledgement.
-  inbox.Expect(8);
+  inbox.Expect(8, 8000);
   CHECK_FALSE(inbox.acked());
   CHECK(inbox.received() == 2);
   CHECK(inbox.malformed() == 0);
@@ -46,7 +46,7 @@ TEST_CASE("the acknowledgement of the expected state, and only it, acks", "[sim]
 
 TEST_CASE("a payload that is not a state_ack_t is refused and acks nothing", "[sim]") {
   wbc::sim::StateAckInbox inbox;
-  inbox.Expect(3);
+  inbox.Expect(3, 3000);
   auto payload = EncodeAck(3);
   const std::vector<uint8_t> truncated(payload.begin(), payload.end() - 1);
   CHECK_FALSE(inbox.HandlePayload(truncated.data(), Size(truncated)));
@@ -56,4 +56,16 @@ TEST_CASE("a payload that is not a state_ack_t is refused and acks nothing", "[s
   CHECK_FALSE(inbox.acked());
   CHECK(inbox.malformed() == 3);
   CHECK(inbox.received() == 3);
+}
+
+TEST_CASE("an acknowledgement of the expected seq with another utime does not ack", "[sim]") {
+  // The runner copies seq and utime from the state it handled: another
+  // utime is the acknowledgement of another state with that seq (a forgery
+  // it took in the real one's place) or a guess.
+  wbc::sim::StateAckInbox inbox;
+  inbox.Expect(7, 7001);
+  const auto other = EncodeAck(7);  // utime 7000
+  CHECK(inbox.HandlePayload(other.data(), Size(other)));
+  CHECK_FALSE(inbox.acked());
+  CHECK(inbox.mismatched() == 1);
 }

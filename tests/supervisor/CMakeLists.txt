@@ -10,3 +10,4 @@ wbc_add_test(supervisor_command_key_test SOURCES command_key_test.cc LIBS wbc_co
 wbc_add_test(supervisor_command_auth_test SOURCES command_auth_test.cc
   LIBS wbc_command_auth wbc_model wbc::sodium LABELS supervisor)
 wbc_add_test(supervisor_robot_bus_test SOURCES robot_bus_test.cc LIBS wbc_supervisor LABELS supervisor)
+wbc_add_test(supervisor_state_stream_watch_test SOURCES state_stream_watch_test.cc LIBS wbc_supervisor LABELS supervisor)
