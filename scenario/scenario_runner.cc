@@ -1,10 +1,12 @@
 #include "scenario/scenario_runner.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <csignal>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <ostream>
@@ -19,6 +21,7 @@
 #include "model/self_collision_geometry.h"
 #include "lcmtypes/lcm_url.h"
 #include "scenario/child_process.h"
+#include "scenario/receive_failures.h"
 #include "scenario/scenario_player.h"
 #include "scenario/settle_speeds.h"
 #include "scenario/source_filter.h"
@@ -211,7 +214,9 @@ class Recorder {
       return;
     }
     const bool knew = filter_.knows_sender();
-    if (const char* kind = filter_.JudgeStatus(status_, AnswersTakenState(status_.state_seq), &why_)) {
+    if (const char* kind = filter_.JudgeStatus(status_, AnswersTakenState(status_.state_seq),
+                                               OneStatusPerState() && statuses_.count(status_.state_seq) > 0,
+                                               &why_)) {
       ignored_statuses_.Report(kind, why_);
       return;
     }
@@ -243,7 +248,7 @@ class Recorder {
     Scatter(status_.torque_fault, joint_map_, n, int8_t{0}, &info.torque_fault);
     Scatter(status_.constraint_binding, constraint_map_, record_.constraint_names.size(), -1,
             &info.constraint_binding);
-    // At most one entry per state taken (AnswersTakenState).
+    // At most one entry per state taken (AnswersTakenState), the first.
     statuses_[status_.state_seq] = std::move(info);
     if (pending_ && status_.state_seq == state_.seq) HandleState();
   }
@@ -273,6 +278,11 @@ class Recorder {
     std::swap(state_, incoming_);
     pending_ = true;
   }
+
+  // wbcd answers each state once, unless it ticks on a timer (daemon
+  // rate_hz: several ticks, so statuses, may answer one state; the last
+  // is kept then).
+  bool OneStatusPerState() const { return config_.daemon_rate_hz <= 0; }
 
   // Whether seq is that of a state taken: the one handled now or next, or a
   // recorded one (in increasing seq: the filter's stream grows).
@@ -523,6 +533,7 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
 
   bool finishing = false;
   double finish_wall = 0.0;
+  ReceiveFailures receive_failures;
   while (abort_reason.empty()) {
     if (StopRequested()) {
       abort_reason = "stopped by a signal (SIGINT / SIGTERM)";
@@ -565,10 +576,14 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
     // the lockstep pair produces thousands of messages a second.
     int rc = lcm.handleTimeout(50);
     for (int drained = 0; rc > 0 && drained < 10000; ++drained) rc = lcm.handleTimeout(0);
-    if (rc < 0) {
-      abort_reason = "LCM receive failed";
+    // A signal interrupts the wait (EINTR): the loop's first check reports
+    // it. Other failures are retried; only a run of them aborts.
+    if (rc < 0 && !StopRequested() && receive_failures.Failed(rc)) {
+      abort_reason = "LCM receive failed " + std::to_string(receive_failures.in_a_row()) +
+                     " times in a row (" + std::strerror(errno) + ")";
       break;
     }
+    if (rc >= 0) receive_failures.Failed(rc);
   }
   // Stop the robot side first (the bridge before the emulator) so that the
   // daemon sees no more states.

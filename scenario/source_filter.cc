@@ -49,7 +49,8 @@ const char* SourceFilter::JudgeState(const wbc::robot_state_t& state, double now
 }
 
 const char* SourceFilter::JudgeStatus(const wbc::controller_status_t& status,
-                                      bool answers_taken_state, std::string* why) {
+                                      bool answers_taken_state, bool already_answered,
+                                      std::string* why) {
   if (sender_known_ && status.sender != sender_) {
     *why = "status for state seq " + Id(status.state_seq) + " from sender " + Id(status.sender) +
            ", not the daemon's " + Id(sender_);
@@ -59,6 +60,11 @@ const char* SourceFilter::JudgeStatus(const wbc::controller_status_t& status,
     *why = "status from sender " + Id(status.sender) + " for state seq " + Id(status.state_seq) +
            ", which is no state the runner took";
     return kAnswersNoState;
+  }
+  if (already_answered) {
+    *why = "status from sender " + Id(status.sender) + " for state seq " + Id(status.state_seq) +
+           ", which a status taken before answered";
+    return kDuplicateAnswer;
   }
   sender_ = status.sender;
   sender_known_ = true;

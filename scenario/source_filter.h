@@ -14,7 +14,10 @@
 //    too. After kResumeAfterS without a taken state the next may leap in
 //    time (a robot side that paused), as wbcd's after a stale period;
 //  - a status must carry the daemon's sender (wbcd --sender,
-//    controller_status_t.sender) and answer a state the runner took.
+//    controller_status_t.sender) and answer a state the runner took, and
+//    be the first to answer it: wbcd answers each state once, so a second
+//    status for the same state (a copy of the real one, mutated, which can
+//    only come after it) is ignored rather than replace the first.
 //
 // The runner draws both ids for the children it starts. Attaching, it does
 // not know them: it follows the first session whose state is taken and the
@@ -44,6 +47,7 @@ class SourceFilter {
   static constexpr const char* kMalformed = "malformed";
   static constexpr const char* kOtherSender = "other_sender";
   static constexpr const char* kAnswersNoState = "answers_no_state";
+  static constexpr const char* kDuplicateAnswer = "duplicate_answer";
   // Larger than wbcd's default --stale-ms (0.1 s): a forged leap must not
   // be taken after a hiccup of a loaded machine.
   static constexpr double kResumeAfterS = 1.0;
@@ -58,8 +62,13 @@ class SourceFilter {
   const char* JudgeState(const wbc::robot_state_t& state, double now_s, std::string* why);
   // The same for a status; answers_taken_state: its state_seq is that of a
   // state JudgeState took.
+  // already_answered: a status for that state was taken before.
   const char* JudgeStatus(const wbc::controller_status_t& status, bool answers_taken_state,
-                          std::string* why);
+                          bool already_answered, std::string* why);
+  const char* JudgeStatus(const wbc::controller_status_t& status, bool answers_taken_state,
+                          std::string* why) {
+    return JudgeStatus(status, answers_taken_state, false, why);
+  }
 
   // The ids followed, once known (given, or heard when attached).
   bool knows_session() const { return session_known_; }

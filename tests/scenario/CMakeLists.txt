@@ -3,7 +3,7 @@
 wbc_add_test(scenario_test
   SOURCES scenario_config_test.cc check_evaluator_test.cc report_writers_test.cc
           scenario_player_test.cc state_kinematics_test.cc child_process_test.cc
-          settle_speeds_test.cc source_filter_test.cc
+          settle_speeds_test.cc source_filter_test.cc receive_failures_test.cc
   LIBS wbc_scenario tinyxml2::tinyxml2
   LABELS scenario)
 

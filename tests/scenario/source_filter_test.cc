@@ -88,6 +88,17 @@ TEST_CASE("SourceFilter: only the daemon's statuses for states taken are taken")
   CHECK(filter.sender() == kSender);
 }
 
+TEST_CASE("SourceFilter: a second status for a state already answered is ignored") {
+  // A mutated copy of the daemon's status (its sender, the same state_seq)
+  // comes after the real one: it must not replace it.
+  auto robot = test::LoadComan();
+  SourceFilter filter(*robot, kSession, kSender);
+  std::string why;
+  CHECK(Kind(filter.JudgeStatus(Status(kSender, 1), true, false, &why)) == "taken");
+  CHECK(Kind(filter.JudgeStatus(Status(kSender, 1), true, true, &why)) == "duplicate_answer");
+  CHECK_THAT(why, Catch::Contains("state seq 1"));
+}
+
 TEST_CASE("SourceFilter: attached, it follows the first session and sender heard") {
   auto robot = test::LoadComan();
   SourceFilter filter(*robot, 0, 0);
