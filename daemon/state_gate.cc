@@ -23,6 +23,7 @@ const char* StateGate::Name(Verdict v) {
     case Verdict::kNewSession: return "new_session";
     case Verdict::kOtherSession: return "other_session";
     case Verdict::kSeqNotGrowing: return "seq_not_growing";
+    case Verdict::kSeqLeap: return "seq_leap";
     case Verdict::kUtimeNotGrowing: return "utime_not_growing";
     case Verdict::kUtimeLeap: return "utime_leap";
     case Verdict::kJointOutsideLimits: return "joint_outside_limits";
@@ -53,24 +54,39 @@ StateGate::Verdict StateGate::Refuse(Verdict v, int64_t seq, const std::string& 
 StateGate::Verdict StateGate::Check(int64_t session, const MeasuredState& s, std::string* why) {
   // Texts are built for refusals only: an accepted state costs no allocation.
   const bool new_session = !has_last_ || session != session_;
+  if (limits_.only_session != 0 && session != limits_.only_session)
+    return Refuse(Verdict::kOtherSession, s.seq,
+                  Format("session %llx, not %llx (--session)", static_cast<unsigned long long>(session),
+                         static_cast<unsigned long long>(limits_.only_session)),
+                  why);
   if (new_session && has_last_ && !resumed_)
     return Refuse(Verdict::kOtherSession, s.seq,
                   Format("session %llx while session %llx's stream is live (a new session is taken "
                          "once the current one went stale)",
                          static_cast<unsigned long long>(session), static_cast<unsigned long long>(session_)),
                   why);
-  if (!new_session) {
+  const bool continues = !new_session && !resumed_;  // judged against the last accepted
+  if (continues) {
     if (s.seq <= seq_)
       return Refuse(Verdict::kSeqNotGrowing, s.seq, "seq not above the last accepted " + std::to_string(seq_), why);
     if (s.utime <= utime_)
       return Refuse(Verdict::kUtimeNotGrowing, s.seq, "utime not above the last accepted state's", why);
-    if (!resumed_ && (s.utime - utime_) * 1e-6 > limits_.max_step_s)
+    const double step_s = (s.utime - utime_) * 1e-6;
+    if (step_s > limits_.max_step_s)
       return Refuse(Verdict::kUtimeLeap, s.seq,
-                    Format("utime %.3f s after the last accepted state's (at most %.3f s)",
-                           (s.utime - utime_) * 1e-6, limits_.max_step_s),
+                    Format("utime %.3f s after the last accepted state's (at most %.3f s)", step_s,
+                           limits_.max_step_s),
+                    why);
+    const double max_seq_step = 1.0 + step_s / limits_.min_state_period_s;
+    // s.seq > seq_: the difference as unsigned cannot overflow.
+    const double seq_step = static_cast<double>(static_cast<uint64_t>(s.seq) - static_cast<uint64_t>(seq_));
+    if (seq_step > max_seq_step)
+      return Refuse(Verdict::kSeqLeap, s.seq,
+                    Format("seq %.0f after the last accepted, in %.4f s of utime (at most %.0f)", seq_step,
+                           step_s, max_seq_step),
                     why);
   }
-  const double dt = new_session ? 0.0 : (s.utime - utime_) * 1e-6;
+  const double dt = continues ? (s.utime - utime_) * 1e-6 : 0.0;
   const auto& joints = robot_.description().joints;
   for (int j = 0; j < robot_.num_joints(); ++j) {
     const double q = s.q(robot_.qpos_address(j));
@@ -85,7 +101,7 @@ StateGate::Verdict StateGate::Check(int64_t session, const MeasuredState& s, std
     if (std::abs(qd) > v_max)
       return Refuse(Verdict::kJointTooFast, s.seq,
                     Format("%s at %.3f rad/s (at most %.3f)", robot_.joint_names()[j].c_str(), qd, v_max), why);
-    if (!new_session && !resumed_) {
+    if (continues) {
       const double step = std::abs(q - q_(robot_.qpos_address(j)));
       const double max_step = v_max * dt + limits_.step_margin_rad;
       if (step > max_step)
@@ -101,7 +117,7 @@ StateGate::Verdict StateGate::Check(int64_t session, const MeasuredState& s, std
                     Format("%s reads %.1f N (at most %.1f)", w.frame.c_str(), w.force_S.norm(), limits_.max_force_n),
                     why);
   }
-  if (!new_session && !resumed_) {
+  if (continues) {
     const double base_step = (s.q.head<3>() - q_.head<3>()).norm();
     if (base_step > limits_.max_base_step_m)
       return Refuse(Verdict::kBaseJump, s.seq,

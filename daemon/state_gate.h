@@ -6,14 +6,18 @@
 // joint_margin_rad and move no faster than speed_factor times their
 // velocity limits (in qd and from the last accepted state), its forces
 // below max_force_n and its base within max_base_step_m of the last
-// accepted one. A refused state changes nothing: the stream that follows is
+// accepted one, and seq by at most one per min_state_period_s of utime. A
+// refused state changes nothing: the stream that follows is
 // judged against the last accepted state, so a forged state never blocks
 // it. A state of another session is refused while the current session's
 // stream is live (a forged session id cannot take the robot over, nor
 // reset the controller); once it went stale (Resume: a sim or bridge that
-// stopped) the next state may be of a new session (Verdict::kNewSession),
-// and the caller resynchronises on it, or of the same one, which may then
-// leap in time.
+// stopped) the next state starts the stream again, judged by the absolute
+// bounds only: of a new session (Verdict::kNewSession), and the caller
+// resynchronises on it, or of the same one, at any seq and utime (a forged
+// state taken in a stale moment so locks the real stream out for at most
+// one more stale period). With only_session (wbcd --session) every other
+// session is refused, even as the first state.
 //
 // What it cannot tell: a state forged with the live session's id and a
 // plausible next seq and utime is a state like any other (states are not
@@ -40,6 +44,10 @@ struct StateGateLimits {
   double max_step_s = 0.1;           // utime's largest step within a session
   double max_force_n = 0.0;          // 0: ten times the robot's weight
   double max_base_step_m = 0.05;     // base position, per state
+  // seq's largest step: 1 + the utime step over this (states come at most
+  // this often), so that one forged seq cannot refuse the stream after it.
+  double min_state_period_s = 1e-4;
+  int64_t only_session = 0;          // != 0: every other session is refused
 };
 
 class StateGate {
@@ -49,6 +57,7 @@ class StateGate {
     kNewSession,        // accepted, as the first state of a new stream
     kOtherSession,      // another session while the current one is live
     kSeqNotGrowing,
+    kSeqLeap,           // seq beyond what the utime step allows
     kUtimeNotGrowing,
     kUtimeLeap,
     kJointOutsideLimits,
@@ -65,8 +74,8 @@ class StateGate {
   // Judges `state` of `session`; on kAccepted and kNewSession it becomes
   // the last accepted state. *why: one line for a refusal (set only then).
   Verdict Check(int64_t session, const MeasuredState& state, std::string* why);
-  // The stream was stale: the next state may leap in time (not back), or
-  // be of another session.
+  // The stream was stale: the next state starts it again (any session,
+  // seq and utime).
   void Resume() { resumed_ = true; }
 
   int64_t count(Verdict v) const { return counts_[static_cast<int>(v)]; }

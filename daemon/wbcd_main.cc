@@ -79,6 +79,10 @@ options:
                          (joint_command_t.sender, controller_status_t.sender),
                          a non-zero integer (default: drawn at random); a
                          runner that starts wbcd gives one to know its answers
+  --session ID           take states of this session only (robot_state_t.session,
+                         the one wbc-sim or wbc-hwbridge --session was given);
+                         default: the first heard, then another once the
+                         stream went stale
   --urdf PATH --srdf PATH --mjcf PATH
                          robot model (default: the project's COMAN,
                          <data>/model/coman/coman.urdf and .srdf,
@@ -112,6 +116,7 @@ struct Options {
   std::optional<wbc::supervisor::CommandKey> key;  // --key: sign the commands
   std::string plan;  // --plan: check hand references with the planner
   int64_t sender = 0;  // --sender; 0: drawn at random
+  int64_t session = 0;  // --session: the only state session taken; 0: any
   std::string plan_mjcf = wbc::model::DataPath("mjcf/coman_scene.xml");
 };
 
@@ -127,6 +132,16 @@ double ParseNumber(const std::string& flag, const std::string& text, double min)
     UsageError(flag + ": expected a number >= " + std::to_string(min) + ", got '" + text + "'");
   }
   return value;
+}
+
+// A message id (--sender, --session): a non-zero integer, decimal or 0x hex.
+int64_t ParseId(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const int64_t id = std::strtoll(text.c_str(), &end, 0);
+  if (text.empty() || *end != '\0' || errno != 0 || id == 0)
+    UsageError(flag + ": expected a non-zero integer, got '" + text + "'");
+  return id;
 }
 
 // Options take their value as the next argument or after '=' (--rate=1000).
@@ -167,12 +182,9 @@ Options ParseOptions(int argc, char** argv) {
     } else if (arg == "--plan") {
       o.plan = value();
     } else if (arg == "--sender") {
-      const std::string text = value();
-      char* end = nullptr;
-      errno = 0;
-      o.sender = std::strtoll(text.c_str(), &end, 0);
-      if (text.empty() || *end != '\0' || errno != 0 || o.sender == 0)
-        UsageError(arg + ": expected a non-zero integer, got '" + text + "'");
+      o.sender = ParseId(arg, value());
+    } else if (arg == "--session") {
+      o.session = ParseId(arg, value());
     } else if (arg == "--plan-mjcf") {
       o.plan_mjcf = value();
     } else if (arg == "--key") {
@@ -191,6 +203,12 @@ Options ParseOptions(int argc, char** argv) {
 
 using Clock = std::chrono::steady_clock;
 
+wbc::daemon::StateGateLimits GateLimits(const Options& options) {
+  wbc::daemon::StateGateLimits limits;
+  limits.only_session = options.session;
+  return limits;
+}
+
 // Everything the LCM handlers touch, preallocated.
 class Daemon {
  public:
@@ -200,7 +218,7 @@ class Daemon {
       : options_(options),
         controller_(controller),
         lcm_(lcm),
-        gate_(controller.robot()),
+        gate_(controller.robot(), GateLimits(options)),
         state_period_(controller.stack().context.dt_s),
         run_log_(std::cerr),
         checker_(checker),

@@ -516,7 +516,8 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
     try {
       std::vector<std::string> dargs{options.daemon_bin, "--stack", RunStack(config, run), "--lcm-url",
                                      options.lcm_url, "--channel-prefix", config.channel_prefix,
-                                     "--sender", std::to_string(ids.sender)};
+                                     "--sender", std::to_string(ids.sender), "--session",
+                                     std::to_string(ids.session)};
       if (config.daemon_rate_hz > 0) {
         dargs.push_back("--rate");
         dargs.push_back(std::to_string(config.daemon_rate_hz));

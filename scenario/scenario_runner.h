@@ -5,7 +5,7 @@
 // simulated time and turns every WBC_STATE tick into a Sample.
 //
 // Trust: only the children's messages count (source_filter.h): the runner
-// starts the robot side with --session and wbcd with --sender, ids it draws
+// starts the robot side with --session and wbcd with --sender and --session, ids it draws
 // (attached, it follows the first heard), and takes only the states of that
 // session that continue its stream and the statuses of that sender that
 // answer them; the others are counted by kind in the record and said on

@@ -1,6 +1,8 @@
 // The daemon's state gate: what it refuses within a session, that a refusal
 // never blocks the stream that follows, and a new session as a new stream.
 
+#include <limits>
+
 #include <catch2/catch.hpp>
 
 #include "daemon/state_gate.h"
@@ -74,10 +76,19 @@ TEST_CASE("The state gate takes a stream that grows and refuses what does not, w
   MeasuredState base = st.Next();
   base.q(0) += 0.5;
   CHECK(st.Send(base) == V::kBaseJump);
+  // A seq far ahead in 1 ms of utime (taken, it would refuse every real
+  // state after it as not growing).
+  MeasuredState ahead = st.Next();
+  ahead.seq = std::numeric_limits<int64_t>::max();
+  CHECK(st.Send(ahead) == V::kSeqLeap);
+  MeasuredState skip = st.Next();  // a few states lost: taken
+  skip.seq += 5;
+  skip.utime += 5000;
+  CHECK(st.Send(skip) == V::kAccepted);
 
   // None of them moved the stream: the next real state is taken.
   CHECK(st.Send(st.Next()) == V::kAccepted);
-  CHECK(st.gate.refused() == 8);
+  CHECK(st.gate.refused() == 9);
   CHECK(st.gate.count(V::kJointTooFast) == 2);
 }
 
@@ -106,11 +117,38 @@ TEST_CASE("Another session is taken once the live one went stale; then the next 
   MeasuredState leap = st.Next();
   leap.utime += 5000000;
   CHECK(st.Send(leap, 8) == V::kUtimeLeap);
+  // After a stale period the stream starts again, even back in time (a
+  // forged state taken in a stale moment locks the real one out no longer
+  // than the next stale period).
+  st.gate.Resume();
+  MeasuredState earlier = st.s;
+  earlier.seq -= 50;
+  earlier.utime -= 50000;
+  CHECK(st.Send(earlier, 8) == V::kAccepted);
   // Absolute bounds hold for a new session's first state too.
   st.gate.Resume();
   MeasuredState absurd = st.Next();
   absurd.q(st.robot->qpos_address(0)) = 10.0;
   CHECK(st.Send(absurd, 9) == V::kJointOutsideLimits);
+}
+
+TEST_CASE("With only_session every other session is refused, even first") {
+  auto robot = wbc::test::LoadComan(true);
+  wbc::daemon::StateGateLimits limits;
+  limits.only_session = 8;
+  Gate gate(*robot, limits);
+  MeasuredState s;
+  s.Resize(*robot);
+  s.q = robot->Keyframe("home");
+  s.v.setZero();
+  s.utime = 1000;
+  s.seq = 1;
+  std::string why;
+  CHECK(gate.Check(7, s, &why) == V::kOtherSession);
+  CHECK_THAT(why, Catch::Contains("--session"));
+  gate.Resume();
+  CHECK(gate.Check(7, s, &why) == V::kOtherSession);
+  CHECK(gate.Check(8, s, &why) == V::kNewSession);
 }
 
 TEST_CASE("The state gate takes an accepted state without allocating") {

@@ -12,7 +12,7 @@
 // UPPER / LOWER where the prediction is beyond a bound, FREE otherwise; no
 // faults; one constraint, torque_limits, binding on as many joints;
 // trajectory_rate 1; sender the --sender id. Accepts wbcd's command line
-// (--stack, --lcm-url, --rate, --channel-prefix, --sender); --stack and
+// (--stack, --lcm-url, --rate, --channel-prefix, --sender, --session); --stack, --session and
 // --rate are ignored. Stops on SIGTERM / SIGINT.
 
 #include <csignal>
@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
     if (a == "--lcm-url") url = argv[i + 1];
     else if (a == "--channel-prefix") prefix = argv[i + 1];
     else if (a == "--sender") sender = std::strtoll(argv[i + 1], nullptr, 0);
-    else if (a != "--stack" && a != "--rate") {
+    else if (a != "--stack" && a != "--rate" && a != "--session") {
       std::cerr << "hold_daemon: unknown option " << a << "\n";
       return 2;
     }
