@@ -167,7 +167,7 @@ int Run(const wbc::bridge::BridgeOptions& options, wbc::model::RobotModel& robot
 
   wbc::bridge::JointTargets targets;
   targets.Resize(static_cast<int>(layout.joint_names.size()));
-  wbc::robot_state_t state;
+  wbc::robot_state_t state{};
   sensors.Init(&state);
 
   constexpr int64_t kStatusPeriodUs = 100000;

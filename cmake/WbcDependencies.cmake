@@ -10,8 +10,8 @@ find_package(Threads REQUIRED)
 # MuJoCo, LCM and Ipopt: imported targets wbc::mujoco, wbc::lcm, wbc::ipopt
 # (shared with the installed package config).
 include(WbcImportedLibraries)
-# libsodium (crypto_auth, the commands' HMAC; supervisor/command_auth.h) as
-# wbc::sodium. Only the programs link it (through wbc_command_auth), so the
+# libsodium (crypto_auth, the commands' HMAC; supervisor/message_auth.h) as
+# wbc::sodium. Only the programs link it (through wbc_message_auth), so the
 # installed package does not need it and WbcImportedLibraries leaves it out.
 wbc_import_library(wbc::sodium SODIUM sodium.h "" sodium
                    "libsodium (sodium.h, libsodium; Debian: libsodium-dev)")

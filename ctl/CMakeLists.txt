@@ -15,4 +15,4 @@ target_link_libraries(wbc_ctl PUBLIC wbc_scenario wbc_model wbc_lcmtypes Eigen3:
 
 add_executable(wbc-ctl wbc_ctl_main.cc)
 # The default stack file and robot are in the data directory (model/data_path.h).
-target_link_libraries(wbc-ctl PRIVATE wbc_ctl wbc_data_path)
+target_link_libraries(wbc-ctl PRIVATE wbc_ctl wbc_data_path wbc_message_auth)

@@ -26,7 +26,7 @@ bool IsOption(const std::string& arg) { return arg.rfind("--", 0) == 0 || arg ==
 
 bool IsGlobalOption(const std::string& name) {
   return name == "--lcm-url" || name == "--channel-prefix" || name == "--timeout" ||
-         name == "--stack" || name == "--urdf" || name == "--srdf" || name == "--mjcf";
+         name == "--stack" || name == "--urdf" || name == "--srdf" || name == "--mjcf" || name == "--key";
 }
 
 double Number(const std::string& what, const std::string& text) {
@@ -233,6 +233,8 @@ CommandLine ParseCommandLine(const std::vector<std::string>& args) {
       o.srdf = value();
     } else if (a.name == "--mjcf") {
       o.mjcf = value();
+    } else if (a.name == "--key") {
+      o.key = value();
     } else if (a.name == "--config") {
       throw UsageError("--config is now --stack");
     } else {

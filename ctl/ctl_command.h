@@ -30,6 +30,7 @@ struct GlobalOptions {
   double timeout_s = kDefaultTimeout_s;  // for the daemon's (or the robot side's) answer
   // Empty: the defaults (model/data_path.h), filled in by the program.
   std::string stack, urdf, srdf, mjcf;
+  std::string key;  // --key FILE: sign the reference (wbcd --key takes only signed ones)
   bool help = false;
 };
 

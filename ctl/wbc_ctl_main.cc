@@ -20,6 +20,8 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "supervisor/command_key.h"
+#include "supervisor/message_auth.h"
 #include "ctl/ctl_command.h"
 #include "ctl/estop_message.h"
 #include "ctl/reference_message.h"
@@ -81,6 +83,8 @@ commands:
 global options (before the command):
   --lcm-url URL          LCM provider (default udpm://239.255.76.67:7667?ttl=0)
   --channel-prefix P     channel prefix (default WBC_)
+  --key FILE             sign the reference with this key, for a wbcd
+                         started with the same --key
   --timeout S            how long to wait for the answer, in all: the
                          daemon's status (and for move and pose the robot's
                          state), then the acknowledgement; for estop and
@@ -300,7 +304,8 @@ int RunReference(const wbc::ctl::GlobalOptions& o, const wbc::ctl::Command& c,
   inputs.measured_pose = measured ? &*measured : nullptr;
   inputs.constraint = files.constraint;
   inputs.groups = files.description ? &files.description->groups : nullptr;
-  const wbc::task_reference_t reference = wbc::ctl::BuildReference(c, inputs);
+  wbc::task_reference_t reference = wbc::ctl::BuildReference(c, inputs);
+  if (!o.key.empty()) wbc::supervisor::MessageAuthenticator(wbc::supervisor::LoadCommandKey(o.key)).Sign(&reference);
 
   bus.AwaitAnswer(reference.utime, reference.task);
   if (!bus.Publish("REFERENCE", reference)) {
@@ -411,6 +416,7 @@ int main(int argc, char** argv) {
   try {
     if (wbc::ctl::SendsReference(command.kind)) files = LoadReferenceFiles(options, command);
     if (command.kind == CommandKind::kStatus) robot = wbc::model::LoadRobotDescription(options.urdf);
+    if (!options.key.empty()) wbc::supervisor::LoadCommandKey(options.key);  // a bad key file: exit 2
   } catch (const wbc::model::UsageError& e) {
     std::cerr << "wbc-ctl: " << e.what() << " (wbc-ctl --help for the usage)\n";
     return 2;

@@ -18,5 +18,5 @@ target_link_libraries(wbc_daemon PUBLIC wbc_config wbc_lcmtypes wbc_model wbc_st
 
 add_executable(wbcd wbcd_main.cc)
 # wbc_feasibility: --plan (planner/feasibility_checker.h).
-# wbc_command_auth: --key signs the commands (supervisor/command_auth.h).
-target_link_libraries(wbcd PRIVATE wbc_daemon wbc_feasibility wbc_data_path wbc_command_auth wbc_faults)
+# wbc_message_auth: --key signs the commands (supervisor/message_auth.h).
+target_link_libraries(wbcd PRIVATE wbc_daemon wbc_feasibility wbc_data_path wbc_message_auth wbc_faults)

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -37,7 +38,7 @@
 #include "lcmtypes/random_id.h"
 #include "model/command_line.h"
 #include "model/data_path.h"
-#include "supervisor/command_auth.h"
+#include "supervisor/message_auth.h"
 #include "supervisor/command_key.h"
 
 namespace {
@@ -63,10 +64,13 @@ options:
   --stale-ms MS          state older than this (wall clock) is stale: the
                          status says so and the next state restarts the
                          kinematic state from the measured one (default 100)
-  --key FILE             sign every command with this key (32 bytes, raw or
-                         hex, mode 600: make one with
-                         head -c 32 /dev/urandom > wbc.key && chmod 600 wbc.key);
-                         give wbc-sim or wbc-hwbridge the same --key
+  --key FILE             sign every command and status with this key (32 bytes,
+                         raw or hex, mode 600: make one with
+                         head -c 32 /dev/urandom > wbc.key && chmod 600 wbc.key)
+                         and take only states and references signed with it
+                         (a reference's utime above the last one's); give
+                         wbc-sim or wbc-hwbridge, wbc-scenario and wbc-ctl
+                         the same --key
   --plan PLAN.yaml       ask the planner, on a thread of its own, whether
                          each pose or trajectory reference of a task the plan
                          has as a Position task is statically feasible (e.g.
@@ -270,6 +274,12 @@ class Daemon {
       Fault("malformed_state", std::string("malformed WBC_STATE (") + wbc::lcmtypes::DecodeStatusName(status) + ")");
       return;
     }
+    if (authenticator_ && !authenticator_->Verify(state_msg_, rbuf->data, static_cast<int>(rbuf->data_size))) {
+      run_log_.StateRefused();
+      Fault("unauthenticated_state", "WBC_STATE seq " + std::to_string(state_msg_.seq) +
+                                         " refused: no valid tag of --key's key");
+      return;
+    }
     // Decoded and judged aside (state_gate.h): a refused state reaches
     // neither the controller nor the hold.
     const std::string error = wbc::daemon::DecodeState(state_msg_, controller_.robot(), candidate_);
@@ -320,6 +330,13 @@ class Daemon {
       Fault("malformed_reference", error);
       return;
     }
+    const std::string unauthenticated = CheckSignature(reference, rbuf);
+    if (!unauthenticated.empty()) {
+      run_log_.ReferenceRefused();
+      acks_.Record(reference.utime, reference.task, unauthenticated);
+      Fault("unauthenticated_reference", "reference for '" + reference.task + "' refused: " + unauthenticated);
+      return;
+    }
     const std::string error = controller_.ApplyReference(reference, state_.utime * 1e-6);
     // Acknowledged in the next status, taken or not (reference_acks.h).
     acks_.Record(reference.utime, reference.task, error);
@@ -335,6 +352,19 @@ class Daemon {
       run_log_.ReferenceRefused();
       Fault("reference_refused", "reference for '" + reference.task + "' refused: " + error);
     }
+  }
+
+  // With --key: "" when `reference` carries a valid tag and a utime above
+  // the last signed reference taken (a recorded one cannot be played
+  // again), else why not. Without a key: "".
+  std::string CheckSignature(const wbc::task_reference_t& reference, const lcm::ReceiveBuffer* rbuf) {
+    if (!authenticator_) return "";
+    if (!authenticator_->Verify(reference, rbuf->data, static_cast<int>(rbuf->data_size)))
+      return "no valid tag of --key's key";
+    if (reference.utime <= last_reference_utime_)
+      return "utime not above the last signed reference's: a replay";
+    last_reference_utime_ = reference.utime;
+    return "";
   }
 
   void Tick() {
@@ -410,6 +440,10 @@ class Daemon {
       faults_published_ = faults_.total();
     }
     wbc::faults::FillStatusFaults(faults_, &status_);
+    if (authenticator_ && !authenticator_->Sign(&status_)) {
+      Fault("internal", "internal: could not sign a status (its arrays do not match their counts)");
+      return;
+    }
     Publish(status_channel_, status_);
   }
 
@@ -438,10 +472,11 @@ class Daemon {
   wbc::daemon::ReferenceAcks acks_;  // the references since the last status
   std::vector<uint8_t> buffer_;
   wbc::planner::FeasibilityChecker* checker_;
-  std::optional<wbc::supervisor::CommandAuthenticator> authenticator_;  // with --key
+  std::optional<wbc::supervisor::MessageAuthenticator> authenticator_;  // with --key
   std::string command_channel_, status_channel_;
   wbc::faults::FaultLog faults_{"wbcd", &std::cerr};
   int64_t faults_published_ = 0;  // faults_.total() at the last status
+  int64_t last_reference_utime_ = std::numeric_limits<int64_t>::min();  // --key: the last signed one taken
   bool have_state_ = false;
   bool stale_ = false;
   bool ticked_ = false;  // command_ and status_ are sized (a Tick ran)

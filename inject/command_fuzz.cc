@@ -8,13 +8,6 @@ int8_t Mode(FuzzRandom& r) {
   return static_cast<int8_t>(r.Chance(0.7) ? r.Int(0, 2) : r.Int(-128, 127));
 }
 
-// No tag, a tag of the right size with random bytes, or one of another size.
-void RandomTag(FuzzRandom& r, wbc::joint_command_t* m) {
-  m->auth_tag_size = static_cast<int32_t>(r.Chance(0.5) ? 0 : r.Chance(0.7) ? 32 : r.Int(1, 64));
-  m->auth_tag.clear();
-  for (int32_t i = 0; i < m->auth_tag_size; ++i) m->auth_tag.push_back(static_cast<uint8_t>(r.Bits()));
-}
-
 }  // namespace
 
 void Randomize(FuzzRandom& r, const WireNames& names, wbc::joint_command_t* m) {

@@ -54,6 +54,15 @@ int64_t SeqBump(FuzzRandom& r, int64_t seq);
 void NudgeScale(FuzzRandom& r, double fraction, std::vector<double>* values);
 void NudgeShift(FuzzRandom& r, double absolute, std::vector<double>* values);
 // a + b wrapping around (a forged seq or utime may sit at the int64 limits).
+// No tag, a tag of the right size with random bytes (a forgery: no key
+// makes it), or one of another size; for every type with auth_tag fields.
+template <class Msg>
+void RandomTag(FuzzRandom& r, Msg* m) {
+  m->auth_tag_size = static_cast<int32_t>(r.Chance(0.5) ? 0 : r.Chance(0.7) ? 32 : r.Int(1, 64));
+  m->auth_tag.clear();
+  for (int32_t i = 0; i < m->auth_tag_size; ++i) m->auth_tag.push_back(static_cast<uint8_t>(r.Bits()));
+}
+
 inline int64_t WrapAdd(int64_t a, int64_t b) {
   return static_cast<int64_t>(static_cast<uint64_t>(a) + static_cast<uint64_t>(b));
 }

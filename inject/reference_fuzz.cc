@@ -16,6 +16,7 @@ void Randomize(FuzzRandom& r, const WireNames& names, wbc::task_reference_t* m) 
   m->active = r.Chance(0.5);
   m->lambda = r.Value(2.0);
   m->weight = r.Value(100.0);
+  RandomTag(r, m);
 }
 
 void Mutate(FuzzRandom& r, wbc::task_reference_t* m) {

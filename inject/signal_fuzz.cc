@@ -5,6 +5,7 @@ namespace wbc::inject {
 void Randomize(FuzzRandom& r, const WireNames&, wbc::state_ack_t* m) {
   m->utime = r.Counter();
   m->state_seq = r.Counter();
+  RandomTag(r, m);
 }
 
 void Mutate(FuzzRandom& r, wbc::state_ack_t* m) {

@@ -36,6 +36,7 @@ void Randomize(FuzzRandom& r, const WireNames& names, wbc::robot_state_t* m) {
   m->num_wrenches = static_cast<int32_t>(r.Int(0, 5));
   m->wrenches.assign(static_cast<std::size_t>(m->num_wrenches), wbc::wrench_t{});
   for (auto& w : m->wrenches) RandomizeWrench(r, names, &w);
+  RandomTag(r, m);
 }
 
 void Mutate(FuzzRandom& r, wbc::robot_state_t* m) {

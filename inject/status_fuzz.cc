@@ -61,6 +61,7 @@ void Randomize(FuzzRandom& r, const WireNames& names, wbc::controller_status_t* 
   m->fault_count = Small<int64_t>(r, m->num_fault_kinds, -10, 1000000);
   m->num_recent_faults = static_cast<int32_t>(r.Int(0, 10));  // MAX_RECENT_FAULTS is 8
   m->recent_fault = Names(r, {}, m->num_recent_faults);
+  RandomTag(r, m);
 }
 
 void Mutate(FuzzRandom& r, wbc::controller_status_t* m) {

@@ -87,6 +87,8 @@ inline const char* ArraySizeError(const wbc::robot_state_t& m) noexcept {
            "(>= 0) entries; resize them or set num_joints";
   if (!SizeIs(m.wrenches, m.num_wrenches))
     return "robot_state_t: wrenches must have num_wrenches (>= 0) entries";
+  if (!SizeIs(m.auth_tag, m.auth_tag_size))
+    return "robot_state_t: auth_tag must have auth_tag_size (>= 0) entries";
   return nullptr;
 }
 
@@ -108,6 +110,8 @@ inline const char* ArraySizeError(const wbc::task_reference_t& m) noexcept {
   if (!SizeIs(m.joint_name, m.num_joints) || !SizeIs(m.value, m.num_joints))
     return "task_reference_t: joint_name and value must each have num_joints "
            "(>= 0) entries; resize them or set num_joints";
+  if (!SizeIs(m.auth_tag, m.auth_tag_size))
+    return "task_reference_t: auth_tag must have auth_tag_size (>= 0) entries";
   return nullptr;
 }
 
@@ -144,10 +148,16 @@ inline const char* ArraySizeError(const wbc::controller_status_t& m) noexcept {
            "(>= 0) entries";
   if (!SizeIs(m.recent_fault, m.num_recent_faults))
     return "controller_status_t: recent_fault must have num_recent_faults (>= 0) entries";
+  if (!SizeIs(m.auth_tag, m.auth_tag_size))
+    return "controller_status_t: auth_tag must have auth_tag_size (>= 0) entries";
   return nullptr;
 }
 
-inline const char* ArraySizeError(const wbc::state_ack_t&) noexcept { return nullptr; }
+inline const char* ArraySizeError(const wbc::state_ack_t& m) noexcept {
+  return internal::SizeIs(m.auth_tag, m.auth_tag_size)
+             ? nullptr
+             : "state_ack_t: auth_tag must have auth_tag_size (>= 0) entries";
+}
 inline const char* ArraySizeError(const wbc::estop_t&) noexcept { return nullptr; }
 inline const char* ArraySizeError(const wbc::supervisor_status_t&) noexcept { return nullptr; }
 inline const char* ArraySizeError(const wbc::bridge_status_t&) noexcept { return nullptr; }

@@ -20,8 +20,9 @@ add_library(wbc_scenario STATIC
 )
 # wbc_state_gate: the states judged as wbcd judges them (source_filter.h);
 # wbc_faults: what is ignored, counted and said rate-limited.
+# wbc_message_auth: --key (signed states, statuses, references, acks).
 target_link_libraries(wbc_scenario PUBLIC wbc_model wbc_lcmtypes wbc_stack_file wbc_state_gate
-                      wbc_faults yaml-cpp Eigen3::Eigen)
+                      wbc_faults wbc_message_auth yaml-cpp Eigen3::Eigen)
 
 add_executable(wbc-scenario wbc_scenario_main.cc)
 # `wbc-scenario squat` runs <data>/scenarios/squat.yaml (model/data_path.h).

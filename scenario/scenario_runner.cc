@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <unordered_map>
 #include <utility>
@@ -26,6 +27,7 @@
 #include "scenario/settle_speeds.h"
 #include "scenario/source_filter.h"
 #include "scenario/state_kinematics.h"
+#include "supervisor/message_auth.h"
 
 namespace wbc::scenario {
 
@@ -105,7 +107,8 @@ void Scatter(const std::vector<U>& in, const std::vector<int>& map, std::size_t 
 class Recorder {
  public:
   Recorder(const ScenarioConfig& config, const RunConfig& run, model::RobotModel* robot,
-           lcm::LCM* lcm, lcm::LogFile* log, ChildIds ids, std::ostream* progress)
+           lcm::LCM* lcm, lcm::LogFile* log, ChildIds ids, std::ostream* progress,
+           const std::optional<supervisor::CommandKey>& key)
       : config_(config),
         lcm_(lcm),
         log_(log),
@@ -119,6 +122,7 @@ class Recorder {
         ignored_states_("  ignored " + config.channel_prefix + "STATE", progress),
         ignored_statuses_("  ignored " + config.channel_prefix + "STATUS", progress),
         speeds_(config.settle_filter_s) {
+    if (key) authenticator_.emplace(*key);
     record_.name = run.name;
     record_.joint_names = robot->joint_names();
     for (const auto& j : record_.joint_names) {
@@ -213,6 +217,11 @@ class Recorder {
       ++bad_messages_;
       return;
     }
+    if (authenticator_ && !authenticator_->Verify(status_, rbuf->data, static_cast<int>(rbuf->data_size))) {
+      ignored_statuses_.Report(SourceFilter::kUnauthenticated, "status for state seq " + std::to_string(status_.state_seq) +
+                                                      " without a valid tag of --key's key");
+      return;
+    }
     const bool knew = filter_.knows_sender();
     const int64_t seq = status_.state_seq;
     if (const char* kind = filter_.JudgeStatus(status_, AnswersTakenState(seq) || AnswersNextStates(seq),
@@ -261,6 +270,11 @@ class Recorder {
       return;
     }
     const bool knew = filter_.knows_session();
+    if (authenticator_ && !authenticator_->Verify(incoming_, rbuf->data, static_cast<int>(rbuf->data_size))) {
+      ignored_states_.Report(SourceFilter::kUnauthenticated,
+                             "state seq " + std::to_string(incoming_.seq) + " without a valid tag of --key's key");
+      return;
+    }
     if (const char* kind = filter_.JudgeState(incoming_, SteadySeconds(), &why_)) {
       // The robot side itself runs another robot than the scenario's (its
       // first states do not fit the model): throws with the difference, and
@@ -316,6 +330,7 @@ class Recorder {
   void Acknowledge() {
     ack_.utime = state_.utime;
     ack_.state_seq = state_.seq;
+    if (authenticator_) authenticator_->Sign(&ack_);
     if (lcmtypes::EncodeMessage(ack_, &buffer_) < 0)
       throw std::logic_error("cannot encode a state_ack_t");
     lcm_->publish(ack_channel_, buffer_.data(), static_cast<unsigned int>(buffer_.size()));
@@ -346,6 +361,7 @@ class Recorder {
     if (player_.aborted() && error_.empty()) error_ = player_.abort_reason();
     for (auto& ref : refs_) {
       ref.utime = WallMicros();
+      if (authenticator_) authenticator_->Sign(&ref);
       if (lcmtypes::EncodeMessage(ref, &buffer_) < 0)
         throw std::runtime_error(std::string("cannot encode a reference: ") +
                                  lcmtypes::ArraySizeError(ref));
@@ -415,6 +431,7 @@ class Recorder {
   wbc::robot_state_t state_{};     // the state handled now or next (once seen_state_)
   wbc::robot_state_t incoming_{};  // decoding target
   bool pending_ = false;           // state_ not handled yet
+  std::optional<supervisor::MessageAuthenticator> authenticator_;  // with --key
   wbc::state_ack_t ack_{};
   wbc::controller_status_t status_{};
   Observation obs_;
@@ -470,6 +487,7 @@ std::vector<std::unique_ptr<ChildProcess>> RobotSideChildren(const ScenarioConfi
                                    options.lcm_url, "--channel-prefix", config.channel_prefix,
                                    "--mjcf", config.mjcf, "--session", std::to_string(session)};
     if (config.sim_mode == "lockstep") sargs.push_back("--lockstep-ack");
+    if (!options.key_file.empty()) sargs.insert(sargs.end(), {"--key", options.key_file});
     sargs.insert(sargs.end(), config.sim_args.begin(), config.sim_args.end());
     children.push_back(std::make_unique<ChildProcess>(sargs, base + ".sim.log"));
     return children;
@@ -485,6 +503,7 @@ std::vector<std::unique_ptr<ChildProcess>> RobotSideChildren(const ScenarioConfi
                                  "--channel-prefix", config.channel_prefix, "--urdf", config.urdf,
                                  "--srdf", config.srdf, "--mjcf", config.mjcf, "--listen", bridge,
                                  "--robot", robot, "--session", std::to_string(session)};
+  if (!options.key_file.empty()) bargs.insert(bargs.end(), {"--key", options.key_file});
   children.push_back(std::make_unique<ChildProcess>(bargs, base + ".bridge.log"));
   return children;
 }
@@ -505,7 +524,7 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
   const bool attach = options.attach || config.attach;
   ChildIds ids;
   if (!attach) ids = {lcmtypes::RandomId(), lcmtypes::RandomId()};
-  Recorder recorder(config, run, robot, &lcm, &log, ids, options.progress);
+  Recorder recorder(config, run, robot, &lcm, &log, ids, options.progress, options.key);
   for (const char* suffix : {"STATE", "COMMAND", "REFERENCE", "STATUS", "SUPERVISOR", "BRIDGE"})
     lcm.subscribe(config.channel_prefix + suffix, &Recorder::OnMessage, &recorder);
 
@@ -518,6 +537,7 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
                                      options.lcm_url, "--channel-prefix", config.channel_prefix,
                                      "--sender", std::to_string(ids.sender), "--session",
                                      std::to_string(ids.session)};
+      if (!options.key_file.empty()) dargs.insert(dargs.end(), {"--key", options.key_file});
       if (config.daemon_rate_hz > 0) {
         dargs.push_back("--rate");
         dargs.push_back(std::to_string(config.daemon_rate_hz));

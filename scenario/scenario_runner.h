@@ -33,10 +33,12 @@
 // PREFIX{SUPERVISOR, BRIDGE}.
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "model/robot_model.h"
+#include "supervisor/command_key.h"
 #include "scenario/run_record.h"
 #include "scenario/scenario_config.h"
 
@@ -57,6 +59,11 @@ struct RunnerOptions {
   int link_port = 7800;  // bridge: the emulator's UDP port; the bridge's is the next
   std::vector<std::string> emulator_args;  // bridge: extra emulator options
   bool attach = false;     // attach to running processes (or config.attach)
+  // --key: the file given to the children's --key, and its key: the runner
+  // takes only signed states and statuses and signs its references and
+  // acknowledgements (supervisor/message_auth.h).
+  std::string key_file;
+  std::optional<supervisor::CommandKey> key;
   std::ostream* progress = nullptr;  // one line per phase; nullptr: quiet
 };
 

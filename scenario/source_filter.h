@@ -45,6 +45,8 @@ class SourceFilter {
   // The kinds of ignored messages, besides the gate's (StateGate::Name).
   static constexpr const char* kOtherSession = "other_session";
   static constexpr const char* kMalformed = "malformed";
+  // With --key (the runner checks it before the filter): no valid tag.
+  static constexpr const char* kUnauthenticated = "unauthenticated";
   static constexpr const char* kOtherSender = "other_sender";
   static constexpr const char* kAnswersNoState = "answers_no_state";
   static constexpr const char* kDuplicateAnswer = "duplicate_answer";

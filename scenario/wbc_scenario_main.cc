@@ -14,6 +14,7 @@
 #include "model/data_path.h"
 #include "model/robot_description.h"
 #include "model/robot_model.h"
+#include "supervisor/command_key.h"
 #include "scenario/csv_writer.h"
 #include "scenario/filmstrip_command.h"
 #include "scenario/junit_writer.h"
@@ -66,6 +67,10 @@ options:
                      --emulator-arg=--loss=0.05
   --attach           do not start processes; use a running sim and daemon,
                      following the first session and sender heard
+  --key FILE         the bus signed with this key (supervisor/message_auth.h):
+                     the children get --key FILE, the runner signs its
+                     references and acknowledgements and takes only signed
+                     states and statuses
   --runs A,B         run only these runs of the file (the others' checks are skipped)
   --snapshots N      also draw DIR/filmstrip.png: one row per run, N frames
                      at the same times from t = 0 to the end (wbc-filmstrip
@@ -204,6 +209,13 @@ int main(int argc, char** argv) {
       if (!value(&video)) return Usage("--video needs a file name (FILE.mp4)");
     } else if (a == "--attach") {
       options.attach = true;
+    } else if (a == "--key") {
+      if (!value(&options.key_file)) return Usage("--key needs a key file");
+      try {
+        options.key = wbc::supervisor::LoadCommandKey(options.key_file);
+      } catch (const std::invalid_argument& e) {
+        return Usage(std::string("--key: ") + e.what());
+      }
     } else if (a == "--stack") {
       if (!value(&stack_override)) return Usage("--stack needs a stack file");
     } else if (a == "--runs") {

@@ -10,6 +10,10 @@ bool StateAckInbox::HandlePayload(const void* data, int size) {
     ++malformed_;
     return false;
   }
+  if (authenticator_ != nullptr && !authenticator_->Verify(ack_, data, size)) {
+    ++unauthenticated_;
+    return true;
+  }
   if (ack_.state_seq != expected_state_seq_) return true;
   if (ack_.utime == expected_utime_) acked_ = true;
   else ++mismatched_;

@@ -83,13 +83,13 @@ int Run(const wbc::sim::SimOptions& options, wbc::sim::SimScene& scene,
     return 1;
   }
   wbc::supervisor::RobotBus bus(&lcm, config);
-  wbc::sim::StateAckInbox acks;
+  wbc::sim::StateAckInbox acks(bus.authenticator());
   AckHandler ack_handler{&acks};
   if (options.lockstep_ack)
     lcm.subscribe(options.channel_prefix + "STATE_ACK", &AckHandler::OnMessage, &ack_handler);
 
   std::vector<double> q(n), qd(n);
-  wbc::robot_state_t state;
+  wbc::robot_state_t state{};
   wbc::sim::InitRobotState(scene, &state);
   wbc::sim::JointServo servo(&scene, options.servo_substeps);
 

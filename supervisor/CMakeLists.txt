@@ -6,11 +6,11 @@
 
 # The commands' key and their tags (libsodium): signed by wbcd, verified by
 # the inbox; its own library so that wbcd links it without the supervisor.
-add_library(wbc_command_auth
-  command_auth.cc
+add_library(wbc_message_auth
+  message_auth.cc
   command_key.cc
 )
-target_link_libraries(wbc_command_auth PUBLIC wbc_lcmtypes PRIVATE wbc::sodium)
+target_link_libraries(wbc_message_auth PUBLIC wbc_lcmtypes PRIVATE wbc::sodium)
 
 add_library(wbc_supervisor
   command_check.cc
@@ -22,4 +22,4 @@ add_library(wbc_supervisor
   robot_bus.cc
   supervisor_options.cc
 )
-target_link_libraries(wbc_supervisor PUBLIC wbc_model wbc_lcmtypes wbc_command_auth wbc_faults wbc::lcm)
+target_link_libraries(wbc_supervisor PUBLIC wbc_model wbc_lcmtypes wbc_message_auth wbc_faults wbc::lcm)

@@ -9,7 +9,7 @@ namespace wbc::supervisor {
 
 CommandInbox::CommandInbox(const std::vector<std::string>& joint_names,
                            CommandSupervisor* supervisor, int64_t max_state_age,
-                           const CommandAuthenticator* authenticator)
+                           const MessageAuthenticator* authenticator)
     : joint_names_(joint_names),
       supervisor_(supervisor),
       max_state_age_(max_state_age),

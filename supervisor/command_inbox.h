@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "supervisor/command_auth.h"
+#include "supervisor/message_auth.h"
 #include "supervisor/command_supervisor.h"
 #include "wbc/joint_command_t.hpp"
 
@@ -38,7 +38,7 @@ class CommandInbox {
   // key's (outlives the inbox), or nullptr: no key, tags are ignored.
   CommandInbox(const std::vector<std::string>& joint_names,
                CommandSupervisor* supervisor, int64_t max_state_age,
-               const CommandAuthenticator* authenticator = nullptr);
+               const MessageAuthenticator* authenticator = nullptr);
 
   // The seq of the state just published (non-decreasing).
   void SetLastPublished(int64_t state_seq) { last_published_ = state_seq; }
@@ -111,7 +111,7 @@ class CommandInbox {
   int64_t expected_state_seq_ = -1;
   int64_t max_state_age_;
   int64_t last_published_ = -1;  // none yet
-  const CommandAuthenticator* authenticator_;
+  const MessageAuthenticator* authenticator_;
   Sender owner_, previous_owner_;  // previous_owner_: the owner before owner_ took over
   int64_t owner_last_us_ = 0;   // when the owner's last command was accepted
   int64_t foreign_ = 0;

@@ -27,7 +27,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "faults/fault_log.h"
-#include "supervisor/command_auth.h"
+#include "supervisor/message_auth.h"
 #include "supervisor/command_inbox.h"
 #include "supervisor/command_supervisor.h"
 #include "supervisor/fall_detector.h"
@@ -60,8 +60,8 @@ class RobotBus {
   // (its base pose checked for a fall) is published on <prefix>STATE and
   // becomes the newest state a command may answer. Allocates only when the
   // encoding grows.
-  // `state` gets this bus's session (robot_state_t.session) before it goes
-  // out.
+  // `state` gets this bus's session (robot_state_t.session) and, with a
+  // key, its tag before it goes out.
   void BeginPeriod(int64_t now_us, const double* q, wbc::robot_state_t& state);
   // The session every published state carries: the configuration's, or
   // drawn at construction.
@@ -90,6 +90,8 @@ class RobotBus {
 
   const CommandSupervisor& supervisor() const { return supervisor_; }
   const CommandInbox& inbox() const { return inbox_; }
+  // The key's authenticator (it signs every state), or nullptr without one.
+  const MessageAuthenticator* authenticator() const { return authenticator_ ? &*authenticator_ : nullptr; }
   const FallDetector& fall() const { return fall_; }
   // The last status published (or to be published).
   const wbc::supervisor_status_t& status() const { return status_; }
@@ -109,7 +111,7 @@ class RobotBus {
   int64_t session_;
   RobotBusConfig config_;
   CommandSupervisor supervisor_;
-  std::optional<CommandAuthenticator> authenticator_;  // with a key only
+  std::optional<MessageAuthenticator> authenticator_;  // with a key only
   CommandInbox inbox_;
   FallDetector fall_;
   faults::FaultLog faults_;  // what is neither a command nor a valid e-stop

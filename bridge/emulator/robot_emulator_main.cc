@@ -100,7 +100,7 @@ int Run(const emulator::EmulatorOptions& options, Setup& setup) {
                            options.seed + 1);
   TruthWriter truth_file(options.truth_path);
 
-  wbc::robot_state_t truth;
+  wbc::robot_state_t truth{};
   wbc::sim::InitRobotState(scene, &truth);
   wbc::bridge::SensorFrame frame;
   frame.Resize(setup.layout);

@@ -23,6 +23,7 @@
 #include <limits>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <thread>
@@ -35,6 +36,8 @@
 #include "sim/sim_scene.h"
 #include "sim/state_builder.h"
 #include "tests/support/coman.h"
+#include "supervisor/command_key.h"
+#include "supervisor/message_auth.h"
 #include "tests/support/key_file.h"
 #include "tests/support/program_run.h"
 #include "wbc/plan_check_t.hpp"
@@ -344,16 +347,14 @@ bool AllFinite(const std::vector<double>& values) {
 }
 
 // A wbcd on UDP port `port`, a bus client, and COMAN standing at home (the
-// scene is never stepped: every state is the same posture).
+// scene is never stepped: every state is the same posture). With a key,
+// wbcd gets --key and Publish signs what it sends (PublishUnsigned not).
 class BadInputFixture {
  public:
-  BadInputFixture(const std::string& name, double stale_ms, int port)
+  BadInputFixture(const std::string& name, double stale_ms, int port, const wbc::test::KeyFile* key = nullptr)
       : log_(std::string(WBC_BINARY_DIR) + "/wbcd-" + name + ".stderr"),
         out_(std::string(WBC_BINARY_DIR) + "/wbcd-" + name + ".stdout"),
-        pid_(Spawn({WBCD_PATH, "--stack",
-                    wbc::test::SourcePath("controllers/config/coman_squat.yaml"), "--lcm-url",
-                    BusUrl(port), "--stale-ms", std::to_string(stale_ms)},
-                   log_, out_)),
+        pid_(Spawn(DaemonArgs(port, stale_ms, key), log_, out_)),
         guard_{pid_},
         lcm_(BusUrl(port)),
         robot_(wbc::test::LoadComan(false)),
@@ -363,6 +364,15 @@ class BadInputFixture {
     lcm_.subscribe("WBC_STATUS", &BusRecorder::OnStatus, &bus);
     scene_.ResetToHome();
     wbc::sim::InitRobotState(scene_, &state_);
+    if (key != nullptr) signer_.emplace(wbc::supervisor::LoadCommandKey(key->path()));
+  }
+
+  static std::vector<std::string> DaemonArgs(int port, double stale_ms, const wbc::test::KeyFile* key) {
+    std::vector<std::string> args{WBCD_PATH, "--stack",
+                                  wbc::test::SourcePath("controllers/config/coman_squat.yaml"),
+                                  "--lcm-url", BusUrl(port), "--stale-ms", std::to_string(stale_ms)};
+    if (key != nullptr) args.insert(args.end(), {"--key", key->path()});
+    return args;
   }
 
   // Sends states until wbcd answers one (it loads the model and the stack
@@ -423,6 +433,12 @@ class BadInputFixture {
 
   template <class Msg>
   void Publish(const std::string& channel, const Msg& msg) {
+    Msg copy = msg;
+    if (signer_) REQUIRE(signer_->Sign(&copy));
+    PublishUnsigned(channel, copy);
+  }
+  template <class Msg>
+  void PublishUnsigned(const std::string& channel, const Msg& msg) {
     std::vector<uint8_t> buffer;
     const int size = wbc::lcmtypes::EncodeMessage(msg, &buffer);
     REQUIRE(size > 0);
@@ -471,6 +487,7 @@ class BadInputFixture {
   wbc::sim::SimScene scene_;
   wbc::robot_state_t state_{};
   int64_t seq_ = -1;
+  std::optional<wbc::supervisor::MessageAuthenticator> signer_;
 };
 
 TEST_CASE("wbcd holds the last q_ref when the state stream goes stale, and resumes without a jump",
@@ -751,6 +768,50 @@ TEST_CASE("wbcd reports a malformed or refused WBC_REFERENCE and keeps tracking,
     CHECK(f.bus.StatusFor(f.state().seq)->references_refused == 3);
   }
   CHECK(f.Running());
+  CHECK(f.Stop() == 0);
+}
+
+// With --key wbcd takes only signed states and references (a signed
+// reference once: a replay is refused) and signs its statuses.
+TEST_CASE("wbcd --key refuses unsigned states and references and replayed references, and signs its statuses",
+          "[daemon][process][auth]") {
+  const wbc::test::KeyFile key("wbcd_signed_bus_key", wbc::test::RawKey(4));
+  BadInputFixture f("signed-bus", 2000.0, 7783, &key);
+  f.WaitUntilUp();
+  REQUIRE(f.Step() != nullptr);
+  // An unsigned state: not answered; the next signed one is.
+  const int64_t unsigned_seq = f.NextState();
+  f.PublishUnsigned("WBC_STATE", f.state());
+  f.Pump(0.2);
+  CHECK_FALSE(f.Answered(unsigned_seq));
+  REQUIRE(f.Step() != nullptr);
+  const wbc::controller_status_t* status = f.bus.StatusFor(f.state().seq);
+  REQUIRE(status != nullptr);
+  CHECK(status->auth_tag_size == wbc::supervisor::MessageAuthenticator::kTagSize);
+  const auto count_of = [&](const wbc::controller_status_t& s, const std::string& kind) -> int64_t {
+    for (int i = 0; i < s.num_fault_kinds; ++i)
+      if (s.fault_kind[i] == kind) return s.fault_count[i];
+    return 0;
+  };
+  CHECK(count_of(*status, "unauthenticated_state") == 1);
+  // References: unsigned, refused; signed, taken; the same again, a replay.
+  struct Case {
+    bool sign;
+    const char* reason;  // "" when taken
+  };
+  const wbc::task_reference_t gains = PosturalGains(500);
+  for (const Case& c : {Case{false, "no valid tag of --key's key"}, Case{true, ""},
+                        Case{true, "utime not above the last signed reference's: a replay"}}) {
+    INFO("signed " << c.sign << ", expected '" << c.reason << "'\n" << f.Log());
+    if (c.sign) f.Publish("WBC_REFERENCE", gains);
+    else f.PublishUnsigned("WBC_REFERENCE", gains);
+    REQUIRE(f.Step() != nullptr);
+    const wbc::controller_status_t* s = f.bus.StatusFor(f.state().seq);
+    REQUIRE(s != nullptr);
+    REQUIRE(s->num_references == 1);
+    CHECK(s->reference_accepted[0] == (std::string(c.reason).empty()));
+    CHECK(s->reference_error[0] == c.reason);
+  }
   CHECK(f.Stop() == 0);
 }
 

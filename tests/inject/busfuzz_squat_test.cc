@@ -2,7 +2,11 @@
 // sends every kind of hostile message on the same bus (LCM ports 7785 and
 // 7786). First the run alone (7786): its peak memory is the reference and
 // its RUN.lcmlog the recording the fuzzer's replay mode re-sends. Then the
-// run again with the fuzzer (7785, --mode all). Passes when the run was
+// run again with the fuzzer (7785, --mode all). Both runs sign the bus
+// (wbc-scenario --key: wbcd, wbc-sim and the runner sign what they send and
+// take only what is signed): without a key a state forged with the live
+// session, the next seq and plausible values cannot be told from the real
+// one (README, "Faults and bad input"). Passes when the run was
 // not aborted (wbcd, wbc-sim and the runner stayed up to its end), its torque
 // checks passed, the memory of wbcd, wbc-sim and the fuzzer stayed bounded,
 // and wbcd counted what it refused: in its exit summary and in the fault
@@ -27,6 +31,7 @@
 
 #include "lcmtypes/lcm_codec.h"
 #include "tests/support/child.h"
+#include "tests/support/key_file.h"
 #include "tests/support/program_run.h"
 
 namespace {
@@ -97,10 +102,10 @@ struct ScenarioRun {
   std::map<std::string, Memory> memory;  // by program: wbcd, wbc-sim, wbc-busfuzz
 };
 
-ScenarioRun RunSquat(const std::string& out_dir, int port, double timeout_s) {
+ScenarioRun RunSquat(const std::string& out_dir, int port, double timeout_s, const std::string& key) {
   std::filesystem::create_directories(out_dir);
   Child scenario({WBC_SCENARIO_BIN, "run", kSquat, "--runs", "with_torque_limits", "--out",
-                  out_dir, "--lcm-url", Url(port)},
+                  out_dir, "--lcm-url", Url(port), "--key", key},
                  out_dir + "/scenario");
   ScenarioRun run;
   if (!scenario.started()) return run;
@@ -118,8 +123,9 @@ ScenarioRun RunSquat(const std::string& out_dir, int port, double timeout_s) {
       if (rss < 0 || hwm < 0) continue;
       Memory& m = run.memory[name];
       if (!first_seen.count(name)) first_seen[name] = seconds();
-      // The first sample 2 s after the program appeared: loaded, running.
-      if (m.rss_early_kb < 0 && seconds() - first_seen[name] > 2.0) m.rss_early_kb = rss;
+      // The first sample 0.5 s after the program appeared: loaded, running
+      // (the lockstep sim takes about 2 s of wall time for the run).
+      if (m.rss_early_kb < 0 && seconds() - first_seen[name] > 0.5) m.rss_early_kb = rss;
       m.rss_last_kb = rss;
       m.peak_kb = hwm;
     }
@@ -169,8 +175,9 @@ int64_t FaultCount(const wbc::controller_status_t& s, const std::string& kind) {
 }  // namespace
 
 TEST_CASE("the squat keeps its torque limits while wbc-busfuzz attacks the bus", "[busfuzz][squat]") {
+  const wbc::test::KeyFile key("busfuzz_squat_key", wbc::test::RawKey(5));
   // Alone: the reference memory and the recording to replay.
-  const ScenarioRun alone = RunSquat(kOut + "/alone", 7786, 300.0);
+  const ScenarioRun alone = RunSquat(kOut + "/alone", 7786, 300.0, key.path());
   REQUIRE(alone.exit_code == 0);
   const std::string recording = kOut + "/alone/with_torque_limits.lcmlog";
 
@@ -181,7 +188,7 @@ TEST_CASE("the squat keeps its torque limits while wbc-busfuzz attacks the bus",
                dir + "/busfuzz");
   REQUIRE(fuzzer.started());
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  const ScenarioRun fuzzed = RunSquat(dir, 7785, 400.0);
+  const ScenarioRun fuzzed = RunSquat(dir, 7785, 400.0, key.path());
   fuzzer.Signal(SIGTERM);
   REQUIRE(fuzzer.WaitFor(10.0));
   const std::string fuzz_summary = fuzzer.Out();
@@ -232,7 +239,7 @@ TEST_CASE("the squat keeps its torque limits while wbc-busfuzz attacks the bus",
     const Memory& reference = alone.memory.at(program);
     CHECK(m.peak_kb > 0);  // sampled: it ran
     CHECK(m.peak_kb <= reference.peak_kb + 32 * 1024);
-    CHECK(m.rss_early_kb > 0);  // ran for more than 2 s
+    CHECK(m.rss_early_kb > 0);  // ran for more than 0.5 s
     if (m.rss_early_kb > 0) CHECK(m.rss_last_kb - m.rss_early_kb <= 8 * 1024);
   }
   const long fuzzer_peak = wbc::test::SummaryField(fuzz_summary, "peak_rss_kb");
@@ -252,6 +259,9 @@ TEST_CASE("the squat keeps its torque limits while wbc-busfuzz attacks the bus",
   INFO("the daemon's last status: references_refused=" << last.references_refused
                                                        << ", fault kinds:" << kinds);
   CHECK(last.references_refused > 0);
-  for (const char* kind : {"malformed_state", "malformed_reference", "reference_refused"})
+  // Signed bus: the forged states and references are refused for their tag
+  // before anything else is judged.
+  for (const char* kind : {"malformed_state", "malformed_reference", "unauthenticated_state",
+                           "unauthenticated_reference"})
     CHECK(FaultCount(last, kind) > 0);
 }

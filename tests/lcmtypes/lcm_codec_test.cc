@@ -73,7 +73,7 @@ TEST_CASE("DecodeMessage refuses empty, truncated, foreign and padded payloads",
   CHECK(DecodeMessage(buffer.data(), size - 1, &command) == DecodeStatus::kMalformed);
   CHECK(DecodeMessage(buffer.data(), size / 2, &command) == DecodeStatus::kMalformed);
 
-  wbc::robot_state_t state;
+  wbc::robot_state_t state{};
   CHECK(DecodeMessage(buffer.data(), size, &state) == DecodeStatus::kMalformed);
 
   buffer.push_back(0);

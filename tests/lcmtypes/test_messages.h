@@ -42,7 +42,7 @@ inline wbc::wrench_t MakeWrench(int k) {
 }
 
 inline wbc::robot_state_t MakeRobotState() {
-  wbc::robot_state_t s;
+  wbc::robot_state_t s{};
   s.utime = 1700000000123456LL;
   s.seq = 4242;
   s.num_joints = kNumJoints;
@@ -90,7 +90,7 @@ inline wbc::joint_command_t MakeJointCommand() {
 }
 
 inline wbc::task_reference_t MakeTaskReference() {
-  wbc::task_reference_t r;
+  wbc::task_reference_t r{};
   r.utime = -12;  // negative values survive
   r.task = "torque_limits";
   r.kind = wbc::task_reference_t::KIND_TORQUE_LIMIT;
@@ -110,7 +110,7 @@ inline wbc::task_reference_t MakeTaskReference() {
 }
 
 inline wbc::state_ack_t MakeStateAck() {
-  wbc::state_ack_t a;
+  wbc::state_ack_t a{};
   a.utime = 1700000000323456LL;
   a.state_seq = 4241;
   return a;
@@ -125,7 +125,7 @@ inline wbc::estop_t MakeEstop() {
 }
 
 inline wbc::controller_status_t MakeControllerStatus() {
-  wbc::controller_status_t st;
+  wbc::controller_status_t st{};
   st.utime = 1700000000323456LL;
   st.seq = 99;
   st.state_seq = 4241;

@@ -104,7 +104,7 @@ class Forger {
   }
 
   void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    wbc::robot_state_t state;
+    wbc::robot_state_t state{};
     if (wbc::lcmtypes::DecodeMessage(rbuf->data, static_cast<int>(rbuf->data_size), &state) !=
             wbc::lcmtypes::DecodeStatus::kOk ||
         state.session == kForgedSession || state.utime >= kLeapUs || ++real_states_ % 5 != 0)

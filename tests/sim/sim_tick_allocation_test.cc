@@ -29,7 +29,7 @@ TEST_CASE("A sim step allocates nothing after set-up", "[sim][allocation]") {
   config.default_kd.assign(n, 5.0);
   supervisor::CommandSupervisor supervisor(config);
   supervisor::CommandInbox inbox(scene.joint_names(), &supervisor, 50);
-  wbc::robot_state_t state;
+  wbc::robot_state_t state{};
   InitRobotState(scene, &state);
   std::vector<uint8_t> state_bytes, command_bytes;
   std::vector<double> q(n), qd(n), tau(n);

@@ -70,7 +70,7 @@ TEST_CASE("State: names, order and values follow MuJoCo's addresses", "[sim][sta
   const auto names = test::UrdfJointNames();
   SimScene scene(test::ScenePath(), names);
   StandAtHome(scene, 0.05);  // some motion, so velocities are not all zero
-  wbc::robot_state_t state;
+  wbc::robot_state_t state{};
   InitRobotState(scene, &state);
   FillRobotState(scene, 42, &state);
   const mjModel* m = scene.model();
@@ -106,7 +106,7 @@ TEST_CASE("State: standing at home, the F/T wrenches balance the robot's weight"
           "[sim][state]") {
   SimScene scene(test::ScenePath(), test::UrdfJointNames());
   StandAtHome(scene, 5.0);  // the slow sway of the soft contacts settles by then
-  wbc::robot_state_t state;
+  wbc::robot_state_t state{};
   InitRobotState(scene, &state);
   FillRobotState(scene, 0, &state);
   const mjModel* m = scene.model();

@@ -20,7 +20,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "lcmtypes/lcm_codec.h"
-#include "supervisor/command_auth.h"
+#include "supervisor/message_auth.h"
 #include "tests/support/bus_fixtures.h"
 #include "tests/support/child.h"
 #include "tests/support/key_file.h"
@@ -107,10 +107,10 @@ struct Answerer {
   int64_t answer_until_us = -1;  // >= 0: no answer to states from this sim time on
   bool hold_first_pose = false;   // command the first state's pose, not each state's
   std::vector<double> first_q;
-  wbc::supervisor::CommandAuthenticator* signer = nullptr;  // signs the answers (--key)
+  wbc::supervisor::MessageAuthenticator* signer = nullptr;  // signs the answers (--key)
 
   void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    wbc::robot_state_t state;
+    wbc::robot_state_t state{};
     if (!Decode(rbuf, &state)) return;
     if (answer_until_us >= 0 && state.utime >= answer_until_us) return;
     ++states;
@@ -179,7 +179,7 @@ TEST_CASE("wbc-sim --lockstep runs the right number of steps, answered over LCM"
 // another pose, then sends the last genuine command it saw again (a replay,
 // its state still recent).
 struct Forger {
-  Forger(lcm::LCM* lcm, wbc::supervisor::CommandAuthenticator* other_key)
+  Forger(lcm::LCM* lcm, wbc::supervisor::MessageAuthenticator* other_key)
       : lcm(lcm), other_key(other_key), names(wbc::test::UrdfJointNames()) {
     lcm->subscribe("WBC_STATE", &Forger::OnState, this);
     lcm->subscribe("WBC_COMMAND", &Forger::OnCommand, this);
@@ -187,13 +187,13 @@ struct Forger {
 
   static constexpr int64_t kForgedSeq = 1000000000;
   lcm::LCM* lcm;
-  wbc::supervisor::CommandAuthenticator* other_key;
+  wbc::supervisor::MessageAuthenticator* other_key;
   const std::vector<std::string> names;
   std::vector<uint8_t> genuine;  // the last genuine command's bytes
   int64_t forged = 0, replays = 0;
 
   void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    wbc::robot_state_t state;
+    wbc::robot_state_t state{};
     if (!Decode(rbuf, &state)) return;
     auto cmd = wbc::test::MakeCommand(names, 0.3, 300.0, 5.0);
     cmd.seq = kForgedSeq + state.seq;
@@ -223,9 +223,9 @@ TEST_CASE("wbc-sim --key takes signed commands only: forged and replayed ones ar
           "[sim][process][auth]") {
   const std::string url = "udpm://239.255.76.67:7755?ttl=0";
   const wbc::test::KeyFile key_file("sim_key", wbc::test::RawKey(1));
-  wbc::supervisor::CommandAuthenticator key(
+  wbc::supervisor::MessageAuthenticator key(
       wbc::supervisor::LoadCommandKey(key_file.path()));
-  wbc::supervisor::CommandAuthenticator other_key(
+  wbc::supervisor::MessageAuthenticator other_key(
       wbc::supervisor::CommandKey(std::array<uint8_t, 32>{1, 2, 3}));
   lcm::LCM lcm(url);
   REQUIRE(lcm.good());
@@ -309,12 +309,12 @@ struct Acker {
   int64_t early_states = 0;  // arrived before the previous state's ack
   struct Due {
     std::chrono::steady_clock::time_point at;
-    wbc::state_ack_t ack;
+    wbc::state_ack_t ack{};
   };
   std::deque<Due> pending;
 
   void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    wbc::robot_state_t state;
+    wbc::robot_state_t state{};
     if (!Decode(rbuf, &state)) return;
     ++states;
     if (state.seq > 0 && state.seq - 1 != skip && last_acked != state.seq - 1) ++early_states;
@@ -376,7 +376,7 @@ TEST_CASE("wbc-sim holds the robot up when the commands stop for good", "[sim][p
     double start = -1.0, lowest_late = 1e9;
     int late_states = 0;
     void OnState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-      wbc::robot_state_t state;
+      wbc::robot_state_t state{};
       if (!Decode(rbuf, &state)) return;
       if (start < 0) start = state.base_position[2];
       if (state.utime >= 1000000) {

@@ -28,13 +28,13 @@ CommandKey Key(uint8_t fill) {
 
 // An inbox (keyed or not) at 1 kHz, answering state now_us / 1000.
 struct Fixture {
-  explicit Fixture(const CommandAuthenticator* receiver_auth)
+  explicit Fixture(const MessageAuthenticator* receiver_auth)
       : supervisor(Config()), inbox(kNames, &supervisor, 50, receiver_auth) {}
 
   // Sends a command of `sender` with `seq` at now_us, answering the state
   // just published, signed by `signer` (nullptr: unsigned).
   CommandInbox::Result Send(int64_t sender, int64_t seq, int64_t now_us,
-                            CommandAuthenticator* signer) {
+                            MessageAuthenticator* signer) {
     inbox.SetNow(now_us, q.data());
     inbox.SetLastPublished(now_us / 1000);
     auto cmd = test::MakeCommand(kNames, 0.0, 100.0, 2.0);
@@ -56,7 +56,7 @@ struct Fixture {
 
 TEST_CASE("Inbox with a key: unsigned and wrongly signed commands are unauthenticated",
           "[supervisor][auth]") {
-  CommandAuthenticator key(Key(1)), other(Key(2));
+  MessageAuthenticator key(Key(1)), other(Key(2));
   Fixture f(&key);
   const auto unsigned_result = f.Send(7, 1, 0, nullptr);
   CHECK_FALSE(unsigned_result.accepted);
@@ -81,7 +81,7 @@ TEST_CASE("Inbox with a key: unsigned and wrongly signed commands are unauthenti
 
 TEST_CASE("Inbox with a key: a forged answer does not end a lockstep wait",
           "[supervisor][auth]") {
-  CommandAuthenticator key(Key(1));
+  MessageAuthenticator key(Key(1));
   Fixture f(&key);
   f.inbox.ExpectAnswerTo(5);
   f.Send(7, 1, 5000, nullptr);
@@ -92,7 +92,7 @@ TEST_CASE("Inbox with a key: a forged answer does not end a lockstep wait",
 
 TEST_CASE("Inbox with a key: a seq not above the sender's last accepted is a replay",
           "[supervisor][auth]") {
-  CommandAuthenticator key(Key(1));
+  MessageAuthenticator key(Key(1));
   Fixture f(&key);
   CHECK(f.Send(11, 10, 0, &key).accepted);
   const std::vector<uint8_t> recorded = f.bytes;
@@ -111,7 +111,7 @@ TEST_CASE("Inbox with a key: a seq not above the sender's last accepted is a rep
 
 TEST_CASE("Inbox with a key: the previous owner's seq is remembered, an older owner's not",
           "[supervisor][auth]") {
-  CommandAuthenticator key(Key(1));
+  MessageAuthenticator key(Key(1));
   Fixture f(&key);
   CHECK(f.Send(1, 100, 0, &key).accepted);  // sender 1 owns
   f.Expire(60000);
@@ -136,7 +136,7 @@ TEST_CASE("Inbox with a key: the previous owner's seq is remembered, an older ow
 
 TEST_CASE("Inbox without a key: commands are taken as before, tag or not, any seq",
           "[supervisor][auth]") {
-  CommandAuthenticator some_key(Key(3));
+  MessageAuthenticator some_key(Key(3));
   Fixture f(nullptr);
   CHECK(f.Send(1, 0, 0, nullptr).accepted);
   CHECK(f.Send(1, 0, 1000, nullptr).accepted);  // no replay rule without a key
@@ -148,7 +148,7 @@ TEST_CASE("Inbox without a key: commands are taken as before, tag or not, any se
 
 TEST_CASE("Inbox with a key: forged commands of any content are two problems, reported once",
           "[supervisor][auth]") {
-  CommandAuthenticator key(Key(1)), other(Key(2));
+  MessageAuthenticator key(Key(1)), other(Key(2));
   Fixture f(&key);
   int reports = 0;
   for (int i = 0; i < 200; ++i) {

@@ -1,4 +1,4 @@
-// CommandAuthenticator: the tag is crypto_auth over the encoding with an
+// MessageAuthenticator: the tag is crypto_auth over the encoding with an
 // empty tag (the documented wire format), it verifies over the bytes as
 // received, and any changed byte, another key or no tag is refused; signing
 // and verifying allocate nothing once warm.
@@ -12,13 +12,13 @@
 #include <vector>
 
 #include "lcmtypes/lcm_codec.h"
-#include "supervisor/command_auth.h"
+#include "supervisor/message_auth.h"
 #include "tests/support/bus_fixtures.h"
 #include "tests/support/malloc_counter.h"
 
 namespace {
 
-using wbc::supervisor::CommandAuthenticator;
+using wbc::supervisor::MessageAuthenticator;
 using wbc::supervisor::CommandKey;
 
 CommandKey Key(uint8_t fill) {
@@ -43,7 +43,7 @@ std::vector<uint8_t> Encode(const wbc::joint_command_t& cmd) {
 }
 
 // Decodes `bytes` and verifies them; false when they do not decode.
-bool DecodesAndVerifies(const CommandAuthenticator& auth, const std::vector<uint8_t>& bytes,
+bool DecodesAndVerifies(const MessageAuthenticator& auth, const std::vector<uint8_t>& bytes,
                         wbc::joint_command_t* scratch) {
   const int size = static_cast<int>(bytes.size());
   return wbc::lcmtypes::DecodeMessage(bytes.data(), size, scratch) ==
@@ -55,7 +55,7 @@ bool DecodesAndVerifies(const CommandAuthenticator& auth, const std::vector<uint
 
 TEST_CASE("Sign: the tag is crypto_auth over the encoding with an empty tag",
           "[supervisor][auth]") {
-  CommandAuthenticator auth(Key(1));
+  MessageAuthenticator auth(Key(1));
   wbc::joint_command_t cmd = Command();
   const std::vector<uint8_t> unsigned_bytes = Encode(cmd);  // auth_tag_size 0
   REQUIRE(auth.Sign(&cmd));
@@ -77,7 +77,7 @@ TEST_CASE("Sign: the tag is crypto_auth over the encoding with an empty tag",
 
 TEST_CASE("Verify: a signed command round-trips, another key or no tag does not",
           "[supervisor][auth]") {
-  CommandAuthenticator auth(Key(1)), other(Key(2));
+  MessageAuthenticator auth(Key(1)), other(Key(2));
   wbc::joint_command_t cmd = Command(), decoded;
   const std::vector<uint8_t> unsigned_bytes = Encode(cmd);
   CHECK_FALSE(DecodesAndVerifies(auth, unsigned_bytes, &decoded));
@@ -93,7 +93,7 @@ TEST_CASE("Verify: a signed command round-trips, another key or no tag does not"
 
 TEST_CASE("Verify: a flipped bit in any byte of the command or its tag is refused",
           "[supervisor][auth]") {
-  CommandAuthenticator auth(Key(1));
+  MessageAuthenticator auth(Key(1));
   wbc::joint_command_t cmd = Command(), decoded;
   REQUIRE(auth.Sign(&cmd));
   const std::vector<uint8_t> bytes = Encode(cmd);
@@ -122,7 +122,7 @@ TEST_CASE("Verify: a flipped bit in any byte of the command or its tag is refuse
 
 TEST_CASE("Sign refuses a command whose arrays do not match their counts",
           "[supervisor][auth]") {
-  CommandAuthenticator auth(Key(1));
+  MessageAuthenticator auth(Key(1));
   wbc::joint_command_t cmd = Command();
   cmd.kd.pop_back();
   CHECK_FALSE(auth.Sign(&cmd));
@@ -131,7 +131,7 @@ TEST_CASE("Sign refuses a command whose arrays do not match their counts",
 }
 
 TEST_CASE("Sign and Verify allocate nothing once warm", "[supervisor][auth]") {
-  CommandAuthenticator auth(Key(1));
+  MessageAuthenticator auth(Key(1));
   wbc::joint_command_t cmd = Command(), decoded;
   REQUIRE(auth.Sign(&cmd));  // warm: the scratch encoding and the tag's vector
   const std::vector<uint8_t> bytes = Encode(cmd);
@@ -145,4 +145,64 @@ TEST_CASE("Sign and Verify allocate nothing once warm", "[supervisor][auth]") {
   });
   CHECK(verified);
   CHECK(allocations == 0);
+}
+
+// Every tagged type is signed and verified alike: the robot side's states,
+// the daemon's statuses, the references and the runner's acknowledgements.
+template <class Msg>
+void CheckSignedType(Msg msg) {
+  MessageAuthenticator key(Key(1)), other(Key(2));
+  REQUIRE(key.Sign(&msg));
+  CHECK(msg.auth_tag_size == MessageAuthenticator::kTagSize);
+  std::vector<uint8_t> bytes;
+  REQUIRE(wbc::lcmtypes::EncodeMessage(msg, &bytes) > 0);
+  Msg decoded{};
+  REQUIRE(wbc::lcmtypes::DecodeMessage(bytes.data(), static_cast<int>(bytes.size()), &decoded) ==
+          wbc::lcmtypes::DecodeStatus::kOk);
+  CHECK(key.Verify(decoded, bytes.data(), static_cast<int>(bytes.size())));
+  CHECK_FALSE(other.Verify(decoded, bytes.data(), static_cast<int>(bytes.size())));
+  // A changed byte before the tag (past the fingerprint): refused.
+  for (std::size_t i = 8; i + MessageAuthenticator::kTagSize + 4 < bytes.size(); i += 7) {
+    std::vector<uint8_t> flipped = bytes;
+    flipped[i] ^= 0x01;
+    Msg m{};
+    if (wbc::lcmtypes::DecodeMessage(flipped.data(), static_cast<int>(flipped.size()), &m) !=
+        wbc::lcmtypes::DecodeStatus::kOk)
+      continue;
+    INFO("byte " << i);
+    CHECK_FALSE(key.Verify(m, flipped.data(), static_cast<int>(flipped.size())));
+  }
+  // Unsigned: refused.
+  Msg unsigned_msg = msg;
+  unsigned_msg.auth_tag_size = 0;
+  unsigned_msg.auth_tag.clear();
+  REQUIRE(wbc::lcmtypes::EncodeMessage(unsigned_msg, &bytes) > 0);
+  CHECK_FALSE(key.Verify(unsigned_msg, bytes.data(), static_cast<int>(bytes.size())));
+}
+
+TEST_CASE("States, statuses, references and acknowledgements are signed and verified as commands are",
+          "[supervisor][auth]") {
+  wbc::robot_state_t state{};
+  state.seq = 3;
+  state.session = 11;
+  state.num_joints = 1;
+  state.joint_name = {"LKneeSag"};
+  state.q = {0.3};
+  state.qd = {0.0};
+  state.tau = {1.0};
+  CheckSignedType(state);
+  wbc::task_reference_t reference{};
+  reference.task = "left_wrist";
+  reference.utime = 99;
+  reference.position[2] = 0.5;
+  CheckSignedType(reference);
+  wbc::controller_status_t status{};
+  status.sender = 5;
+  status.state_seq = 3;
+  status.fault = "none";
+  CheckSignedType(status);
+  wbc::state_ack_t ack{};
+  ack.state_seq = 3;
+  ack.utime = 1000;
+  CheckSignedType(ack);
 }

@@ -1,15 +1,14 @@
-#include "supervisor/command_auth.h"
+#include "supervisor/message_auth.h"
 
 #include <sodium.h>
 
 #include <stdexcept>
 
-#include "lcmtypes/lcm_codec.h"
 
 namespace wbc::supervisor {
 namespace {
 
-static_assert(CommandAuthenticator::kTagSize == crypto_auth_BYTES, "the tag is crypto_auth's");
+static_assert(MessageAuthenticator::kTagSize == crypto_auth_BYTES, "the tag is crypto_auth's");
 static_assert(crypto_auth_BYTES == crypto_auth_hmacsha512256_BYTES &&
                   crypto_auth_KEYBYTES == crypto_auth_hmacsha512256_KEYBYTES,
               "crypto_auth is HMAC-SHA512-256");
@@ -32,32 +31,22 @@ void TagOf(const CommandKey& key, const uint8_t* head, std::size_t head_size, ui
 
 }  // namespace
 
-CommandAuthenticator::CommandAuthenticator(const CommandKey& key) : key_(key) {
+MessageAuthenticator::MessageAuthenticator(const CommandKey& key) : key_(key) {
   static const int initialised = sodium_init();  // 0, or 1 when already done; -1: failed
   if (initialised < 0) throw std::runtime_error("libsodium cannot be initialised (sodium_init)");
 }
 
-bool CommandAuthenticator::Sign(wbc::joint_command_t* cmd) {
-  cmd->auth_tag_size = 0;
-  cmd->auth_tag.clear();
-  const int size = wbc::lcmtypes::EncodeMessage(*cmd, &scratch_);
-  if (size < 0) return false;
-  cmd->auth_tag.resize(kTagSize);
-  TagOf(key_, scratch_.data(), static_cast<std::size_t>(size) - sizeof kEmptyTagCount,
-        cmd->auth_tag.data());
-  cmd->auth_tag_size = kTagSize;
-  return true;
+void MessageAuthenticator::TagOfEncoding(const uint8_t* encoding, int size, uint8_t* tag) const {
+  TagOf(key_, encoding, static_cast<std::size_t>(size) - sizeof kEmptyTagCount, tag);
 }
 
-bool CommandAuthenticator::Verify(const wbc::joint_command_t& cmd, const void* payload,
-                                  int size) const {
+bool MessageAuthenticator::VerifyTag(int32_t tag_size, const std::vector<uint8_t>& tag,
+                                     const void* payload, int size) const {
   constexpr int kTail = static_cast<int>(sizeof kEmptyTagCount) + kTagSize;
-  if (cmd.auth_tag_size != kTagSize || cmd.auth_tag.size() != kTagSize || size < kTail)
-    return false;
+  if (tag_size != kTagSize || tag.size() != kTagSize || size < kTail) return false;
   uint8_t expected[kTagSize];
-  TagOf(key_, static_cast<const uint8_t*>(payload), static_cast<std::size_t>(size - kTail),
-        expected);
-  return sodium_memcmp(expected, cmd.auth_tag.data(), kTagSize) == 0;
+  TagOf(key_, static_cast<const uint8_t*>(payload), static_cast<std::size_t>(size - kTail), expected);
+  return sodium_memcmp(expected, tag.data(), kTagSize) == 0;
 }
 
 }  // namespace wbc::supervisor
