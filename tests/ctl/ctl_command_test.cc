@@ -57,7 +57,8 @@ TEST_CASE("move: the task, the displacement, the defaults and its options", "[ct
 TEST_CASE("the global options come before the command", "[ctl]") {
   const CommandLine a = Parse({"--lcm-url", "udpm://239.255.76.67:7780?ttl=0", "--channel-prefix=X_",
                                "--timeout", "0.5", "--stack", "my.yaml", "--urdf", "r.urdf",
-                               "--srdf=r.srdf", "--mjcf", "r.xml", "status", "--once"});
+                               "--srdf=r.srdf", "--mjcf", "r.xml", "--key", "wbc.key", "status", "--once"});
+  CHECK(a.options.key == "wbc.key");
   CHECK(a.options.lcm_url == "udpm://239.255.76.67:7780?ttl=0");
   CHECK(a.options.prefix == "X_");
   CHECK(a.options.timeout_s == 0.5);

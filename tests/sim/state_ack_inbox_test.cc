@@ -1,6 +1,7 @@
 // StateAckInbox: only a decodable acknowledgement of the expected state
 // counts; anything else is counted as malformed and changes nothing.
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -68,4 +69,24 @@ TEST_CASE("an acknowledgement of the expected seq with another utime does not ac
   CHECK(inbox.HandlePayload(other.data(), Size(other)));
   CHECK_FALSE(inbox.acked());
   CHECK(inbox.mismatched() == 1);
+}
+
+TEST_CASE("with a key only a signed acknowledgement acks", "[sim][auth]") {
+  std::array<uint8_t, wbc::supervisor::CommandKey::kSize> bytes{};
+  bytes.fill(7);
+  wbc::supervisor::MessageAuthenticator key{wbc::supervisor::CommandKey(bytes)};
+  wbc::sim::StateAckInbox inbox(&key);
+  inbox.Expect(3, 3000);
+  const auto unsigned_ack = EncodeAck(3);
+  CHECK(inbox.HandlePayload(unsigned_ack.data(), Size(unsigned_ack)));
+  CHECK_FALSE(inbox.acked());
+  CHECK(inbox.unauthenticated() == 1);
+  wbc::state_ack_t ack{};
+  ack.utime = 3000;
+  ack.state_seq = 3;
+  REQUIRE(key.Sign(&ack));
+  std::vector<uint8_t> signed_ack;
+  REQUIRE(wbc::lcmtypes::EncodeMessage(ack, &signed_ack) > 0);
+  CHECK(inbox.HandlePayload(signed_ack.data(), Size(signed_ack)));
+  CHECK(inbox.acked());
 }
