@@ -51,10 +51,7 @@ void Mutate(FuzzRandom& r, wbc::joint_command_t* m) {
 }
 
 void Retime(FuzzRandom& r, const wbc::joint_command_t& live, wbc::joint_command_t* m) {
-  m->sender = live.sender;
-  m->seq = WrapAdd(live.seq, 1);
-  m->state_seq = WrapAdd(live.state_seq, r.Int(0, 1));
-  m->utime = WrapAdd(live.utime, r.Int(500, 2000));
+  RetimeAnswer(r, live, m);
 }
 
 void Nudge(FuzzRandom& r, wbc::joint_command_t* m) {

@@ -67,4 +67,14 @@ inline int64_t WrapAdd(int64_t a, int64_t b) {
   return static_cast<int64_t>(static_cast<uint64_t>(a) + static_cast<uint64_t>(b));
 }
 
+// Retime of an answer to a state (a command, a status): the live sender's
+// next seq, answering the live one's state or the next, 0.5 to 2 ms later.
+template <class Msg>
+void RetimeAnswer(FuzzRandom& r, const Msg& live, Msg* m) {
+  m->sender = live.sender;
+  m->seq = WrapAdd(live.seq, 1);
+  m->state_seq = WrapAdd(live.state_seq, r.Int(0, 1));
+  m->utime = WrapAdd(live.utime, r.Int(500, 2000));
+}
+
 }  // namespace wbc::inject

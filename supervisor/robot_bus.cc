@@ -32,7 +32,7 @@ RobotBus::RobotBus(lcm::LCM* lcm, RobotBusConfig config)
              authenticator_ ? &*authenticator_ : nullptr),
       fall_(config_.fall),
       faults_(config_.program, &std::cerr),
-      stream_(session_),
+      stream_(session_, authenticator_ ? &*authenticator_ : nullptr),
       state_channel_(config_.channel_prefix + "STATE"),
       status_channel_(config_.channel_prefix + "SUPERVISOR"),
       last_mode_(supervisor_.mode()),

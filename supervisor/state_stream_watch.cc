@@ -29,6 +29,7 @@ bool StateStreamWatch::HandlePayload(const void* data, int size) {
   if (wbc::lcmtypes::DecodeMessage(data, size, &state_) != wbc::lcmtypes::DecodeStatus::kOk)
     return false;
   if (state_.session != session_) return true;
+  if (authenticator_ != nullptr && !authenticator_->Verify(state_, data, size)) return true;
   // Below the published seq: possibly this side's own earlier state coming
   // back late (fast mode publishes before the copies return); harmless.
   if (has_published_ && state_.seq < published_seq_) return true;

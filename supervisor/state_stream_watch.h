@@ -7,26 +7,33 @@
 // within a session seq must grow). A state forged with this side's session
 // and a seq at or above the one it publishes next, arriving before it, can be
 // taken in its place: the real state is then refused ("seq not above the
-// last accepted") and never answered. States are not signed, so the robot
-// side cannot stop that; but it can see it: the bus delivers its own
+// last accepted") and never answered. Without a key states are not signed,
+// so the robot side cannot stop that; but it can see it: the bus delivers its own
 // publication back to it, after whatever was sent before it. A state of its
 // session that is not its own publication, with seq >= the published one,
 // heard before that publication's copy came back (or before it was
 // published), was ahead of it on the bus: the published state is displaced,
 // and waiting for its answer (lockstep) may be waiting for nothing.
 //
+// With a key (--key: every receiver takes only signed states) a state
+// without a valid tag displaces nothing and is not counted: only a holder
+// of the key could forge one that is taken.
+//
 // Bounded memory: the last published payload and a few counters.
 
 #include <cstdint>
 #include <vector>
 
+#include "supervisor/message_auth.h"
 #include "wbc/robot_state_t.hpp"
 
 namespace wbc::supervisor {
 
 class StateStreamWatch {
  public:
-  explicit StateStreamWatch(int64_t session) : session_(session) {}
+  // authenticator: the key's (outlives the watch), or nullptr.
+  explicit StateStreamWatch(int64_t session, const MessageAuthenticator* authenticator = nullptr)
+      : session_(session), authenticator_(authenticator) {}
 
   // The state just published: its seq and its encoded payload (kept, to
   // tell its copy on the bus from a forgery).
@@ -54,6 +61,7 @@ class StateStreamWatch {
   void Displace();
 
   int64_t session_;
+  const MessageAuthenticator* authenticator_;
   std::vector<uint8_t> published_payload_;
   int64_t published_seq_ = 0;
   bool has_published_ = false;

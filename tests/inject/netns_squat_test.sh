@@ -3,8 +3,9 @@
 # it in one network namespace, wbcd in another, joined by a veth pair, over
 # UDP multicast with ttl=1 (one hop) and a multicast route on each side.
 # Passes when squat_attached.yaml's checks pass. Exits 77 (ctest's
-# SKIP_RETURN_CODE), saying why, where namespaces cannot be made: not root
-# (or no CAP_NET_ADMIN), no `ip`, or a kernel that refuses.
+# SKIP_RETURN_CODE), saying why, where namespaces cannot be made or used: not
+# root (or no CAP_NET_ADMIN), no `ip`, a kernel that refuses, or a chroot or
+# container where `ip netns exec` cannot mount.
 #
 #   netns_squat_test.sh BUILD_DIR OUT_DIR [PORT]
 #
@@ -36,6 +37,10 @@ trap 'exit 130' INT TERM
 err=$(ip netns add "$robot_ns" 2>&1) ||
   skip "cannot create a network namespace (it needs root or CAP_NET_ADMIN; uid $(id -u)): $err"
 ip netns add "$controller_ns"
+# Running in one needs mounts of its own too (a chroot or a container
+# without CAP_SYS_ADMIN refuses: "mount --make-rslave /" failed).
+err=$(ip netns exec "$robot_ns" true 2>&1) ||
+  skip "cannot run a program in a network namespace: $err"
 err=$(ip link add "$robot_if" type veth peer name "$controller_if" 2>&1) ||
   skip "cannot create a veth pair: $err"
 ip link set "$robot_if" netns "$robot_ns"

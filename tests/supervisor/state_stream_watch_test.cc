@@ -4,6 +4,7 @@
 
 #include "supervisor/state_stream_watch.h"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -97,6 +98,20 @@ TEST_CASE("StateStreamWatch: a forgery far ahead displaces every state until one
   w.Published(3, Encode(kSession, 3, 3000));
   CHECK_FALSE(w.displaced());
   CHECK(w.displaced_states() == 2);
+}
+
+TEST_CASE("StateStreamWatch with a key: an unsigned forgery displaces nothing", "[supervisor][auth]") {
+  std::array<uint8_t, CommandKey::kSize> bytes{};
+  bytes.fill(9);
+  const MessageAuthenticator key{CommandKey(bytes)};
+  StateStreamWatch w(kSession, &key);
+  const auto s0 = Encode(kSession, 0, 0);
+  w.Published(0, s0);
+  CHECK(Hear(w, s0));
+  CHECK(Hear(w, Encode(kSession, 1, 1500)));  // unsigned: no receiver with the key takes it
+  w.Published(1, Encode(kSession, 1, 1000));
+  CHECK(w.forged() == 0);
+  CHECK_FALSE(w.displaced());
 }
 
 }  // namespace
