@@ -16,6 +16,14 @@ std::string Metres(double x) {
   return out.str();
 }
 
+// The actuated joint of that name, or nullptr (the task or constraint
+// applying the reference refuses an unknown one, with the known names).
+const model::ActuatedJoint* FindJoint(const model::RobotDescription& d, const std::string& name) {
+  const auto j = std::find_if(d.joints.begin(), d.joints.end(),
+                              [&](const model::ActuatedJoint& a) { return a.name == name; });
+  return j == d.joints.end() ? nullptr : &*j;
+}
+
 bool ControlsPosition(const controllers::TaskConfig& config) {
   if (config.indices.empty()) return true;
   return std::any_of(config.indices.begin(), config.indices.end(), [](int i) { return i < 3; });
@@ -97,16 +105,12 @@ std::string ReferencePolicy::CheckGains(const std::string& task, double lambda, 
 
 std::string ReferencePolicy::CheckTorqueLimit(const std::string& joint_or_group, double tau_nm) const {
   const model::RobotDescription& d = robot_.description();
-  std::vector<std::string> joints;
-  if (d.groups.count(joint_or_group)) {
-    joints = d.groups.at(joint_or_group);
-  } else {
-    joints = {joint_or_group};  // an unknown name is the constraint's to refuse
-  }
+  const auto group = d.groups.find(joint_or_group);
+  const std::vector<std::string> joints =
+      group != d.groups.end() ? group->second : std::vector<std::string>{joint_or_group};
   for (const std::string& joint : joints) {
-    const auto j = std::find_if(d.joints.begin(), d.joints.end(),
-                                [&](const model::ActuatedJoint& a) { return a.name == joint; });
-    if (j == d.joints.end()) continue;
+    const model::ActuatedJoint* j = FindJoint(d, joint);
+    if (j == nullptr) continue;
     const double max_nm = limits_.max_torque_limit_factor * j->limits.effort;
     if (tau_nm < limits_.min_torque_limit_nm || tau_nm > max_nm) {
       std::ostringstream out;
@@ -119,10 +123,8 @@ std::string ReferencePolicy::CheckTorqueLimit(const std::string& joint_or_group,
 }
 
 std::string ReferencePolicy::CheckPostureTarget(const std::string& joint, double q_rad) const {
-  const model::RobotDescription& d = robot_.description();
-  const auto j = std::find_if(d.joints.begin(), d.joints.end(),
-                              [&](const model::ActuatedJoint& a) { return a.name == joint; });
-  if (j == d.joints.end()) return "";  // the task refuses an unknown joint
+  const model::ActuatedJoint* j = FindJoint(robot_.description(), joint);
+  if (j == nullptr) return "";
   if (q_rad < j->limits.lower || q_rad > j->limits.upper) {
     std::ostringstream out;
     out << "posture target " << q_rad << " rad of " << joint << " outside its limits [" << j->limits.lower

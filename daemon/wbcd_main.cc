@@ -6,7 +6,6 @@
 #include <poll.h>
 
 #include <atomic>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -138,13 +137,11 @@ double ParseNumber(const std::string& flag, const std::string& text, double min)
   return value;
 }
 
-// A message id (--sender, --session): a non-zero integer, decimal or 0x hex.
+// A message id (--sender, --session): model::ParseMessageId.
 int64_t ParseId(const std::string& flag, const std::string& text) {
-  char* end = nullptr;
-  errno = 0;
-  const int64_t id = std::strtoll(text.c_str(), &end, 0);
-  if (text.empty() || *end != '\0' || errno != 0 || id == 0)
-    UsageError(flag + ": expected a non-zero integer, got '" + text + "'");
+  int64_t id = 0;
+  if (!wbc::model::ParseMessageId(text, &id))
+    UsageError(flag + ": expected a non-zero integer (decimal or 0x hex), got '" + text + "'");
   return id;
 }
 

@@ -32,6 +32,19 @@ inline CommandLineArgument SplitArgument(const std::string& argument) {
   return {argument.substr(0, eq), argument.substr(eq + 1), true};
 }
 
+// An id of the wbc messages (robot_state_t.session,
+// controller_status_t.sender, joint_command_t.sender): a non-zero 64-bit
+// integer, decimal, 0x hex or 0 octal (strtoll base 0), 0 being the
+// messages' "none". False, *id untouched, for anything else.
+inline bool ParseMessageId(const std::string& text, int64_t* id) {
+  char* end = nullptr;
+  errno = 0;
+  const long long value = std::strtoll(text.c_str(), &end, 0);
+  if (text.empty() || end != text.c_str() + text.size() || errno != 0 || value == 0) return false;
+  *id = value;
+  return true;
+}
+
 // Walks a program's arguments (argv[1..]) one option at a time:
 //   for (ArgumentCursor a(args); a.Next();)
 //     if (a.name() == "--duration") o.duration_s = a.Number(0.0, true); ...
@@ -69,18 +82,14 @@ class ArgumentCursor {
                        std::to_string(min) + ", got " + text);
     return value;
   }
-  // An id of the wbc messages (robot_state_t.session,
-  // controller_status_t.sender): a non-zero 64-bit integer, decimal, 0x hex
-  // or 0 octal (strtoll base 0), 0 being the messages' "none".
+  // An id of the wbc messages (ParseMessageId).
   int64_t Id() {
     const std::string text = Value();
-    char* end = nullptr;
-    errno = 0;
-    const long long value = std::strtoll(text.c_str(), &end, 0);
-    if (text.empty() || end != text.c_str() + text.size() || errno != 0 || value == 0)
+    int64_t id = 0;
+    if (!ParseMessageId(text, &id))
       throw UsageError(current_.name + ": expected a non-zero integer (decimal or 0x hex), got '" +
                        text + "'");
-    return value;
+    return id;
   }
   // Refuses the current argument as unknown.
   [[noreturn]] void Unknown() const {
