@@ -417,14 +417,7 @@ class Daemon {
   // and stderr gets them rate-limited (faults/fault_log.h).
   void Fault(const char* kind, const std::string& message) { faults_.Report(kind, message); }
 
-  // command_ on <prefix>COMMAND, signed with --key when there is one.
-  void PublishCommand() {
-    if (authenticator_ && !authenticator_->Sign(&command_)) {
-      Fault("internal", "internal: could not sign a command (its arrays do not match their counts)");
-      return;
-    }
-    Publish(command_channel_, command_);
-  }
+  void PublishCommand() { Publish(command_channel_, command_); }
 
   // status_ on <prefix>STATUS with the references handled since the last
   // one (every status carries them once: the tick's, the stale hold's, the
@@ -437,16 +430,15 @@ class Daemon {
       faults_published_ = faults_.total();
     }
     wbc::faults::FillStatusFaults(faults_, &status_);
-    if (authenticator_ && !authenticator_->Sign(&status_)) {
-      Fault("internal", "internal: could not sign a status (its arrays do not match their counts)");
-      return;
-    }
     Publish(status_channel_, status_);
   }
 
+  // msg on `channel`, encoded once into buffer_: signed with --key when
+  // there is one (the commands and the statuses).
   template <class Msg>
   void Publish(const std::string& channel, const Msg& msg) {
-    const int size = wbc::lcmtypes::EncodeMessage(msg, &buffer_);
+    const int size = authenticator_ ? authenticator_->EncodeSigned(msg, &buffer_)
+                                    : wbc::lcmtypes::EncodeMessage(msg, &buffer_);
     if (size < 0) {
       Fault("internal", "internal: could not encode a message for " + channel);
       return;

@@ -325,14 +325,18 @@ class Recorder {
     if (lockstep_) Acknowledge();
   }
 
+  // msg into buffer_, signed with --key when there is one; its size or -1.
+  template <class Msg>
+  int Encode(const Msg& msg) {
+    return authenticator_ ? authenticator_->EncodeSigned(msg, &buffer_) : lcmtypes::EncodeMessage(msg, &buffer_);
+  }
+
   // wbc-sim --lockstep-ack waits for this before its next state, so the
   // references just published reach wbcd before that state does.
   void Acknowledge() {
     ack_.utime = state_.utime;
     ack_.state_seq = state_.seq;
-    if (authenticator_) authenticator_->Sign(&ack_);
-    if (lcmtypes::EncodeMessage(ack_, &buffer_) < 0)
-      throw std::logic_error("cannot encode a state_ack_t");
+    if (Encode(ack_) < 0) throw std::logic_error("cannot encode a state_ack_t");
     lcm_->publish(ack_channel_, buffer_.data(), static_cast<unsigned int>(buffer_.size()));
   }
 
@@ -361,8 +365,7 @@ class Recorder {
     if (player_.aborted() && error_.empty()) error_ = player_.abort_reason();
     for (auto& ref : refs_) {
       ref.utime = WallMicros();
-      if (authenticator_) authenticator_->Sign(&ref);
-      if (lcmtypes::EncodeMessage(ref, &buffer_) < 0)
+      if (Encode(ref) < 0)
         throw std::runtime_error(std::string("cannot encode a reference: ") +
                                  lcmtypes::ArraySizeError(ref));
       lcm_->publish(reference_channel_, buffer_.data(), static_cast<unsigned int>(buffer_.size()));

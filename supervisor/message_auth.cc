@@ -9,6 +9,7 @@ namespace wbc::supervisor {
 namespace {
 
 static_assert(MessageAuthenticator::kTagSize == crypto_auth_BYTES, "the tag is crypto_auth's");
+static_assert(MessageAuthenticator::kTagSize < 256, "AppendTag writes the count's low byte only");
 static_assert(crypto_auth_BYTES == crypto_auth_hmacsha512256_BYTES &&
                   crypto_auth_KEYBYTES == crypto_auth_hmacsha512256_KEYBYTES,
               "crypto_auth is HMAC-SHA512-256");
@@ -38,6 +39,15 @@ MessageAuthenticator::MessageAuthenticator(const CommandKey& key) : key_(key) {
 
 void MessageAuthenticator::TagOfEncoding(const uint8_t* encoding, int size, uint8_t* tag) const {
   TagOf(key_, encoding, static_cast<std::size_t>(size) - sizeof kEmptyTagCount, tag);
+}
+
+void MessageAuthenticator::AppendTag(std::vector<uint8_t>* encoding) const {
+  const std::size_t size = encoding->size();
+  uint8_t tag[kTagSize];
+  TagOfEncoding(encoding->data(), static_cast<int>(size), tag);
+  // auth_tag_size, a big-endian int32, is the encoding's last four bytes.
+  (*encoding)[size - 1] = static_cast<uint8_t>(kTagSize);
+  encoding->insert(encoding->end(), tag, tag + kTagSize);
 }
 
 bool MessageAuthenticator::VerifyTag(int32_t tag_size, const std::vector<uint8_t>& tag,

@@ -44,6 +44,21 @@ class MessageAuthenticator {
     return true;
   }
 
+  // msg's encoding as Sign(&copy) then EncodeMessage(copy) would give it,
+  // without the second encoding: encodes msg (whose tag must be empty:
+  // auth_tag_size 0) once into *buffer, then writes the tag's count and
+  // appends the tag. For the messages sent every tick. Returns the size, or
+  // -1 (msg already tagged, or its arrays do not match their counts).
+  // Allocates only while *buffer grows.
+  template <class Msg>
+  int EncodeSigned(const Msg& msg, std::vector<uint8_t>* buffer) const {
+    if (msg.auth_tag_size != 0 || !msg.auth_tag.empty()) return -1;
+    const int size = wbc::lcmtypes::EncodeMessage(msg, buffer);
+    if (size < 0) return -1;
+    AppendTag(buffer);
+    return size + kTagSize;
+  }
+
   // Whether `payload` (size bytes, the encoding msg was decoded from:
   // lcmtypes::DecodeMessage said kOk) carries a tag of this key:
   // msg.auth_tag_size == kTagSize and the tag verifies over the bytes as
@@ -59,6 +74,9 @@ class MessageAuthenticator {
   // The tag of a message whose encoding with an empty tag is
   // encoding[0, size) (it ends with auth_tag_size = 0).
   void TagOfEncoding(const uint8_t* encoding, int size, uint8_t* tag) const;
+  // *encoding ends with auth_tag_size = 0: sets it to kTagSize and appends
+  // the tag of the bytes before.
+  void AppendTag(std::vector<uint8_t>* encoding) const;
   bool VerifyTag(int32_t tag_size, const std::vector<uint8_t>& tag, const void* payload, int size) const;
 
   CommandKey key_;

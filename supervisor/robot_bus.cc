@@ -55,8 +55,9 @@ void RobotBus::BeginPeriod(int64_t now_us, const double* q, wbc::robot_state_t& 
                  config_.program.c_str(), static_cast<double>(now_us) * 1e-6,
                  state.base_position[2], fall_.start_height_m());
   }
-  if (authenticator_) authenticator_->Sign(&state);  // false only for bad arrays: Encode refuses them too
-  if (wbc::lcmtypes::EncodeMessage(state, &state_buffer_) > 0) {
+  const int size = authenticator_ ? authenticator_->EncodeSigned(state, &state_buffer_)
+                                  : wbc::lcmtypes::EncodeMessage(state, &state_buffer_);
+  if (size > 0) {
     lcm_->publish(state_channel_, state_buffer_.data(), static_cast<unsigned>(state_buffer_.size()));
     inbox_.SetLastPublished(state.seq);
     stream_.Published(state.seq, state_buffer_);

@@ -172,6 +172,15 @@ void CheckSignedType(Msg msg) {
     INFO("byte " << i);
     CHECK_FALSE(key.Verify(m, flipped.data(), static_cast<int>(flipped.size())));
   }
+  // EncodeSigned gives the same bytes as Sign then EncodeMessage, in one
+  // encoding; a message already tagged is refused.
+  Msg untagged = msg;
+  untagged.auth_tag_size = 0;
+  untagged.auth_tag.clear();
+  std::vector<uint8_t> once;
+  CHECK(key.EncodeSigned(untagged, &once) == static_cast<int>(bytes.size()));
+  CHECK(once == bytes);
+  CHECK(key.EncodeSigned(msg, &once) == -1);
   // Unsigned: refused.
   Msg unsigned_msg = msg;
   unsigned_msg.auth_tag_size = 0;
