@@ -14,8 +14,11 @@ namespace wbc::planner {
 namespace {
 
 constexpr double kInfinity = 1e20;
-// The barrier parameter a warm solve starts with.
+// The barrier parameter a warm solve starts with, and how far inside their
+// bounds it moves the variables and multipliers, and the rows' slacks.
 constexpr double kWarmBarrier = 1e-6;
+constexpr double kWarmPush = 1e-6;
+constexpr double kWarmSlackPush = 1e-9;
 // The Hessian's forward-difference step, relative to a variable's size.
 constexpr double kHessianStep = 1e-6;
 // Rounds of adding pairs the answer brought through the margin.
@@ -242,6 +245,16 @@ struct LevelSolve {
   int iterations = 0;
   bool solved = false;
   Eigen::VectorXd x, lambda, multipliers;  // when solved: LevelNlp's
+  Eigen::VectorXd q, w;                    // when solved: the answer's configuration and wrenches
+  std::vector<int> pairs;                  // its distance rows' pairs
+};
+
+// Where a level's solve starts: a configuration, wrenches, and (warm) the
+// multipliers of a previous solve of the same rows.
+struct LevelStart {
+  const Eigen::VectorXd& q;
+  const Eigen::VectorXd& w;
+  const Eigen::VectorXd* multipliers;
 };
 
 // Ipopt's options for a level of n variables and m rows.
@@ -261,11 +274,17 @@ void SetOptions(const PlannerOptions& options, int n, int m, bool warm, bool der
   o->SetStringValue("linear_solver", n + 2 * m <= controllers::ma27_slot::kMaxDimension ? "ma27" : "mumps");
   if (warm) {
     // From the previous answer and its multipliers, with the barrier where
-    // that solve ended rather than at its default 0.1.
+    // that solve ended rather than at its default 0.1, and the slacks of
+    // the rows at their bounds left there (Ipopt's default pushes them 1e-3
+    // inside, off the optimum: a warm start at an answer then took 7 to 13
+    // iterations per level instead of 1).
     o->SetStringValue("warm_start_init_point", "yes");
     o->SetNumericValue("mu_init", kWarmBarrier);
-    o->SetNumericValue("warm_start_bound_push", 1e-6);
-    o->SetNumericValue("warm_start_mult_bound_push", 1e-6);
+    o->SetNumericValue("warm_start_bound_push", kWarmPush);
+    o->SetNumericValue("warm_start_mult_bound_push", kWarmPush);
+    o->SetNumericValue("warm_start_bound_frac", kWarmSlackPush);
+    o->SetNumericValue("warm_start_slack_bound_push", kWarmSlackPush);
+    o->SetNumericValue("warm_start_slack_bound_frac", kWarmSlackPush);
   }
   if (derivative_test) {
     o->SetStringValue("derivative_test", options.derivative_test);
@@ -276,13 +295,14 @@ void SetOptions(const PlannerOptions& options, int n, int m, bool warm, bool der
   }
 }
 
-// Level k from (q, w), with the rows of the levels above (kept); warm from
-// multipliers when they fit its rows.
-LevelSolve SolveOnce(PlanProblem& p, int k, const std::vector<KeptTask>& kept, const Eigen::VectorXd& q,
-                     const Eigen::VectorXd& w, const Eigen::VectorXd* multipliers,
+// Level k from `start`, with the rows of the levels above (kept) and the
+// distance rows SelectPairs chose last; warm from start.multipliers when
+// they fit its rows.
+LevelSolve SolveOnce(PlanProblem& p, int k, const std::vector<KeptTask>& kept, const LevelStart& start,
                      const PlannerOptions& options) {
-  p.SetChart(q);
-  Ipopt::SmartPtr<LevelNlp> nlp = new LevelNlp(&p, k, kept, p.Variables(q, w), multipliers);
+  const Eigen::VectorXd* multipliers = start.multipliers;
+  p.SetChart(start.q);
+  Ipopt::SmartPtr<LevelNlp> nlp = new LevelNlp(&p, k, kept, p.Variables(start.q, start.w), multipliers);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   const int n = p.num_variables(), m = nlp->num_rows();
   const bool warm = multipliers != nullptr && multipliers->size() == m + 2 * n;
@@ -298,7 +318,31 @@ LevelSolve SolveOnce(PlanProblem& p, int k, const std::vector<KeptTask>& kept, c
     solve.x = nlp->x();
     solve.lambda = nlp->lambda();
     solve.multipliers = nlp->multipliers();
+    solve.q = p.Configuration(solve.x);
+    solve.w = solve.x.tail(n - p.robot().nv());
   }
+  return solve;
+}
+
+// Level k from `start` with the distance rows of `pairs`; a pair the answer
+// brought through the margin joins the rows and the level is solved again
+// (each round with one more pair at least). Iterations over the rounds.
+LevelSolve SolveLevel(PlanProblem& p, int k, const std::vector<KeptTask>& kept, const LevelStart& start,
+                      std::vector<int> pairs, const PlannerOptions& options) {
+  LevelSolve solve = SolveOnce(p, k, kept, start, options);
+  int iterations = solve.iterations;
+  for (int round = 0; solve.solved && round < kMaxPairRounds; ++round) {
+    std::vector<int> missing;
+    for (int pair : p.PenetratingPairs(solve.q, kRowTolerance))
+      if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) missing.push_back(pair);
+    if (missing.empty()) break;
+    missing.insert(missing.end(), pairs.begin(), pairs.end());
+    pairs = p.SelectPairs(start.q, 0.0, missing);
+    solve = SolveOnce(p, k, kept, start, options);
+    iterations += solve.iterations;
+  }
+  solve.iterations = iterations;
+  solve.pairs = std::move(pairs);
   return solve;
 }
 
@@ -344,9 +388,13 @@ double MillisecondsSince(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 struct Planner::Warm {
-  Eigen::VectorXd q, w;
-  std::vector<Eigen::VectorXd> multipliers;  // per level
-  std::vector<std::vector<int>> pairs;       // per level: its distance rows' pairs
+  // A level's answer, its multipliers and its distance rows' pairs.
+  struct Level {
+    Eigen::VectorXd q, w, multipliers;
+    std::vector<int> pairs;
+  };
+  Eigen::VectorXd q, w;  // the plan's answer (SetStart: where the next solve starts)
+  std::vector<Level> levels;
 };
 
 Planner::Planner(PlanProblem* problem, PlannerOptions options)
@@ -374,40 +422,36 @@ PlanResult Planner::Solve(bool warm) {
   auto next = std::make_unique<Warm>();  // this call's answer, for the next
   for (int k = 0; k < static_cast<int>(p.plan().levels.size()); ++k) {
     const auto level_start = std::chrono::steady_clock::now();
-    // Warm: the previous call's pairs of this level, so that its
-    // multipliers fit the rows.
-    const bool warm_level = use_warm && k < static_cast<int>(warm_->pairs.size());
-    std::vector<int> pairs = warm_level ? p.SelectPairs(q, 0.0, warm_->pairs[k])
-                                        : p.SelectPairs(q, kPairSelectionDistance, {});
-    const Eigen::VectorXd* multipliers =
-        use_warm && k < static_cast<int>(warm_->multipliers.size()) ? &warm_->multipliers[k] : nullptr;
-    LevelResult level;
-    LevelSolve solve = SolveOnce(p, k, kept, q, w, multipliers, options_);
-    level.iterations = solve.iterations;
-    // A pair the answer brought through the margin joins the rows and the
-    // level is solved again (each round with one more pair at least).
-    for (int round = 0; solve.solved && round < kMaxPairRounds; ++round) {
-      std::vector<int> missing;
-      for (int pair : p.PenetratingPairs(p.Configuration(solve.x), kRowTolerance))
-        if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) missing.push_back(pair);
-      if (missing.empty()) break;
-      missing.insert(missing.end(), pairs.begin(), pairs.end());
-      pairs = p.SelectPairs(q, 0.0, missing);
-      solve = SolveOnce(p, k, kept, q, w, multipliers, options_);
-      level.iterations += solve.iterations;
+    // Warm: from this level's previous answer with its multipliers and
+    // pairs (a primal-dual point of the same rows: at an unchanged plan's
+    // answer Ipopt stops at once). Cold, or when that fails (a limit lowered
+    // below the previous answer's torques, say): from the level above's
+    // answer, without multipliers.
+    LevelSolve solve;
+    int iterations = 0;
+    if (use_warm && k < static_cast<int>(warm_->levels.size())) {
+      const Warm::Level& previous = warm_->levels[k];
+      solve = SolveLevel(p, k, kept, {previous.q, previous.w, &previous.multipliers},
+                         p.SelectPairs(previous.q, 0.0, previous.pairs), options_);
+      iterations = solve.iterations;
     }
+    if (!solve.solved) {
+      solve = SolveLevel(p, k, kept, {q, w, nullptr}, p.SelectPairs(q, kPairSelectionDistance, {}), options_);
+      iterations += solve.iterations;
+    }
+    LevelResult level;
+    level.iterations = iterations;
     level.status = StatusName(solve.status);
     level.solved = solve.solved;
     if (level.solved) {
-      p.SetChart(q);  // the chart the answer's x is in
-      p.Evaluate(solve.x);
-      q = p.Configuration(solve.x);
-      w = solve.x.tail(p.num_variables() - p.robot().nv());
+      q = solve.q;
+      w = solve.w;
+      p.SetChart(q);
+      p.Evaluate(p.Variables(q, w));
       level.row_multipliers = solve.lambda.head(p.num_hard_rows());
       level.objective = p.Objective(k);
       level.tolerance = KeepLevel(p, k, &kept);
-      next->multipliers.push_back(solve.multipliers);
-      next->pairs.push_back(pairs);
+      next->levels.push_back({q, w, solve.multipliers, solve.pairs});
     } else {
       level.row_multipliers = Eigen::VectorXd::Zero(p.num_hard_rows());
       level.objective = p.Objective(k);  // at Ipopt's last iterate

@@ -10,10 +10,14 @@
 // vanishes there, and Ipopt then wanders for hundreds of iterations.) The
 // rows' room bounds how much of f_i* a lower level may take, tol_i (in
 // LevelResult), and leakage_i = f_i(x) - f_i* at the answer says how much
-// it took. Each level starts from the
-// level above's answer (its chart centred there); a call starts from the
-// previous call's answer and its multipliers (warm), or from the plan's
-// start with the static distribution of its weight (cold).
+// it took. Cold, each level starts from the
+// level above's answer (its chart centred there), the first from the plan's
+// start with the static distribution of its weight. Warm, each level starts
+// from its own answer of the previous call with that solve's multipliers
+// and distance rows, a primal-dual point of the same rows, and Ipopt's warm
+// start leaves the rows at their bounds there: where the plan did not
+// change it stops after an iteration. A warm level that fails (the start
+// violates a tightened limit, say) is solved again as cold.
 //
 // Hessians: forward differences of the Lagrangian's exact gradient (the
 // first derivatives are analytic, plan_problem.h; the second derivatives of
@@ -91,8 +95,8 @@ class Planner {
   // Solves the plan; warm from the previous call's answer when there is one
   // and `warm`.
   PlanResult Solve(bool warm = true);
-  // The next warm Solve starts from q (nq) and w (6 per contact), without
-  // multipliers: e.g. another plan's answer (a target checked from the
+  // The next warm Solve starts from q (nq) and w (6 per contact), as cold
+  // but from there: e.g. another plan's answer (a target checked from the
   // deepest squat found, rather than from the start).
   void SetStart(const Eigen::VectorXd& q, const Eigen::VectorXd& w);
 
