@@ -104,6 +104,35 @@ TEST_CASE("A lower leg limit never lets the waist go lower, and the multipliers 
   }
 }
 
+TEST_CASE("A warm solve of an unchanged plan stops at its answer; one whose start breaks a new limit still solves") {
+  Fixture f;
+  Planner planner(&f.problem);
+  SetLegLimits(&f.problem, 20.0);
+  const PlanResult cold = planner.Solve();
+  REQUIRE(cold.met);
+  const PlanResult warm = planner.Solve(/*warm=*/true);
+  REQUIRE(warm.met);
+  // Each level starts from its own previous answer with its multipliers:
+  // a primal-dual point of the same rows, which Ipopt accepts at once.
+  for (size_t k = 0; k < warm.levels.size(); ++k) {
+    INFO("level " << k + 1 << ": " << warm.levels[k].iterations << " iterations warm, " << cold.levels[k].iterations
+                  << " cold");
+    CHECK(warm.levels[k].iterations <= 2);
+    CHECK(warm.levels[k].final_objective == Approx(cold.levels[k].final_objective).margin(kRowTolerance));
+  }
+  CHECK((warm.q - cold.q).cwiseAbs().maxCoeff() < 1e-3);
+  // From the answer at a looser limit the torques exceed the tighter one's
+  // bound: the warm start is infeasible, and the level is solved again as
+  // cold; the answer keeps the new bound.
+  SetLegLimits(&f.problem, 30.0);
+  REQUIRE(planner.Solve(/*warm=*/true).solved);
+  SetLegLimits(&f.problem, 20.0);
+  const PlanResult tighter = planner.Solve(/*warm=*/true);
+  REQUIRE(tighter.solved);
+  CHECK(tighter.max_hard_violation < 1e-5);
+  for (int j : f.problem.limited_joints()) CHECK(std::abs(tighter.tau(j)) <= f.problem.torque_bound(j) + 1e-5);
+}
+
 TEST_CASE("Ipopt's derivative checker finds no error in the plan's first level") {
   Fixture f;
   PlannerOptions options;
