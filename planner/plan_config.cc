@@ -144,6 +144,12 @@ PlanConfig ParsePlan(const std::string& yaml_text, const std::string& file,
       c.min_normal_force = def.Number("min_normal_force", 0.0, controllers::kNonNegative);
       if (def.Has("cop_x")) Interval(def.Get("cop_x"), &c.cop_x_min, &c.cop_x_max);
       if (def.Has("cop_y")) Interval(def.Get("cop_y"), &c.cop_y_min, &c.cop_y_max);
+      if (def.Has("distribution")) {
+        const std::string d = def.Get("distribution").String();
+        if (d != "free" && d != "minimum_norm")
+          def.Get("distribution").Fail("expected free or minimum_norm, got '" + d + "'");
+        c.minimum_norm = d == "minimum_norm";
+      }
     } else if (type == "TorqueLimits") {
       plan.sigma = def.Number("sigma", 1.0, controllers::kUnit);
       const YamlNode limits = def.Get("limits");

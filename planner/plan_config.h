@@ -20,6 +20,7 @@
 //     friction: 0.8               # linearised cone (four faces)
 //     cop_x: [-0.07, 0.13]        # centre of pressure box in the frame, m
 //     cop_y: [-0.05, 0.05]
+//     distribution: minimum_norm  # no squeeze between the feet (or free)
 //   torque_limits: {type: TorqueLimits, sigma: 0.85, limits: {legs: 20.0}}
 //   self_collision: {type: SelfCollision, margin: 0.005}
 //
@@ -61,6 +62,10 @@ struct ContactSet {
   double friction = 0.8;
   double cop_x_min = -0.05, cop_x_max = 0.05, cop_y_min = -0.03, cop_y_max = 0.03;
   double min_normal_force = 0.0;  // N, per contact
+  // `distribution: minimum_norm`: the wrenches without internal wrench
+  // (plan_problem.h's distribution rows); `free` (the default): any that
+  // balance the robot within the cones.
+  bool minimum_norm = false;
 };
 
 struct PlanConfig {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 #include <mujoco/mujoco.h>
 
 namespace wbc::planner {
@@ -97,6 +98,12 @@ PlanProblem::PlanProblem(model::RobotModel* robot, PlanConfig plan)
   first_balance_row_ = num_hard_rows();
   for (const char* a : axes) AddRow(std::string("balance force ") + a, 0.0, 0.0);
   for (const char* a : axes) AddRow(std::string("balance moment ") + a, 0.0, 0.0);
+  first_distribution_row_ = num_hard_rows();
+  if (plan_.contacts.minimum_norm) {
+    distribution_ = MinimumNormRows();
+    for (int i = 0; i < distribution_.rows(); ++i)
+      AddRow("distribution internal wrench " + std::to_string(i + 1), 0.0, 0.0);
+  }
   first_cone_row_ = num_hard_rows();
   for (const std::string& f : plan_.contacts.frames) {
     for (const char* face : {"friction +x", "friction -x", "friction +y", "friction -y", "cop x max",
@@ -117,6 +124,27 @@ PlanProblem::PlanProblem(model::RobotModel* robot, PlanConfig plan)
   J_contact_.assign(num_contacts(), Eigen::MatrixXd::Zero(6, nv_));
   J_com_.setZero(3, nv_);
   J_task_.assign(tasks_.size(), Eigen::MatrixXd::Zero(6, nv_));
+}
+
+Eigen::MatrixXd PlanProblem::MinimumNormRows() const {
+  // The balance map at the contacts' start poses, moments about the world
+  // origin: A w = [sum f_c; sum p_c x f_c + n_c]. Its null space (the
+  // internal wrenches) does not depend on the point the moments are taken
+  // about, nor on the CoM: sum f_c = 0 there.
+  const int k = num_contacts();
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(6, 6 * k);
+  for (int c = 0; c < k; ++c) {
+    A.block<3, 3>(0, 6 * c).setIdentity();
+    A.block<3, 3>(3, 6 * c) = Skew(contact_start_[c].translation());
+    A.block<3, 3>(3, 6 * c + 3).setIdentity();
+  }
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
+  const Eigen::MatrixXd N = svd.matrixV().rightCols(6 * k - svd.rank());
+  // w is the least W-norm wrench of its resultant when it is W-orthogonal
+  // to every internal wrench: N^T W w = 0, W = diag(1, 1/L^2) per contact.
+  Eigen::VectorXd W(6 * k);
+  for (int c = 0; c < k; ++c) W.segment<6>(6 * c) << 1, 1, 1, Eigen::Vector3d::Constant(1.0 / (kMomentLength * kMomentLength));
+  return N.transpose() * W.asDiagonal();
 }
 
 std::vector<int> PlanProblem::SelectPairs(const Eigen::VectorXd& q, double within,
@@ -283,6 +311,13 @@ void PlanProblem::Evaluate(const Eigen::VectorXd& x) {
   hard_.segment<3>(rb) = force;
   hard_.segment<3>(rb + 3) = moment;
   hard_J_.block(rb + 3, 0, 3, nv_) = dmoment_dv;
+
+  // Distribution rows: linear in the wrenches, constant.
+  if (distribution_.rows() > 0) {
+    const Eigen::VectorXd w = x.tail(6 * k);
+    hard_.segment(first_distribution_row_, distribution_.rows()) = distribution_ * w;
+    hard_J_.block(first_distribution_row_, nv_, distribution_.rows(), 6 * k) = distribution_;
+  }
 
   // Cone rows, in each contact's start axes.
   const double mu = plan_.contacts.friction;

@@ -19,6 +19,13 @@
 //            the pose near it)
 //   balance  6 = 0: sum_c f_c + m gamma (forces), sum_c (p_c - c) x f_c + n_c
 //            (moments about the CoM c): the base rows of g(q) = sum J_c^T w
+//   distribution  (contacts.minimum_norm only) 6 (k - 1) = 0 for k
+//            contacts: no internal wrench, N^T W w = 0 for N a basis of the
+//            internal wrenches (those with zero resultant, at the contacts'
+//            start poses) and W = diag(1, 1/L^2) per contact, L = 0.1 m:
+//            the wrenches are the least-norm ones that balance the robot,
+//            as StaticTorque::Balance gives, not a squeeze between the feet
+//            that a position-controlled robot cannot choose
 //   cone     per contact 8 <= 0, in the contact frame's axes at its start
 //            pose: |f_x|, |f_y| <= mu f_z (linearised friction cone), the
 //            centre of pressure (-n_y / f_z, n_x / f_z) inside the file's box
@@ -128,6 +135,8 @@ class PlanProblem {
 
  private:
   void AddRow(const std::string& name, double lo, double hi);
+  // N^T W of the distribution rows (plan_problem.h's header comment).
+  Eigen::MatrixXd MinimumNormRows() const;
   void ChartJacobian(const Eigen::VectorXd& dv);  // chart_rotation_
   // M (velocity coordinates) into x's: M T, T's one block applied.
   void ApplyChart(Eigen::Ref<Eigen::MatrixXd> M) const;
@@ -148,8 +157,9 @@ class PlanProblem {
   std::unique_ptr<model::StaticTorque> static_torque_;
   std::unique_ptr<model::SelfCollisionGeometry> collision_;
   std::vector<int> pairs_;                        // the distance rows' pairs
-  int first_pose_row_ = 0, first_balance_row_ = 0, first_cone_row_ = 0, first_torque_row_ = 0,
-      first_distance_row_ = 0;
+  int first_pose_row_ = 0, first_balance_row_ = 0, first_distribution_row_ = 0, first_cone_row_ = 0,
+      first_torque_row_ = 0, first_distance_row_ = 0;
+  Eigen::MatrixXd distribution_;  // (6 k - 6 x 6 k) when contacts.minimum_norm
   Eigen::VectorXd hard_lo_, hard_hi_;
   std::vector<std::string> hard_names_;
   // At the last Evaluate:

@@ -104,6 +104,22 @@ TEST_CASE("A lower leg limit never lets the waist go lower, and the multipliers 
   }
 }
 
+TEST_CASE("With distribution: minimum_norm the wrenches are the least-norm ones that balance the answer") {
+  Fixture f;
+  REQUIRE(f.problem.plan().contacts.minimum_norm);
+  Planner planner(&f.problem);
+  const PlanResult r = planner.Solve();
+  REQUIRE(r.solved);
+  // Independently of the distribution rows: StaticTorque::Balance's
+  // distribution at the answer (the projection onto balance from zero
+  // wrenches, in the same weighted norm) is the plan's.
+  const Eigen::VectorXd balanced = f.problem.BalancedWrenches(r.q);
+  INFO("plan " << r.w.transpose() << "\nbalanced " << balanced.transpose());
+  CHECK((r.w - balanced).cwiseAbs().maxCoeff() < 1e-3);
+  // Both feet carry weight: the squat is not done on one leg.
+  for (int c = 0; c < f.problem.num_contacts(); ++c) CHECK(r.w(6 * c + 2) > 100.0);
+}
+
 TEST_CASE("A warm solve of an unchanged plan stops at its answer; one whose start breaks a new limit still solves") {
   Fixture f;
   Planner planner(&f.problem);
