@@ -24,10 +24,13 @@ function(wbc_add_test name)
   target_link_libraries(${name} PRIVATE wbc_catch_main ${T_LIBS})
   target_compile_definitions(${name} PRIVATE
     WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" WBC_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # -w NoTests: a ctest test whose filter matches no test case fails
+  # instead of passing with "No tests ran" (a name with a ';' is cut there
+  # by the discovery, and its truncated filter matched nothing).
   if(T_TIMEOUT)
-    catch_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+    catch_discover_tests(${name} EXTRA_ARGS -w NoTests PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
   else()
-    catch_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}")
+    catch_discover_tests(${name} EXTRA_ARGS -w NoTests PROPERTIES LABELS "${T_LABELS}")
   endif()
   if(WBC_SANITIZE)
     # The sanitizer options on every test of this executable (and so on the

@@ -17,7 +17,7 @@ target_compile_definitions(bridge_robot_emulator_process_test PRIVATE
 add_dependencies(bridge_robot_emulator_process_test wbc-robot-emulator)
 
 # wbc-hwbridge with wbc-robot-emulator and real wbcd daemons (about 30 s,
-# real time): LCM ports 7775 and 7778, UDP ports 7820-7821 and 7826-7827.
+# real time): LCM ports 7775 and 7778, UDP ports 7820-7821 and 7826-7828.
 wbc_add_test(bridge_hwbridge_process_test SOURCES hwbridge_process_test.cc LIBS wbc_lcmtypes wbc_model
   LABELS bridge)
 target_compile_definitions(bridge_hwbridge_process_test PRIVATE

@@ -81,7 +81,7 @@ TEST_CASE("the link releases datagrams in order, each after its delay", "[bridge
   CHECK(link.next_release_us() > 100000);
 }
 
-TEST_CASE("the link loses the configured fraction; a full ring drops, bounded",
+TEST_CASE("the link loses the configured fraction, a full ring drops, bounded",
           "[bridge][emulator]") {
   emulator::ImpairedLink lossy({0.0, 0.0, 0.1}, 11, 4, 8);
   constexpr int kPackets = 20000;

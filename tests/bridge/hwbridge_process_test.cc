@@ -4,7 +4,7 @@
 // stands on the supervisor's hold for 10 s), restarted (it takes over
 // without a jump), and an e-stop (damping, latched). The emulator's ground
 // truth (--truth) says where the robot really is. Ports: LCM 7775, UDP
-// 7820-7821; the --key case LCM 7778, UDP 7826-7827. Bounded: every wait has a deadline, the children are killed.
+// 7820-7821; the --key case LCM 7778, UDP 7826-7827; the usage case UDP 7828. Bounded: every wait has a deadline, the children are killed.
 
 #include <catch2/catch.hpp>
 
@@ -221,7 +221,7 @@ TEST_CASE("wbc-hwbridge --key: a spoofed command without the key is refused, the
   CHECK(bus.supervisor.commands - bus.supervisor.rejected - taken_before > 500);
 }
 
-TEST_CASE("wbc-hwbridge: --help exits 0; bad usage and a bad model exit 2", "[bridge][process]") {
+TEST_CASE("wbc-hwbridge: --help exits 0, bad usage and a bad model exit 2", "[bridge][process]") {
   const auto help = wbc::test::RunProgram({WBC_HWBRIDGE_EXE, "--help"}, 20.0);
   CHECK(help.exit_code == 0);
   CHECK_THAT(help.out, Catch::Contains("Exit status"));
@@ -242,7 +242,7 @@ TEST_CASE("wbc-hwbridge: --help exits 0; bad usage and a bad model exit 2", "[br
   CHECK(urdf.exit_code == 2);
   CHECK_THAT(urdf.err, Catch::Contains("/no/such.urdf"));
   const auto silent = wbc::test::RunProgram(
-      {WBC_HWBRIDGE_EXE, "--duration", "0.3", "--listen", "127.0.0.1:7820", "--lcm-url", "memq://"},
+      {WBC_HWBRIDGE_EXE, "--duration", "0.3", "--listen", "127.0.0.1:7828", "--lcm-url", "memq://"},
       20.0);
   CHECK(silent.exit_code == 1);  // no robot answered within --duration
   CHECK_THAT(silent.err, Catch::Contains("before the robot's first sensor frame"));

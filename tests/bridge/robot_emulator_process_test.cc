@@ -189,7 +189,7 @@ TEST_CASE("wbc-robot-emulator held by the udp driver, then by its watchdog: 1 fr
   CHECK(force == Approx(weight).epsilon(0.05));
 }
 
-TEST_CASE("wbc-robot-emulator --help exits 0; bad options and files exit 2",
+TEST_CASE("wbc-robot-emulator --help exits 0, bad options and files exit 2",
           "[bridge][emulator][process]") {
   const auto help = wbc::test::RunProgram({WBC_ROBOT_EMULATOR_EXE, "--help"}, 20.0);
   CHECK(help.exit_code == 0);

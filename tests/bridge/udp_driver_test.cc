@@ -60,7 +60,7 @@ wbc::bridge::UdpDriver OpenDriver(int robot_port, int driver_port) {
 
 }  // namespace
 
-TEST_CASE("udp driver: the newest frame of a burst wins; gaps are lost, older ones stale",
+TEST_CASE("udp driver: the newest frame of a burst wins, gaps are lost, older ones stale",
           "[bridge][udp_driver]") {
   auto driver = OpenDriver(7802, 7803);
   FakeRobot robot(7802, 7803);
@@ -83,7 +83,7 @@ TEST_CASE("udp driver: the newest frame of a burst wins; gaps are lost, older on
   CHECK(driver.link_stats().frames_lost == 2);
 }
 
-TEST_CASE("udp driver: a corrupt datagram is rejected and counted; Read times out",
+TEST_CASE("udp driver: a corrupt datagram is rejected and counted, Read times out",
           "[bridge][udp_driver]") {
   auto driver = OpenDriver(7804, 7805);
   FakeRobot robot(7804, 7805);
@@ -107,7 +107,7 @@ TEST_CASE("udp driver: a corrupt datagram is rejected and counted; Read times ou
   CHECK(driver.link_stats().frames_received == 1);
 }
 
-TEST_CASE("udp driver: targets go out with seq +1; the echo gives the round trip once",
+TEST_CASE("udp driver: targets go out with seq +1, the echo gives the round trip once",
           "[bridge][udp_driver]") {
   auto driver = OpenDriver(7806, 7807);
   FakeRobot robot(7806, 7807);
@@ -145,7 +145,7 @@ TEST_CASE("udp driver: targets go out with seq +1; the echo gives the round trip
   CHECK(driver.link_stats().max_latency_ms == latency);
 }
 
-TEST_CASE("udp driver: a bad or busy address throws naming it; the registry knows udp",
+TEST_CASE("udp driver: a bad or busy address throws naming it, the registry knows udp",
           "[bridge][udp_driver]") {
   const RobotLayout layout = TestLayout();
   CHECK_THROWS_WITH(wbc::bridge::UdpDriver(layout, "127.0.0.1", "127.0.0.1:7808"),

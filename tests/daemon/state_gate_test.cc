@@ -92,7 +92,7 @@ TEST_CASE("The state gate takes a stream that grows and refuses what does not, w
   CHECK(st.gate.count(V::kJointTooFast) == 2);
 }
 
-TEST_CASE("Another session is taken once the live one went stale; then the next state may leap in time") {
+TEST_CASE("Another session is taken once the live one went stale, then the next state may leap in time") {
   Stream st;
   REQUIRE(st.Send(st.s) == V::kNewSession);
   REQUIRE(st.Send(st.Next()) == V::kAccepted);

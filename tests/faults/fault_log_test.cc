@@ -56,7 +56,7 @@ TEST_CASE("at most kMaxLinesPerSecond lines a second, the next says how many wer
   CHECK_THAT(err.str(), Catch::Contains("wbc-sim: fault z [5 more not shown]"));
 }
 
-TEST_CASE("kinds beyond kMaxKinds are counted as other; texts are cut; memory stays put", "[fault_log]") {
+TEST_CASE("kinds beyond kMaxKinds are counted as other, texts are cut, memory stays put", "[fault_log]") {
   FaultLog log("wbcd", nullptr);
   static std::vector<std::string> names;
   for (int i = 0; i < 100; ++i) names.push_back("kind" + std::to_string(i));

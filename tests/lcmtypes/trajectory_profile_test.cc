@@ -34,7 +34,7 @@ TEST_CASE("each profile goes from 0 to 1, its derivatives those of s", "[lcmtype
   }
 }
 
-TEST_CASE("linear is constant-rate; minimum jerk starts and ends at rest", "[lcmtypes]") {
+TEST_CASE("linear is constant-rate, minimum jerk starts and ends at rest", "[lcmtypes]") {
   const ProfileSample linear = SampleProfile(TrajectoryProfile::kLinear, 0.3);
   CHECK(linear.s == 0.3);
   CHECK(linear.ds == 1.0);

@@ -445,7 +445,7 @@ TEST_CASE("a tiny two-link URDF converts and loads: the generator is not COMAN-s
   CHECK_THROWS_WITH(WriteMjcf(desc, other), Catch::Contains("'crouch'"));
 }
 
-TEST_CASE("a cylinder with a sphere on each end cap becomes one capsule; other spheres stay") {
+TEST_CASE("a cylinder with a sphere on each end cap becomes one capsule, other spheres stay") {
   const std::string urdf = WriteTemp("mjcf_writer_test_capsule.urdf", R"(<robot name="capsules">
   <link name="base">
     <inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>

@@ -389,7 +389,7 @@ TEST_CASE("the pair list applies MuJoCo's filters exactly (tiny model)", "[model
   }
 }
 
-TEST_CASE("options narrow the pairs; bad names are refused with the bodies listed",
+TEST_CASE("options narrow the pairs, bad names are refused with the bodies listed",
           "[model][self_collision]") {
   auto robot = test::LoadComan();
   const SelfCollisionGeometry all(*robot);

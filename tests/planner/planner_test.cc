@@ -120,7 +120,7 @@ TEST_CASE("With distribution: minimum_norm the wrenches are the least-norm ones 
   for (int c = 0; c < f.problem.num_contacts(); ++c) CHECK(r.w(6 * c + 2) > 100.0);
 }
 
-TEST_CASE("A warm solve of an unchanged plan stops at its answer; one whose start breaks a new limit still solves") {
+TEST_CASE("A warm solve of an unchanged plan stops at its answer, one whose start breaks a new limit still solves") {
   Fixture f;
   Planner planner(&f.problem);
   SetLegLimits(&f.problem, 20.0);

@@ -92,7 +92,7 @@ TEST_CASE("substeps below 1 are refused") {
   CHECK_THROWS_AS(JointServo(&scene, 0), std::invalid_argument);
 }
 
-TEST_CASE("at the default substeps the stiff leg servos hold the robot; at 1 they chatter") {
+TEST_CASE("at the default substeps the stiff leg servos hold the robot, at 1 they chatter") {
   const double peak_default = PeakTorqueHoldingHome(kDefaultServoSubsteps);
   const double peak_1 = PeakTorqueHoldingHome(1);
   INFO("peak |tau| at " << kDefaultServoSubsteps << " substeps " << peak_default << " N m, at 1 substep " << peak_1 << " N m");

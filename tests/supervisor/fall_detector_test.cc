@@ -19,7 +19,7 @@ Pose Pitched(double height, double angle) {
   return {{0.1, -0.2, height}, {std::cos(angle / 2), 0.0, std::sin(angle / 2), 0.0}};
 }
 
-TEST_CASE("a standing, squatting or leaning base has not fallen; tilted or sunk it has, for good",
+TEST_CASE("a standing, squatting or leaning base has not fallen, tilted or sunk it has, for good",
           "[sim][fall]") {
   FallDetector fall{FallLimits()};  // 45 deg, 0.6 of the starting height
   Pose start = Pitched(0.48, 0.0);

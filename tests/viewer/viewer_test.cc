@@ -109,7 +109,7 @@ TEST_CASE("A logged run starts at the first state the daemon answered and ends a
   REQUIRE_THROWS_AS(ReadLoggedRun(path, "WBC_", "run"), std::runtime_error);
 }
 
-TEST_CASE("A state poses the robot by joint name; one the model cannot take is refused") {
+TEST_CASE("A state poses the robot by joint name, one the model cannot take is refused") {
   RobotScene scene(wbc::test::SceneMjcf());
   wbc::robot_state_t s = wbc::test::HomeState(scene);
   s.q[3] += 0.3;
@@ -187,7 +187,7 @@ TEST_CASE("The player runs on simulated time, pauses, steps state by state and s
   REQUIRE(player.t_s() == 0.0);
 }
 
-TEST_CASE("A target in a link's frame follows the link; a world target stays") {
+TEST_CASE("A target in a link's frame follows the link, a world target stays") {
   RobotScene scene(wbc::test::SceneMjcf());
   wbc::robot_state_t s = wbc::test::HomeState(scene);
   s.base_position[0] = 1.0;
@@ -211,7 +211,7 @@ TEST_CASE("A target in a link's frame follows the link; a world target stays") {
   REQUIRE(markers[1].position.z() == Approx(0.1));
 }
 
-TEST_CASE("The predicted load is against the bound in force on its side; rows that are off have none") {
+TEST_CASE("The predicted load is against the bound in force on its side, rows that are off have none") {
   wbc::controller_status_t st = wbc::test::StatusFor(0, {"A", "B", "C"});
   st.tau_min = {-10.0, -20.0, -20.0};
   st.tau_max = {5.0, 20.0, 20.0};
