@@ -10,6 +10,7 @@ add_library(wbc_daemon
   state_period_monitor.cc
   pose_trajectory.cc
   reference_acks.cc
+  reference_gate.cc
   reference_policy.cc
   run_log.cc
   trajectory_sequence.cc

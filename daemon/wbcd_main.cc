@@ -14,6 +14,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -24,9 +25,9 @@
 
 #include "controllers/tasks/cartesian_task.h"
 #include "daemon/controller.h"
-#include "planner/feasibility_checker.h"
 #include "daemon/measured_state.h"
 #include "daemon/reference_acks.h"
+#include "daemon/reference_gate.h"
 #include "daemon/run_log.h"
 #include "daemon/state_gate.h"
 #include "daemon/state_period_monitor.h"
@@ -36,6 +37,7 @@
 #include "lcmtypes/lcm_url.h"
 #include "lcmtypes/random_id.h"
 #include "model/command_line.h"
+#include "planner/feasibility_checker.h"
 #include "model/data_path.h"
 #include "supervisor/message_auth.h"
 #include "supervisor/command_key.h"
@@ -75,7 +77,12 @@ options:
                          has as a Position task is statically feasible (e.g.
                          <data>/controllers/config/coman_feasibility_plan.yaml);
                          the answers go out on <prefix>PLAN (wbc.plan_check_t),
-                         the references are executed either way
+                         the references are executed either way (advice)
+  --plan-gate            with --plan: such a reference waits for the
+                         planner's answer and is executed only when it is
+                         feasible, else refused (the robot keeps its previous
+                         targets); the references that arrive together are
+                         checked together (a motion of several tasks)
   --plan-mjcf PATH       the planner's scene, whose keyframe the plan's
                          `start` names (default <data>/mjcf/coman_scene.xml)
   --sender ID            the id every command and status carries
@@ -118,6 +125,7 @@ struct Options {
   std::string mjcf = wbc::model::DataPath("mjcf/coman.xml");
   std::optional<wbc::supervisor::CommandKey> key;  // --key: sign the commands
   std::string plan;  // --plan: check hand references with the planner
+  bool plan_gate = false;  // --plan-gate: execute them only once found feasible
   int64_t sender = 0;  // --sender; 0: drawn at random
   int64_t session = 0;  // --session: the only state session taken; 0: any
   std::string plan_mjcf = wbc::model::DataPath("mjcf/coman_scene.xml");
@@ -186,6 +194,9 @@ Options ParseOptions(int argc, char** argv) {
       o.sender = ParseId(arg, value());
     } else if (arg == "--session") {
       o.session = ParseId(arg, value());
+    } else if (arg == "--plan-gate") {
+      if (has_inline_value) UsageError(arg + " takes no value");
+      o.plan_gate = true;
     } else if (arg == "--plan-mjcf") {
       o.plan_mjcf = value();
     } else if (arg == "--key") {
@@ -199,10 +210,30 @@ Options ParseOptions(int argc, char** argv) {
     }
   }
   if (o.stack.empty()) UsageError("--stack is required");
+  if (o.plan_gate && o.plan.empty()) UsageError("--plan-gate needs --plan PLAN.yaml");
   return o;
 }
 
 using Clock = std::chrono::steady_clock;
+
+// The planner's answers, from its thread to the daemon's loop (--plan-gate).
+class PlanAnswers {
+ public:
+  void Put(const wbc::plan_check_t& answer) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    answer_ = answer;
+  }
+  std::optional<wbc::plan_check_t> Take() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::optional<wbc::plan_check_t> out;
+    std::swap(out, answer_);
+    return out;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::optional<wbc::plan_check_t> answer_;
+};
 
 wbc::daemon::StateGateLimits GateLimits(const Options& options) {
   wbc::daemon::StateGateLimits limits;
@@ -213,9 +244,9 @@ wbc::daemon::StateGateLimits GateLimits(const Options& options) {
 // Everything the LCM handlers touch, preallocated.
 class Daemon {
  public:
-  // checker: --plan's, or null.
+  // checker: --plan's, or null; answers: where it leaves them (--plan-gate).
   Daemon(const Options& options, wbc::daemon::Controller& controller, lcm::LCM& lcm,
-         wbc::planner::FeasibilityChecker* checker)
+         wbc::planner::FeasibilityChecker* checker, PlanAnswers* answers)
       : options_(options),
         controller_(controller),
         lcm_(lcm),
@@ -223,6 +254,7 @@ class Daemon {
         state_period_(controller.stack().context.dt_s),
         run_log_(std::cerr),
         checker_(checker),
+        answers_(answers),
         authenticator_(options.key) {
     state_.Resize(controller.robot());
     candidate_.Resize(controller.robot());
@@ -249,6 +281,7 @@ class Daemon {
         lcm_.handle();
         // Per-message mode ticks inside OnState; here only drain.
       }
+      ServiceGate();
       const auto now = Clock::now();
       CheckStale(now);
       if (options_.rate_hz > 0 && now >= next_tick && have_state_ && !stale_) {
@@ -296,6 +329,8 @@ class Daemon {
     if (verdict == Gate::Verdict::kNewSession) {
       // Another sender's stream (a restarted sim or bridge): start over on it.
       controller_.StartOver();
+      for (const auto& r : reference_gate_.DropAll())
+        Refuse(r, "dropped_reference", "dropped before the planner's answer: a new state session started over");
       if (have_state_)
         std::cerr << "wbcd: new state session at seq " << state_.seq
                   << ": targets captured again, running trajectories dropped\n";
@@ -334,20 +369,69 @@ class Daemon {
       Fault("unauthenticated_reference", "reference for '" + reference.task + "' refused: " + unauthenticated);
       return;
     }
-    const std::string error = controller_.ApplyReference(reference, state_.utime * 1e-6);
-    // Acknowledged in the next status, taken or not (reference_acks.h).
-    acks_.Record(reference.utime, reference.task, error);
+    const bool planned_kind = reference.kind == wbc::task_reference_t::KIND_POSE ||
+                              reference.kind == wbc::task_reference_t::KIND_TRAJECTORY;
+    if (options_.plan_gate && planned_kind && checker_->Checks(reference.task)) {
+      // Executed once the planner finds it feasible (ServiceGate).
+      if (const auto superseded = reference_gate_.Hold(reference))
+        Refuse(*superseded, "superseded_reference",
+               "superseded by a newer reference of the task before the planner's answer");
+      return;
+    }
+    const bool taken = Apply(reference);
     // The planner's advice on a target taken, from its own thread
     // (plan_check_t.lcm); the tick does not wait for it.
-    if (error.empty() && checker_ != nullptr &&
-        (reference.kind == wbc::task_reference_t::KIND_POSE ||
-         reference.kind == wbc::task_reference_t::KIND_TRAJECTORY))
-      checker_->Request(reference.task,
-                        Eigen::Vector3d(reference.position[0], reference.position[1], reference.position[2]),
+    if (checker_ != nullptr && planned_kind && taken)
+      checker_->Request({{reference.task, Eigen::Vector3d(reference.position[0], reference.position[1],
+                                                         reference.position[2])}},
                         reference.utime);
-    if (!error.empty()) {
-      run_log_.ReferenceRefused();
-      Fault("reference_refused", "reference for '" + reference.task + "' refused: " + error);
+  }
+
+  // The reference applied now, acknowledged in the next status, taken or
+  // not (reference_acks.h). True when taken.
+  bool Apply(const wbc::task_reference_t& reference) {
+    const std::string error = controller_.ApplyReference(reference, state_.utime * 1e-6);
+    acks_.Record(reference.utime, reference.task, error);
+    if (error.empty()) return true;
+    run_log_.ReferenceRefused();
+    Fault("reference_refused", "reference for '" + reference.task + "' refused: " + error);
+    return false;
+  }
+
+  // --plan-gate: a held reference refused, a fault of `kind`.
+  void Refuse(const wbc::task_reference_t& reference, const char* kind, const std::string& why) {
+    run_log_.ReferenceRefused();
+    acks_.Record(reference.utime, reference.task, why);
+    Fault(kind, "reference for '" + reference.task + "' refused: " + why);
+  }
+
+  // --plan-gate: the answer to the batch being checked applies or refuses
+  // it.
+  void ServiceGate() {
+    if (!options_.plan_gate) return;
+    if (const auto answer = answers_->Take()) {
+      const std::vector<wbc::task_reference_t> batch = reference_gate_.Answered(answer->reference_utime);
+      std::ostringstream why;
+      if (!answer->feasible)
+        why << "statically infeasible (planner, " << answer->task << "): a target " << answer->max_residual
+            << " m from what the robot can hold within its torque limits, " << answer->status;
+      for (const auto& r : batch) {
+        if (answer->feasible) Apply(r);
+        else Refuse(r, "infeasible_reference", why.str());
+      }
+    }
+  }
+
+  // --plan-gate: the references that arrived since the last tick go to the
+  // planner as one batch (a client sends a motion's references together),
+  // once no other batch is being checked.
+  void StartGateCheck() {
+    if (!options_.plan_gate) return;
+    if (const auto* batch = reference_gate_.StartCheck()) {
+      std::vector<wbc::planner::FeasibilityChecker::Target> targets;
+      for (const auto& r : *batch)
+        targets.push_back({r.task, Eigen::Vector3d(r.position[0], r.position[1], r.position[2])});
+      checker_->Request(std::move(targets), reference_gate_.checking_id());
     }
   }
 
@@ -365,6 +449,7 @@ class Daemon {
   }
 
   void Tick() {
+    StartGateCheck();
     controller_.Tick(state_, command_, status_);
     // The controller's own status, before a fault of wbcd's replaces its text.
     run_log_.Tick(status_, controller_.stack().stack->result().relaxed_constraints);
@@ -461,6 +546,8 @@ class Daemon {
   wbc::daemon::ReferenceAcks acks_;  // the references since the last status
   std::vector<uint8_t> buffer_;
   wbc::planner::FeasibilityChecker* checker_;
+  PlanAnswers* answers_;
+  wbc::daemon::ReferenceGate reference_gate_;  // --plan-gate
   std::optional<wbc::supervisor::MessageAuthenticator> authenticator_;  // with --key
   std::string command_channel_, status_channel_;
   wbc::faults::FaultLog faults_{"wbcd", &std::cerr};
@@ -478,7 +565,7 @@ class Daemon {
 // reference's position is what the planner gets). Throws std::invalid_argument.
 std::unique_ptr<wbc::planner::FeasibilityChecker> MakeChecker(const Options& options,
                                                              const wbc::daemon::Controller& controller,
-                                                             lcm::LCM* plan_lcm) {
+                                                             lcm::LCM* plan_lcm, PlanAnswers* answers) {
   auto description = wbc::model::LoadRobotDescription(options.urdf, options.srdf);
   wbc::planner::PlanConfig plan = wbc::planner::LoadPlanFile(options.plan, description);
   for (const auto& level : plan.levels) {
@@ -496,12 +583,16 @@ std::unique_ptr<wbc::planner::FeasibilityChecker> MakeChecker(const Options& opt
   }
   auto robot = std::make_unique<wbc::model::RobotModel>(std::move(description), options.plan_mjcf);
   const std::string channel = options.prefix + "PLAN";
-  return std::make_unique<wbc::planner::FeasibilityChecker>(
-      std::move(robot), std::move(plan), [plan_lcm, channel](const wbc::plan_check_t& check) {
+  using Checker = wbc::planner::FeasibilityChecker;
+  return std::make_unique<Checker>(
+      std::move(robot), std::move(plan),
+      [plan_lcm, channel, answers, gate = options.plan_gate](const wbc::plan_check_t& check) {
         std::vector<uint8_t> buffer;
         const int size = wbc::lcmtypes::EncodeMessage(check, &buffer);
         if (size > 0) plan_lcm->publish(channel, buffer.data(), size);
-      });
+        if (gate) answers->Put(check);
+      },
+      options.plan_gate ? Checker::OnInfeasible::kRevertTargets : Checker::OnInfeasible::kKeepTargets);
 }
 
 // The stack integrates and bounds the torques over one control_dt, so a
@@ -539,10 +630,11 @@ int main(int argc, char** argv) {
   // The checker publishes from its own thread, on an LCM instance of its own.
   std::unique_ptr<lcm::LCM> plan_lcm;
   std::unique_ptr<wbc::planner::FeasibilityChecker> checker;
+  PlanAnswers answers;
   if (!options.plan.empty()) {
     plan_lcm = std::make_unique<lcm::LCM>(options.lcm_url);
     try {
-      checker = MakeChecker(options, *controller, plan_lcm.get());
+      checker = MakeChecker(options, *controller, plan_lcm.get(), &answers);
     } catch (const std::exception& e) {
       std::cerr << "wbcd: " << e.what() << "\n";
       return 2;
@@ -550,10 +642,13 @@ int main(int argc, char** argv) {
   }
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
-  Daemon daemon(options, *controller, lcm, checker.get());
+  Daemon daemon(options, *controller, lcm, checker.get(), &answers);
   std::cerr << "wbcd: " << options.stack << " on " << options.lcm_url << ", "
             << (options.key ? "commands signed (--key), " : "")
-            << (checker ? "references checked by " + options.plan + ", " : std::string());
+            << (checker ? std::string(options.plan_gate ? "references executed once found feasible by "
+                                                        : "references checked by ") +
+                              options.plan + ", "
+                        : std::string());
   if (options.rate_hz > 0) {
     std::cerr << options.rate_hz << " Hz\n";
   } else {

@@ -8,8 +8,8 @@
 namespace wbc::planner {
 
 FeasibilityChecker::FeasibilityChecker(std::unique_ptr<model::RobotModel> robot, PlanConfig plan,
-                                       Publish publish)
-    : robot_(std::move(robot)), publish_(std::move(publish)) {
+                                       Publish publish, OnInfeasible on_infeasible)
+    : robot_(std::move(robot)), publish_(std::move(publish)), on_infeasible_(on_infeasible) {
   for (const auto& level : plan.levels)
     for (const PlanTask& t : level)
       if (t.type == PlanTask::Type::kPosition) tasks_.push_back(t.name);
@@ -27,12 +27,17 @@ FeasibilityChecker::~FeasibilityChecker() {
   thread_.join();
 }
 
-bool FeasibilityChecker::Request(const std::string& task, const Eigen::Vector3d& target_world,
-                                 int64_t reference_utime) {
-  if (std::find(tasks_.begin(), tasks_.end(), task) == tasks_.end()) return false;
+bool FeasibilityChecker::Checks(const std::string& task) const {
+  return std::find(tasks_.begin(), tasks_.end(), task) != tasks_.end();
+}
+
+bool FeasibilityChecker::Request(std::vector<Target> targets, int64_t reference_utime) {
+  if (targets.empty()) return false;
+  for (const Target& t : targets)
+    if (!Checks(t.task)) return false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    pending_ = Job{task, target_world, reference_utime};
+    pending_ = Job{std::move(targets), reference_utime};
   }
   wake_.notify_one();
   return true;
@@ -53,13 +58,17 @@ void FeasibilityChecker::Run() {
 }
 
 wbc::plan_check_t FeasibilityChecker::Check(const Job& job) {
-  problem_->SetPositionTarget(job.task, job.target);
+  std::vector<Eigen::Vector3d> previous;
+  wbc::plan_check_t out{};
+  for (const Target& t : job.targets) {
+    previous.push_back(problem_->PositionTarget(t.task));
+    problem_->SetPositionTarget(t.task, t.position);
+    out.task += (out.task.empty() ? "" : ",") + t.task;
+  }
   // Warm from the last answer: the robot near where the previous reference
   // left it.
   const PlanResult r = planner_->Solve(/*warm=*/true);
-  wbc::plan_check_t out{};
   out.reference_utime = job.reference_utime;
-  out.task = job.task;
   out.solved = r.solved;
   out.feasible = r.met;
   for (const LevelResult& l : r.levels) {
@@ -72,6 +81,8 @@ wbc::plan_check_t FeasibilityChecker::Check(const Job& job) {
     out.binding.push_back(robot_->joint_names()[b.joint]);
   out.num_binding = static_cast<int32_t>(out.binding.size());
   out.solve_time_ms = r.time_ms;
+  if (!out.feasible && on_infeasible_ == OnInfeasible::kRevertTargets)
+    for (size_t i = 0; i < job.targets.size(); ++i) problem_->SetPositionTarget(job.targets[i].task, previous[i]);
   return out;
 }
 

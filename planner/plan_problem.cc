@@ -196,6 +196,12 @@ bool PlanProblem::SetPositionTarget(const std::string& task, const Eigen::Vector
   return false;
 }
 
+Eigen::Vector3d PlanProblem::PositionTarget(const std::string& task) const {
+  for (size_t t = 0; t < tasks_.size(); ++t)
+    if (tasks_[t]->name == task && tasks_[t]->type == PlanTask::Type::kPosition) return position_target_[t];
+  throw std::invalid_argument("PositionTarget: the plan has no Position task '" + task + "'");
+}
+
 double PlanProblem::torque_bound(int joint) const { return plan_.sigma * limit_[joint]; }
 
 void PlanProblem::SetTorqueLimit(int joint, double limit) {

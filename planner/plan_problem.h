@@ -100,6 +100,8 @@ class PlanProblem {
   // The Position task named `task`'s target (world, m), for the next
   // solves; false when the plan has no such task.
   bool SetPositionTarget(const std::string& task, const Eigen::Vector3d& target);
+  // Its target now. Throws std::invalid_argument when there is no such task.
+  Eigen::Vector3d PositionTarget(const std::string& task) const;
 
   void SetChart(const Eigen::VectorXd& q_centre) { q_centre_ = q_centre; }
   const Eigen::VectorXd& chart() const { return q_centre_; }

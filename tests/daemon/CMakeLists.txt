@@ -1,4 +1,4 @@
-foreach(t measured_state pose_trajectory trajectory_sequence controller state_period_monitor reference_policy)
+foreach(t measured_state pose_trajectory trajectory_sequence controller state_period_monitor reference_policy reference_gate)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}_test.cc)
     wbc_add_test(${t}_test SOURCES ${t}_test.cc LIBS wbc_daemon LABELS daemon)
   endif()
