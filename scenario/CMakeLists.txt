@@ -24,6 +24,11 @@ add_library(wbc_scenario STATIC
 target_link_libraries(wbc_scenario PUBLIC wbc_model wbc_lcmtypes wbc_stack_file wbc_state_gate
                       wbc_faults wbc_message_auth yaml-cpp Eigen3::Eigen)
 
+# A scenario's `plan:` (planned_targets.h): apart, so that the programs that
+# read scenario files for names (wbc-ctl, wbc-viewer) do not link the planner.
+add_library(wbc_planned_targets STATIC planned_targets.cc)
+target_link_libraries(wbc_planned_targets PUBLIC wbc_scenario wbc_planner)
+
 add_executable(wbc-scenario wbc_scenario_main.cc)
 # `wbc-scenario squat` runs <data>/scenarios/squat.yaml (model/data_path.h).
-target_link_libraries(wbc-scenario PRIVATE wbc_scenario wbc_data_path)
+target_link_libraries(wbc-scenario PRIVATE wbc_scenario wbc_planned_targets wbc_data_path)

@@ -25,6 +25,7 @@ const char* MetricUnit(const MetricSpec& spec) {
     case Metric::kTorqueFaults:
     case Metric::kTrajectorySlowedTicks:
     case Metric::kConstraintBindingTicks: return "ticks";
+    case Metric::kRefusedReferences: return "references";
     case Metric::kRowsBindAtPeak:
     case Metric::kPeakOverLimit:
     case Metric::kMinTrajectoryRate: return "";
@@ -239,6 +240,10 @@ std::string Describe(const MetricSpec& spec, const MetricValue& v) {
     case Metric::kConstraintBindingTicks:
       out = Ticks(v, "with " + spec.constraint + " binding");
       break;
+    case Metric::kRefusedReferences:
+      out = Format("%.0f", v.value) + " reference(s)" + (spec.task.empty() ? "" : " of " + spec.task) +
+            " refused" + (v.counted > 0 ? " (first at " + Format("%.3f", v.t_s) + " s: " + v.where + ")" : "");
+      break;
   }
   return out + Window(v);
 }
@@ -368,7 +373,7 @@ MetricValue EvaluateMetric(const RunRecord& record, const MetricSpec& spec) {
   }
   const auto [begin, end] = Range(record, m.from_s, m.to_s);
   m.samples = static_cast<int>(end - begin);
-  const bool count = MetricUnit(spec) == std::string("ticks");
+  const bool count = MetricUnit(spec) == std::string("ticks") || spec.metric == Metric::kRefusedReferences;
   if (spec.metric == Metric::kTorquePredictionError) {
     PredictionError(record, spec, joints, begin, end, &m);
   } else if (spec.metric == Metric::kRowsBindAtPeak) {
@@ -469,6 +474,10 @@ MetricValue EvaluateMetric(const RunRecord& record, const MetricSpec& spec) {
       case Metric::kTrajectorySlowedTicks:
         if (s.has_status && s.trajectory_rate < 1.0)
           Count(&m, s.t_s, "rate " + Format("%.3f", s.trajectory_rate));
+        break;
+      case Metric::kRefusedReferences:
+        for (const RefusedReference& r : s.refused_references)
+          if (spec.task.empty() || r.task == spec.task) Count(&m, s.t_s, r.task + ": " + r.reason);
         break;
       case Metric::kConstraintBindingTicks:
         if (s.has_status && static_cast<std::size_t>(constraint) < s.constraint_binding.size() &&

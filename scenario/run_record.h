@@ -49,6 +49,11 @@ double OrientationError(const TaskSample& s);
 
 // One control tick: the measured state, the quantities the runner derives
 // from it with the robot model, and the daemon's status for that state.
+struct RefusedReference {
+  std::string task;
+  std::string reason;
+};
+
 struct Sample {
   double t_s = 0.0;    // simulated time since t = 0, s
   int64_t utime = 0;   // robot_state_t.utime, us
@@ -84,6 +89,9 @@ struct Sample {
   // Per constraint of RunRecord::constraint_names: the rows and variable
   // bounds at a bound (constraint_binding; -1 when the status lacks it).
   std::vector<int> constraint_binding;
+  // The references the status acknowledges as refused (its reference_*
+  // arrays): the task and why.
+  std::vector<RefusedReference> refused_references;
 };
 
 // A kind of message the runner ignored (scenario/source_filter.h:

@@ -102,6 +102,14 @@ lcmtypes::TrajectoryProfile ParseProfile(const YamlNode& n) {
                     std::pair{lcmtypes::ProfileName(kJerk), kJerk}});
 }
 
+// `planned: F` (F > 0) of a step that otherwise gives `instead`.
+void ReadPlanned(const YamlNode& b, const char* instead, Step* s) {
+  if (b.Has(instead))
+    b.Get(instead).Fail(std::string("give either ") + instead + " or planned (the target from the plan), not both");
+  s->planned = true;
+  s->planned_fraction = b.Get("planned").Number(controllers::kPositive);
+}
+
 Step ParseStep(const YamlNode& n) {
   Step s;
   s.key = n.path();
@@ -148,11 +156,12 @@ Step ParseStep(const YamlNode& n) {
   } else if (kind == "move_to" || kind == "set_pose") {
     s.kind = kind == "move_to" ? StepKind::kMoveTo : StepKind::kSetPose;
     if (s.kind == StepKind::kMoveTo)
-      b.CheckUnknown({"task", "position", "orientation", "duration_s", "wait", "profile"});
+      b.CheckUnknown({"task", "position", "planned", "orientation", "duration_s", "wait", "profile"});
     else
       b.CheckUnknown({"task", "position", "orientation"});
     s.tasks = {b.Get("task").String()};
-    ReadVector(b.Get("position"), s.position, 3);
+    if (b.Has("planned")) ReadPlanned(b, "position", &s);
+    else ReadVector(b.Get("position"), s.position, 3);
     if (b.Has("orientation")) {
       ParseQuaternion(b.Get("orientation"), s.orientation);
       s.has_orientation = true;
@@ -176,13 +185,17 @@ Step ParseStep(const YamlNode& n) {
     s.values = {b.Get("value").Number(controllers::kPositive)};
   } else if (kind == "posture") {
     s.kind = StepKind::kPosture;
-    b.CheckUnknown({"task", "joints"});
+    b.CheckUnknown({"task", "joints", "planned"});
     s.tasks = {b.Get("task").String()};
-    const YamlNode j = b.Get("joints");
-    if (!j.IsMap() || j.size() == 0) j.Fail("expected a map joint name -> rad");
-    for (const YamlNode& key : j.Keys()) {
-      s.joints.push_back(key.String());
-      s.values.push_back(j.Child(key.String()).Number());
+    if (b.Has("planned")) {
+      ReadPlanned(b, "joints", &s);
+    } else {
+      const YamlNode j = b.Get("joints");
+      if (!j.IsMap() || j.size() == 0) j.Fail("expected a map joint name -> rad");
+      for (const YamlNode& key : j.Keys()) {
+        s.joints.push_back(key.String());
+        s.values.push_back(j.Child(key.String()).Number());
+      }
     }
   } else if (kind == "gains") {
     s.kind = StepKind::kGains;
@@ -210,7 +223,7 @@ constexpr Metric kMetrics[] = {
     Metric::kTorquePredictionError, Metric::kBindingTicks,    Metric::kRowsBindAtPeak,
     Metric::kRelaxedTicks,       Metric::kSelfContacts,       Metric::kMinSelfDistance,
     Metric::kPeakOverLimit,      Metric::kTorqueFaults,       Metric::kMinTrajectoryRate,
-    Metric::kTrajectorySlowedTicks, Metric::kConstraintBindingTicks};
+    Metric::kTrajectorySlowedTicks, Metric::kConstraintBindingTicks, Metric::kRefusedReferences};
 
 // The metric keys of checks and comparisons.
 constexpr const char* kSpecKeys[] = {"joints", "binding", "task", "axis", "constraint",
@@ -235,6 +248,7 @@ MetricKeys KeysOf(Metric m, bool z_alias) {
     case Metric::kRelaxedTicks:
     case Metric::kTorqueFaults: return {{}, {"joints"}};
     case Metric::kConstraintBindingTicks: return {{"constraint"}, {}};
+    case Metric::kRefusedReferences: return {{}, {"task"}};
     case Metric::kMinBaseHeight:
     case Metric::kSelfContacts:
     case Metric::kMinSelfDistance:
@@ -493,6 +507,7 @@ const char* MetricName(Metric metric) {
     case Metric::kTorqueFaults: return "torque_faults";
     case Metric::kMinTrajectoryRate: return "min_trajectory_rate";
     case Metric::kTrajectorySlowedTicks: return "trajectory_slowed_ticks";
+    case Metric::kRefusedReferences: return "refused_references";
     case Metric::kConstraintBindingTicks: return "constraint_binding_ticks";
   }
   return "unknown";
@@ -539,7 +554,7 @@ ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& fi
   ScenarioConfig c;
   const YamlNode top(root, file, "", &c.key_lines);
   if (!top.IsMap()) top.Fail("expected a map with keys name, stack, runs, checks, ...");
-  top.CheckUnknown({"name", "stack", "model", "channel_prefix", "sim", "daemon", "attach",
+  top.CheckUnknown({"name", "stack", "model", "plan", "channel_prefix", "sim", "daemon", "attach",
                  "timeout_s", "startup_timeout_s", "stop_grace_s", "daemon_startup_s", "settle_filter_s",
                  "foot_frames",
                  "tracked_tasks", "summary_joints", "parameters", "setup", "motion", "runs", "checks", "comparisons",
@@ -554,6 +569,7 @@ ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& fi
   c.urdf = Resolve(dir, model.Get("urdf").String());
   if (model.Has("srdf")) c.srdf = Resolve(dir, model.Get("srdf").String());
   c.mjcf = Resolve(dir, model.Get("mjcf").String());
+  if (top.Has("plan")) c.plan = Resolve(dir, top.Get("plan").String());
   c.channel_prefix = top.String("channel_prefix", c.channel_prefix);
   if (top.Has("sim")) {
     const YamlNode sim = top.Get("sim");
@@ -563,8 +579,9 @@ ScenarioConfig ParseScenario(const std::string& yaml_text, const std::string& fi
   }
   if (top.Has("daemon")) {
     const YamlNode daemon = top.Get("daemon");
-    daemon.CheckUnknown({"rate_hz", "args"});
+    daemon.CheckUnknown({"rate_hz", "plan", "args"});
     c.daemon_rate_hz = daemon.Number("rate_hz", c.daemon_rate_hz, controllers::kPositive);
+    if (daemon.Has("plan")) c.daemon_plan = Resolve(dir, daemon.Get("plan").String());
     if (daemon.Has("args")) c.daemon_args = daemon.Get("args").StringOrList();
   }
   c.attach = top.Bool("attach", c.attach);
@@ -828,6 +845,8 @@ void ValidateSpec(const model::RobotDescription& robot, const StackNames& stack,
   ExpandJoints(robot, *c, key + ".joints", &spec->joints);
   ExpandJoints(robot, *c, key + ".binding", &spec->binding);
   if (spec->metric == Metric::kPeakAbsTaskError) CheckTrackedTask(*c, key + ".task", spec->task);
+  if (spec->metric == Metric::kRefusedReferences && !spec->task.empty())
+    CheckStackTask(*c, stack, key + ".task", spec->task, "", "refused_references");
   if (spec->metric == Metric::kConstraintBindingTicks)
     CheckStackConstraint(*c, stack, key + ".constraint", spec->constraint, "",
                          "constraint_binding_ticks");

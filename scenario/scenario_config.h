@@ -76,6 +76,11 @@ struct Step {
   std::vector<double> values;  // torque_limit: N m (> 0) per joint
   double lambda = 0.0;         // gains: (0, 1]
   double weight = 0.0;         // gains: > 0
+  // move_to, posture: `planned: F`, the target F of the way from the
+  // scenario's plan's start to its answer (planned_targets.h fills
+  // position / joints and values); false: as written.
+  bool planned = false;
+  double planned_fraction = 1.0;
 };
 
 // A Cartesian task whose reference the runner knows and whose measured pose
@@ -113,6 +118,8 @@ enum class Metric {
   kMinTrajectoryRate,      // lowest trajectory_rate
   kTrajectorySlowedTicks,  // ticks with trajectory_rate < 1
   kConstraintBindingTicks, // ticks with constraint_binding > 0 of `constraint`
+  kRefusedReferences,      // references the statuses acknowledge as refused
+                           // (of `task`, when given)
 };
 const char* MetricName(Metric metric);
 
@@ -138,7 +145,7 @@ struct MetricSpec {
   // run_record.h: a nominal limit in the status below the URDF effort).
   bool limited_joints = false;
   std::vector<std::string> binding;  // kRowsBindAtPeak; empty: the peak joint
-  std::string task;                  // kPeakAbsTaskError
+  std::string task;                  // kPeakAbsTaskError, kRefusedReferences
   TaskAxis axis = TaskAxis::kZ;      // kPeakAbsTaskError
   std::string constraint;            // kConstraintBindingTicks
   std::vector<std::string> frames;   // kMaxFootSlip (default: foot_frames)
@@ -222,11 +229,13 @@ struct ScenarioConfig {
   std::string urdf;
   std::string srdf;
   std::string mjcf;  // scene the sim runs and the runner's kinematics use
+  std::string plan;  // a plan file (wbc-plan's) that `planned` steps take targets from; "" none
   std::string channel_prefix = "WBC_";
   std::string sim_mode = "lockstep";  // lockstep | realtime | fast
   double daemon_rate_hz = 0.0;        // > 0: passed as --rate; 0: not passed
   std::vector<std::string> sim_args;     // extra arguments
   std::vector<std::string> daemon_args;  // extra arguments
+  std::string daemon_plan;  // daemon.plan: passed as --plan (resolved); "" none
   bool attach = false;  // use already running processes
   double timeout_s = 300.0;         // wall clock per run
   double startup_timeout_s = 60.0;  // wall clock until t = 0

@@ -81,6 +81,7 @@ struct StatusInfo {
   std::vector<double> tau_predicted, tau_limit_min, tau_limit_max, tau_min, tau_max;
   std::vector<int8_t> torque_row, torque_fault;
   std::vector<int> constraint_binding;
+  std::vector<RefusedReference> refused_references;
 };
 
 // The entries of `names` as indices into `order` (-1: not there).
@@ -198,6 +199,7 @@ class Recorder {
       s.torque_row = std::move(info.torque_row);
       s.torque_fault = std::move(info.torque_fault);
       s.constraint_binding = std::move(info.constraint_binding);
+      s.refused_references = std::move(info.refused_references);
     }
     record_.marks = player_.marks();
     record_.ignored_states = Counts(ignored_states_);
@@ -257,6 +259,9 @@ class Recorder {
     Scatter(status_.torque_fault, joint_map_, n, int8_t{0}, &info.torque_fault);
     Scatter(status_.constraint_binding, constraint_map_, record_.constraint_names.size(), -1,
             &info.constraint_binding);
+    for (int i = 0; i < status_.num_references; ++i)
+      if (!status_.reference_accepted[i])
+        info.refused_references.push_back({status_.reference_task[i], status_.reference_error[i]});
     // At most one entry per state taken (AnswersTakenState) or about to be
     // (AnswersNextStates, kStatusesAhead of them), the first.
     statuses_[status_.state_seq] = std::move(info);
@@ -545,6 +550,7 @@ RunRecord ExecuteRun(const ScenarioConfig& config, const RunConfig& run, model::
         dargs.push_back("--rate");
         dargs.push_back(std::to_string(config.daemon_rate_hz));
       }
+      if (!config.daemon_plan.empty()) dargs.insert(dargs.end(), {"--plan", config.daemon_plan});
       dargs.insert(dargs.end(), config.daemon_args.begin(), config.daemon_args.end());
       daemon = std::make_unique<ChildProcess>(dargs, options.out_dir + "/" + run.name + ".daemon.log");
       Say(options, "  started " + daemon->CommandLine());

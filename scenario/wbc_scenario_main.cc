@@ -18,6 +18,7 @@
 #include "scenario/csv_writer.h"
 #include "scenario/filmstrip_command.h"
 #include "scenario/junit_writer.h"
+#include "scenario/planned_targets.h"
 #include "scenario/plot_writer.h"
 #include "scenario/scenario_config.h"
 #include "scenario/scenario_report.h"
@@ -247,6 +248,8 @@ int main(int argc, char** argv) {
     wbc::model::RobotDescription description =
         wbc::model::LoadRobotDescription(config.urdf, config.srdf);
     ValidateScenario(description, LoadStackNames(config.stack), &config);
+    const std::string planned = ResolvePlannedSteps(description, &config);
+    if (!planned.empty()) std::cerr << "wbc-scenario: " << planned << "\n";
     for (const auto& r : only_runs) {
       bool found = false;
       for (const auto& run : config.runs) found = found || run.name == r;

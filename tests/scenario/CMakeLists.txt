@@ -4,7 +4,7 @@ wbc_add_test(scenario_test
   SOURCES scenario_config_test.cc check_evaluator_test.cc report_writers_test.cc
           scenario_player_test.cc state_kinematics_test.cc child_process_test.cc
           settle_speeds_test.cc source_filter_test.cc receive_failures_test.cc
-  LIBS wbc_scenario tinyxml2::tinyxml2
+  LIBS wbc_scenario wbc_planned_targets tinyxml2::tinyxml2
   LABELS scenario)
 
 # Every scenario file, each through the real processes over UDP multicast on
@@ -15,7 +15,7 @@ wbc_add_test(scenario_test
 # active-set stacks).
 if(TARGET wbc-scenario)
   set(port 7760)
-  foreach(scenario squat reach lean squat_fast infeasible)
+  foreach(scenario squat reach lean squat_fast infeasible planned_squat)
     add_test(NAME ${scenario}_acceptance
       COMMAND $<TARGET_FILE:wbc-scenario> run ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml
               --out ${PROJECT_BINARY_DIR}/${scenario}-test

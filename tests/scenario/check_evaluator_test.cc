@@ -464,3 +464,31 @@ TEST_CASE("a comparison passes only when the first run's metric is larger") {
 }
 
 }  // namespace wbc::scenario
+
+namespace wbc::scenario {
+
+TEST_CASE("refused references: counted per reference, of a task or of any, with the first one's reason") {
+  RunRecord r = test::MakeRecord("r", 11, 0.1);
+  r.samples[3].refused_references = {{"waist", "statically infeasible"}, {"left_hand", "statically infeasible"}};
+  r.samples[7].refused_references = {{"waist", "superseded"}};
+  MetricSpec spec;
+  spec.metric = Metric::kRefusedReferences;
+  MetricValue v = EvaluateMetric(r, spec);
+  REQUIRE(v.valid);
+  CHECK(v.value == 3);
+  CHECK(v.t_s == Approx(0.3));
+  CHECK(v.where == "waist: statically infeasible");
+  spec.task = "left_hand";
+  CHECK(EvaluateMetric(r, spec).value == 1);
+  spec.task = "waist";
+  spec.from = ParseTimeRef("0.5");
+  v = EvaluateMetric(r, spec);
+  CHECK(v.value == 1);
+  CHECK(v.where == "waist: superseded");
+  spec.task = "right_hand";
+  v = EvaluateMetric(r, spec);
+  REQUIRE(v.valid);  // none refused is a count of 0, not a missing value
+  CHECK(v.value == 0);
+}
+
+}  // namespace wbc::scenario

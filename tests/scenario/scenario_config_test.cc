@@ -8,6 +8,8 @@
 #include <string>
 
 #include "model/robot_description.h"
+#include "model/robot_model.h"
+#include "scenario/planned_targets.h"
 #include "scenario/scenario_config.h"
 
 namespace wbc::scenario {
@@ -645,6 +647,68 @@ TEST_CASE("time references") {
   CHECK_THROWS_AS(ParseTimeRef("a+x"), std::invalid_argument);
   CHECK_THROWS_AS(ParseTimeRef("a b"), std::invalid_argument);
   CHECK(FormatTimeRef(ParseTimeRef("down.end-0.05")) == "down.end-0.05");
+}
+
+}  // namespace wbc::scenario
+
+namespace wbc::scenario {
+
+TEST_CASE("planned steps: parsed with their fraction, either a target or planned, and need the scenario's plan") {
+  ScenarioConfig c = ParseScenario(
+      Minimal("{move_to: {task: left_wrist, planned: 0.5, duration_s: 1}}\n"
+              "      - {posture: {task: postural, planned: 1.0}}",
+              "plan: squat_plan.yaml\ndaemon: {plan: check.yaml, args: [--plan-gate]}\n"),
+      "/x/dir/t.yaml");
+  CHECK(c.plan == "/x/dir/squat_plan.yaml");
+  CHECK(c.daemon_plan == "/x/dir/check.yaml");
+  REQUIRE(c.runs[0].steps.size() == 2);
+  CHECK(c.runs[0].steps[0].planned);
+  CHECK(c.runs[0].steps[0].planned_fraction == 0.5);
+  CHECK(c.runs[0].steps[1].planned);
+  CHECK(ErrorOf([] {
+          ParseScenario(Minimal("{move_to: {task: left_wrist, position: [0, 0, 1], planned: 1, duration_s: 1}}"),
+                        "f.yaml");
+        }).find("give either position or planned") != std::string::npos);
+  CHECK(ErrorOf([] { ParseScenario(Minimal("{posture: {task: postural, planned: 0}}"), "f.yaml"); })
+            .find("planned") != std::string::npos);
+}
+
+TEST_CASE("planned targets come from the plan's answer: its hands, and a fraction of the way to its waist") {
+  ScenarioConfig c = ParseScenario(
+      "name: t\n"
+      "stack: ../controllers/config/coman_squat_planned.yaml\n"
+      "plan: ../controllers/config/coman_squat_plan.yaml\n"
+      "model: {urdf: ../model/coman/coman.urdf, srdf: ../model/coman/coman.srdf, mjcf: ../mjcf/coman_scene.xml}\n"
+      "tracked_tasks:\n"
+      "  - {task: left_wrist, distal: l_wrist}\n"
+      "  - {task: waist_position, distal: Waist}\n"
+      "runs:\n"
+      "  - name: r1\n"
+      "    steps:\n"
+      "      - {move_to: {task: left_wrist, planned: 1.0, duration_s: 1}}\n"
+      "      - {move_to: {task: waist_position, planned: 0.5, duration_s: 1}}\n"
+      "      - {posture: {task: postural, planned: 1.0}}\n",
+      Src("scenarios/t.yaml"));
+  ValidateScenario(Coman(), LoadStackNames(c.stack), &c);
+  const std::string line = ResolvePlannedSteps(Coman(), &c);
+  CHECK(line.find("solved and met") != std::string::npos);
+  const auto& steps = c.runs[0].steps;
+  // The plan's hands are 0.18 m below where they are at home, as its file
+  // asks; the waist half way down from home's 0.4768 m.
+  model::RobotModel robot(Coman(), c.mjcf);
+  robot.Update(robot.Keyframe("home"), Eigen::VectorXd::Zero(robot.nv()));
+  const Eigen::Vector3d hand = robot.FramePose(robot.FrameIndex("l_wrist")).translation();
+  CHECK(steps[0].position[2] == Approx(hand.z() - 0.18).margin(1e-3));
+  CHECK(steps[0].position[0] == Approx(hand.x()).margin(1e-3));
+  const double waist_home = robot.FramePose(robot.FrameIndex("Waist")).translation().z();
+  CHECK(steps[1].position[2] < waist_home - 0.02);
+  CHECK(steps[1].position[2] > waist_home - 0.1);
+  CHECK(steps[2].joints.size() == static_cast<size_t>(robot.num_joints()));
+  CHECK(steps[2].values.size() == steps[2].joints.size());
+  // Without the plan: refused, naming the step.
+  c.plan.clear();
+  c.runs[0].steps[0].planned = true;
+  CHECK(ErrorOf([&] { ResolvePlannedSteps(Coman(), &c); }).find("needs the scenario's `plan:`") != std::string::npos);
 }
 
 }  // namespace wbc::scenario
