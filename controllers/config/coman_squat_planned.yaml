@@ -5,7 +5,7 @@
 #   - The waist's position as a task beside the hands (the plan's answer
 #     gives it; with its height alone the base drifted 5 cm forward and the
 #     knees bent less), and the torso's joints at home (the plan keeps them
-#     there; free, the torso leans over the knees).
+#     there).
 #   - The CoM's x and y below, with the posture: the plan places the CoM
 #     where the balanced wrenches put it, which the first CoM target does not
 #     know.
