@@ -37,8 +37,8 @@
 #include "lcmtypes/lcm_url.h"
 #include "lcmtypes/random_id.h"
 #include "model/command_line.h"
-#include "planner/feasibility_checker.h"
 #include "model/data_path.h"
+#include "planner/feasibility_checker.h"
 #include "supervisor/message_auth.h"
 #include "supervisor/command_key.h"
 
