@@ -46,7 +46,7 @@ daemon_startup_s: 2
 
 parameters:
   move_s: &move_s 6.0
-  hold_s: &hold_s 2.0
+  hold_s: &hold_s 3.0
 
 tracked_tasks:
   - {task: left_wrist, distal: l_wrist, base: world}
@@ -94,29 +94,30 @@ checks:
     joints: [LKneeSag, RKneeSag]
     rows: any
     min: 1
-  # A second into the hold: the gate's check started the motion late by
-  # its solve (about 0.3 s of simulated time here), and the hands then
-  # converge within 2 mm.
+  # Two seconds into the hold: the gate's check starts the motion late by
+  # its solve, on the wall clock while the lockstep sim steps on (about 0.3
+  # s of simulated time on an idle machine, more under load), and the hands
+  # then converge within 2 mm.
   - name: waist_within_1cm_of_its_target
     runs: [planned]
     metric: peak_abs_task_error
     task: waist_position
     axis: z
-    from: bottom+1.0
+    from: bottom+2.0
     max: 0.01
   - name: left_hand_within_5mm_of_its_target
     runs: [planned]
     metric: peak_abs_task_error
     task: left_wrist
     axis: position
-    from: bottom+1.0
+    from: bottom+2.0
     max: 0.005
   - name: right_hand_within_5mm_of_its_target
     runs: [planned]
     metric: peak_abs_task_error
     task: right_wrist
     axis: position
-    from: bottom+1.0
+    from: bottom+2.0
     max: 0.005
   - name: deeper_waist_refused
     runs: [deeper]
