@@ -422,7 +422,7 @@ class Daemon {
     }
   }
 
-  // --plan-gate: the references that arrived since the last tick go to the
+  // --plan-gate: the references that arrived before this tick go to the
   // planner as one batch (a client sends a motion's references together),
   // once no other batch is being checked.
   void StartGateCheck() {
@@ -449,13 +449,15 @@ class Daemon {
   }
 
   void Tick() {
-    StartGateCheck();
     controller_.Tick(state_, command_, status_);
     // The controller's own status, before a fault of wbcd's replaces its text.
     run_log_.Tick(status_, controller_.stack().stack->result().relaxed_constraints);
     ticked_ = true;
     PublishCommand();
     PublishStatus();
+    // After the command is out: the batch's copy and the checker's lock
+    // never delay it.
+    StartGateCheck();
   }
 
   void CheckStale(Clock::time_point now) {

@@ -244,8 +244,8 @@ struct LevelSolve {
   Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
   int iterations = 0;
   bool solved = false;
-  Eigen::VectorXd x, lambda, multipliers;  // when solved: LevelNlp's
-  Eigen::VectorXd q, w;                    // when solved: the answer's configuration and wrenches
+  Eigen::VectorXd lambda, multipliers;  // when solved: LevelNlp's
+  Eigen::VectorXd q, w;                 // when solved: the answer's configuration and wrenches
   std::vector<int> pairs;                  // its distance rows' pairs
 };
 
@@ -300,12 +300,11 @@ void SetOptions(const PlannerOptions& options, int n, int m, bool warm, bool der
 // they fit its rows.
 LevelSolve SolveOnce(PlanProblem& p, int k, const std::vector<KeptTask>& kept, const LevelStart& start,
                      const PlannerOptions& options) {
-  const Eigen::VectorXd* multipliers = start.multipliers;
   p.SetChart(start.q);
-  Ipopt::SmartPtr<LevelNlp> nlp = new LevelNlp(&p, k, kept, p.Variables(start.q, start.w), multipliers);
+  Ipopt::SmartPtr<LevelNlp> nlp = new LevelNlp(&p, k, kept, p.Variables(start.q, start.w), start.multipliers);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   const int n = p.num_variables(), m = nlp->num_rows();
-  const bool warm = multipliers != nullptr && multipliers->size() == m + 2 * n;
+  const bool warm = start.multipliers != nullptr && start.multipliers->size() == m + 2 * n;
   SetOptions(options, n, m, warm, k == 0 && options.derivative_test != "none", app->Options().operator->());
   if (app->Initialize("") != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt: cannot initialise");
   LevelSolve solve;
@@ -315,11 +314,10 @@ LevelSolve SolveOnce(PlanProblem& p, int k, const std::vector<KeptTask>& kept, c
   solve.solved = (solve.status == Ipopt::Solve_Succeeded || solve.status == Ipopt::Solved_To_Acceptable_Level) &&
                  nlp->x().size() == n;
   if (solve.solved) {
-    solve.x = nlp->x();
     solve.lambda = nlp->lambda();
     solve.multipliers = nlp->multipliers();
-    solve.q = p.Configuration(solve.x);
-    solve.w = solve.x.tail(n - p.robot().nv());
+    solve.q = p.Configuration(nlp->x());
+    solve.w = nlp->x().tail(n - p.robot().nv());
   }
   return solve;
 }
