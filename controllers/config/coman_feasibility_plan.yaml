@@ -25,9 +25,9 @@ contacts:
   cop_y: [-0.045, 0.045]
   min_normal_force: 10.0
   # The robot's joints are position servos: they hold a posture, they do not
-  # choose how its weight splits between the feet. With `free` the plan's
-  # answer squeezes the feet together (70 N of shear between them on the
-  # squat) to relieve the knees, which the robot would not reproduce.
+  # choose how its weight splits between the feet. With `free` the squat
+  # plan's answer loads the feet with 70 N of opposite shear to relieve
+  # the knees, which the robot would not reproduce.
   distribution: minimum_norm
 
 torque_limits:

@@ -137,9 +137,9 @@ TEST_CASE("A warm solve of an unchanged plan stops at its answer, one whose star
     CHECK(warm.levels[k].final_objective == Approx(cold.levels[k].final_objective).margin(kRowTolerance));
   }
   CHECK((warm.q - cold.q).cwiseAbs().maxCoeff() < 1e-3);
-  // From the answer at a looser limit the torques exceed the tighter one's
-  // bound: the warm start is infeasible, and the level is solved again as
-  // cold; the answer keeps the new bound.
+  // From the answers at a looser limit the torques exceed the tighter one's
+  // bound: the warm starts are infeasible (a level whose warm solve fails
+  // is solved again as cold); the answer keeps the new bound.
   SetLegLimits(&f.problem, 30.0);
   REQUIRE(planner.Solve(/*warm=*/true).solved);
   SetLegLimits(&f.problem, 20.0);
